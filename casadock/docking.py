@@ -1,0 +1,221 @@
+"""The docking stage: the probe tip enters the tumbling debris' nozzle (paper Section 4.2).
+
+The ODE of :mod:`casadock.model` is integrated by a CasADi integrator in chunks of
+``options.chunk`` seconds, each returning the state on a fine output grid
+(``options.output_step``) that resolves the sub-millisecond contacts; after each chunk the
+tip's position in the nozzle decides whether the run goes on:
+
+* ``docked``: the tip crossed the throat plane (s < d_throat) inside the nozzle;
+* ``exited``: the tip left the nozzle back through the exit plane (s > d_exit);
+* ``timeout``: neither within ``options.time_limit``.
+
+Accelerations (the tug's angular acceleration of Fig. 7 among them) are evaluated from the
+model, ``M(q)^-1 F(q, qd)``, at every grid point, never by differencing the output.
+
+The contact law max(0, -c_N g - k_N g') is continuous in the state for k_N = 0 (the paper's
+case), so an adaptive integrator steps onto and off a contact under its own error control
+and needs no event handling; with k_N > 0 the force jumps at g = 0 and the error control
+shortens the step there (measured in docs/docking.md).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Callable
+
+import casadi as ca
+import numpy as np
+
+from .model import ChainModel, chain_model
+from .params import ParameterError, Scenario, validate
+
+INTEGRATORS = ("cvodes", "erk", "rosenbrock")
+OUTCOMES = ("docked", "exited", "timeout")
+
+
+@dataclass(frozen=True)
+class SimulationOptions:
+    """Numerical settings of a docking simulation."""
+
+    integrator: str = "cvodes"  # one of INTEGRATORS
+    time_limit: float = 4.0  # s
+    output_step: float = 1e-5  # s, the grid on which outputs and accelerations are given
+    chunk: float = 0.02  # s, integrated per call before the outcome is checked
+    reltol: float = 1e-10
+    abstol: float = 1e-10
+
+    def __post_init__(self):
+        if self.integrator not in INTEGRATORS:
+            raise ParameterError(f"integrator must be one of {', '.join(INTEGRATORS)}, not {self.integrator!r}")
+        for name, lo, hi, unit in (("time_limit", 0, 1e4, "s"), ("output_step", 0, 1e-2, "s"),
+                                   ("chunk", 0, 10, "s"), ("reltol", 0, 1e-2, "1"), ("abstol", 0, 1, "1")):
+            v = getattr(self, name)
+            if not (lo < v <= hi):
+                raise ParameterError(f"{name} = {v!r} {unit} is out of range: must be > {lo:g} and <= {hi:g} {unit}")
+        if self.chunk < self.output_step:
+            raise ParameterError(f"chunk = {self.chunk:g} s must be >= output_step = {self.output_step:g} s")
+
+
+def initial_state(model: ChainModel, scenario: Scenario) -> np.ndarray:
+    """x0 of Fig. 6: debris centre at the origin, nozzle pointing at -x (theta_debris = pi),
+    tug axis along +x offset by ``initial.offset``, probe straight with its tip on the exit
+    plane, tug and probe moving at ``initial.speed``, debris spinning at omega0."""
+    nq = model.nq
+    x = np.zeros(2 * nq)
+    reach = scenario.tug.probe_offset + scenario.probe.length
+    x[model.index("x_tug")] = -scenario.nozzle.exit_distance - reach
+    x[model.index("y_tug")] = scenario.initial.offset
+    x[model.index("theta_debris")] = math.pi
+    x[nq + model.index("x_tug")] = scenario.initial.speed
+    x[nq + model.index("theta_debris")] = math.radians(scenario.debris.angular_velocity_deg_s)
+    return x
+
+
+@dataclass(frozen=True)
+class DockingResult:
+    """Time histories on the output grid and the summary of one docking simulation.
+
+    Arrays are indexed by grid point; angles in rad, accelerations in rad/s^2 (SI inside);
+    the summary has degrees where its key says so.
+    """
+
+    scenario: Scenario
+    options: SimulationOptions
+    outcome: str
+    t: np.ndarray  # (N,) s
+    x: np.ndarray  # (N, 2 nq) state (q, qd)
+    coordinates: tuple[str, ...]
+    tug_angular_acceleration: np.ndarray  # (N,) rad/s^2
+    contact_force: np.ndarray  # (N, 2) N, upper and lower wall
+    tip: np.ndarray  # (N, 2) m, (s, zeta) in the debris frame
+    energy: np.ndarray  # (N,) J, kinetic + elastic + contact
+    momentum: np.ndarray  # (N, 3) px, py [kg m/s], H about the initial centre of mass [kg m^2/s]
+    t_event: float  # s, time of docking/exit, or the time limit
+    wall_s: float
+    summary: dict = field(default_factory=dict)
+
+    @property
+    def docked(self) -> bool:
+        return self.outcome == "docked"
+
+
+def _contact_episodes(force: np.ndarray) -> tuple[int, float | None]:
+    touching = force.max(axis=1) > 0
+    starts = np.flatnonzero(touching & ~np.concatenate(([False], touching[:-1])))
+    return len(starts), (None if not len(starts) else int(starts[0]))
+
+
+def simulate_docking(
+    scenario: Scenario,
+    options: SimulationOptions = SimulationOptions(),
+    progress: Callable[[float, float], None] | None = None,
+) -> DockingResult:
+    """Simulate the docking stage of ``scenario`` with ``scenario.probe.links`` links.
+
+    ``progress(t, time_limit)`` is called after each chunk.
+    """
+    validate(scenario)
+    wall0 = time.perf_counter()
+    model = chain_model("docking", scenario.probe.links)
+    p = model.parameter_vector(scenario)
+    nq = model.nq
+    steps = max(1, round(options.chunk / options.output_step))
+    dt = options.chunk / steps
+    grid = np.linspace(0.0, options.chunk, steps + 1)[1:]
+    integrator = _integrator(model, options, grid)
+    d_t, d_e = scenario.nozzle.throat_distance, scenario.nozzle.exit_distance
+
+    x = initial_state(model, scenario)
+    ts, xs = [np.zeros(1)], [x[None, :]]
+    t0, outcome, t_event = 0.0, "timeout", options.time_limit
+    while t0 < options.time_limit - 1e-12:
+        try:
+            out = integrator(x0=x, p=p)
+        except RuntimeError as exc:
+            raise RuntimeError(f"the {options.integrator} integrator failed near t = {t0:.6f} s: "
+                               f"{str(exc).splitlines()[-1]}") from None
+        X = out["xf"].full().T  # (steps, 2 nq)
+        T = t0 + grid
+        if not np.all(np.isfinite(X)):
+            raise RuntimeError(f"the state became non-finite near t = {t0:.6f} s")
+        s = model["tip"](X[:, :nq].T, X[:, nq:].T, p)[0].full()[0]
+        s_prev = np.concatenate(([xs_last_s(model, xs[-1][-1], p)], s[:-1]))
+        crossed_throat = np.flatnonzero(s < d_t)
+        left = np.flatnonzero(s > d_e)
+        first = min([i for i in (crossed_throat[:1].tolist() + left[:1].tolist())], default=None)
+        if first is not None:
+            outcome = "docked" if (crossed_throat.size and crossed_throat[0] == first) else "exited"
+            bound = d_t if outcome == "docked" else d_e
+            frac = (s_prev[first] - bound) / (s_prev[first] - s[first])
+            t_event = T[first] - dt + frac * dt
+            ts.append(T[: first + 1])
+            xs.append(X[: first + 1])
+            break
+        ts.append(T)
+        xs.append(X)
+        x = X[-1]
+        t0 = T[-1]
+        if progress:
+            progress(t0, options.time_limit)
+    t = np.concatenate(ts)
+    X = np.concatenate(xs)
+    return _result(scenario, options, model, p, outcome, t, X, min(t_event, t[-1]), wall0)
+
+
+def xs_last_s(model: ChainModel, x: np.ndarray, p: np.ndarray) -> float:
+    nq = model.nq
+    return float(model["tip"](x[:nq], x[nq:], p)[0][0])
+
+
+def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
+    x = ca.MX.sym("x", 2 * model.nq)
+    p = ca.MX.sym("p", len(model.parameter_names))
+    dae = {"x": x, "p": p, "ode": model.ode(x, p)}
+    opts: dict = {"reltol": options.reltol, "abstol": options.abstol}
+    if options.integrator == "cvodes":
+        # Adams beats BDF 2-5x on this mildly stiff chain (measured, DESIGN.md).
+        opts.update(linear_multistep_method="adams", max_num_steps=100000)
+    else:
+        opts.update(max_num_steps=100000)
+    return ca.integrator("docking", options.integrator, dae, 0.0, grid, opts)
+
+
+def _result(scenario, options, model: ChainModel, p, outcome, t, X, t_event, wall0) -> DockingResult:
+    nq = model.nq
+    Q, QD = X[:, :nq].T, X[:, nq:].T
+    qdd = model.accelerations(X.T, p).full()
+    alpha = qdd[model.index("theta_tug")]
+    normal = model["contact"](Q, QD, p)[2].full().T
+    tip = model["tip"](Q, QD, p)[0].full().T
+    kin, el, con = (v.full()[0] for v in model["energy"](Q, QD, p))
+    lin, ang = model["momentum"](Q, QD, p)
+    lin = lin.full().T
+    _, centre, _ = model["mass_properties"](Q[:, :1], p)
+    cx, cy = centre.full().ravel()
+    # Angular momentum about the (fixed) initial centre of mass: H_O - r_G0 x p.
+    H = ang.full()[0] - (cx * lin[:, 1] - cy * lin[:, 0])
+    energy = kin + el + con
+    momentum = np.column_stack([lin, H])
+    wall = time.perf_counter() - wall0
+
+    count, first = _contact_episodes(normal)
+    p0 = np.linalg.norm(lin[0])
+    summary = {
+        "case_length_m": scenario.probe.length,
+        "links": scenario.probe.links,
+        "docked": outcome == "docked",
+        "outcome": outcome,
+        "t_first_contact_s": None if first is None else float(t[first]),
+        "t_dock_s": float(t_event) if outcome == "docked" else None,
+        "peak_tug_angular_acceleration_deg_s2": float(np.degrees(np.abs(alpha).max())),
+        "peak_contact_force_N": float(normal.max()),
+        "contacts": count,
+        "momentum_drift_rel": float(np.linalg.norm(lin - lin[0], axis=1).max() / p0),
+        "angular_momentum_drift_rel": float(np.abs(H - H[0]).max() / abs(H[0])),
+        "energy_drift_rel": float(np.abs(energy - energy[0]).max() / energy[0]),
+        "wall_s": wall,
+    }
+    return DockingResult(scenario, options, outcome, t, X, model.coordinates, alpha, normal, tip,
+                         energy, momentum, float(t_event), wall, summary)

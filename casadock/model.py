@@ -1,0 +1,121 @@
+"""Model assembly: load a generated module and build the CasADi functions the studies use.
+
+Generated modules are looked up, in order, in the committed ``casadock.generated`` package
+and in the user cache (``$CASADOCK_CACHE``, else ``$XDG_CACHE_HOME/casadock``, else
+``~/.cache/casadock``), where any other link count is generated on first use (this needs
+SymPy and takes a few seconds; it is done once). A cached module whose derivation-input hash
+no longer matches the installed derivation is regenerated.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import os
+import sys
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from types import ModuleType
+
+import casadi as ca
+import numpy as np
+
+from .derivation.fingerprint import chain_hash
+from .params import Scenario
+
+
+def cache_dir() -> Path:
+    if os.environ.get("CASADOCK_CACHE"):
+        return Path(os.environ["CASADOCK_CACHE"])
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "casadock"
+
+
+def _module_name(configuration: str, links: int) -> str:
+    return f"{configuration}_n{links}"
+
+
+def _from_file(path: Path, name: str) -> ModuleType:
+    spec = importlib.util.spec_from_file_location(f"casadock_cache_{name}", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def generated_module(configuration: str, links: int) -> ModuleType:
+    """The generated module for a configuration and link count, generating it if needed."""
+    name = _module_name(configuration, links)
+    want = chain_hash(configuration, links)
+    try:
+        module = importlib.import_module(f"casadock.generated.{name}")
+        if module.INPUTS_SHA256 == want:
+            return module
+    except ModuleNotFoundError:
+        pass
+    path = cache_dir() / "generated" / f"{name}.py"
+    if path.exists():
+        module = _from_file(path, name)
+        if getattr(module, "INPUTS_SHA256", None) == want:
+            return module
+    from .derivation import generate  # needs SymPy: only on this path
+
+    print(f"casadock: generating the {configuration} model for {links} links into {path.parent} "
+          "(once; later runs reuse it)", file=sys.stderr)
+    generate.write(generate.chain_target(configuration, links), path.parent)
+    return _from_file(path, name)
+
+
+@dataclass(frozen=True)
+class ChainModel:
+    """The CasADi functions of one configuration and link count, plus the ODE assembled from them.
+
+    State ``x = (q, qd)``; the ODE is ``x' = (qd, M(q, p)^-1 F(q, qd, p))``, the linear system
+    solved numerically by CasADi (LDL), never inverted symbolically.
+    """
+
+    configuration: str
+    links: int
+    coordinates: tuple[str, ...]
+    parameter_names: tuple[str, ...]
+    functions: dict[str, ca.Function]
+    ode: ca.Function  # (x, p) -> xdot
+    accelerations: ca.Function  # (x, p) -> qdd
+
+    @property
+    def nq(self) -> int:
+        return len(self.coordinates)
+
+    def index(self, coordinate: str) -> int:
+        return self.coordinates.index(coordinate)
+
+    def parameter_vector(self, scenario: Scenario) -> np.ndarray:
+        """``p`` in the generated order, from a scenario (SI units throughout)."""
+        return np.array([float(scenario.value(name)) for name in self.parameter_names])
+
+    def __getitem__(self, name: str) -> ca.Function:
+        return self.functions[name]
+
+
+@lru_cache(maxsize=None)
+def chain_model(configuration: str, links: int) -> ChainModel:
+    module = generated_module(configuration, links)
+    functions = {name: getattr(module, name)() for name in module.FUNCTIONS}
+    nq = len(module.COORDINATES)
+    x = ca.MX.sym("x", 2 * nq)
+    p = ca.MX.sym("p", len(module.PARAMETERS))
+    q, qd = x[:nq], x[nq:]
+    M = functions["mass_matrix"](q, p)
+    F = functions["forces"](q, qd, p)
+    qdd = ca.solve(M, F, "ldl")
+    ode = ca.Function("ode", [x, p], [ca.vertcat(qd, qdd)], ["x", "p"], ["xdot"])
+    acc = ca.Function("accelerations", [x, p], [qdd], ["x", "p"], ["qdd"])
+    return ChainModel(
+        configuration=configuration,
+        links=links,
+        coordinates=tuple(c for c, _ in module.COORDINATES),
+        parameter_names=tuple(n for n, _ in module.PARAMETERS),
+        functions=functions,
+        ode=ode,
+        accelerations=acc,
+    )

@@ -1,0 +1,230 @@
+"""Parameters of the tug, probe, debris, nozzle, contact and initial state.
+
+Frozen dataclasses, SI units (the one exception says so in its name: ``_deg_s``). Every
+field carries its unit, valid range and source; :func:`validate` checks a whole scenario and
+raises :class:`ParameterError` naming the parameter, its unit and the valid range.
+The same dotted names (``probe.length``) serve the Python API, TOML scenario files and the
+command line's ``--set section.key=value``.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any
+
+
+class ParameterError(ValueError):
+    """A parameter value is unknown or outside its valid range."""
+
+
+def _p(default, unit: str, low=None, high=None, *, low_open=False, high_open=False,
+       integer=False, source: str = "", doc: str = ""):
+    return field(default=default, metadata=dict(
+        unit=unit, low=low, high=high, low_open=low_open, high_open=high_open,
+        integer=integer, source=source, doc=doc))
+
+
+@dataclass(frozen=True)
+class Tug:
+    """The space tug: a rigid body carrying the probe root on its axis."""
+
+    mass: float = _p(150.0, "kg", 0, low_open=True, source="Table 1", doc="tug mass m1")
+    inertia: float = _p(100.0, "kg m^2", 0, low_open=True, source="Table 1", doc="tug moment of inertia J1")
+    probe_offset: float = _p(0.0, "m", 0, source="chosen (tip-mass model: probe retracts into the tug)",
+                             doc="probe root ahead of the tug's centre of mass, a")
+
+
+@dataclass(frozen=True)
+class Probe:
+    """The deployable elastic probe, modelled as ``links`` rigid links with joint springs EJ/h."""
+
+    length: float = _p(10.0, "m", 0, low_open=True, source="Section 4.1", doc="deployed length l")
+    bending_stiffness: float = _p(1900.0, "N m^2", 0, low_open=True, source="Section 4.1", doc="EJ")
+    mass_per_length: float = _p(1.0, "kg/m", 0, low_open=True,
+                                source="chosen (consistent with Table 2's first row)", doc="mu")
+    links: int = _p(10, "1", 1, 200, integer=True, source="chosen (study 5-40)", doc="number of rigid links n")
+    joint_damping: float = _p(0.0, "N m^2 s", 0, source="paper neglects losses",
+                              doc="Kelvin-Voigt bending damping D; each joint gets D/h")
+
+
+@dataclass(frozen=True)
+class Debris:
+    """The spent upper stage: a rigid body with a conical nozzle on its axis."""
+
+    mass: float = _p(1500.0, "kg", 0, low_open=True, source="Table 1", doc="debris mass m2")
+    inertia: float = _p(3000.0, "kg m^2", 0, low_open=True, source="Table 1", doc="debris moment of inertia J2")
+    angular_velocity_deg_s: float = _p(10.0, "deg/s", -360, 360, source="Table 1",
+                                       doc="initial tumbling rate omega0 (counter-clockwise positive)")
+
+
+@dataclass(frozen=True)
+class Nozzle:
+    """The cone between the throat plane and the exit plane, distances from the debris centre."""
+
+    exit_radius: float = _p(1.25, "m", 0, low_open=True, source="chosen (R_e > y0)", doc="R_e")
+    throat_radius: float = _p(0.2, "m", 0, low_open=True, source="chosen", doc="R_t")
+    exit_distance: float = _p(2.5, "m", 0, low_open=True, source="chosen", doc="exit plane from debris centre")
+    throat_distance: float = _p(1.0, "m", 0, source="chosen", doc="throat plane from debris centre")
+
+
+@dataclass(frozen=True)
+class Contact:
+    """Penalty contact of the probe tip on the nozzle wall (paper eqs. 2-3)."""
+
+    stiffness: float = _p(1e8, "N/m", 0, low_open=True, source="Table 1", doc="c_N")
+    damping: float = _p(0.0, "N s/m", 0, source="paper neglects losses", doc="k_N")
+    friction: float = _p(0.0, "1", 0, 2, source="paper: frictionless", doc="Coulomb coefficient (0: off)")
+    friction_velocity: float = _p(0.01, "m/s", 0, low_open=True, source="chosen",
+                                  doc="slip speed of the tanh regularisation of friction")
+    tip_radius: float = _p(0.0, "m", 0, source="paper: point tip", doc="radius of the spherical tip")
+
+
+@dataclass(frozen=True)
+class Initial:
+    """Initial relative state (Section 4.2, Fig. 6)."""
+
+    offset: float = _p(1.0, "m", source="Section 4.2", doc="lateral offset y0 of the tug axis from the debris axis")
+    speed: float = _p(2.0, "m/s", 0, low_open=True, source="Section 4.2", doc="approach speed V0")
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """Everything a simulation needs, by section."""
+
+    tug: Tug = field(default_factory=Tug)
+    probe: Probe = field(default_factory=Probe)
+    debris: Debris = field(default_factory=Debris)
+    nozzle: Nozzle = field(default_factory=Nozzle)
+    contact: Contact = field(default_factory=Contact)
+    initial: Initial = field(default_factory=Initial)
+
+    def value(self, name: str) -> float:
+        """The value of a dotted parameter name, e.g. ``"probe.length"``."""
+        section, key = _split(name)
+        return getattr(getattr(self, section), key)
+
+    def with_values(self, values: dict[str, Any]) -> "Scenario":
+        """A copy with some dotted parameters replaced, validated."""
+        sections: dict[str, dict[str, Any]] = {}
+        for name, val in values.items():
+            section, key = _split(name)
+            sections.setdefault(section, {})[key] = _coerce(name, val)
+        new = replace(self, **{s: replace(getattr(self, s), **kv) for s, kv in sections.items()})
+        validate(new)
+        return new
+
+
+SECTIONS = tuple(f.name for f in fields(Scenario))
+
+
+def _split(name: str) -> tuple[str, str]:
+    section, _, key = name.partition(".")
+    if section not in SECTIONS or not key:
+        raise ParameterError(f"unknown parameter {name!r}: names are section.key with section one of "
+                             f"{', '.join(SECTIONS)} (see `casadock params`)")
+    known = [f.name for f in fields(getattr(Scenario(), section))]
+    if key not in known:
+        raise ParameterError(f"unknown parameter {name!r}: {section} has {', '.join(known)}")
+    return section, key
+
+
+def spec(name: str) -> dict:
+    section, key = _split(name)
+    cls = type(getattr(Scenario(), section))
+    return next(f for f in fields(cls) if f.name == key).metadata
+
+
+def _coerce(name: str, value: Any):
+    meta = spec(name)
+    try:
+        if meta["integer"]:
+            if isinstance(value, float) and not value.is_integer():
+                raise ValueError
+            return int(value)
+        return float(value)
+    except (TypeError, ValueError):
+        kind = "an integer" if meta["integer"] else "a number"
+        raise ParameterError(f"{name} must be {kind} [{meta['unit']}], not {value!r}") from None
+
+
+def range_text(meta: dict) -> str:
+    lo, hi = meta["low"], meta["high"]
+    if lo is None and hi is None:
+        return "any finite value"
+    parts = []
+    if lo is not None:
+        parts.append(f"{'>' if meta['low_open'] else '>='} {lo:g}")
+    if hi is not None:
+        parts.append(f"{'<' if meta['high_open'] else '<='} {hi:g}")
+    return " and ".join(parts)
+
+
+def iter_parameters(scenario: Scenario):
+    """(name, value, metadata) for every parameter, in vocabulary order."""
+    for section in SECTIONS:
+        obj = getattr(scenario, section)
+        for f in fields(obj):
+            yield f"{section}.{f.name}", getattr(obj, f.name), f.metadata
+
+
+def validate(scenario: Scenario) -> Scenario:
+    """Check every range and the cross-parameter conditions; return the scenario."""
+    for name, val, meta in iter_parameters(scenario):
+        unit = meta["unit"]
+        bad = not isinstance(val, (int, float)) or not math.isfinite(val)
+        lo, hi = meta["low"], meta["high"]
+        if not bad and lo is not None:
+            bad = val <= lo if meta["low_open"] else val < lo
+        if not bad and hi is not None:
+            bad = val >= hi if meta["high_open"] else val > hi
+        if bad:
+            raise ParameterError(f"{name} = {val!r} {unit} is out of range: must be {range_text(meta)} {unit}")
+    nz, c = scenario.nozzle, scenario.contact
+    if nz.exit_radius <= nz.throat_radius:
+        raise ParameterError(
+            f"nozzle.exit_radius = {nz.exit_radius:g} m must be > nozzle.throat_radius = {nz.throat_radius:g} m")
+    if nz.exit_distance <= nz.throat_distance:
+        raise ParameterError(
+            f"nozzle.exit_distance = {nz.exit_distance:g} m must be > nozzle.throat_distance = {nz.throat_distance:g} m")
+    if c.tip_radius >= nz.throat_radius:
+        raise ParameterError(
+            f"contact.tip_radius = {c.tip_radius:g} m must be < nozzle.throat_radius = {nz.throat_radius:g} m "
+            "(the tip must fit through the throat)")
+    # The tip starts on the exit plane; it must be clear of the wall there.
+    slant = math.hypot(nz.exit_distance - nz.throat_distance, nz.exit_radius - nz.throat_radius)
+    clear = nz.exit_radius - c.tip_radius * slant / (nz.exit_distance - nz.throat_distance)
+    if abs(scenario.initial.offset) >= clear:
+        raise ParameterError(
+            f"initial.offset = {scenario.initial.offset:g} m puts the tip outside the nozzle at the start: "
+            f"|initial.offset| must be < {clear:g} m (nozzle.exit_radius less the tip's clearance)")
+    return scenario
+
+
+def load_scenario(path: str | Path, base: Scenario | None = None) -> Scenario:
+    """Read a TOML scenario file (sections as in the vocabulary) over ``base``."""
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text())
+    except FileNotFoundError:
+        raise ParameterError(f"scenario file {str(path)!r} does not exist") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ParameterError(f"scenario file {str(path)!r} is not valid TOML: {exc}") from None
+    values = {}
+    for section, table in data.items():
+        if not isinstance(table, dict):
+            raise ParameterError(f"scenario file {str(path)!r}: top-level key {section!r} must be a "
+                                 f"[section] table, one of {', '.join(SECTIONS)}")
+        for key, val in table.items():
+            values[f"{section}.{key}"] = val
+    return (base or Scenario()).with_values(values)
+
+
+def parse_assignment(text: str) -> tuple[str, str]:
+    """``"probe.length=5"`` -> ``("probe.length", "5")``."""
+    name, eq, val = text.partition("=")
+    if not eq or not val.strip():
+        raise ParameterError(f"--set expects section.key=value, not {text!r}")
+    return name.strip(), val.strip()

@@ -1,0 +1,217 @@
+"""Tug + n-link elastic probe + debris: the planar model of DESIGN.md, both stages.
+
+Coordinates (absolute angles, so the mass matrix is a sum of cos(phi_i - phi_j) terms):
+
+* ``docking``:    q = (x_tug, y_tug, theta_tug, phi_1 .. phi_n, x_debris, y_debris, theta_debris)
+* ``retraction``: q = (x_tug, y_tug, theta_tug, phi_1 .. phi_n), the debris welded to link n
+  (its nozzle axis along the link, its centre ``d_throat`` beyond the tip);
+* ``retraction_pinned``: as ``retraction`` plus theta_debris, the debris pinned at the tip.
+
+Geometry. The tug's axis is e(theta_tug); the probe root is ``a_root`` ahead of the tug's
+centre on that axis; link i (length h = l/n, mass mu h, inertia mu h^3/12) points along
+e(phi_i); the tip is the free end of link n. The debris' body x-axis e(theta_debris) points
+from its centre out through the nozzle; the nozzle is the cone between the throat plane
+(axial coordinate s = d_throat, radius R_throat) and the exit plane (s = d_exit, radius
+R_exit). Torsional springs EJ/h (and Kelvin-Voigt dampers D/h) sit at the root (between the
+tug and link 1) and between consecutive links.
+
+Contact. With the tip's axial and lateral coordinates (s, zeta) in the debris frame, the gap
+to the upper (zeta > 0) and lower generatrix along the wall's normal is
+
+    g_+- = (R(s) -+ zeta) cos(alpha) - r_tip,   R(s) = R_throat + (s - d_throat) tan(alpha),
+
+alpha the half-angle of the cone. The normal force on the tip, inside the nozzle only, is
+N = max(0, -c_N g - k_N g') for g < 0, and its generalised force N dg/dq is equal and
+opposite on tip and debris by construction (g depends only on their relative pose), which
+is why momentum and angular momentum are conserved through contact. Regularised Coulomb
+friction -mu_f N tanh(v_t / v_slip) acts along the wall, v_t the tip's slip velocity.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .planar import HALF_PI, Body, System, Vec, along, cartesian, dot
+from .symbols import P
+
+CONFIGURATIONS = ("docking", "retraction", "retraction_pinned")
+
+
+@dataclass(frozen=True)
+class ChainModel:
+    """Every expression the code generator emits for one configuration and link count."""
+
+    configuration: str
+    links: int
+    q: list[sp.Symbol]
+    qd: list[sp.Symbol]
+    coordinate_units: list[str]
+    mass_matrix: sp.Matrix
+    forces: sp.Matrix  # Q - b: M q'' = forces
+    kinetic_energy: sp.Expr
+    elastic_energy: sp.Expr
+    contact_energy: sp.Expr
+    momentum: sp.Matrix  # (px, py, H about the origin)
+    mass_properties: sp.Matrix  # (total mass, x_G, y_G, polar inertia about the origin)
+    tip_local: sp.Matrix  # (s, zeta, s', zeta') in the debris frame
+    gap: sp.Matrix  # (g_upper, g_lower)
+    gap_rate: sp.Matrix
+    normal_force: sp.Matrix  # (N_upper, N_lower) >= 0
+    joint_moments: sp.Matrix  # elastic + damping moment of each joint on the outer body
+    mid_point: sp.Matrix  # position and velocity of the probe's middle (x, y, x', y')
+
+
+def coordinates(configuration: str, links: int) -> tuple[list[sp.Symbol], list[str]]:
+    names = ["x_tug", "y_tug", "theta_tug"] + [f"phi_{i}" for i in range(1, links + 1)]
+    units = ["m", "m", "rad"] + ["rad"] * links
+    if configuration == "docking":
+        names += ["x_debris", "y_debris", "theta_debris"]
+        units += ["m", "m", "rad"]
+    elif configuration == "retraction_pinned":
+        names += ["theta_debris"]
+        units += ["rad"]
+    return [sp.Symbol(nm, real=True) for nm in names], units
+
+
+def _indicator_inside(s) -> sp.Expr:
+    """1 between the throat and exit planes, else 0."""
+    return sp.Piecewise(
+        (1, sp.And(s >= P["nozzle.throat_distance"], s <= P["nozzle.exit_distance"])), (0, True)
+    )
+
+
+def derive(configuration: str, links: int) -> ChainModel:
+    if configuration not in CONFIGURATIONS:
+        raise ValueError(f"configuration must be one of {CONFIGURATIONS}, not {configuration!r}")
+    if links < 1:
+        raise ValueError(f"links must be >= 1, not {links}")
+    n = links
+    q, units = coordinates(configuration, n)
+    qd = [sp.Symbol(f"{s.name}_dot", real=True) for s in q]
+    x1, y1, th1 = q[0:3]
+    phi = q[3 : 3 + n]
+
+    m1, J1, a = P["tug.mass"], P["tug.inertia"], P["tug.probe_offset"]
+    l, EJ, mu, D = P["probe.length"], P["probe.bending_stiffness"], P["probe.mass_per_length"], P["probe.joint_damping"]
+    m2, J2 = P["debris.mass"], P["debris.inertia"]
+    d_t = P["nozzle.throat_distance"]
+    h = l / n
+
+    sys = System(q, qd)
+    tug_centre = cartesian(x1, y1)
+    sys.bodies.append(Body("tug", m1, J1, tug_centre, th1))
+    joint = tug_centre + along(a, th1)
+    for i, ph in enumerate(phi, start=1):
+        sys.bodies.append(Body(f"link_{i}", mu * h, mu * h**3 / 12, joint + along(h / 2, ph), ph))
+        joint = joint + along(h, ph)
+    tip = joint
+    mid = _probe_point(a, th1, phi, tug_centre, h, sp.Rational(1, 2))
+
+    if configuration == "docking":
+        x2, y2, th2 = q[-3:]
+        debris_centre = cartesian(x2, y2)
+    elif configuration == "retraction":
+        th2 = phi[-1] + sp.pi
+        debris_centre = tip + along(d_t, phi[-1])
+    else:
+        th2 = q[-1]
+        debris_centre = tip - along(d_t, th2)
+    sys.bodies.append(Body("debris", m2, J2, debris_centre, th2))
+
+    # Springs and dampers: joint j between body j-1 (tug for j = 1) and link j.
+    rel = [phi[0] - th1] + [phi[j] - phi[j - 1] for j in range(1, n)]
+    angle_of = {qk: qdk for qk, qdk in zip(q, qd)}
+    rel_rate = [sum(sp.diff(r, qk) * angle_of[qk] for qk in q) for r in rel]
+    k_joint, c_joint = EJ / h, D / h
+    V_el = sp.Add(*[k_joint * r**2 / 2 for r in rel])
+    rayleigh = sp.Add(*[c_joint * r**2 / 2 for r in rel_rate])
+    Q = sys.generalised_force(V_el) - sp.Matrix([sp.diff(rayleigh, qdk) for qdk in qd])
+    joint_moments = sp.Matrix([-(k_joint * r + c_joint * rd) for r, rd in zip(rel, rel_rate)])
+
+    # Tip in the debris frame.
+    rel_tip = tip - debris_centre
+    s = dot(rel_tip, along(1, th2))
+    zeta = dot(rel_tip, along(1, th2 + HALF_PI))
+    s_dot = sum(sp.diff(s, qk) * qdk for qk, qdk in zip(q, qd))
+    zeta_dot = sum(sp.diff(zeta, qk) * qdk for qk, qdk in zip(q, qd))
+
+    if configuration == "docking":
+        gap, gap_rate, normal, V_c, Q_c = _nozzle_contact(q, qd, s, zeta, s_dot, zeta_dot)
+        Q = Q + Q_c
+    else:
+        gap = gap_rate = normal = sp.zeros(2, 1)
+        V_c = sp.S.Zero
+
+    M = sys.mass_matrix()
+    b = sys.velocity_product_forces()
+    px, py, H = sys.momentum()
+    mid_v = sys.velocity(mid)
+    return ChainModel(
+        configuration=configuration,
+        links=n,
+        q=q,
+        qd=qd,
+        coordinate_units=units,
+        mass_matrix=M,
+        forces=Q - b,
+        kinetic_energy=sys.kinetic_energy(),
+        elastic_energy=V_el,
+        contact_energy=V_c,
+        momentum=sp.Matrix([px, py, H]),
+        mass_properties=sp.Matrix(list(sys.mass_properties())),
+        tip_local=sp.Matrix([s, zeta, s_dot, zeta_dot]),
+        gap=gap,
+        gap_rate=gap_rate,
+        normal_force=normal,
+        joint_moments=joint_moments,
+        mid_point=sp.Matrix([*mid.components(), *mid_v.components()]),
+    )
+
+
+def _probe_point(a, th1, phi, tug_centre: Vec, h, fraction) -> Vec:
+    """The point of the probe at ``fraction`` of its length from the root."""
+    n = len(phi)
+    reach = fraction * n  # in links
+    point = tug_centre + along(a, th1)
+    whole = int(reach)
+    for ph in phi[:whole]:
+        point = point + along(h, ph)
+    rest = reach - whole
+    if rest != 0:
+        point = point + along(rest * h, phi[whole])
+    return point
+
+
+def _nozzle_contact(q, qd, s, zeta, s_dot, zeta_dot):
+    """Gaps, gap rates, normal forces, penalty energy and generalised force of the wall."""
+    R_e, R_t = P["nozzle.exit_radius"], P["nozzle.throat_radius"]
+    d_e, d_t = P["nozzle.exit_distance"], P["nozzle.throat_distance"]
+    c_N, k_N = P["contact.stiffness"], P["contact.damping"]
+    mu_f, v_slip, r_tip = P["contact.friction"], P["contact.friction_velocity"], P["contact.tip_radius"]
+
+    slant = sp.sqrt((d_e - d_t) ** 2 + (R_e - R_t) ** 2)
+    cos_a = (d_e - d_t) / slant
+    sin_a = (R_e - R_t) / slant
+    radius = R_t + (s - d_t) * (R_e - R_t) / (d_e - d_t)
+    inside = _indicator_inside(s)
+
+    gaps, rates, normals = [], [], []
+    V_c = sp.S.Zero
+    Q_c = sp.zeros(len(q), 1)
+    for side in (1, -1):  # upper wall (zeta > 0), lower wall
+        g = (radius - side * zeta) * cos_a - r_tip
+        grad = sp.Matrix([sp.diff(g, qk) for qk in q])
+        g_dot = (grad.T * sp.Matrix(qd))[0, 0]
+        N = sp.Piecewise((sp.Max(0, -c_N * g - k_N * g_dot) * inside, g < 0), (0, True))
+        # Slip velocity along the wall's generatrix (direction of increasing s).
+        v_t = cos_a * s_dot + side * sin_a * zeta_dot
+        dv_t = sp.Matrix([sp.diff(v_t, qdk) for qdk in qd])
+        friction = -mu_f * N * sp.tanh(v_t / v_slip)
+        Q_c += N * grad + friction * dv_t
+        V_c += sp.Piecewise((c_N * g**2 / 2 * inside, g < 0), (0, True))
+        gaps.append(g)
+        rates.append(g_dot)
+        normals.append(N)
+    return sp.Matrix(gaps), sp.Matrix(rates), sp.Matrix(normals), V_c, Q_c

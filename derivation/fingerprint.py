@@ -1,0 +1,29 @@
+"""Hash of the derivation inputs, importable without SymPy.
+
+The runtime uses it to tell whether a cached generated module is still current; the
+generator writes it into every header.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+
+#: The derivation files that determine the chain modules' text.
+CHAIN_SOURCES = ("symbols.py", "planar.py", "chain.py", "emit.py", "chain_module.py")
+
+
+def inputs_hash(sources: tuple[str, ...], *extra: str) -> str:
+    h = hashlib.sha256()
+    for name in sources:
+        h.update(name.encode())
+        h.update((HERE / name).read_bytes())
+    for e in extra:
+        h.update(e.encode())
+    return h.hexdigest()
+
+
+def chain_hash(configuration: str, links: int) -> str:
+    return inputs_hash(CHAIN_SOURCES, configuration, str(links))

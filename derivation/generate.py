@@ -1,0 +1,58 @@
+"""Writers of generated/: the only code that creates or checks the generated modules."""
+
+from __future__ import annotations
+
+import difflib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+from . import chain_module
+from .fingerprint import HERE
+
+#: generated/ beside derivation/ (repo) or casadock/generated beside casadock/derivation (installed).
+DEFAULT_TARGET = HERE.parent / "generated"
+
+#: Link counts whose chain modules are committed: the reference n and the small n of the tests.
+COMMITTED_LINKS = (1, 2, 3, 10)
+COMMITTED_CONFIGURATIONS = ("docking", "retraction")
+
+
+@dataclass(frozen=True)
+class Target:
+    """One generated module: its file name (without .py) and the function that renders it."""
+
+    name: str
+    render: Callable[[], str]
+
+
+def chain_target(configuration: str, links: int) -> Target:
+    return Target(chain_module.module_name(configuration, links),
+                  lambda: chain_module.render(configuration, links))
+
+
+def committed() -> list[Target]:
+    """Every module that lives in the repository's generated/."""
+    return [chain_target(c, n) for c in COMMITTED_CONFIGURATIONS for n in COMMITTED_LINKS]
+
+
+def write(target: Target, into: Path = DEFAULT_TARGET) -> Path:
+    into.mkdir(parents=True, exist_ok=True)
+    path = into / f"{target.name}.py"
+    tmp = path.with_suffix(f".tmp{id(target)}")
+    tmp.write_text(target.render())
+    tmp.replace(path)  # atomic: a concurrent reader never sees half a module
+    return path
+
+
+def check(target: Target, into: Path = DEFAULT_TARGET) -> str | None:
+    """None when the module in ``into`` is up to date, else a one-line diff summary."""
+    path = into / f"{target.name}.py"
+    if not path.exists():
+        return f"{path}: missing"
+    current, fresh = path.read_text(), target.render()
+    if current == fresh:
+        return None
+    diff = [d for d in difflib.unified_diff(current.splitlines(), fresh.splitlines(), lineterm="", n=0)
+            if d[:1] in "+-" and not d.startswith(("+++", "---"))]
+    return f"{path}: stale ({len(diff)} lines differ; first: {diff[0][:100] if diff else ''})"

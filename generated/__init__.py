@@ -1,0 +1,1 @@
+"""Generated CasADi model builders: written by `casadock regenerate`, never edited by hand."""
