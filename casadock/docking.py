@@ -39,7 +39,7 @@ OUTCOMES = ("docked", "exited", "timeout")
 class SimulationOptions:
     """Numerical settings of a docking simulation."""
 
-    integrator: str = "cvodes"  # one of INTEGRATORS
+    integrator: str = "erk"  # one of INTEGRATORS; erk (RK45, adaptive) measured fastest
     time_limit: float = 4.0  # s
     output_step: float = 1e-5  # s, the grid on which outputs and accelerations are given
     chunk: float = 0.02  # s, integrated per call before the outcome is checked
@@ -101,6 +101,18 @@ class DockingResult:
         return self.outcome == "docked"
 
 
+def write_history(result: DockingResult, path) -> None:
+    """CSV of the time history: t, every coordinate and speed, tug angular acceleration,
+    contact forces, tip position in the debris frame, total energy."""
+    q_names = list(result.coordinates)
+    cols = (["t_s"] + q_names + [f"{c}_dot" for c in q_names]
+            + ["tug_angular_acceleration_rad_s2", "normal_force_upper_N", "normal_force_lower_N",
+               "tip_s_m", "tip_zeta_m", "energy_J"])
+    data = np.column_stack([result.t, result.x, result.tug_angular_acceleration, result.contact_force,
+                            result.tip, result.energy])
+    np.savetxt(path, data, delimiter=",", header=",".join(cols), comments="", fmt="%.10g")
+
+
 def _contact_episodes(force: np.ndarray) -> tuple[int, float | None]:
     touching = force.max(axis=1) > 0
     starts = np.flatnonzero(touching & ~np.concatenate(([False], touching[:-1])))
@@ -128,6 +140,7 @@ def simulate_docking(
     d_t, d_e = scenario.nozzle.throat_distance, scenario.nozzle.exit_distance
 
     x = initial_state(model, scenario)
+    s_last = d_e
     ts, xs = [np.zeros(1)], [x[None, :]]
     t0, outcome, t_event = 0.0, "timeout", options.time_limit
     while t0 < options.time_limit - 1e-12:
@@ -141,7 +154,7 @@ def simulate_docking(
         if not np.all(np.isfinite(X)):
             raise RuntimeError(f"the state became non-finite near t = {t0:.6f} s")
         s = model["tip"](X[:, :nq].T, X[:, nq:].T, p)[0].full()[0]
-        s_prev = np.concatenate(([xs_last_s(model, xs[-1][-1], p)], s[:-1]))
+        s_prev = np.concatenate(([s_last], s[:-1]))
         crossed_throat = np.flatnonzero(s < d_t)
         left = np.flatnonzero(s > d_e)
         first = min([i for i in (crossed_throat[:1].tolist() + left[:1].tolist())], default=None)
@@ -155,8 +168,7 @@ def simulate_docking(
             break
         ts.append(T)
         xs.append(X)
-        x = X[-1]
-        t0 = T[-1]
+        x, t0, s_last = X[-1], T[-1], s[-1]
         if progress:
             progress(t0, options.time_limit)
     t = np.concatenate(ts)
@@ -164,21 +176,14 @@ def simulate_docking(
     return _result(scenario, options, model, p, outcome, t, X, min(t_event, t[-1]), wall0)
 
 
-def xs_last_s(model: ChainModel, x: np.ndarray, p: np.ndarray) -> float:
-    nq = model.nq
-    return float(model["tip"](x[:nq], x[nq:], p)[0][0])
-
-
 def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
     x = ca.MX.sym("x", 2 * model.nq)
     p = ca.MX.sym("p", len(model.parameter_names))
     dae = {"x": x, "p": p, "ode": model.ode(x, p)}
     opts: dict = {"reltol": options.reltol, "abstol": options.abstol}
+    opts["max_num_steps"] = 100000
     if options.integrator == "cvodes":
-        # Adams beats BDF 2-5x on this mildly stiff chain (measured, DESIGN.md).
-        opts.update(linear_multistep_method="adams", max_num_steps=100000)
-    else:
-        opts.update(max_num_steps=100000)
+        opts["linear_multistep_method"] = "adams"  # beats BDF 2-5x on this chain (DESIGN.md)
     return ca.integrator("docking", options.integrator, dae, 0.0, grid, opts)
 
 

@@ -1,0 +1,60 @@
+"""``casadock dock``: simulate the docking stage (Fig. 7)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .. import plots
+from ..docking import INTEGRATORS, SimulationOptions, simulate_docking, write_history
+from ..presets import CASES
+from ..progress import Progress
+from .common import add_scenario_options, emit_json, output_dir, scenario_from
+
+
+def register(sub) -> None:
+    ap = sub.add_parser("dock", help="simulate docking of the probe into the tumbling nozzle (Fig. 7)")
+    add_scenario_options(ap)
+    ap.add_argument("--compare", action="store_true", help="run both probes (long and short)")
+    ap.add_argument("--integrator", choices=INTEGRATORS, default=SimulationOptions.integrator,
+                    help="CasADi integrator plugin [%(default)s]")
+    ap.add_argument("--time-limit", type=float, default=SimulationOptions.time_limit, metavar="S",
+                    help="give up after this many seconds of simulated time [%(default)s]")
+    ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
+    ap.add_argument("--out", type=Path, metavar="DIR",
+                    help="write the time histories (CSV) and Fig. 7 (PNG) here")
+    ap.set_defaults(func=run)
+
+
+def run(args) -> int:
+    cases = CASES if args.compare else (args.case,)
+    scenarios = {c: scenario_from(args, c) for c in cases}
+    options = SimulationOptions(integrator=args.integrator, time_limit=args.time_limit)
+    out = output_dir(args.out)
+    results = {}
+    for c, sc in scenarios.items():
+        bar = Progress(f"dock {c:5s}")
+        results[c] = simulate_docking(sc, options, progress=bar)
+        bar.close()
+        if out:
+            write_history(results[c], out / f"docking_{c}.csv")
+    if out:
+        plots.tug_angular_acceleration(results, out / "fig7_tug_angular_acceleration.png")
+    if args.json:
+        if args.compare:
+            obj = {c: r.summary for c, r in results.items()}
+            obj["peak_ratio_short_to_long"] = (results["short"].summary["peak_tug_angular_acceleration_deg_s2"]
+                                               / results["long"].summary["peak_tug_angular_acceleration_deg_s2"])
+            emit_json(obj)
+        else:
+            emit_json(results[args.case].summary)
+        return 0
+    for c, r in results.items():
+        s = r.summary
+        print(f"{c:5s} probe: {s['outcome']}"
+              + (f" at t = {s['t_dock_s']:.4f} s" if s["docked"] else "")
+              + f"; peak tug angular acceleration {s['peak_tug_angular_acceleration_deg_s2']:.1f} deg/s^2; "
+              f"peak contact force {s['peak_contact_force_N']:.0f} N over {s['contacts']} contacts "
+              f"({s['wall_s']:.1f} s wall)")
+    if out:
+        print(f"wrote {out}/")
+    return 0
