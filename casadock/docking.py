@@ -151,15 +151,17 @@ def simulate_docking(
                                f"{str(exc).splitlines()[-1]}") from None
         X = out["xf"].full().T  # (steps, 2 nq)
         T = t0 + grid
+        keep = T <= options.time_limit + 1e-12  # the last chunk stops at the time limit
+        X, T = X[keep], T[keep]
         if not np.all(np.isfinite(X)):
             raise RuntimeError(f"the state became non-finite near t = {t0:.6f} s")
         s = model["tip"](X[:, :nq].T, X[:, nq:].T, p)[0].full()[0]
         s_prev = np.concatenate(([s_last], s[:-1]))
-        crossed_throat = np.flatnonzero(s < d_t)
-        left = np.flatnonzero(s > d_e)
-        first = min([i for i in (crossed_throat[:1].tolist() + left[:1].tolist())], default=None)
-        if first is not None:
-            outcome = "docked" if (crossed_throat.size and crossed_throat[0] == first) else "exited"
+        # The first grid point past the throat plane (docked) or the exit plane (exited).
+        past = np.flatnonzero((s < d_t) | (s > d_e))
+        if past.size:
+            first = past[0]
+            outcome = "docked" if s[first] < d_t else "exited"
             bound = d_t if outcome == "docked" else d_e
             frac = (s_prev[first] - bound) / (s_prev[first] - s[first])
             t_event = T[first] - dt + frac * dt

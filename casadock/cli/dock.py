@@ -33,8 +33,10 @@ def run(args) -> int:
     results = {}
     for c, sc in scenarios.items():
         bar = Progress(f"dock {c:5s}")
-        results[c] = simulate_docking(sc, options, progress=bar)
-        bar.close()
+        try:
+            results[c] = simulate_docking(sc, options, progress=bar)
+        finally:
+            bar.close()
         if out:
             write_history(results[c], out / f"docking_{c}.csv")
     if out:
@@ -42,8 +44,8 @@ def run(args) -> int:
     if args.json:
         if args.compare:
             obj = {c: r.summary for c, r in results.items()}
-            obj["peak_ratio_short_to_long"] = (results["short"].summary["peak_tug_angular_acceleration_deg_s2"]
-                                               / results["long"].summary["peak_tug_angular_acceleration_deg_s2"])
+            peak = {c: r.summary["peak_tug_angular_acceleration_deg_s2"] for c, r in results.items()}
+            obj["peak_ratio_short_to_long"] = peak["short"] / peak["long"] if peak["long"] > 0 else None
             emit_json(obj)
         else:
             emit_json(results[args.case].summary)

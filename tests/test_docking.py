@@ -1,0 +1,131 @@
+"""Docking simulation: invariants through contact, outcomes, and the paper's headline result."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from casadock import presets
+from casadock.docking import SimulationOptions, initial_state, simulate_docking
+from casadock.model import chain_model
+
+# 0.3 s covers the approach and the first contacts with the nozzle wall (first at 0.13 s).
+WINDOW = SimulationOptions(time_limit=0.3)
+
+
+def _scenario(case="long", links=3, **values):
+    return presets.case(case).with_values({"probe.links": links, **values})
+
+
+@pytest.fixture(scope="module")
+def lossy_run():
+    """Contact damping and friction on: still internal forces, so momenta are conserved."""
+    sc = _scenario(**{"contact.damping": 2e3, "contact.friction": 0.3, "probe.joint_damping": 5.0})
+    return simulate_docking(sc, WINDOW)
+
+
+@pytest.fixture(scope="module")
+def lossless_run():
+    return simulate_docking(_scenario(), WINDOW)
+
+
+def test_window_contains_contacts(lossless_run, lossy_run):
+    assert lossless_run.summary["contacts"] >= 1
+    assert lossy_run.summary["contacts"] >= 1
+
+
+@pytest.mark.parametrize("run", ["lossless_run", "lossy_run"])
+def test_momentum_and_angular_momentum_conserved_through_contact(run, request):
+    s = request.getfixturevalue(run).summary
+    assert s["momentum_drift_rel"] < 1e-9
+    assert s["angular_momentum_drift_rel"] < 1e-9
+
+
+def test_energy_conserved_without_damping(lossless_run):
+    assert lossless_run.summary["energy_drift_rel"] < 1e-8
+    # The check is not vacuous: contact energy was exchanged during the window.
+    assert lossless_run.summary["peak_contact_force_N"] > 100
+
+
+def test_energy_only_decreases_with_damping(lossy_run):
+    e = lossy_run.energy
+    assert e[-1] < e[0] * (1 - 1e-4)  # something was dissipated
+    assert np.all(np.diff(e) <= 1e-9 * e[0])  # and energy never grew
+
+
+def test_tug_angular_acceleration_is_the_root_moment_over_inertia(lossy_run):
+    """With the probe root at the tug's centre (a = 0) the tug's own equation is
+    J1 theta'' = moment of the root joint on the tug: an independent check of the
+    accelerations the simulation reports (they come from M^-1 F of the whole system)."""
+    r = lossy_run
+    model = chain_model("docking", 3)
+    p = model.parameter_vector(r.scenario)
+    nq = model.nq
+    moments = model["joint_moments"](r.x[:, :nq].T, r.x[:, nq:].T, p).full()
+    expected = -moments[0] / r.scenario.tug.inertia  # the link feels -M_tug
+    scale = np.abs(expected).max()
+    assert scale > 0.1
+    np.testing.assert_allclose(r.tug_angular_acceleration, expected, rtol=0, atol=1e-9 * scale)
+
+
+def test_integrators_agree():
+    """Two different methods (explicit RK45 and CVODES Adams) give the same trajectory."""
+    sc = _scenario(links=2)
+    opts = dict(time_limit=0.2, reltol=1e-10, abstol=1e-10)
+    a = simulate_docking(sc, SimulationOptions(integrator="erk", **opts))
+    b = simulate_docking(sc, SimulationOptions(integrator="cvodes", **opts))
+    assert a.summary["contacts"] >= 1
+    assert a.x.shape == b.x.shape
+    np.testing.assert_allclose(a.x, b.x, rtol=0, atol=1e-6)
+
+
+def test_initial_state_matches_figure_6():
+    sc = presets.paper_long()
+    model = chain_model("docking", 10)
+    x0 = initial_state(model, sc)
+    p = model.parameter_vector(sc)
+    nq = model.nq
+    (s, zeta), _ = (v.full().ravel() for v in model["tip"](x0[:nq], x0[nq:], p))
+    assert s == pytest.approx(sc.nozzle.exit_distance, abs=1e-12)  # tip on the exit plane
+    assert abs(zeta) == pytest.approx(sc.initial.offset, abs=1e-12)
+    gap = model["contact"](x0[:nq], x0[nq:], p)[0].full().ravel()
+    assert gap.min() > 0  # inside the nozzle, clear of the wall
+
+
+def test_timeout_outcome():
+    r = simulate_docking(_scenario(), SimulationOptions(time_limit=0.05))
+    assert r.outcome == "timeout" and not r.docked
+    assert r.t[-1] == pytest.approx(0.05, abs=1e-9)
+
+
+def test_exit_outcome_when_the_wall_throws_the_tip_back():
+    """A slow approach into a fast-spinning nozzle: the wall swings into the tip and
+    throws it back out through the exit plane."""
+    sc = _scenario(**{"initial.speed": 0.05, "debris.angular_velocity_deg_s": 90.0})
+    r = simulate_docking(sc, SimulationOptions(time_limit=3.0))
+    assert r.outcome == "exited"
+    assert r.tip[-1, 0] >= sc.nozzle.exit_distance - 1e-3
+    assert r.summary["contacts"] >= 1
+
+
+def test_docked_outcome_and_event_time():
+    sc = _scenario(links=2)
+    r = simulate_docking(sc, SimulationOptions(time_limit=2.0))
+    assert r.docked
+    # The last grid point is the first one past the throat plane; the event time is
+    # interpolated between it and the point before.
+    assert r.tip[-1, 0] < sc.nozzle.throat_distance <= r.tip[-2, 0]
+    assert r.t[-2] <= r.summary["t_dock_s"] <= r.t[-1]
+
+
+def test_long_probe_loads_the_tug_several_times_less_than_the_short_one():
+    """The paper's headline result (Fig. 7), at n = 10."""
+    long_ = simulate_docking(presets.paper_long())
+    short = simulate_docking(presets.paper_short())
+    assert long_.docked and short.docked
+    ratio = (short.summary["peak_tug_angular_acceleration_deg_s2"]
+             / long_.summary["peak_tug_angular_acceleration_deg_s2"])
+    assert ratio > 4
+    assert math.isfinite(ratio)
