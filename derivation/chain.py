@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .planar import HALF_PI, Body, System, Vec, along, cartesian, dot
+from .planar import Body, System, Vec, along, cartesian, dot
 from .symbols import P
 
 CONFIGURATIONS = ("docking", "retraction", "retraction_pinned")
@@ -72,7 +72,7 @@ def coordinates(configuration: str, links: int) -> tuple[list[sp.Symbol], list[s
     elif configuration == "retraction_pinned":
         names += ["theta_debris"]
         units += ["rad"]
-    return [sp.Symbol(nm, real=True) for nm in names], units
+    return [sp.Symbol(nm) for nm in names], units
 
 
 def _indicator_inside(s) -> sp.Expr:
@@ -89,7 +89,7 @@ def derive(configuration: str, links: int) -> ChainModel:
         raise ValueError(f"links must be >= 1, not {links}")
     n = links
     q, units = coordinates(configuration, n)
-    qd = [sp.Symbol(f"{s.name}_dot", real=True) for s in q]
+    qd = [sp.Symbol(f"{s.name}_dot") for s in q]
     x1, y1, th1 = q[0:3]
     phi = q[3 : 3 + n]
 
@@ -109,37 +109,47 @@ def derive(configuration: str, links: int) -> ChainModel:
     tip = joint
     mid = _probe_point(a, th1, phi, tug_centre, h, sp.Rational(1, 2))
 
+    # The debris' nozzle axis e(theta_debris), from its centre out through the exit.
     if configuration == "docking":
         x2, y2, th2 = q[-3:]
+        axis = along(1, th2)
         debris_centre = cartesian(x2, y2)
-    elif configuration == "retraction":
-        th2 = phi[-1] + sp.pi
-        debris_centre = tip + along(d_t, phi[-1])
-    else:
-        th2 = q[-1]
-        debris_centre = tip - along(d_t, th2)
-    sys.bodies.append(Body("debris", m2, J2, debris_centre, th2))
+        debris_attitude = th2
+    elif configuration == "retraction":  # welded: the axis points back along link n
+        axis = along(1, phi[-1], quarter=2)
+        debris_centre = tip - axis.scale(d_t)
+        debris_attitude = phi[-1]
+    else:  # pinned at the tip
+        axis = along(1, q[-1])
+        debris_centre = tip - axis.scale(d_t)
+        debris_attitude = q[-1]
+    sys.bodies.append(Body("debris", m2, J2, debris_centre, debris_attitude))
 
-    # Springs and dampers: joint j between body j-1 (tug for j = 1) and link j.
-    rel = [phi[0] - th1] + [phi[j] - phi[j - 1] for j in range(1, n)]
-    angle_of = {qk: qdk for qk, qdk in zip(q, qd)}
-    rel_rate = [sum(sp.diff(r, qk) * angle_of[qk] for qk in q) for r in rel]
+    # Springs and dampers: joint j between body j-1 (the tug for j = 1) and link j; the
+    # relative angle of joint j is phi_j - phi_{j-1} (phi_0 = theta_tug).
+    outer = list(phi)
+    inner = [th1] + list(phi[:-1])
+    speed = dict(zip(q, qd))
     k_joint, c_joint = EJ / h, D / h
-    V_el = sp.Add(*[k_joint * r**2 / 2 for r in rel])
-    rayleigh = sp.Add(*[c_joint * r**2 / 2 for r in rel_rate])
-    Q = sys.generalised_force(V_el) - sp.Matrix([sp.diff(rayleigh, qdk) for qdk in qd])
-    joint_moments = sp.Matrix([-(k_joint * r + c_joint * rd) for r, rd in zip(rel, rel_rate)])
+    moments = [-(k_joint * (o - i) + c_joint * (speed[o] - speed[i])) for o, i in zip(outer, inner)]
+    Q = [sp.S.Zero] * len(q)
+    for m_j, o, i in zip(moments, outer, inner):  # moment m_j on the outer body, -m_j on the inner
+        Q[q.index(o)] += m_j
+        Q[q.index(i)] -= m_j
+    V_el = sp.Add(*[k_joint * (o - i) ** 2 / 2 for o, i in zip(outer, inner)])
 
-    # Tip in the debris frame.
+    # Tip in the debris frame: axial s and lateral zeta, with their gradients over q.
     rel_tip = tip - debris_centre
-    s = dot(rel_tip, along(1, th2))
-    zeta = dot(rel_tip, along(1, th2 + HALF_PI))
-    s_dot = sum(sp.diff(s, qk) * qdk for qk, qdk in zip(q, qd))
-    zeta_dot = sum(sp.diff(zeta, qk) * qdk for qk, qdk in zip(q, qd))
+    lateral = axis.turn(1)
+    s = dot(rel_tip, axis).expr()
+    zeta = dot(rel_tip, lateral).expr()
+    grad_s = sys.gradient_of_dot(rel_tip, axis)
+    grad_zeta = sys.gradient_of_dot(rel_tip, lateral)
+    s_dot, zeta_dot = sys.rate(grad_s), sys.rate(grad_zeta)
 
     if configuration == "docking":
-        gap, gap_rate, normal, V_c, Q_c = _nozzle_contact(q, qd, s, zeta, s_dot, zeta_dot)
-        Q = Q + Q_c
+        gap, gap_rate, normal, V_c, Q_c = _nozzle_contact(sys, s, zeta, grad_s, grad_zeta)
+        Q = [a_ + b_ for a_, b_ in zip(Q, Q_c)]
     else:
         gap = gap_rate = normal = sp.zeros(2, 1)
         V_c = sp.S.Zero
@@ -155,8 +165,8 @@ def derive(configuration: str, links: int) -> ChainModel:
         qd=qd,
         coordinate_units=units,
         mass_matrix=M,
-        forces=Q - b,
-        kinetic_energy=sys.kinetic_energy(),
+        forces=sp.Matrix(Q) - b,
+        kinetic_energy=sys.kinetic_energy(M),
         elastic_energy=V_el,
         contact_energy=V_c,
         momentum=sp.Matrix([px, py, H]),
@@ -165,7 +175,7 @@ def derive(configuration: str, links: int) -> ChainModel:
         gap=gap,
         gap_rate=gap_rate,
         normal_force=normal,
-        joint_moments=joint_moments,
+        joint_moments=sp.Matrix(moments),
         mid_point=sp.Matrix([*mid.components(), *mid_v.components()]),
     )
 
@@ -184,7 +194,7 @@ def _probe_point(a, th1, phi, tug_centre: Vec, h, fraction) -> Vec:
     return point
 
 
-def _nozzle_contact(q, qd, s, zeta, s_dot, zeta_dot):
+def _nozzle_contact(sys: System, s, zeta, grad_s, grad_zeta):
     """Gaps, gap rates, normal forces, penalty energy and generalised force of the wall."""
     R_e, R_t = P["nozzle.exit_radius"], P["nozzle.throat_radius"]
     d_e, d_t = P["nozzle.exit_distance"], P["nozzle.throat_distance"]
@@ -199,17 +209,19 @@ def _nozzle_contact(q, qd, s, zeta, s_dot, zeta_dot):
 
     gaps, rates, normals = [], [], []
     V_c = sp.S.Zero
-    Q_c = sp.zeros(len(q), 1)
+    Q_c = [sp.S.Zero] * len(sys.q)
     for side in (1, -1):  # upper wall (zeta > 0), lower wall
         g = (radius - side * zeta) * cos_a - r_tip
-        grad = sp.Matrix([sp.diff(g, qk) for qk in q])
-        g_dot = (grad.T * sp.Matrix(qd))[0, 0]
+        # dg/dq = sin(a) ds/dq -+ cos(a) dzeta/dq: the wall's inward normal.
+        grad = [sin_a * gs - side * cos_a * gz for gs, gz in zip(grad_s, grad_zeta)]
+        g_dot = sys.rate(grad)
         N = sp.Piecewise((sp.Max(0, -c_N * g - k_N * g_dot) * inside, g < 0), (0, True))
-        # Slip velocity along the wall's generatrix (direction of increasing s).
-        v_t = cos_a * s_dot + side * sin_a * zeta_dot
-        dv_t = sp.Matrix([sp.diff(v_t, qdk) for qdk in qd])
+        # Slip velocity along the generatrix (direction of increasing s), and its gradient
+        # over qd, which is the generalised direction of the friction force.
+        dv_t = [cos_a * gs + side * sin_a * gz for gs, gz in zip(grad_s, grad_zeta)]
+        v_t = sys.rate(dv_t)
         friction = -mu_f * N * sp.tanh(v_t / v_slip)
-        Q_c += N * grad + friction * dv_t
+        Q_c = [Qk + N * gk + friction * dk for Qk, gk, dk in zip(Q_c, grad, dv_t)]
         V_c += sp.Piecewise((c_N * g**2 / 2 * inside, g < 0), (0, True))
         gaps.append(g)
         rates.append(g_dot)

@@ -1,36 +1,52 @@
 """Planar multibody kinematics in phasor form, and the equations of motion they give.
 
-A planar vector is kept as a sum of terms ``c * e(alpha)`` with ``e(alpha) = (cos alpha,
-sin alpha)``; a translation coordinate ``x`` is the term ``x * e(0)``. Dot and cross products
-of such sums are ``c d cos(alpha - beta)`` and ``c d sin(beta - alpha)``, so the mass matrix
-of a chain in absolute link angles comes out directly as a sum of ``cos(phi_i - phi_j)``
-terms, with no trigonometric simplification needed. This keeps derivation cost O(n^2) in
-expression size (the size of the mass matrix itself) and fast in wall time.
+A planar vector is a sum of terms ``c * f * e(theta + k pi/2)`` with ``e(a) = (cos a, sin a)``:
+``c`` a coefficient free of coordinates, ``f`` an optional translation coordinate (``x * e(0)``
+is the vector (x, 0)), ``theta`` an optional angle coordinate and ``k`` a whole number of
+quarter turns. Partial derivatives, dot and cross products of such sums are then exact
+bookkeeping, with no call to ``sympy.diff`` and no trigonometric simplification:
 
-Equations of motion (Kane's form of Lagrange's equations, holonomic, scleronomic here):
+    d/d theta  e(theta + k pi/2) = e(theta + (k+1) pi/2),
+    e(a + j pi/2) . e(b + k pi/2) = cos(a - b + (j-k) pi/2).
+
+Dot products are collected by their trigonometric factor (``cos(phi_i - phi_j)``,
+``sin(phi_i - phi_j)``, ...) before any SymPy ``Add`` is built, so the mass matrix of an
+n-link chain in absolute angles comes out as one compact ``(sum of masses) cos(phi_i - phi_j)``
+per entry, and the derivation costs O(n^3) cheap operations rather than O(n^3) SymPy
+differentiations of growing sums.
+
+Equations of motion (Kane's form of Lagrange's equations, holonomic, scleronomic):
 
     M(q) q'' = Q(q, q') - b(q, q'),
-    M_kl = sum_bodies  m w_k . w_l + J  (d theta/d q_k)(d theta/d q_l),
+    M_kl = sum_bodies  m w_k . w_l + J (d theta_b/d q_k)(d theta_b/d q_l),
     b_k  = sum_bodies  m w_k . (sum_ij  d w_i/d q_j  q'_i q'_j),
 
 where ``w_k = d r/d q_k`` is the velocity Jacobian column of a body's centre of mass and
-``theta`` its attitude angle (linear in q, so it adds no velocity-product term).
+``theta_b`` its attitude (a coordinate plus a constant, so it adds no velocity-product term).
 """
 
 from __future__ import annotations
 
+import re
+from collections import defaultdict
 from dataclasses import dataclass, field
 
 import sympy as sp
 
-Term = tuple[sp.Expr, sp.Expr]  # (coefficient, angle)
 
-HALF_PI = sp.pi / 2
+@dataclass(frozen=True)
+class Term:
+    """``coef * factor * e(angle + quarter pi/2)``; ``factor`` and ``angle`` may be None."""
+
+    coef: sp.Expr
+    factor: sp.Symbol | None = None
+    angle: sp.Symbol | None = None
+    quarter: int = 0
 
 
 @dataclass(frozen=True)
 class Vec:
-    """A planar vector ``sum c_i e(alpha_i)``."""
+    """A planar vector: a sum of phasor terms."""
 
     terms: tuple[Term, ...] = ()
 
@@ -41,62 +57,115 @@ class Vec:
         return self + other.scale(-1)
 
     def scale(self, k) -> "Vec":
-        return Vec(tuple((k * c, a) for c, a in self.terms))
+        return Vec(tuple(Term(k * t.coef, t.factor, t.angle, t.quarter) for t in self.terms))
 
-    def rotate(self, angle) -> "Vec":
-        return Vec(tuple((c, a + angle) for c, a in self.terms))
+    def turn(self, quarters: int) -> "Vec":
+        """Rotate by ``quarters`` quarter turns."""
+        return Vec(tuple(Term(t.coef, t.factor, t.angle, (t.quarter + quarters) % 4) for t in self.terms))
 
     def diff(self, q: sp.Symbol) -> "Vec":
-        """Partial derivative with respect to a coordinate: d(c e(a)) = dc e(a) + c da e(a+pi/2)."""
-        out: list[Term] = []
-        for c, a in self.terms:
-            dc = sp.diff(c, q)
-            da = sp.diff(a, q)
-            if dc != 0:
-                out.append((dc, a))
-            if da != 0:
-                out.append((c * da, a + HALF_PI))
+        out = []
+        for t in self.terms:
+            if t.factor is q:
+                out.append(Term(t.coef, None, t.angle, t.quarter))
+            if t.angle is q:
+                out.append(Term(t.coef, t.factor, t.angle, (t.quarter + 1) % 4))
         return Vec(tuple(out))
 
     def components(self) -> tuple[sp.Expr, sp.Expr]:
-        return (
-            sp.Add(*[c * sp.cos(a) for c, a in self.terms]),
-            sp.Add(*[c * sp.sin(a) for c, a in self.terms]),
-        )
+        return dot(self, along(1)).expr(), dot(self, along(1, quarter=1)).expr()
 
 
-def along(length, angle) -> Vec:
-    """``length * e(angle)``."""
-    return Vec(((sp.sympify(length), sp.sympify(angle)),))
+def along(length, angle: sp.Symbol | None = None, quarter: int = 0) -> Vec:
+    """``length * e(angle + quarter pi/2)``."""
+    return Vec((Term(sp.sympify(length), None, angle, quarter % 4),))
 
 
-def cartesian(x, y) -> Vec:
-    return Vec(((sp.sympify(x), sp.S.Zero), (sp.sympify(y), HALF_PI)))
+def cartesian(x: sp.Symbol, y: sp.Symbol) -> Vec:
+    """The vector (x, y) of two translation coordinates."""
+    return Vec((Term(sp.S.One, x, None, 0), Term(sp.S.One, y, None, 1)))
 
 
-def dot(u: Vec, v: Vec) -> sp.Expr:
-    return sp.Add(*[c * d * sp.cos(a - b) for c, a in u.terms for d, b in v.terms])
+class TrigSum:
+    """A scalar ``sum coef * trig(a - b)`` kept grouped by its trigonometric factor.
+
+    Keys are ``("1", None, None)``, ``("cos", a, b)`` or ``("sin", a, b)`` with ``a`` before
+    ``b`` in natural name order (either may be None, meaning angle 0), so that cos(a - b) and
+    cos(b - a) meet under one key.
+    """
+
+    def __init__(self):
+        self.parts: dict[tuple, list[sp.Expr]] = defaultdict(list)
+
+    def add_product(self, coef: sp.Expr, a: sp.Symbol | None, b: sp.Symbol | None, k: int) -> None:
+        """Add ``coef * cos(a - b + k pi/2)``."""
+        k %= 4
+        if a is b:
+            # cos(k pi/2): 1, 0, -1, 0
+            if k % 2 == 0:
+                self.parts[("1", None, None)].append(coef if k == 0 else -coef)
+            return
+        func, sign = (("cos", 1), ("sin", -1), ("cos", -1), ("sin", 1))[k]  # of (a - b)
+        if _rank(a) > _rank(b):
+            a, b = b, a
+            if func == "sin":
+                sign = -sign
+        self.parts[(func, a, b)].append(coef if sign == 1 else -coef)
+
+    def expr(self) -> sp.Expr:
+        out = []
+        for (func, a, b), coefs in self.parts.items():
+            c = sp.Add(*coefs)
+            if c == 0:
+                continue
+            if func == "1":
+                out.append(c)
+                continue
+            arg = (a if a is not None else 0) - (b if b is not None else 0)
+            out.append(c * (sp.cos(arg) if func == "cos" else sp.sin(arg)))
+        return sp.Add(*out)
 
 
-def cross(u: Vec, v: Vec) -> sp.Expr:
-    """z-component of u x v."""
-    return sp.Add(*[c * d * sp.sin(b - a) for c, a in u.terms for d, b in v.terms])
+def _rank(s: sp.Symbol | None) -> tuple:
+    """Natural order of angle symbols (phi_2 before phi_10); None (angle 0) first."""
+    if s is None:
+        return ()
+    return tuple(int(p) if p.isdigit() else p for p in re.split(r"(\d+)", s.name))
 
 
-def project(u: Vec, angle) -> sp.Expr:
-    """Component of u along e(angle)."""
-    return dot(u, along(1, angle))
+def accumulate(acc: TrigSum, u: Vec, v: Vec, weight=sp.S.One) -> None:
+    """acc += weight * (u . v)."""
+    for s in u.terms:
+        for t in v.terms:
+            coef = weight * s.coef * t.coef
+            if s.factor is not None:
+                coef *= s.factor
+            if t.factor is not None:
+                coef *= t.factor
+            acc.add_product(coef, s.angle, t.angle, s.quarter - t.quarter)
+
+
+def dot(u: Vec, v: Vec) -> TrigSum:
+    acc = TrigSum()
+    accumulate(acc, u, v)
+    return acc
+
+
+def cross(u: Vec, v: Vec) -> TrigSum:
+    """z-component of u x v: e(a) x e(b) = sin(b - a) = e(a) . e(b - pi/2)."""
+    return dot(u, v.turn(-1))
 
 
 @dataclass(frozen=True)
 class Body:
-    """A rigid body of the plane: mass, inertia about its centre, centre position, attitude."""
+    """A rigid body of the plane: mass, inertia about its centre, centre position, and the
+    coordinate its attitude follows (attitude = that coordinate + a constant)."""
 
     name: str
     mass: sp.Expr
     inertia: sp.Expr
     centre: Vec
-    attitude: sp.Expr
+    attitude: sp.Symbol
 
 
 @dataclass
@@ -107,6 +176,9 @@ class System:
     qd: list[sp.Symbol]
     bodies: list[Body] = field(default_factory=list)
 
+    def new_sum(self) -> TrigSum:
+        return TrigSum()
+
     def jacobian(self, r: Vec) -> list[Vec]:
         return [r.diff(qk) for qk in self.q]
 
@@ -116,26 +188,42 @@ class System:
             v = v + w.scale(qdk)
         return v
 
+    def rate(self, grad: list[sp.Expr]) -> sp.Expr:
+        """d/dt of a scalar function of q with gradient ``grad``."""
+        return sp.Add(*[g * qdk for g, qdk in zip(grad, self.qd) if g != 0])
+
+    def gradient_of_dot(self, u: Vec, v: Vec) -> list[sp.Expr]:
+        """d(u . v)/d q_k for every k, by the product rule on the phasor terms."""
+        out = []
+        for qk in self.q:
+            acc = self.new_sum()
+            accumulate(acc, u.diff(qk), v)
+            accumulate(acc, u, v.diff(qk))
+            out.append(acc.expr())
+        return out
+
     def mass_matrix(self) -> sp.Matrix:
         n = len(self.q)
-        M = sp.zeros(n, n)
+        sums = {(k, l): self.new_sum() for k in range(n) for l in range(k, n)}
         for body in self.bodies:
             w = self.jacobian(body.centre)
-            om = [sp.diff(body.attitude, qk) for qk in self.q]
             for k in range(n):
+                if not w[k].terms:
+                    continue
                 for l in range(k, n):
-                    term = body.mass * dot(w[k], w[l]) + body.inertia * om[k] * om[l]
-                    if term != 0:
-                        M[k, l] += term
-        for k in range(n):
-            for l in range(k):
-                M[k, l] = M[l, k]
+                    if w[l].terms:
+                        accumulate(sums[k, l], w[k], w[l], body.mass)
+            j = self.q.index(body.attitude)
+            sums[j, j].parts[("1", None, None)].append(body.inertia)
+        M = sp.zeros(n, n)
+        for (k, l), acc in sums.items():
+            M[k, l] = M[l, k] = acc.expr()
         return M
 
     def velocity_product_forces(self) -> sp.Matrix:
         """b(q, qd): the generalised inertia forces that do not multiply q''."""
         n = len(self.q)
-        b = sp.zeros(n, 1)
+        sums = [self.new_sum() for _ in range(n)]
         for body in self.bodies:
             w = self.jacobian(body.centre)
             bias = Vec()
@@ -148,39 +236,39 @@ class System:
                 continue
             for k in range(n):
                 if w[k].terms:
-                    b[k] += body.mass * dot(w[k], bias)
-        return b
+                    accumulate(sums[k], w[k], bias, body.mass)
+        return sp.Matrix([s.expr() for s in sums])
 
-    def kinetic_energy(self) -> sp.Expr:
-        T = sp.S.Zero
-        for body in self.bodies:
-            v = self.velocity(body.centre)
-            om = sum(sp.diff(body.attitude, qk) * qdk for qk, qdk in zip(self.q, self.qd))
-            T += body.mass * dot(v, v) / 2 + body.inertia * om**2 / 2
-        return T
+    def kinetic_energy(self, M: sp.Matrix) -> sp.Expr:
+        """T = qd' M qd / 2, from the mass matrix (O(n^2) terms)."""
+        n = len(self.q)
+        terms = []
+        for k in range(n):
+            if M[k, k] != 0:
+                terms.append(M[k, k] * self.qd[k] ** 2 / 2)
+            for l in range(k + 1, n):
+                if M[k, l] != 0:
+                    terms.append(M[k, l] * self.qd[k] * self.qd[l])
+        return sp.Add(*terms)
 
     def momentum(self) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
         """Linear momentum (px, py) and angular momentum about the origin."""
-        p = Vec()
-        H = sp.S.Zero
+        px, py, H = self.new_sum(), self.new_sum(), self.new_sum()
         for body in self.bodies:
             v = self.velocity(body.centre)
-            om = sum(sp.diff(body.attitude, qk) * qdk for qk, qdk in zip(self.q, self.qd))
-            p = p + v.scale(body.mass)
-            H += body.mass * cross(body.centre, v) + body.inertia * om
-        px, py = p.components()
-        return px, py, H
+            accumulate(px, v, along(1), body.mass)
+            accumulate(py, v, along(1, quarter=1), body.mass)
+            accumulate(H, body.centre, v.turn(-1), body.mass)
+            H.parts[("1", None, None)].append(body.inertia * self.qd[self.q.index(body.attitude)])
+        return px.expr(), py.expr(), H.expr()
 
     def mass_properties(self) -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
         """Total mass, centre of mass (x, y) and polar moment of inertia about the origin."""
         total = sp.Add(*[b.mass for b in self.bodies])
-        first = Vec()
-        polar = sp.S.Zero
+        gx, gy, polar = self.new_sum(), self.new_sum(), self.new_sum()
         for body in self.bodies:
-            first = first + body.centre.scale(body.mass)
-            polar += body.mass * dot(body.centre, body.centre) + body.inertia
-        gx, gy = first.components()
-        return total, gx / total, gy / total, polar
-
-    def generalised_force(self, potential: sp.Expr) -> sp.Matrix:
-        return sp.Matrix([-sp.diff(potential, qk) for qk in self.q])
+            accumulate(gx, body.centre, along(1), body.mass)
+            accumulate(gy, body.centre, along(1, quarter=1), body.mass)
+            accumulate(polar, body.centre, body.centre, body.mass)
+            polar.parts[("1", None, None)].append(body.inertia)
+        return total, gx.expr() / total, gy.expr() / total, polar.expr()

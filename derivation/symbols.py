@@ -43,9 +43,9 @@ PARAMETERS: tuple[Parameter, ...] = (
     Parameter("contact.tip_radius", "r_tip", "m"),
 )
 
-#: SymPy symbol for each parameter, by vocabulary name (all real and positive except where
-#: zero is allowed; positivity only helps SymPy simplify signs, nothing relies on it).
-P = {par.name: sp.Symbol(par.symbol, real=True) for par in PARAMETERS}
+#: SymPy symbol for each parameter, by vocabulary name. No assumptions: nothing relies on
+#: them, and SymPy's assumption queries were a third of the derivation time.
+P = {par.name: sp.Symbol(par.symbol) for par in PARAMETERS}
 
 
 def parameter_vector() -> list[sp.Symbol]:

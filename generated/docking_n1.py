@@ -2,7 +2,7 @@
 # Derivation: derivation/chain.py
 # Regenerate: casadock regenerate --links 1 --configuration docking
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 88930fc64a82f631728636517ac8060dc1ed4a5d1102e0b76d5a1ccf8b39c408
+# Derivation inputs sha256: 1c52216e86e70d834aa9f6a72569e7dccba7f47f90188faaef695517f00813cf
 """
 Tug + 1-link probe + debris, docking configuration (see derivation/chain.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'docking'
 LINKS = 1
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('x_debris', 'm'), ('y_debris', 'm'), ('theta_debris', 'rad'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = '88930fc64a82f631728636517ac8060dc1ed4a5d1102e0b76d5a1ccf8b39c408'
+INPUTS_SHA256 = '1c52216e86e70d834aa9f6a72569e7dccba7f47f90188faaef695517f00813cf'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point', 'contact')
 
 
@@ -32,30 +32,28 @@ def mass_matrix():
     x_tug, y_tug, theta_tug, phi_1, x_debris, y_debris, theta_debris = ca.vertsplit(q)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = l_probe*mu
-    w1 = m_tug + w0
-    w2 = a_root*w0
-    w3 = -w2*ca.sin(theta_tug)
-    w4 = (l_probe)**2*mu/2
-    w5 = -w4*ca.sin(phi_1)
-    w6 = w2*ca.cos(theta_tug)
-    w7 = w4*ca.cos(phi_1)
-    w8 = a_root*w4*ca.cos(phi_1 - theta_tug)
+    w0 = m_tug + l_probe*mu
+    w1 = -a_root*l_probe*mu*ca.sin(theta_tug)
+    w2 = l_probe**2
+    w3 = -(1/2)*mu*w2*ca.sin(phi_1)
+    w4 = a_root*l_probe*mu*ca.cos(theta_tug)
+    w5 = (1/2)*mu*w2*ca.cos(phi_1)
+    w6 = (1/2)*a_root*mu*w2*ca.cos(phi_1 - theta_tug)
     out_M = ca.SX(ca.Sparsity.triplet(7, 7, [0, 2, 3, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 4, 5, 6], [0, 0, 0, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3, 4, 5, 6]), ca.vertcat(
+        w0,
         w1,
         w3,
+        w0,
+        w4,
         w5,
         w1,
+        w4,
+        J_tug + l_probe*mu*(a_root**2),
         w6,
-        w7,
         w3,
-        w6,
-        J_tug + (a_root)**2*w0,
-        w8,
         w5,
-        w7,
-        w8,
-        (l_probe)**3*mu/3,
+        w6,
+        (1/3)*mu*(l_probe**3),
         m_debris,
         m_debris,
         J_debris,
@@ -74,98 +72,91 @@ def forces():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = a_root*(theta_tug_dot)**2
-    w1 = (phi_1_dot)**2
-    w2 = l_probe*w1/2
-    w3 = l_probe*mu
-    w4 = -d_throat
-    w5 = d_exit + w4
-    w6 = R_exit - R_throat
-    w7 = (1/ca.sqrt((w5)**2 + (w6)**2))
-    w8 = ca.sin(theta_debris)
-    w9 = ca.cos(theta_debris)
-    w10 = (1/(w5)**1)
-    w11 = w10*w6
-    w12 = w11*w9
-    w13 = w12 + w8
-    w14 = -theta_tug
-    w15 = theta_debris + w14
-    w16 = a_root*ca.cos(w15)
-    w17 = phi_1 - theta_debris
-    w18 = l_probe*ca.cos(w17)
-    w19 = w16 + w18 - w8*y_debris + w8*y_tug - w9*x_debris + w9*x_tug
-    w20 = ca.if_else(ca.logic_and((d_exit >= w19), (d_throat <= w19)), 1, 0)
-    w21 = w8*x_tug
-    w22 = w9*y_debris
-    w23 = w8*x_debris
-    w24 = w9*y_tug
-    w25 = ca.sin(w15)
-    w26 = a_root*w25
-    w27 = l_probe*ca.sin(w17)
-    w28 = w21 + w22 - w23 - w24 + w26 - w27
-    w29 = R_throat + w11*(w19 + w4)
-    w30 = r_tip - w5*w7*(w28 + w29)
-    w31 = w5*w7
-    w32 = w11*w8
-    w33 = w32 - w9
-    w34 = -w33
-    w35 = w31*y_debris_dot
-    w36 = w31*y_tug_dot
-    w37 = -w13
-    w38 = w31*x_debris_dot
-    w39 = w11*w26
-    w40 = -w16 + w39
-    w41 = theta_tug_dot*w31
-    w42 = w11*w27
-    w43 = -w18 - w42
-    w44 = phi_1_dot*w31
-    w45 = -w28
-    w46 = w11*w45 + w19
-    w47 = theta_debris_dot*w31
-    w48 = ca.if_else((w30 > 0), w20*ca.fmax(0, c_N*w30 - k_N*(w13*w31*x_tug_dot + w33*w36 + w34*w35 + w37*w38 + w40*w41 + w43*w44 + w46*w47)), 0)
-    w49 = w12 - w8
-    w50 = r_tip - w5*w7*(-w21 - w22 + w23 + w24 - w26 + w27 + w29)
-    w51 = w32 + w9
-    w52 = -w49
-    w53 = -w51
-    w54 = w16 + w39
-    w55 = w18 - w42
-    w56 = w10*w45*w6 - w19
-    w57 = ca.if_else((w50 > 0), w20*ca.fmax(0, c_N*w50 - k_N*(w31*w49*x_tug_dot + w35*w53 + w36*w51 + w38*w52 + w41*w54 + w44*w55 + w47*w56)), 0)
-    w58 = w6*w7
-    w59 = w58*w8
-    w60 = w31*w9
-    w61 = w59 - w60
-    w62 = (1/(v_slip)**1)
-    w63 = -w19
-    w64 = w58*(phi_1_dot*w18 + theta_debris_dot*w63 + theta_tug_dot*w16 + w8*x_debris_dot - w8*x_tug_dot - w9*y_debris_dot + w9*y_tug_dot)
-    w65 = -phi_1_dot*w27 + theta_debris_dot*w45 + theta_tug_dot*w26 - w8*y_debris_dot + w8*y_tug_dot - w9*x_debris_dot + w9*x_tug_dot
-    w66 = mu_f*w48*ca.tanh(w62*(w31*w65 + w64))
-    w67 = w59 + w60
-    w68 = mu_f*w57*ca.tanh(w62*(w5*w65*w7 - w64))
-    w69 = w58*w9
-    w70 = w31*w8
-    w71 = w69 + w70
-    w72 = w69 - w70
-    w73 = 2*phi_1_dot - 2*theta_tug_dot
-    w74 = 1/(2*l_probe)
-    w75 = D_bend*w74
-    w76 = 2*phi_1 - 2*theta_tug
-    w77 = EJ*w74
-    w78 = (l_probe)**2
-    w79 = ca.sin(phi_1 + w14)
-    w80 = w16*w58
-    w81 = w18*w58
-    w82 = w27*w31
-    w83 = w58*w63
+    w0 = R_exit - R_throat
+    w1 = -d_throat
+    w2 = d_exit + w1
+    w3 = 1/ca.sqrt(w0**2 + w2**2)
+    w4 = ca.cos(theta_debris)
+    w5 = w3*w0*w4
+    w6 = ca.sin(theta_debris)
+    w7 = w3*w2*w6
+    w8 = w5 + w7
+    w9 = -theta_tug
+    w10 = theta_debris + w9
+    w11 = ca.sin(w10)
+    w12 = x_tug - x_debris
+    w13 = phi_1 - theta_debris
+    w14 = ca.sin(w13)
+    w15 = y_tug - y_debris
+    w16 = ca.cos(w10)
+    w17 = a_root*w16
+    w18 = ca.cos(w13)
+    w19 = l_probe*w18
+    w20 = w12*w4
+    w21 = -(y_debris - y_tug)*w6
+    w22 = w0*(w1 + w17 + w19 + w20 + w21)/w2
+    w23 = R_throat + a_root*w11 + w12*w6 - l_probe*w14 - w15*w4 + w22
+    w24 = -r_tip
+    w25 = -l_probe*w3*w0*w14
+    w26 = w25 - l_probe*w3*w2*w18
+    w27 = l_probe*w14
+    w28 = w15*w4
+    w29 = -a_root*w11
+    w30 = -w12*w6
+    w31 = w27 + w28 + w29 + w30
+    w32 = w3*w0*w31
+    w33 = (x_debris - x_tug)*w4 - a_root*w16 - l_probe*w18 - w15*w6
+    w34 = w32 - w3*w2*w33
+    w35 = a_root*w3*w0*w11
+    w36 = w35 - a_root*w3*w2*w16
+    w37 = -w3*w0*w4
+    w38 = -w3*w2*w6
+    w39 = w37 + w38
+    w40 = w3*w2*w4
+    w41 = -w3*w0*w6
+    w42 = w40 + w41
+    w43 = w3*w0*w6
+    w44 = -w3*w2*w4
+    w45 = w43 + w44
+    w46 = w17 + w19 + w20 + w21
+    w47 = ca.if_else(ca.logic_and((d_exit >= w46), (d_throat <= w46)), 1, 0)
+    w48 = ca.if_else((r_tip - w3*w2*w23 > 0), ca.fmax(0, -c_N*(w24 + w3*w2*w23) - k_N*(phi_1_dot*w26 + theta_debris_dot*w34 + theta_tug_dot*w36 + x_debris_dot*w39 + x_tug_dot*w8 + y_debris_dot*w42 + y_tug_dot*w45))*w47, 0)
+    w49 = w5 + w38
+    w50 = R_throat + w27 + w28 + w29 + w30 + w22
+    w51 = l_probe*w3*w2*w18 + w25
+    w52 = w32 + w3*w2*w33
+    w53 = w35 + a_root*w3*w2*w16
+    w54 = w7 + w37
+    w55 = w41 + w44
+    w56 = w43 + w40
+    w57 = ca.if_else((r_tip - w3*w2*w50 > 0), ca.fmax(0, -c_N*(w24 + w3*w2*w50) - k_N*(phi_1_dot*w51 + theta_debris_dot*w52 + theta_tug_dot*w53 + x_debris_dot*w54 + x_tug_dot*w49 + y_debris_dot*w55 + y_tug_dot*w56))*w47, 0)
+    w58 = l_probe**2
+    w59 = phi_1_dot**2
+    w60 = 1/v_slip
+    w61 = -l_probe*w3*w2*w14
+    w62 = -l_probe*w3*w0*w18 + w61
+    w63 = w3*w2*w31
+    w64 = w63 - w3*w0*w33
+    w65 = a_root*w3*w2*w11
+    w66 = w65 - a_root*w3*w0*w16
+    w67 = ca.tanh(w60*(phi_1_dot*w62 + theta_debris_dot*w64 + theta_tug_dot*w66 + x_debris_dot*w55 + x_tug_dot*w56 + y_debris_dot*w49 + y_tug_dot*w54))
+    w68 = l_probe*w3*w0*w18 + w61
+    w69 = w3*w0*w33 + w63
+    w70 = a_root*w3*w0*w16 + w65
+    w71 = ca.tanh(w60*(phi_1_dot*w68 + theta_debris_dot*w69 + theta_tug_dot*w70 + x_debris_dot*w45 + x_tug_dot*w42 + y_debris_dot*w39 + y_tug_dot*w8))
+    w72 = theta_tug_dot**2
+    w73 = 1/l_probe
+    w74 = phi_1_dot - theta_tug_dot
+    w75 = phi_1 + w9
+    w76 = ca.sin(w75)
     out_F = ca.SX(ca.Sparsity.triplet(7, 1, [0, 1, 2, 3, 4, 5, 6], [0, 0, 0, 0, 0, 0, 0]), ca.vertcat(
-        w13*w48*w5*w7 - w3*(-w0*ca.cos(theta_tug) - w2*ca.cos(phi_1)) + w49*w5*w57*w7 + w61*w66 - w67*w68,
-        -w3*(-w0*ca.sin(theta_tug) - w2*ca.sin(phi_1)) + w33*w48*w5*w7 + w5*w51*w57*w7 - w66*w71 + w68*w72,
-        a_root*mu*w1*w78*w79/2 + w40*w48*w5*w7 + w5*w54*w57*w7 - w66*(w26*w31 + w80) - w68*(a_root*w25*w5*w7 - w80) + w73*w75 + w76*w77,
-        -mu*w0*w78*w79/2 + w43*w48*w5*w7 + w5*w55*w57*w7 - w66*(w81 - w82) - w68*(-w81 - w82) - w73*w75 - w76*w77,
-        w37*w48*w5*w7 + w5*w52*w57*w7 - w61*w66 + w67*w68,
-        w34*w48*w5*w7 + w5*w53*w57*w7 + w66*w71 - w68*w72,
-        w46*w48*w5*w7 + w5*w56*w57*w7 - w66*(w31*w45 + w83) - w68*(w45*w5*w7 - w83),
+        w8*w48 + w49*w57 + (1/2)*mu*w58*w59*ca.cos(phi_1) - mu_f*w56*w57*w67 - mu_f*w42*w48*w71 + a_root*l_probe*mu*w72*ca.cos(theta_tug),
+        w56*w57 + w45*w48 + (1/2)*mu*w58*w59*ca.sin(phi_1) - mu_f*w8*w48*w71 - mu_f*w54*w57*w67 + a_root*l_probe*mu*w72*ca.sin(theta_tug),
+        w53*w57 + w36*w48 + D_bend*w73*w74 + EJ*w73*w75 - mu_f*w70*w48*w71 - mu_f*w66*w57*w67 + (1/2)*a_root*mu*w58*w59*w76,
+        w51*w57 + w26*w48 - D_bend*w73*w74 - EJ*w73*w75 - mu_f*w68*w48*w71 - mu_f*w62*w57*w67 - (1/2)*a_root*mu*w58*w72*w76,
+        w54*w57 + w39*w48 - mu_f*w45*w48*w71 - mu_f*w55*w57*w67,
+        w42*w48 + w55*w57 - mu_f*w49*w57*w67 - mu_f*w39*w48*w71,
+        w52*w57 + w34*w48 - mu_f*w69*w48*w71 - mu_f*w64*w57*w67,
     ))
     return ca.Function("forces", [q, qd, p], [out_F], ["q", "qd", "p"], ["F"])
 
@@ -180,41 +171,40 @@ def energy():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = (theta_tug_dot)**2
-    w1 = (phi_1_dot)**2
-    w2 = (x_tug_dot)**2 + (y_tug_dot)**2
-    w3 = l_probe*phi_1_dot
-    w4 = a_root*theta_tug_dot
-    w5 = 2*w4
-    w6 = -theta_tug
-    w7 = phi_1 + w6
-    w8 = -d_throat
-    w9 = d_exit + w8
-    w10 = R_exit - R_throat
-    w11 = (1/ca.sqrt((w10)**2 + (w9)**2))
+    w0 = m_tug + l_probe*mu
+    w1 = l_probe**2
+    w2 = -theta_tug
+    w3 = phi_1 + w2
+    w4 = R_exit - R_throat
+    w5 = -d_throat
+    w6 = d_exit + w5
+    w7 = 1/ca.sqrt(w4**2 + w6**2)
+    w8 = theta_debris + w2
+    w9 = ca.sin(w8)
+    w10 = x_tug - x_debris
+    w11 = ca.sin(theta_debris)
     w12 = phi_1 - theta_debris
-    w13 = l_probe*ca.sin(w12)
-    w14 = ca.sin(theta_debris)
-    w15 = w14*x_debris
-    w16 = ca.cos(theta_debris)
-    w17 = w16*y_tug
-    w18 = theta_debris + w6
-    w19 = a_root*ca.sin(w18)
-    w20 = w14*x_tug
-    w21 = w16*y_debris
-    w22 = a_root*ca.cos(w18) + l_probe*ca.cos(w12) - w14*y_debris + w14*y_tug - w16*x_debris + w16*x_tug
-    w23 = R_throat + w10*(w22 + w8)/w9
-    w24 = r_tip - w11*w9*(w13 + w15 + w17 - w19 - w20 - w21 + w23)
-    w25 = c_N*ca.if_else(ca.logic_and((d_exit >= w22), (d_throat <= w22)), 1, 0)/2
-    w26 = r_tip - w11*w9*(-w13 - w15 - w17 + w19 + w20 + w21 + w23)
+    w13 = ca.sin(w12)
+    w14 = y_tug - y_debris
+    w15 = ca.cos(theta_debris)
+    w16 = a_root*ca.cos(w8)
+    w17 = l_probe*ca.cos(w12)
+    w18 = w10*w15
+    w19 = -(y_debris - y_tug)*w11
+    w20 = w4*(w5 + w16 + w17 + w18 + w19)/w6
+    w21 = R_throat + a_root*w9 + w10*w11 - l_probe*w13 - w14*w15 + w20
+    w22 = -r_tip
+    w23 = w16 + w17 + w18 + w19
+    w24 = ca.if_else(ca.logic_and((d_exit >= w23), (d_throat <= w23)), 1, 0)
+    w25 = R_throat + l_probe*w13 + w14*w15 - a_root*w9 - w10*w11 + w20
     out_kinetic = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        J_debris*(theta_debris_dot)**2/2 + J_tug*w0/2 + (l_probe)**3*mu*w1/24 + l_probe*mu*((a_root)**2*w0 + (l_probe)**2*w1/4 + w2 + w3*w4*ca.cos(w7) - w3*x_tug_dot*ca.sin(phi_1) + w3*y_tug_dot*ca.cos(phi_1) - w5*x_tug_dot*ca.sin(theta_tug) + w5*y_tug_dot*ca.cos(theta_tug))/2 + m_debris*((x_debris_dot)**2 + (y_debris_dot)**2)/2 + m_tug*w2/2,
+        (1/2)*J_debris*(theta_debris_dot**2) + (1/2)*m_debris*(x_debris_dot**2) + (1/2)*m_debris*(y_debris_dot**2) + (1/2)*(theta_tug_dot**2)*(J_tug + l_probe*mu*(a_root**2)) + (1/2)*(x_tug_dot**2)*w0 + (1/2)*(y_tug_dot**2)*w0 + (1/6)*mu*(l_probe**3)*(phi_1_dot**2) + (1/2)*mu*phi_1_dot*y_tug_dot*w1*ca.cos(phi_1) - (1/2)*mu*phi_1_dot*x_tug_dot*w1*ca.sin(phi_1) + a_root*l_probe*mu*theta_tug_dot*y_tug_dot*ca.cos(theta_tug) + (1/2)*a_root*mu*phi_1_dot*theta_tug_dot*w1*ca.cos(w3) - a_root*l_probe*mu*theta_tug_dot*x_tug_dot*ca.sin(theta_tug),
     ))
     out_elastic = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        EJ*(w7)**2/(2*l_probe),
+        (1/2)*EJ*(w3**2)/l_probe,
     ))
     out_contact = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        ca.if_else((w24 > 0), (w24)**2*w25, 0) + ca.if_else((w26 > 0), w25*(w26)**2, 0),
+        ca.if_else((r_tip - w7*w6*w21 > 0), (1/2)*c_N*((w22 + w7*w6*w21)**2)*w24, 0) + ca.if_else((r_tip - w7*w6*w25 > 0), (1/2)*c_N*((w22 + w7*w6*w25)**2)*w24, 0),
     ))
     return ca.Function("energy", [q, qd, p], [out_kinetic, out_elastic, out_contact], ["q", "qd", "p"], ["kinetic", "elastic", "contact"])
 
@@ -230,26 +220,17 @@ def momentum():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = l_probe*mu
-    w1 = a_root*ca.sin(theta_tug)
-    w2 = theta_tug_dot*w1
-    w3 = ca.sin(phi_1)
-    w4 = (l_probe)**2*phi_1_dot
-    w5 = mu*w4/2
-    w6 = a_root*ca.cos(theta_tug)
-    w7 = theta_tug_dot*w6
-    w8 = ca.cos(phi_1)
-    w9 = x_tug*y_tug_dot - x_tug_dot*y_tug
-    w10 = l_probe/2
-    w11 = w10*w8
-    w12 = w10*w3
-    w13 = a_root*w10*ca.cos(phi_1 - theta_tug)
+    w0 = l_probe**2
+    w1 = ca.sin(phi_1)
+    w2 = ca.sin(theta_tug)
+    w3 = ca.cos(phi_1)
+    w4 = ca.cos(theta_tug)
     out_linear = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        m_debris*x_debris_dot + m_tug*x_tug_dot - w0*w2 + w0*x_tug_dot - w3*w5,
-        m_debris*y_debris_dot + m_tug*y_tug_dot + w0*w7 + w0*y_tug_dot + w5*w8,
+        m_debris*x_debris_dot + m_tug*x_tug_dot + l_probe*mu*x_tug_dot - (1/2)*mu*phi_1_dot*w0*w1 - a_root*l_probe*mu*theta_tug_dot*w2,
+        m_debris*y_debris_dot + m_tug*y_tug_dot + l_probe*mu*y_tug_dot + (1/2)*mu*phi_1_dot*w0*w3 + a_root*l_probe*mu*theta_tug_dot*w4,
     ))
     out_angular = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        J_debris*theta_debris_dot + J_tug*theta_tug_dot + (l_probe)**3*mu*phi_1_dot/12 + m_debris*(x_debris*y_debris_dot - x_debris_dot*y_debris) + m_tug*w9 + w0*((a_root)**2*theta_tug_dot + phi_1_dot*w11*x_tug + phi_1_dot*w12*y_tug + phi_1_dot*w13 + theta_tug_dot*w13 - w1*x_tug_dot + w11*y_tug_dot - w12*x_tug_dot + w2*y_tug + w4/4 + w6*y_tug_dot + w7*x_tug + w9),
+        J_debris*theta_debris_dot + J_tug*theta_tug_dot + ((1/2)*mu*y_tug_dot*w0 + (1/2)*mu*phi_1_dot*x_tug*w0)*w3 + (a_root*l_probe*mu*y_tug_dot + a_root*l_probe*mu*theta_tug_dot*x_tug)*w4 + ((1/2)*a_root*mu*phi_1_dot*w0 + (1/2)*a_root*mu*theta_tug_dot*w0)*ca.cos(phi_1 - theta_tug) - ((1/2)*mu*x_tug_dot*w0 - (1/2)*mu*phi_1_dot*y_tug*w0)*w1 - (a_root*l_probe*mu*x_tug_dot - a_root*l_probe*mu*theta_tug_dot*y_tug)*w2 + m_debris*x_debris*y_debris_dot + m_tug*x_tug*y_tug_dot - m_debris*x_debris_dot*y_debris - m_tug*x_tug_dot*y_tug + (1/3)*mu*phi_1_dot*(l_probe**3) + l_probe*mu*theta_tug_dot*(a_root**2) + l_probe*mu*x_tug*y_tug_dot - l_probe*mu*x_tug_dot*y_tug,
     ))
     return ca.Function("momentum", [q, qd, p], [out_linear, out_angular], ["q", "qd", "p"], ["linear", "angular"])
 
@@ -263,27 +244,24 @@ def mass_properties():
     x_tug, y_tug, theta_tug, phi_1, x_debris, y_debris, theta_debris = ca.vertsplit(q)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = l_probe*mu
-    w1 = m_debris + m_tug + w0
-    w2 = (1/(w1)**1)
-    w3 = ca.cos(theta_tug)
-    w4 = a_root*w0
-    w5 = ca.cos(phi_1)
-    w6 = (l_probe)**2
-    w7 = mu*w6/2
-    w8 = ca.sin(theta_tug)
-    w9 = ca.sin(phi_1)
-    w10 = (x_tug)**2 + (y_tug)**2
-    w11 = 2*a_root
+    w0 = m_debris + m_tug + l_probe*mu
+    w1 = 1/w0
+    w2 = l_probe**2
+    w3 = ca.cos(phi_1)
+    w4 = ca.cos(theta_tug)
+    w5 = ca.sin(phi_1)
+    w6 = ca.sin(theta_tug)
+    w7 = x_tug**2
+    w8 = y_tug**2
     out_mass = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        w1,
+        w0,
     ))
     out_centre = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        w2*(m_debris*x_debris + m_tug*x_tug + w0*x_tug + w3*w4 + w5*w7),
-        w2*(m_debris*y_debris + m_tug*y_tug + w0*y_tug + w4*w8 + w7*w9),
+        w1*(m_debris*x_debris + m_tug*x_tug + l_probe*mu*x_tug + (1/2)*mu*w2*w3 + a_root*l_probe*mu*w4),
+        w1*(m_debris*y_debris + m_tug*y_tug + l_probe*mu*y_tug + (1/2)*mu*w2*w5 + a_root*l_probe*mu*w6),
     ))
     out_polar_inertia = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        J_debris + J_tug + (l_probe)**3*mu/12 + m_debris*((x_debris)**2 + (y_debris)**2) + m_tug*w10 + w0*((a_root)**2 + a_root*l_probe*ca.cos(phi_1 - theta_tug) + l_probe*w5*x_tug + l_probe*w9*y_tug + w10 + w11*w3*x_tug + w11*w8*y_tug + w6/4),
+        J_debris + J_tug + m_debris*(x_debris**2) + m_debris*(y_debris**2) + m_tug*w7 + m_tug*w8 + (1/3)*mu*(l_probe**3) + l_probe*mu*(a_root**2) + l_probe*mu*w7 + l_probe*mu*w8 + a_root*mu*w2*ca.cos(phi_1 - theta_tug) + mu*x_tug*w2*w3 + mu*y_tug*w2*w5 + 2*a_root*l_probe*mu*x_tug*w4 + 2*a_root*l_probe*mu*y_tug*w6,
     ))
     return ca.Function("mass_properties", [q, p], [out_mass, out_centre, out_polar_inertia], ["q", "p"], ["mass", "centre", "polar_inertia"])
 
@@ -299,23 +277,24 @@ def tip():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = ca.cos(theta_debris)
-    w1 = ca.sin(theta_debris)
-    w2 = theta_debris - theta_tug
-    w3 = a_root*ca.cos(w2)
-    w4 = phi_1 - theta_debris
-    w5 = l_probe*ca.cos(w4)
-    w6 = -w0*x_debris + w0*x_tug - w1*y_debris + w1*y_tug + w3 + w5
-    w7 = a_root*ca.sin(w2)
-    w8 = ca.sin(w4)
-    w9 = l_probe*w8 - w0*y_debris + w0*y_tug + w1*x_debris - w1*x_tug - w7
+    w0 = theta_debris - theta_tug
+    w1 = ca.cos(w0)
+    w2 = phi_1 - theta_debris
+    w3 = ca.cos(w2)
+    w4 = x_tug - x_debris
+    w5 = ca.cos(theta_debris)
+    w6 = ca.sin(theta_debris)
+    w7 = ca.sin(w2)
+    w8 = y_tug - y_debris
+    w9 = ca.sin(w0)
+    w10 = l_probe*w7 + w8*w5 - a_root*w9 - w4*w6
     out_position = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        w6,
-        w9,
+        a_root*w1 + l_probe*w3 + w4*w5 - (y_debris - y_tug)*w6,
+        w10,
     ))
     out_velocity = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        -l_probe*phi_1_dot*w8 + theta_debris_dot*w9 + theta_tug_dot*w7 - w0*x_debris_dot + w0*x_tug_dot - w1*y_debris_dot + w1*y_tug_dot,
-        phi_1_dot*w5 - theta_debris_dot*w6 + theta_tug_dot*w3 - w0*y_debris_dot + w0*y_tug_dot + w1*x_debris_dot - w1*x_tug_dot,
+        theta_debris_dot*w10 + x_tug_dot*w5 + y_tug_dot*w6 - x_debris_dot*w5 - y_debris_dot*w6 + a_root*theta_tug_dot*w9 - l_probe*phi_1_dot*w7,
+        theta_debris_dot*((x_debris - x_tug)*w5 - a_root*w1 - l_probe*w3 - w8*w6) + x_debris_dot*w6 + y_tug_dot*w5 - x_tug_dot*w6 - y_debris_dot*w5 + a_root*theta_tug_dot*w1 + l_probe*phi_1_dot*w3,
     ))
     return ca.Function("tip", [q, qd, p], [out_position, out_velocity], ["q", "qd", "p"], ["position", "velocity"])
 
@@ -331,7 +310,7 @@ def joint_moments():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = (1/(l_probe)**1)
+    w0 = 1/l_probe
     out_moments = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
         -D_bend*w0*(phi_1_dot - theta_tug_dot) - EJ*w0*(phi_1 - theta_tug),
     ))
@@ -348,18 +327,17 @@ def mid_point():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = a_root*ca.cos(theta_tug)
-    w1 = l_probe/2
-    w2 = w1*ca.cos(phi_1)
-    w3 = a_root*ca.sin(theta_tug)
-    w4 = w1*ca.sin(phi_1)
+    w0 = ca.cos(theta_tug)
+    w1 = ca.cos(phi_1)
+    w2 = ca.sin(theta_tug)
+    w3 = ca.sin(phi_1)
     out_position = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        w0 + w2 + x_tug,
-        w3 + w4 + y_tug,
+        x_tug + a_root*w0 + (1/2)*l_probe*w1,
+        y_tug + a_root*w2 + (1/2)*l_probe*w3,
     ))
     out_velocity = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        -phi_1_dot*w4 - theta_tug_dot*w3 + x_tug_dot,
-        phi_1_dot*w2 + theta_tug_dot*w0 + y_tug_dot,
+        x_tug_dot - a_root*theta_tug_dot*w2 - (1/2)*l_probe*phi_1_dot*w3,
+        y_tug_dot + a_root*theta_tug_dot*w0 + (1/2)*l_probe*phi_1_dot*w1,
     ))
     return ca.Function("mid_point", [q, qd, p], [out_position, out_velocity], ["q", "qd", "p"], ["position", "velocity"])
 
@@ -375,61 +353,60 @@ def contact():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = -d_throat
-    w1 = d_exit + w0
-    w2 = R_exit - R_throat
-    w3 = (1/ca.sqrt((w1)**2 + (w2)**2))
-    w4 = ca.sin(theta_debris)
-    w5 = w4*x_tug
-    w6 = ca.cos(theta_debris)
-    w7 = w6*y_debris
-    w8 = w4*x_debris
-    w9 = w6*y_tug
-    w10 = theta_debris - theta_tug
-    w11 = a_root*ca.sin(w10)
-    w12 = phi_1 - theta_debris
-    w13 = l_probe*ca.sin(w12)
-    w14 = w11 - w13 + w5 + w7 - w8 - w9
-    w15 = a_root*ca.cos(w10)
-    w16 = l_probe*ca.cos(w12)
-    w17 = w15 + w16 - w4*y_debris + w4*y_tug - w6*x_debris + w6*x_tug
-    w18 = (1/(w1)**1)
-    w19 = w18*w2
-    w20 = R_throat + w19*(w0 + w17)
-    w21 = r_tip - w1*w3*(w14 + w20)
-    w22 = -w21
-    w23 = r_tip - w1*w3*(-w11 + w13 + w20 - w5 - w7 + w8 + w9)
-    w24 = -w23
-    w25 = w19*w6
-    w26 = w25 + w4
-    w27 = w1*w3
-    w28 = w27*x_tug_dot
-    w29 = w19*w4
-    w30 = w29 - w6
-    w31 = w27*y_debris_dot
-    w32 = w27*y_tug_dot
-    w33 = w27*x_debris_dot
-    w34 = w11*w19
-    w35 = theta_tug_dot*w27
-    w36 = w13*w19
-    w37 = phi_1_dot*w27
-    w38 = -w14
-    w39 = theta_debris_dot*w27
-    w40 = w26*w28 - w26*w33 - w30*w31 + w30*w32 + w35*(-w15 + w34) + w37*(-w16 - w36) + w39*(w17 + w19*w38)
-    w41 = w29 + w6
-    w42 = w25 - w4
-    w43 = w28*w42 - w31*w41 + w32*w41 - w33*w42 + w35*(w15 + w34) + w37*(w16 - w36) + w39*(-w17 + w18*w2*w38)
-    w44 = ca.if_else(ca.logic_and((d_exit >= w17), (d_throat <= w17)), 1, 0)
+    w0 = -r_tip
+    w1 = R_exit - R_throat
+    w2 = -d_throat
+    w3 = d_exit + w2
+    w4 = 1/ca.sqrt(w1**2 + w3**2)
+    w5 = theta_debris - theta_tug
+    w6 = ca.sin(w5)
+    w7 = x_tug - x_debris
+    w8 = ca.sin(theta_debris)
+    w9 = phi_1 - theta_debris
+    w10 = ca.sin(w9)
+    w11 = y_tug - y_debris
+    w12 = ca.cos(theta_debris)
+    w13 = ca.cos(w5)
+    w14 = a_root*w13
+    w15 = ca.cos(w9)
+    w16 = l_probe*w15
+    w17 = w7*w12
+    w18 = -(y_debris - y_tug)*w8
+    w19 = w1*(w2 + w14 + w16 + w17 + w18)/w3
+    w20 = R_throat + a_root*w6 + w7*w8 - l_probe*w10 - w11*w12 + w19
+    w21 = w0 + w4*w3*w20
+    w22 = l_probe*w10
+    w23 = w11*w12
+    w24 = -a_root*w6
+    w25 = -w7*w8
+    w26 = R_throat + w22 + w23 + w24 + w25 + w19
+    w27 = w0 + w4*w3*w26
+    w28 = -l_probe*w4*w1*w10
+    w29 = w4*w1*(w22 + w23 + w24 + w25)
+    w30 = (x_debris - x_tug)*w12 - a_root*w13 - l_probe*w15 - w11*w8
+    w31 = a_root*w4*w1*w6
+    w32 = -w4*w1*w12
+    w33 = -w4*w3*w8
+    w34 = w4*w1*w12
+    w35 = w4*w3*w8
+    w36 = w4*w3*w12
+    w37 = -w4*w1*w8
+    w38 = w4*w1*w8
+    w39 = -w4*w3*w12
+    w40 = phi_1_dot*(w28 - l_probe*w4*w3*w15) + theta_debris_dot*(w29 - w4*w3*w30) + theta_tug_dot*(w31 - a_root*w4*w3*w13) + x_debris_dot*(w32 + w33) + x_tug_dot*(w34 + w35) + y_debris_dot*(w36 + w37) + y_tug_dot*(w38 + w39)
+    w41 = phi_1_dot*(l_probe*w4*w3*w15 + w28) + theta_debris_dot*(w29 + w4*w3*w30) + theta_tug_dot*(w31 + a_root*w4*w3*w13) + x_debris_dot*(w35 + w32) + x_tug_dot*(w34 + w33) + y_debris_dot*(w37 + w39) + y_tug_dot*(w38 + w36)
+    w42 = w14 + w16 + w17 + w18
+    w43 = ca.if_else(ca.logic_and((d_exit >= w42), (d_throat <= w42)), 1, 0)
     out_gap = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        w22,
-        w24,
+        w21,
+        w27,
     ))
     out_gap_rate = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
         w40,
-        w43,
+        w41,
     ))
     out_normal_force = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        ca.if_else((w21 > 0), w44*ca.fmax(0, -c_N*w22 - k_N*w40), 0),
-        ca.if_else((w23 > 0), w44*ca.fmax(0, -c_N*w24 - k_N*w43), 0),
+        ca.if_else((r_tip - w4*w3*w20 > 0), ca.fmax(0, -c_N*w21 - k_N*w40)*w43, 0),
+        ca.if_else((r_tip - w4*w3*w26 > 0), ca.fmax(0, -c_N*w27 - k_N*w41)*w43, 0),
     ))
     return ca.Function("contact", [q, qd, p], [out_gap, out_gap_rate, out_normal_force], ["q", "qd", "p"], ["gap", "gap_rate", "normal_force"])

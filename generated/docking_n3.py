@@ -2,7 +2,7 @@
 # Derivation: derivation/chain.py
 # Regenerate: casadock regenerate --links 3 --configuration docking
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 1a36828c9eea9792d9f2809544b8e7e2d8a2f3b2c45c6cc4baf73a1af6575716
+# Derivation inputs sha256: 09ec0346c672bee6f9581797a59f908a3b109f99aff4cb9f69274f19d1d20652
 """
 Tug + 3-link probe + debris, docking configuration (see derivation/chain.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'docking'
 LINKS = 3
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('phi_3', 'rad'), ('x_debris', 'm'), ('y_debris', 'm'), ('theta_debris', 'rad'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = '1a36828c9eea9792d9f2809544b8e7e2d8a2f3b2c45c6cc4baf73a1af6575716'
+INPUTS_SHA256 = '09ec0346c672bee6f9581797a59f908a3b109f99aff4cb9f69274f19d1d20652'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point', 'contact')
 
 
@@ -32,66 +32,60 @@ def mass_matrix():
     x_tug, y_tug, theta_tug, phi_1, phi_2, phi_3, x_debris, y_debris, theta_debris = ca.vertsplit(q)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = l_probe*mu
-    w1 = m_tug + w0
-    w2 = a_root*w0
-    w3 = -w2*ca.sin(theta_tug)
-    w4 = (l_probe)**2*mu
-    w5 = 5*w4/18
-    w6 = -w5*ca.sin(phi_1)
-    w7 = w4/6
-    w8 = -w7*ca.sin(phi_2)
-    w9 = w4/18
-    w10 = -w9*ca.sin(phi_3)
-    w11 = w2*ca.cos(theta_tug)
-    w12 = w5*ca.cos(phi_1)
-    w13 = w7*ca.cos(phi_2)
-    w14 = w9*ca.cos(phi_3)
-    w15 = -theta_tug
-    w16 = a_root*w5*ca.cos(phi_1 + w15)
-    w17 = a_root*w7*ca.cos(phi_2 + w15)
-    w18 = a_root*w9*ca.cos(phi_3 + w15)
-    w19 = (l_probe)**3*mu
-    w20 = w19*ca.cos(phi_1 - phi_2)/18
-    w21 = -phi_3
-    w22 = w19/54
-    w23 = w22*ca.cos(phi_1 + w21)
-    w24 = w22*ca.cos(phi_2 + w21)
+    w0 = m_tug + l_probe*mu
+    w1 = -a_root*l_probe*mu*ca.sin(theta_tug)
+    w2 = l_probe**2
+    w3 = -(5/18)*mu*w2*ca.sin(phi_1)
+    w4 = -(1/6)*mu*w2*ca.sin(phi_2)
+    w5 = -(1/18)*mu*w2*ca.sin(phi_3)
+    w6 = a_root*l_probe*mu*ca.cos(theta_tug)
+    w7 = (5/18)*mu*w2*ca.cos(phi_1)
+    w8 = (1/6)*mu*w2*ca.cos(phi_2)
+    w9 = (1/18)*mu*w2*ca.cos(phi_3)
+    w10 = -theta_tug
+    w11 = (5/18)*a_root*mu*w2*ca.cos(phi_1 + w10)
+    w12 = (1/6)*a_root*mu*w2*ca.cos(phi_2 + w10)
+    w13 = (1/18)*a_root*mu*w2*ca.cos(phi_3 + w10)
+    w14 = l_probe**3
+    w15 = (1/18)*mu*w14*ca.cos(phi_1 - phi_2)
+    w16 = -phi_3
+    w17 = (1/54)*mu*w14*ca.cos(phi_1 + w16)
+    w18 = (1/54)*mu*w14*ca.cos(phi_2 + w16)
     out_M = ca.SX(ca.Sparsity.triplet(9, 9, [0, 2, 3, 4, 5, 1, 2, 3, 4, 5, 0, 1, 2, 3, 4, 5, 0, 1, 2, 3, 4, 5, 0, 1, 2, 3, 4, 5, 0, 1, 2, 3, 4, 5, 6, 7, 8], [0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 6, 7, 8]), ca.vertcat(
+        w0,
         w1,
         w3,
+        w4,
+        w5,
+        w0,
         w6,
+        w7,
         w8,
-        w10,
+        w9,
         w1,
+        w6,
+        J_tug + l_probe*mu*(a_root**2),
         w11,
         w12,
         w13,
-        w14,
         w3,
+        w7,
         w11,
-        J_tug + (a_root)**2*w0,
-        w16,
+        (7/81)*mu*w14,
+        w15,
         w17,
-        w18,
-        w6,
-        w12,
-        w16,
-        7*w19/81,
-        w20,
-        w23,
+        w4,
         w8,
+        w12,
+        w15,
+        (4/81)*mu*w14,
+        w18,
+        w5,
+        w9,
         w13,
         w17,
-        w20,
-        4*w19/81,
-        w24,
-        w10,
-        w14,
         w18,
-        w23,
-        w24,
-        w19/81,
+        (1/81)*mu*w14,
         m_debris,
         m_debris,
         J_debris,
@@ -110,155 +104,130 @@ def forces():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, phi_2_dot, phi_3_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = (theta_tug_dot)**2
-    w1 = a_root*w0
-    w2 = w1*ca.cos(theta_tug)
-    w3 = (phi_1_dot)**2
-    w4 = w3*ca.cos(phi_1)
-    w5 = l_probe/6
-    w6 = l_probe/3
-    w7 = mu*w6
-    w8 = (phi_2_dot)**2
-    w9 = w8*ca.cos(phi_2)
-    w10 = w2 + w4*w6
-    w11 = (phi_3_dot)**2
-    w12 = w11*w5
-    w13 = -d_throat
-    w14 = d_exit + w13
-    w15 = R_exit - R_throat
-    w16 = (1/ca.sqrt((w14)**2 + (w15)**2))
-    w17 = ca.sin(theta_debris)
-    w18 = ca.cos(theta_debris)
-    w19 = (1/(w14)**1)
-    w20 = w15*w19
-    w21 = w18*w20
-    w22 = w17 + w21
-    w23 = -theta_tug
-    w24 = theta_debris + w23
-    w25 = a_root*ca.cos(w24)
-    w26 = -theta_debris
-    w27 = phi_1 + w26
-    w28 = w6*ca.cos(w27)
-    w29 = phi_2 + w26
-    w30 = w6*ca.cos(w29)
-    w31 = phi_3 + w26
-    w32 = w6*ca.cos(w31)
-    w33 = -w17*y_debris + w17*y_tug - w18*x_debris + w18*x_tug + w25 + w28 + w30 + w32
-    w34 = ca.if_else(ca.logic_and((d_exit >= w33), (d_throat <= w33)), 1, 0)
-    w35 = ca.sin(w24)
-    w36 = a_root*w35
-    w37 = w17*x_tug
-    w38 = w18*y_debris
-    w39 = w17*x_debris
-    w40 = w18*y_tug
-    w41 = w6*ca.sin(w27)
-    w42 = w6*ca.sin(w29)
-    w43 = w6*ca.sin(w31)
-    w44 = R_throat + w20*(w13 + w33)
-    w45 = r_tip - w14*w16*(w36 + w37 + w38 - w39 - w40 - w41 - w42 - w43 + w44)
-    w46 = w14*w16
-    w47 = w17*w20
-    w48 = -w18 + w47
-    w49 = -w48
-    w50 = w46*y_debris_dot
-    w51 = w46*y_tug_dot
-    w52 = -w22
-    w53 = w46*x_debris_dot
-    w54 = w20*w36
-    w55 = -w25 + w54
-    w56 = theta_tug_dot*w46
-    w57 = w20*w41
-    w58 = -w28 - w57
-    w59 = phi_1_dot*w46
-    w60 = w20*w42
-    w61 = -w30 - w60
-    w62 = phi_2_dot*w46
-    w63 = w20*w43
-    w64 = -w32 - w63
-    w65 = phi_3_dot*w46
-    w66 = -w36 - w37 - w38 + w39 + w40 + w41 + w42 + w43
-    w67 = w20*w66 + w33
-    w68 = theta_debris_dot*w46
-    w69 = ca.if_else((w45 > 0), w34*ca.fmax(0, c_N*w45 - k_N*(w22*w46*x_tug_dot + w48*w51 + w49*w50 + w52*w53 + w55*w56 + w58*w59 + w61*w62 + w64*w65 + w67*w68)), 0)
-    w70 = -w17 + w21
-    w71 = r_tip - w14*w16*(w44 + w66)
-    w72 = w18 + w47
-    w73 = -w70
-    w74 = -w72
-    w75 = w25 + w54
-    w76 = w28 - w57
-    w77 = w30 - w60
-    w78 = w32 - w63
-    w79 = w15*w19*w66 - w33
-    w80 = ca.if_else((w71 > 0), w34*ca.fmax(0, c_N*w71 - k_N*(w46*w70*x_tug_dot + w50*w74 + w51*w72 + w53*w73 + w56*w75 + w59*w76 + w62*w77 + w65*w78 + w68*w79)), 0)
-    w81 = w15*w16
-    w82 = w17*w81
-    w83 = w18*w46
-    w84 = w82 - w83
-    w85 = (1/(v_slip)**1)
-    w86 = -w33
-    w87 = w81*(phi_1_dot*w28 + phi_2_dot*w30 + phi_3_dot*w32 + theta_debris_dot*w86 + theta_tug_dot*w25 + w17*x_debris_dot - w17*x_tug_dot - w18*y_debris_dot + w18*y_tug_dot)
-    w88 = a_root*theta_tug_dot*w35 - phi_1_dot*w41 - phi_2_dot*w42 - phi_3_dot*w43 + theta_debris_dot*w66 - w17*y_debris_dot + w17*y_tug_dot - w18*x_debris_dot + w18*x_tug_dot
-    w89 = mu_f*w69*ca.tanh(w85*(w46*w88 + w87))
-    w90 = w82 + w83
-    w91 = mu_f*w80*ca.tanh(w85*(w14*w16*w88 - w87))
-    w92 = w1*ca.sin(theta_tug)
-    w93 = w3*ca.sin(phi_1)
-    w94 = w8*ca.sin(phi_2)
-    w95 = w6*w93 + w92
-    w96 = w18*w81
-    w97 = w17*w46
-    w98 = w96 + w97
-    w99 = w96 - w97
-    w100 = 2*phi_1_dot
-    w101 = -2*theta_tug_dot + w100
-    w102 = 3/(2*l_probe)
-    w103 = D_bend*w102
-    w104 = 2*phi_1
-    w105 = -2*theta_tug + w104
-    w106 = EJ*w102
-    w107 = (l_probe)**2
-    w108 = ca.sin(phi_1 + w23)
-    w109 = a_root*w6
-    w110 = w108*w109*w3
-    w111 = ca.sin(phi_2 + w23)
-    w112 = w111*w8
-    w113 = ca.sin(phi_3 + w23)
-    w114 = w25*w81
-    w115 = 2*phi_2_dot
-    w116 = w100 - w115
-    w117 = 2*phi_2
-    w118 = w104 - w117
-    w119 = w107/18
-    w120 = w1*w6
-    w121 = w108*w120
-    w122 = ca.sin(phi_1 - phi_2)
-    w123 = w122*w8
-    w124 = w107/9
-    w125 = -phi_3
-    w126 = ca.sin(phi_1 + w125)
-    w127 = w11*w119
-    w128 = w28*w81
-    w129 = w41*w46
-    w130 = -2*phi_3_dot + w115
-    w131 = -2*phi_3 + w117
-    w132 = w122*w3
-    w133 = ca.sin(phi_2 + w125)
-    w134 = w30*w81
-    w135 = w42*w46
-    w136 = w32*w81
-    w137 = w43*w46
-    w138 = w81*w86
+    w0 = R_exit - R_throat
+    w1 = -d_throat
+    w2 = d_exit + w1
+    w3 = 1/ca.sqrt(w0**2 + w2**2)
+    w4 = ca.cos(theta_debris)
+    w5 = w3*w0*w4
+    w6 = ca.sin(theta_debris)
+    w7 = w3*w2*w6
+    w8 = w5 + w7
+    w9 = -theta_tug
+    w10 = theta_debris + w9
+    w11 = ca.sin(w10)
+    w12 = x_tug - x_debris
+    w13 = y_tug - y_debris
+    w14 = -theta_debris
+    w15 = phi_1 + w14
+    w16 = ca.sin(w15)
+    w17 = phi_2 + w14
+    w18 = ca.sin(w17)
+    w19 = phi_3 + w14
+    w20 = ca.sin(w19)
+    w21 = ca.cos(w10)
+    w22 = a_root*w21
+    w23 = w12*w4
+    w24 = -(y_debris - y_tug)*w6
+    w25 = ca.cos(w15)
+    w26 = (1/3)*l_probe*w25
+    w27 = ca.cos(w17)
+    w28 = (1/3)*l_probe*w27
+    w29 = ca.cos(w19)
+    w30 = (1/3)*l_probe*w29
+    w31 = w0*(w1 + w22 + w23 + w24 + w26 + w28 + w30)/w2
+    w32 = R_throat + a_root*w11 + w12*w6 - w13*w4 - (1/3)*l_probe*w16 - (1/3)*l_probe*w18 - (1/3)*l_probe*w20 + w31
+    w33 = -r_tip
+    w34 = -(1/3)*l_probe*w3*w0*w16
+    w35 = w34 - (1/3)*l_probe*w3*w2*w25
+    w36 = -(1/3)*l_probe*w3*w0*w18
+    w37 = w36 - (1/3)*l_probe*w3*w2*w27
+    w38 = -(1/3)*l_probe*w3*w0*w20
+    w39 = w38 - (1/3)*l_probe*w3*w2*w29
+    w40 = w13*w4
+    w41 = -a_root*w11
+    w42 = -w12*w6
+    w43 = (1/3)*l_probe*w16
+    w44 = (1/3)*l_probe*w18
+    w45 = (1/3)*l_probe*w20
+    w46 = w40 + w41 + w42 + w43 + w44 + w45
+    w47 = w3*w0*w46
+    w48 = (x_debris - x_tug)*w4 - a_root*w21 - w13*w6 - (1/3)*l_probe*w25 - (1/3)*l_probe*w27 - (1/3)*l_probe*w29
+    w49 = w47 - w3*w2*w48
+    w50 = a_root*w3*w0*w11
+    w51 = w50 - a_root*w3*w2*w21
+    w52 = -w3*w0*w4
+    w53 = -w3*w2*w6
+    w54 = w52 + w53
+    w55 = w3*w2*w4
+    w56 = -w3*w0*w6
+    w57 = w55 + w56
+    w58 = w3*w0*w6
+    w59 = -w3*w2*w4
+    w60 = w58 + w59
+    w61 = w22 + w23 + w24 + w26 + w28 + w30
+    w62 = ca.if_else(ca.logic_and((d_exit >= w61), (d_throat <= w61)), 1, 0)
+    w63 = ca.if_else((r_tip - w3*w2*w32 > 0), ca.fmax(0, -c_N*(w33 + w3*w2*w32) - k_N*(phi_1_dot*w35 + phi_2_dot*w37 + phi_3_dot*w39 + theta_debris_dot*w49 + theta_tug_dot*w51 + x_debris_dot*w54 + x_tug_dot*w8 + y_debris_dot*w57 + y_tug_dot*w60))*w62, 0)
+    w64 = w5 + w53
+    w65 = R_throat + w40 + w41 + w42 + w43 + w44 + w45 + w31
+    w66 = w34 + (1/3)*l_probe*w3*w2*w25
+    w67 = w36 + (1/3)*l_probe*w3*w2*w27
+    w68 = w38 + (1/3)*l_probe*w3*w2*w29
+    w69 = w47 + w3*w2*w48
+    w70 = w50 + a_root*w3*w2*w21
+    w71 = w7 + w52
+    w72 = w56 + w59
+    w73 = w58 + w55
+    w74 = ca.if_else((r_tip - w3*w2*w65 > 0), ca.fmax(0, -c_N*(w33 + w3*w2*w65) - k_N*(phi_1_dot*w66 + phi_2_dot*w67 + phi_3_dot*w68 + theta_debris_dot*w69 + theta_tug_dot*w70 + x_debris_dot*w71 + x_tug_dot*w64 + y_debris_dot*w72 + y_tug_dot*w73))*w62, 0)
+    w75 = 1/v_slip
+    w76 = -(1/3)*l_probe*w3*w2*w16
+    w77 = -(1/3)*l_probe*w3*w0*w25 + w76
+    w78 = -(1/3)*l_probe*w3*w2*w18
+    w79 = -(1/3)*l_probe*w3*w0*w27 + w78
+    w80 = -(1/3)*l_probe*w3*w2*w20
+    w81 = -(1/3)*l_probe*w3*w0*w29 + w80
+    w82 = w3*w2*w46
+    w83 = w82 - w3*w0*w48
+    w84 = a_root*w3*w2*w11
+    w85 = w84 - a_root*w3*w0*w21
+    w86 = ca.tanh(w75*(phi_1_dot*w77 + phi_2_dot*w79 + phi_3_dot*w81 + theta_debris_dot*w83 + theta_tug_dot*w85 + x_debris_dot*w72 + x_tug_dot*w73 + y_debris_dot*w64 + y_tug_dot*w71))
+    w87 = w76 + (1/3)*l_probe*w3*w0*w25
+    w88 = w78 + (1/3)*l_probe*w3*w0*w27
+    w89 = w80 + (1/3)*l_probe*w3*w0*w29
+    w90 = w3*w0*w48 + w82
+    w91 = a_root*w3*w0*w21 + w84
+    w92 = ca.tanh(w75*(phi_1_dot*w87 + phi_2_dot*w88 + phi_3_dot*w89 + theta_debris_dot*w90 + theta_tug_dot*w91 + x_debris_dot*w60 + x_tug_dot*w57 + y_debris_dot*w54 + y_tug_dot*w8))
+    w93 = l_probe**2
+    w94 = phi_2_dot**2
+    w95 = phi_3_dot**2
+    w96 = phi_1_dot**2
+    w97 = theta_tug_dot**2
+    w98 = 1/l_probe
+    w99 = phi_1_dot - theta_tug_dot
+    w100 = phi_1 + w9
+    w101 = ca.sin(phi_2 + w9)
+    w102 = ca.sin(phi_3 + w9)
+    w103 = ca.sin(w100)
+    w104 = phi_2_dot - phi_1_dot
+    w105 = phi_2 - phi_1
+    w106 = l_probe**3
+    w107 = -phi_2
+    w108 = ca.sin(phi_1 + w107)
+    w109 = -phi_3
+    w110 = ca.sin(phi_1 + w109)
+    w111 = phi_3_dot - phi_2_dot
+    w112 = phi_3 + w107
+    w113 = ca.sin(phi_2 + w109)
     out_F = ca.SX(ca.Sparsity.triplet(9, 1, [0, 1, 2, 3, 4, 5, 6, 7, 8], [0, 0, 0, 0, 0, 0, 0, 0, 0]), ca.vertcat(
-        w14*w16*w22*w69 + w14*w16*w70*w80 - w7*(-w10 - w5*w9) - w7*(-w2 - w4*w5) - w7*(-w10 - w12*ca.cos(phi_3) - w6*w9) + w84*w89 - w90*w91,
-        w14*w16*w48*w69 + w14*w16*w72*w80 - w7*(-w5*w93 - w92) - w7*(-w5*w94 - w95) - w7*(-w12*ca.sin(phi_3) - w6*w94 - w95) - w89*w98 + w91*w99,
-        a_root*mu*w107*w108*w3/18 + w101*w103 + w105*w106 + w14*w16*w55*w69 + w14*w16*w75*w80 - w7*(-a_root*w112*w5 - w110) - w7*(-a_root*w113*w12 - w109*w112 - w110) - w89*(w114 + w36*w46) - w91*(a_root*w14*w16*w35 - w114),
-        -mu*w1*w108*w119 - w101*w103 - w103*w116 - w105*w106 - w106*w118 + w14*w16*w58*w69 + w14*w16*w76*w80 - w7*(w119*w123 + w121) - w7*(w121 + w123*w124 + w126*w127) - w89*(w128 - w129) - w91*(-w128 - w129),
-        w103*w116 - w103*w130 + w106*w118 - w106*w131 + w14*w16*w61*w69 + w14*w16*w77*w80 - w7*(w1*w111*w5 - w119*w132) - w7*(w111*w120 - w124*w132 + w127*w133) - w89*(w134 - w135) - w91*(-w134 - w135),
-        w103*w130 + w106*w131 + w14*w16*w64*w69 + w14*w16*w78*w80 - w7*(a_root*l_probe*w0*w113/6 - w119*w126*w3 - w119*w133*w8) - w89*(w136 - w137) - w91*(-w136 - w137),
-        w14*w16*w52*w69 + w14*w16*w73*w80 - w84*w89 + w90*w91,
-        w14*w16*w49*w69 + w14*w16*w74*w80 + w89*w98 - w91*w99,
-        w14*w16*w67*w69 + w14*w16*w79*w80 - w89*(w138 + w46*w66) - w91*(-w138 + w14*w16*w66),
+        w8*w63 + w64*w74 - mu_f*w73*w74*w86 - mu_f*w57*w63*w92 + (1/6)*mu*w93*w94*ca.cos(phi_2) + (1/18)*mu*w93*w95*ca.cos(phi_3) + (5/18)*mu*w93*w96*ca.cos(phi_1) + a_root*l_probe*mu*w97*ca.cos(theta_tug),
+        w73*w74 + w60*w63 - mu_f*w8*w63*w92 - mu_f*w71*w74*w86 + (1/6)*mu*w93*w94*ca.sin(phi_2) + (1/18)*mu*w93*w95*ca.sin(phi_3) + (5/18)*mu*w93*w96*ca.sin(phi_1) + a_root*l_probe*mu*w97*ca.sin(theta_tug),
+        w70*w74 + w51*w63 + 3*D_bend*w98*w99 + 3*EJ*w98*w100 - mu_f*w91*w63*w92 - mu_f*w85*w74*w86 + (1/6)*a_root*mu*w93*w94*w101 + (1/18)*a_root*mu*w93*w95*w102 + (5/18)*a_root*mu*w93*w96*w103,
+        w35*w63 + w66*w74 - 3*D_bend*w98*w99 - 3*EJ*w98*w100 + 3*D_bend*w98*w104 + 3*EJ*w98*w105 - mu_f*w77*w74*w86 - mu_f*w87*w63*w92 - (1/18)*mu*w106*w94*w108 - (1/54)*mu*w106*w95*w110 - (5/18)*a_root*mu*w93*w97*w103,
+        w37*w63 + w67*w74 - 3*D_bend*w98*w104 - 3*EJ*w98*w105 + 3*D_bend*w98*w111 + 3*EJ*w98*w112 - mu_f*w79*w74*w86 - mu_f*w88*w63*w92 - (1/54)*mu*w106*w95*w113 + (1/18)*mu*w106*w96*w108 - (1/6)*a_root*mu*w93*w97*w101,
+        w39*w63 + w68*w74 - 3*D_bend*w98*w111 - 3*EJ*w98*w112 - mu_f*w81*w74*w86 - mu_f*w89*w63*w92 + (1/54)*mu*w106*w96*w110 + (1/54)*mu*w106*w94*w113 - (1/18)*a_root*mu*w93*w97*w102,
+        w71*w74 + w54*w63 - mu_f*w60*w63*w92 - mu_f*w72*w74*w86,
+        w57*w63 + w72*w74 - mu_f*w64*w74*w86 - mu_f*w54*w63*w92,
+        w69*w74 + w49*w63 - mu_f*w90*w63*w92 - mu_f*w83*w74*w86,
     ))
     return ca.Function("forces", [q, qd, p], [out_F], ["q", "qd", "p"], ["F"])
 
@@ -273,73 +242,51 @@ def energy():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, phi_2_dot, phi_3_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = (theta_tug_dot)**2
-    w1 = (phi_1_dot)**2
-    w2 = (l_probe)**3*mu/648
-    w3 = (phi_2_dot)**2
-    w4 = (phi_3_dot)**2
-    w5 = (x_tug_dot)**2 + (y_tug_dot)**2
-    w6 = (l_probe)**2
-    w7 = w1*w6
-    w8 = l_probe/3
-    w9 = phi_1_dot*w8
-    w10 = x_tug_dot*ca.sin(phi_1)
-    w11 = y_tug_dot*ca.cos(phi_1)
-    w12 = -theta_tug
-    w13 = phi_1 + w12
-    w14 = a_root*theta_tug_dot
-    w15 = w14*ca.cos(w13)
-    w16 = 2*w14
-    w17 = (a_root)**2*w0 - w16*x_tug_dot*ca.sin(theta_tug) + w16*y_tug_dot*ca.cos(theta_tug) + w5
-    w18 = l_probe*mu/6
-    w19 = w3*w6
-    w20 = phi_2_dot*w8
-    w21 = x_tug_dot*ca.sin(phi_2)
-    w22 = y_tug_dot*ca.cos(phi_2)
-    w23 = phi_1_dot*w6/9
-    w24 = phi_1 - phi_2
-    w25 = phi_2_dot*ca.cos(w24)
-    w26 = w14*ca.cos(phi_2 + w12)
-    w27 = 2*l_probe/3
-    w28 = phi_1_dot*w27
-    w29 = -w10*w28 + w11*w28 + w15*w28 + w17 + w7/9
-    w30 = phi_2_dot*w27
-    w31 = phi_3_dot*w8
-    w32 = -phi_3
-    w33 = phi_2 + w32
-    w34 = 3*EJ/(2*l_probe)
-    w35 = -d_throat
-    w36 = d_exit + w35
-    w37 = R_exit - R_throat
-    w38 = (1/ca.sqrt((w36)**2 + (w37)**2))
-    w39 = theta_debris + w12
-    w40 = a_root*ca.sin(w39)
-    w41 = ca.sin(theta_debris)
-    w42 = w41*x_tug
-    w43 = ca.cos(theta_debris)
-    w44 = w43*y_debris
-    w45 = w41*x_debris
-    w46 = w43*y_tug
-    w47 = -theta_debris
-    w48 = phi_1 + w47
-    w49 = w8*ca.sin(w48)
-    w50 = phi_2 + w47
-    w51 = w8*ca.sin(w50)
-    w52 = phi_3 + w47
-    w53 = w8*ca.sin(w52)
-    w54 = a_root*ca.cos(w39) - w41*y_debris + w41*y_tug - w43*x_debris + w43*x_tug + w8*ca.cos(w48) + w8*ca.cos(w50) + w8*ca.cos(w52)
-    w55 = R_throat + w37*(w35 + w54)/w36
-    w56 = r_tip - w36*w38*(w40 + w42 + w44 - w45 - w46 - w49 - w51 - w53 + w55)
-    w57 = c_N*ca.if_else(ca.logic_and((d_exit >= w54), (d_throat <= w54)), 1, 0)/2
-    w58 = r_tip - w36*w38*(-w40 - w42 - w44 + w45 + w46 + w49 + w51 + w53 + w55)
+    w0 = m_tug + l_probe*mu
+    w1 = l_probe**3
+    w2 = l_probe**2
+    w3 = -phi_2
+    w4 = -phi_3
+    w5 = -theta_tug
+    w6 = phi_1 + w5
+    w7 = 1/l_probe
+    w8 = R_exit - R_throat
+    w9 = -d_throat
+    w10 = d_exit + w9
+    w11 = 1/ca.sqrt(w8**2 + w10**2)
+    w12 = theta_debris + w5
+    w13 = ca.sin(w12)
+    w14 = x_tug - x_debris
+    w15 = ca.sin(theta_debris)
+    w16 = y_tug - y_debris
+    w17 = ca.cos(theta_debris)
+    w18 = -theta_debris
+    w19 = phi_1 + w18
+    w20 = ca.sin(w19)
+    w21 = phi_2 + w18
+    w22 = ca.sin(w21)
+    w23 = phi_3 + w18
+    w24 = ca.sin(w23)
+    w25 = a_root*ca.cos(w12)
+    w26 = w14*w17
+    w27 = -(y_debris - y_tug)*w15
+    w28 = (1/3)*l_probe*ca.cos(w19)
+    w29 = (1/3)*l_probe*ca.cos(w21)
+    w30 = (1/3)*l_probe*ca.cos(w23)
+    w31 = w8*(w9 + w25 + w26 + w27 + w28 + w29 + w30)/w10
+    w32 = R_throat + a_root*w13 + w14*w15 - w16*w17 - (1/3)*l_probe*w20 - (1/3)*l_probe*w22 - (1/3)*l_probe*w24 + w31
+    w33 = -r_tip
+    w34 = w25 + w26 + w27 + w28 + w29 + w30
+    w35 = ca.if_else(ca.logic_and((d_exit >= w34), (d_throat <= w34)), 1, 0)
+    w36 = R_throat + w16*w17 - a_root*w13 - w14*w15 + (1/3)*l_probe*w20 + (1/3)*l_probe*w22 + (1/3)*l_probe*w24 + w31
     out_kinetic = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        J_debris*(theta_debris_dot)**2/2 + J_tug*w0/2 + m_debris*((x_debris_dot)**2 + (y_debris_dot)**2)/2 + m_tug*w5/2 + w1*w2 + w18*(-w10*w9 + w11*w9 + w15*w9 + w17 + w7/36) + w18*(w19/36 - w20*w21 + w20*w22 + w20*w26 + w23*w25 + w29) + w18*(2*phi_1_dot*w25*w6/9 + phi_2_dot*phi_3_dot*w6*ca.cos(w33)/9 + phi_3_dot*w23*ca.cos(phi_1 + w32) + w14*w31*ca.cos(phi_3 + w12) + w19/9 - w21*w30 + w22*w30 + w26*w30 + w29 - w31*x_tug_dot*ca.sin(phi_3) + w31*y_tug_dot*ca.cos(phi_3) + w4*w6/36) + w2*w3 + w2*w4,
+        (1/2)*J_debris*(theta_debris_dot**2) + (1/2)*m_debris*(x_debris_dot**2) + (1/2)*m_debris*(y_debris_dot**2) + (1/2)*(theta_tug_dot**2)*(J_tug + l_probe*mu*(a_root**2)) + (1/2)*(x_tug_dot**2)*w0 + (1/2)*(y_tug_dot**2)*w0 + (1/162)*mu*w1*(phi_3_dot**2) + (2/81)*mu*w1*(phi_2_dot**2) + (7/162)*mu*w1*(phi_1_dot**2) - (5/18)*mu*phi_1_dot*x_tug_dot*w2*ca.sin(phi_1) - (1/6)*mu*phi_2_dot*x_tug_dot*w2*ca.sin(phi_2) - (1/18)*mu*phi_3_dot*x_tug_dot*w2*ca.sin(phi_3) + (1/6)*mu*phi_2_dot*y_tug_dot*w2*ca.cos(phi_2) + (1/18)*mu*phi_1_dot*phi_2_dot*w1*ca.cos(phi_1 + w3) + (1/18)*mu*phi_3_dot*y_tug_dot*w2*ca.cos(phi_3) + (1/54)*mu*phi_1_dot*phi_3_dot*w1*ca.cos(phi_1 + w4) + (1/54)*mu*phi_2_dot*phi_3_dot*w1*ca.cos(phi_2 + w4) + (5/18)*mu*phi_1_dot*y_tug_dot*w2*ca.cos(phi_1) + a_root*l_probe*mu*theta_tug_dot*y_tug_dot*ca.cos(theta_tug) - a_root*l_probe*mu*theta_tug_dot*x_tug_dot*ca.sin(theta_tug) + (1/6)*a_root*mu*phi_2_dot*theta_tug_dot*w2*ca.cos(phi_2 + w5) + (1/18)*a_root*mu*phi_3_dot*theta_tug_dot*w2*ca.cos(phi_3 + w5) + (5/18)*a_root*mu*phi_1_dot*theta_tug_dot*w2*ca.cos(w6),
     ))
     out_elastic = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        (w13)**2*w34 + (w24)**2*w34 + (w33)**2*w34,
+        (3/2)*EJ*w7*(w6**2) + (3/2)*EJ*w7*((phi_2 - phi_1)**2) + (3/2)*EJ*w7*((phi_3 + w3)**2),
     ))
     out_contact = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        ca.if_else((w56 > 0), (w56)**2*w57, 0) + ca.if_else((w58 > 0), w57*(w58)**2, 0),
+        ca.if_else((r_tip - w11*w10*w32 > 0), (1/2)*c_N*((w33 + w11*w10*w32)**2)*w35, 0) + ca.if_else((r_tip - w11*w10*w36 > 0), (1/2)*c_N*((w33 + w11*w10*w36)**2)*w35, 0),
     ))
     return ca.Function("energy", [q, qd, p], [out_kinetic, out_elastic, out_contact], ["q", "qd", "p"], ["kinetic", "elastic", "contact"])
 
@@ -355,64 +302,25 @@ def momentum():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, phi_2_dot, phi_3_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = l_probe*mu
-    w1 = a_root*ca.sin(theta_tug)
-    w2 = theta_tug_dot*w1
-    w3 = ca.sin(phi_1)
-    w4 = (l_probe)**2
-    w5 = phi_1_dot*w4
-    w6 = 5*mu*w5/18
-    w7 = ca.sin(phi_2)
-    w8 = phi_2_dot*w4
-    w9 = mu*w8/6
-    w10 = ca.sin(phi_3)
-    w11 = phi_3_dot*w4
-    w12 = mu*w11/18
-    w13 = a_root*ca.cos(theta_tug)
-    w14 = theta_tug_dot*w13
-    w15 = ca.cos(phi_1)
-    w16 = ca.cos(phi_2)
-    w17 = ca.cos(phi_3)
-    w18 = (l_probe)**3*mu/324
-    w19 = x_tug*y_tug_dot - x_tug_dot*y_tug
-    w20 = l_probe/6
-    w21 = w3*x_tug_dot
-    w22 = w15*y_tug_dot
-    w23 = phi_1_dot*w20
-    w24 = -theta_tug
-    w25 = a_root*ca.cos(phi_1 + w24)
-    w26 = theta_tug_dot*w25
-    w27 = w15*x_tug
-    w28 = w3*y_tug
-    w29 = (a_root)**2*theta_tug_dot - w1*x_tug_dot + w13*y_tug_dot + w14*x_tug + w19 + w2*y_tug
-    w30 = w0/3
-    w31 = w7*x_tug_dot
-    w32 = w16*y_tug_dot
-    w33 = ca.cos(phi_1 - phi_2)
-    w34 = w33/18
-    w35 = phi_2_dot*w20
-    w36 = a_root*ca.cos(phi_2 + w24)
-    w37 = theta_tug_dot*w36
-    w38 = w16*x_tug
-    w39 = w7*y_tug
-    w40 = w5/9
-    w41 = l_probe/3
-    w42 = phi_1_dot*w41
-    w43 = -w21*w41 + w22*w41 + w25*w42 + w26*w41 + w27*w42 + w28*w42 + w29 + w40
-    w44 = w8/9
-    w45 = w10*w20
-    w46 = w17*w20
-    w47 = -phi_3
-    w48 = ca.cos(phi_1 + w47)/18
-    w49 = ca.cos(phi_2 + w47)/18
-    w50 = phi_2_dot*w41
-    w51 = a_root*w20*ca.cos(phi_3 + w24)
+    w0 = l_probe**2
+    w1 = ca.sin(phi_1)
+    w2 = ca.sin(phi_2)
+    w3 = ca.sin(phi_3)
+    w4 = ca.sin(theta_tug)
+    w5 = ca.cos(phi_2)
+    w6 = ca.cos(phi_3)
+    w7 = ca.cos(phi_1)
+    w8 = ca.cos(theta_tug)
+    w9 = l_probe**3
+    w10 = (1/54)*mu*phi_3_dot*w9
+    w11 = -phi_3
+    w12 = -theta_tug
     out_linear = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        l_probe*mu*x_tug_dot + m_debris*x_debris_dot + m_tug*x_tug_dot - w0*w2 - w10*w12 - w3*w6 - w7*w9,
-        m_debris*y_debris_dot + m_tug*y_tug_dot + w0*w14 + w0*y_tug_dot + w12*w17 + w15*w6 + w16*w9,
+        m_debris*x_debris_dot + m_tug*x_tug_dot + l_probe*mu*x_tug_dot - (5/18)*mu*phi_1_dot*w0*w1 - (1/6)*mu*phi_2_dot*w0*w2 - (1/18)*mu*phi_3_dot*w0*w3 - a_root*l_probe*mu*theta_tug_dot*w4,
+        m_debris*y_debris_dot + m_tug*y_tug_dot + l_probe*mu*y_tug_dot + (1/6)*mu*phi_2_dot*w0*w5 + (1/18)*mu*phi_3_dot*w0*w6 + (5/18)*mu*phi_1_dot*w0*w7 + a_root*l_probe*mu*theta_tug_dot*w8,
     ))
     out_angular = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        J_debris*theta_debris_dot + J_tug*theta_tug_dot + m_debris*(x_debris*y_debris_dot - x_debris_dot*y_debris) + m_tug*w19 + phi_1_dot*w18 + phi_2_dot*w18 + phi_3_dot*w18 + w30*(-w20*w21 + w20*w22 + w20*w26 + w23*w25 + w23*w27 + w23*w28 + w29 + w5/36) + w30*(-w20*w31 + w20*w32 + w20*w37 + w34*w5 + w34*w8 + w35*w36 + w35*w38 + w35*w39 + w43 + w8/36) + w30*(phi_3_dot*w45*y_tug + phi_3_dot*w46*x_tug + phi_3_dot*w51 + theta_tug_dot*w51 + w11*w48 + w11*w49 + w11/36 - w31*w41 + w32*w41 + w33*w40 + w33*w44 + w36*w50 + w37*w41 + w38*w50 + w39*w50 + w43 + w44 - w45*x_tug_dot + w46*y_tug_dot + w48*w5 + w49*w8),
+        J_debris*theta_debris_dot + J_tug*theta_tug_dot + ((1/6)*mu*y_tug_dot*w0 + (1/6)*mu*phi_2_dot*x_tug*w0)*w5 + ((1/18)*mu*phi_1_dot*w9 + (1/18)*mu*phi_2_dot*w9)*ca.cos(phi_1 - phi_2) + ((1/18)*mu*y_tug_dot*w0 + (1/18)*mu*phi_3_dot*x_tug*w0)*w6 + ((1/54)*mu*phi_1_dot*w9 + w10)*ca.cos(phi_1 + w11) + ((1/54)*mu*phi_2_dot*w9 + w10)*ca.cos(phi_2 + w11) + ((5/18)*mu*y_tug_dot*w0 + (5/18)*mu*phi_1_dot*x_tug*w0)*w7 + (a_root*l_probe*mu*y_tug_dot + a_root*l_probe*mu*theta_tug_dot*x_tug)*w8 + ((1/6)*a_root*mu*phi_2_dot*w0 + (1/6)*a_root*mu*theta_tug_dot*w0)*ca.cos(phi_2 + w12) + ((1/18)*a_root*mu*phi_3_dot*w0 + (1/18)*a_root*mu*theta_tug_dot*w0)*ca.cos(phi_3 + w12) + ((5/18)*a_root*mu*phi_1_dot*w0 + (5/18)*a_root*mu*theta_tug_dot*w0)*ca.cos(phi_1 + w12) - ((1/6)*mu*x_tug_dot*w0 - (1/6)*mu*phi_2_dot*y_tug*w0)*w2 - ((1/18)*mu*x_tug_dot*w0 - (1/18)*mu*phi_3_dot*y_tug*w0)*w3 - ((5/18)*mu*x_tug_dot*w0 - (5/18)*mu*phi_1_dot*y_tug*w0)*w1 - (a_root*l_probe*mu*x_tug_dot - a_root*l_probe*mu*theta_tug_dot*y_tug)*w4 + m_debris*x_debris*y_debris_dot + m_tug*x_tug*y_tug_dot - m_debris*x_debris_dot*y_debris - m_tug*x_tug_dot*y_tug + (1/81)*mu*phi_3_dot*w9 + (4/81)*mu*phi_2_dot*w9 + (7/81)*mu*phi_1_dot*w9 + l_probe*mu*theta_tug_dot*(a_root**2) + l_probe*mu*x_tug*y_tug_dot - l_probe*mu*x_tug_dot*y_tug,
     ))
     return ca.Function("momentum", [q, qd, p], [out_linear, out_angular], ["q", "qd", "p"], ["linear", "angular"])
 
@@ -426,51 +334,31 @@ def mass_properties():
     x_tug, y_tug, theta_tug, phi_1, phi_2, phi_3, x_debris, y_debris, theta_debris = ca.vertsplit(q)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = l_probe*mu
-    w1 = m_debris + m_tug + w0
-    w2 = (1/(w1)**1)
-    w3 = ca.cos(theta_tug)
-    w4 = a_root*w0
+    w0 = m_debris + m_tug + l_probe*mu
+    w1 = 1/w0
+    w2 = l_probe**2
+    w3 = ca.cos(phi_2)
+    w4 = ca.cos(phi_3)
     w5 = ca.cos(phi_1)
-    w6 = (l_probe)**2
-    w7 = mu*w6
-    w8 = 5*w7/18
-    w9 = ca.cos(phi_2)
-    w10 = w7/6
-    w11 = ca.cos(phi_3)
-    w12 = w7/18
-    w13 = ca.sin(theta_tug)
-    w14 = ca.sin(phi_1)
-    w15 = ca.sin(phi_2)
-    w16 = ca.sin(phi_3)
-    w17 = (x_tug)**2 + (y_tug)**2
-    w18 = -theta_tug
-    w19 = ca.cos(phi_1 + w18)
-    w20 = l_probe/3
-    w21 = a_root*w20
-    w22 = w20*x_tug
-    w23 = w20*y_tug
-    w24 = 2*a_root
-    w25 = (a_root)**2 + w13*w24*y_tug + w17 + w24*w3*x_tug
-    w26 = w0/3
-    w27 = ca.cos(phi_1 - phi_2)
-    w28 = w6/9
-    w29 = ca.cos(phi_2 + w18)
-    w30 = 2*l_probe/3
-    w31 = a_root*w30
-    w32 = w30*x_tug
-    w33 = w30*y_tug
-    w34 = w14*w33 + w19*w31 + w25 + w32*w5
-    w35 = -phi_3
+    w6 = ca.cos(theta_tug)
+    w7 = ca.sin(phi_2)
+    w8 = ca.sin(phi_3)
+    w9 = ca.sin(phi_1)
+    w10 = ca.sin(theta_tug)
+    w11 = x_tug**2
+    w12 = y_tug**2
+    w13 = l_probe**3
+    w14 = -phi_3
+    w15 = -theta_tug
     out_mass = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        w1,
+        w0,
     ))
     out_centre = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        w2*(m_debris*x_debris + m_tug*x_tug + w0*x_tug + w10*w9 + w11*w12 + w3*w4 + w5*w8),
-        w2*(m_debris*y_debris + m_tug*y_tug + w0*y_tug + w10*w15 + w12*w16 + w13*w4 + w14*w8),
+        w1*(m_debris*x_debris + m_tug*x_tug + l_probe*mu*x_tug + (1/6)*mu*w2*w3 + (1/18)*mu*w2*w4 + (5/18)*mu*w2*w5 + a_root*l_probe*mu*w6),
+        w1*(m_debris*y_debris + m_tug*y_tug + l_probe*mu*y_tug + (1/6)*mu*w2*w7 + (1/18)*mu*w2*w8 + (5/18)*mu*w2*w9 + a_root*l_probe*mu*w10),
     ))
     out_polar_inertia = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        J_debris + J_tug + (l_probe)**3*mu/108 + m_debris*((x_debris)**2 + (y_debris)**2) + m_tug*w17 + w26*(w14*w23 + w19*w21 + w22*w5 + w25 + w6/36) + w26*(w15*w23 + w21*w29 + w22*w9 + w27*w28 + w34 + 5*w6/36) + w26*(w11*w22 + w15*w33 + w16*w23 + w21*ca.cos(phi_3 + w18) + 2*w27*w6/9 + w28*ca.cos(phi_1 + w35) + w28*ca.cos(phi_2 + w35) + w29*w31 + w32*w9 + w34 + w6/4),
+        J_debris + J_tug + m_debris*(x_debris**2) + m_debris*(y_debris**2) + m_tug*w11 + m_tug*w12 + (4/27)*mu*w13 + l_probe*mu*(a_root**2) + l_probe*mu*w11 + l_probe*mu*w12 + (1/9)*mu*w13*ca.cos(phi_1 - phi_2) + (1/27)*mu*w13*ca.cos(phi_1 + w14) + (1/27)*mu*w13*ca.cos(phi_2 + w14) + (1/3)*a_root*mu*w2*ca.cos(phi_2 + w15) + (1/3)*mu*x_tug*w2*w3 + (1/3)*mu*y_tug*w2*w7 + (1/9)*a_root*mu*w2*ca.cos(phi_3 + w15) + (1/9)*mu*x_tug*w2*w4 + (1/9)*mu*y_tug*w2*w8 + (5/9)*a_root*mu*w2*ca.cos(phi_1 + w15) + (5/9)*mu*x_tug*w2*w5 + (5/9)*mu*y_tug*w2*w9 + 2*a_root*l_probe*mu*x_tug*w6 + 2*a_root*l_probe*mu*y_tug*w10,
     ))
     return ca.Function("mass_properties", [q, p], [out_mass, out_centre, out_polar_inertia], ["q", "p"], ["mass", "centre", "polar_inertia"])
 
@@ -486,31 +374,31 @@ def tip():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, phi_2_dot, phi_3_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = ca.cos(theta_debris)
-    w1 = ca.sin(theta_debris)
-    w2 = theta_debris - theta_tug
-    w3 = a_root*ca.cos(w2)
-    w4 = -theta_debris
-    w5 = phi_1 + w4
-    w6 = l_probe/3
-    w7 = w6*ca.cos(w5)
-    w8 = phi_2 + w4
-    w9 = w6*ca.cos(w8)
-    w10 = phi_3 + w4
-    w11 = w6*ca.cos(w10)
-    w12 = -w0*x_debris + w0*x_tug - w1*y_debris + w1*y_tug + w11 + w3 + w7 + w9
-    w13 = ca.sin(w2)
-    w14 = w6*ca.sin(w5)
-    w15 = w6*ca.sin(w8)
-    w16 = w6*ca.sin(w10)
-    w17 = -a_root*w13 - w0*y_debris + w0*y_tug + w1*x_debris - w1*x_tug + w14 + w15 + w16
+    w0 = theta_debris - theta_tug
+    w1 = ca.cos(w0)
+    w2 = x_tug - x_debris
+    w3 = ca.cos(theta_debris)
+    w4 = ca.sin(theta_debris)
+    w5 = -theta_debris
+    w6 = phi_1 + w5
+    w7 = ca.cos(w6)
+    w8 = phi_2 + w5
+    w9 = ca.cos(w8)
+    w10 = phi_3 + w5
+    w11 = ca.cos(w10)
+    w12 = y_tug - y_debris
+    w13 = ca.sin(w0)
+    w14 = ca.sin(w6)
+    w15 = ca.sin(w8)
+    w16 = ca.sin(w10)
+    w17 = w12*w3 - a_root*w13 - w2*w4 + (1/3)*l_probe*w14 + (1/3)*l_probe*w15 + (1/3)*l_probe*w16
     out_position = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        w12,
+        a_root*w1 + w2*w3 - (y_debris - y_tug)*w4 + (1/3)*l_probe*w7 + (1/3)*l_probe*w9 + (1/3)*l_probe*w11,
         w17,
     ))
     out_velocity = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        a_root*theta_tug_dot*w13 - phi_1_dot*w14 - phi_2_dot*w15 - phi_3_dot*w16 + theta_debris_dot*w17 - w0*x_debris_dot + w0*x_tug_dot - w1*y_debris_dot + w1*y_tug_dot,
-        phi_1_dot*w7 + phi_2_dot*w9 + phi_3_dot*w11 - theta_debris_dot*w12 + theta_tug_dot*w3 - w0*y_debris_dot + w0*y_tug_dot + w1*x_debris_dot - w1*x_tug_dot,
+        theta_debris_dot*w17 + x_tug_dot*w3 + y_tug_dot*w4 - x_debris_dot*w3 - y_debris_dot*w4 + a_root*theta_tug_dot*w13 - (1/3)*l_probe*phi_1_dot*w14 - (1/3)*l_probe*phi_2_dot*w15 - (1/3)*l_probe*phi_3_dot*w16,
+        theta_debris_dot*((x_debris - x_tug)*w3 - a_root*w1 - w12*w4 - (1/3)*l_probe*w7 - (1/3)*l_probe*w9 - (1/3)*l_probe*w11) + x_debris_dot*w4 + y_tug_dot*w3 - x_tug_dot*w4 - y_debris_dot*w3 + a_root*theta_tug_dot*w1 + (1/3)*l_probe*phi_1_dot*w7 + (1/3)*l_probe*phi_2_dot*w9 + (1/3)*l_probe*phi_3_dot*w11,
     ))
     return ca.Function("tip", [q, qd, p], [out_position, out_velocity], ["q", "qd", "p"], ["position", "velocity"])
 
@@ -526,13 +414,11 @@ def joint_moments():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, phi_2_dot, phi_3_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = 3/l_probe
-    w1 = D_bend*w0
-    w2 = EJ*w0
+    w0 = 1/l_probe
     out_moments = ca.SX(ca.Sparsity.triplet(3, 1, [0, 1, 2], [0, 0, 0]), ca.vertcat(
-        -w1*(phi_1_dot - theta_tug_dot) - w2*(phi_1 - theta_tug),
-        -w1*(-phi_1_dot + phi_2_dot) - w2*(-phi_1 + phi_2),
-        -w1*(-phi_2_dot + phi_3_dot) - w2*(-phi_2 + phi_3),
+        -3*D_bend*w0*(phi_1_dot - theta_tug_dot) - 3*EJ*w0*(phi_1 - theta_tug),
+        -3*D_bend*w0*(phi_2_dot - phi_1_dot) - 3*EJ*w0*(phi_2 - phi_1),
+        -3*D_bend*w0*(phi_3_dot - phi_2_dot) - 3*EJ*w0*(phi_3 - phi_2),
     ))
     return ca.Function("joint_moments", [q, qd, p], [out_moments], ["q", "qd", "p"], ["moments"])
 
@@ -547,21 +433,19 @@ def mid_point():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, phi_2_dot, phi_3_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = a_root*ca.cos(theta_tug)
-    w1 = l_probe/3
-    w2 = w1*ca.cos(phi_1)
-    w3 = l_probe/6
-    w4 = w3*ca.cos(phi_2)
-    w5 = a_root*ca.sin(theta_tug)
-    w6 = w1*ca.sin(phi_1)
-    w7 = w3*ca.sin(phi_2)
+    w0 = ca.cos(theta_tug)
+    w1 = ca.cos(phi_1)
+    w2 = ca.cos(phi_2)
+    w3 = ca.sin(theta_tug)
+    w4 = ca.sin(phi_1)
+    w5 = ca.sin(phi_2)
     out_position = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        w0 + w2 + w4 + x_tug,
-        w5 + w6 + w7 + y_tug,
+        x_tug + a_root*w0 + (1/3)*l_probe*w1 + (1/6)*l_probe*w2,
+        y_tug + a_root*w3 + (1/3)*l_probe*w4 + (1/6)*l_probe*w5,
     ))
     out_velocity = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        -phi_1_dot*w6 - phi_2_dot*w7 - theta_tug_dot*w5 + x_tug_dot,
-        phi_1_dot*w2 + phi_2_dot*w4 + theta_tug_dot*w0 + y_tug_dot,
+        x_tug_dot - a_root*theta_tug_dot*w3 - (1/3)*l_probe*phi_1_dot*w4 - (1/6)*l_probe*phi_2_dot*w5,
+        y_tug_dot + a_root*theta_tug_dot*w0 + (1/3)*l_probe*phi_1_dot*w1 + (1/6)*l_probe*phi_2_dot*w2,
     ))
     return ca.Function("mid_point", [q, qd, p], [out_position, out_velocity], ["q", "qd", "p"], ["position", "velocity"])
 
@@ -577,72 +461,73 @@ def contact():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, phi_2_dot, phi_3_dot, x_debris_dot, y_debris_dot, theta_debris_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = -d_throat
-    w1 = d_exit + w0
-    w2 = R_exit - R_throat
-    w3 = (1/ca.sqrt((w1)**2 + (w2)**2))
-    w4 = theta_debris - theta_tug
-    w5 = a_root*ca.sin(w4)
-    w6 = ca.sin(theta_debris)
-    w7 = w6*x_tug
-    w8 = ca.cos(theta_debris)
-    w9 = w8*y_debris
-    w10 = w6*x_debris
-    w11 = w8*y_tug
-    w12 = -theta_debris
-    w13 = phi_1 + w12
-    w14 = l_probe/3
-    w15 = w14*ca.sin(w13)
-    w16 = phi_2 + w12
-    w17 = w14*ca.sin(w16)
-    w18 = phi_3 + w12
-    w19 = w14*ca.sin(w18)
-    w20 = a_root*ca.cos(w4)
-    w21 = w14*ca.cos(w13)
-    w22 = w14*ca.cos(w16)
-    w23 = w14*ca.cos(w18)
-    w24 = w20 + w21 + w22 + w23 - w6*y_debris + w6*y_tug - w8*x_debris + w8*x_tug
-    w25 = (1/(w1)**1)
-    w26 = w2*w25
-    w27 = R_throat + w26*(w0 + w24)
-    w28 = r_tip - w1*w3*(-w10 - w11 - w15 - w17 - w19 + w27 + w5 + w7 + w9)
-    w29 = -w28
-    w30 = w10 + w11 + w15 + w17 + w19 - w5 - w7 - w9
-    w31 = r_tip - w1*w3*(w27 + w30)
-    w32 = -w31
-    w33 = w26*w8
-    w34 = w33 + w6
-    w35 = w1*w3
-    w36 = w35*x_tug_dot
-    w37 = w26*w6
-    w38 = w37 - w8
-    w39 = w35*y_debris_dot
-    w40 = w35*y_tug_dot
-    w41 = w35*x_debris_dot
-    w42 = w26*w5
-    w43 = theta_tug_dot*w35
-    w44 = w15*w26
-    w45 = phi_1_dot*w35
-    w46 = w17*w26
-    w47 = phi_2_dot*w35
-    w48 = w19*w26
-    w49 = phi_3_dot*w35
-    w50 = theta_debris_dot*w35
-    w51 = w34*w36 - w34*w41 - w38*w39 + w38*w40 + w43*(-w20 + w42) + w45*(-w21 - w44) + w47*(-w22 - w46) + w49*(-w23 - w48) + w50*(w24 + w26*w30)
-    w52 = w37 + w8
-    w53 = w33 - w6
-    w54 = w36*w53 - w39*w52 + w40*w52 - w41*w53 + w43*(w20 + w42) + w45*(w21 - w44) + w47*(w22 - w46) + w49*(w23 - w48) + w50*(w2*w25*w30 - w24)
-    w55 = ca.if_else(ca.logic_and((d_exit >= w24), (d_throat <= w24)), 1, 0)
+    w0 = -r_tip
+    w1 = R_exit - R_throat
+    w2 = -d_throat
+    w3 = d_exit + w2
+    w4 = 1/ca.sqrt(w1**2 + w3**2)
+    w5 = theta_debris - theta_tug
+    w6 = ca.sin(w5)
+    w7 = x_tug - x_debris
+    w8 = ca.sin(theta_debris)
+    w9 = y_tug - y_debris
+    w10 = ca.cos(theta_debris)
+    w11 = -theta_debris
+    w12 = phi_1 + w11
+    w13 = ca.sin(w12)
+    w14 = phi_2 + w11
+    w15 = ca.sin(w14)
+    w16 = phi_3 + w11
+    w17 = ca.sin(w16)
+    w18 = ca.cos(w5)
+    w19 = a_root*w18
+    w20 = w7*w10
+    w21 = -(y_debris - y_tug)*w8
+    w22 = ca.cos(w12)
+    w23 = (1/3)*l_probe*w22
+    w24 = ca.cos(w14)
+    w25 = (1/3)*l_probe*w24
+    w26 = ca.cos(w16)
+    w27 = (1/3)*l_probe*w26
+    w28 = w1*(w2 + w19 + w20 + w21 + w23 + w25 + w27)/w3
+    w29 = R_throat + a_root*w6 + w7*w8 - w9*w10 - (1/3)*l_probe*w13 - (1/3)*l_probe*w15 - (1/3)*l_probe*w17 + w28
+    w30 = w0 + w4*w3*w29
+    w31 = w9*w10
+    w32 = -a_root*w6
+    w33 = -w7*w8
+    w34 = (1/3)*l_probe*w13
+    w35 = (1/3)*l_probe*w15
+    w36 = (1/3)*l_probe*w17
+    w37 = R_throat + w31 + w32 + w33 + w34 + w35 + w36 + w28
+    w38 = w0 + w4*w3*w37
+    w39 = -(1/3)*l_probe*w4*w1*w13
+    w40 = -(1/3)*l_probe*w4*w1*w15
+    w41 = -(1/3)*l_probe*w4*w1*w17
+    w42 = w4*w1*(w31 + w32 + w33 + w34 + w35 + w36)
+    w43 = (x_debris - x_tug)*w10 - a_root*w18 - w9*w8 - (1/3)*l_probe*w22 - (1/3)*l_probe*w24 - (1/3)*l_probe*w26
+    w44 = a_root*w4*w1*w6
+    w45 = -w4*w1*w10
+    w46 = -w4*w3*w8
+    w47 = w4*w1*w10
+    w48 = w4*w3*w8
+    w49 = w4*w3*w10
+    w50 = -w4*w1*w8
+    w51 = w4*w1*w8
+    w52 = -w4*w3*w10
+    w53 = phi_1_dot*(w39 - (1/3)*l_probe*w4*w3*w22) + phi_2_dot*(w40 - (1/3)*l_probe*w4*w3*w24) + phi_3_dot*(w41 - (1/3)*l_probe*w4*w3*w26) + theta_debris_dot*(w42 - w4*w3*w43) + theta_tug_dot*(w44 - a_root*w4*w3*w18) + x_debris_dot*(w45 + w46) + x_tug_dot*(w47 + w48) + y_debris_dot*(w49 + w50) + y_tug_dot*(w51 + w52)
+    w54 = phi_1_dot*(w39 + (1/3)*l_probe*w4*w3*w22) + phi_2_dot*(w40 + (1/3)*l_probe*w4*w3*w24) + phi_3_dot*(w41 + (1/3)*l_probe*w4*w3*w26) + theta_debris_dot*(w42 + w4*w3*w43) + theta_tug_dot*(w44 + a_root*w4*w3*w18) + x_debris_dot*(w48 + w45) + x_tug_dot*(w47 + w46) + y_debris_dot*(w50 + w52) + y_tug_dot*(w51 + w49)
+    w55 = w19 + w20 + w21 + w23 + w25 + w27
+    w56 = ca.if_else(ca.logic_and((d_exit >= w55), (d_throat <= w55)), 1, 0)
     out_gap = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        w29,
-        w32,
+        w30,
+        w38,
     ))
     out_gap_rate = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        w51,
+        w53,
         w54,
     ))
     out_normal_force = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        ca.if_else((w28 > 0), w55*ca.fmax(0, -c_N*w29 - k_N*w51), 0),
-        ca.if_else((w31 > 0), w55*ca.fmax(0, -c_N*w32 - k_N*w54), 0),
+        ca.if_else((r_tip - w4*w3*w29 > 0), ca.fmax(0, -c_N*w30 - k_N*w53)*w56, 0),
+        ca.if_else((r_tip - w4*w3*w37 > 0), ca.fmax(0, -c_N*w38 - k_N*w54)*w56, 0),
     ))
     return ca.Function("contact", [q, qd, p], [out_gap, out_gap_rate, out_normal_force], ["q", "qd", "p"], ["gap", "gap_rate", "normal_force"])

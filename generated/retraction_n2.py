@@ -2,7 +2,7 @@
 # Derivation: derivation/chain.py
 # Regenerate: casadock regenerate --links 2 --configuration retraction
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: ac107cda8ab69554e8c4237cb906957399edfd1d7ced7946e1e5f98fc3bb688b
+# Derivation inputs sha256: 6e4a6f378111fb6e546107bda1e5a983cf65051bf5be9707bea134f1ea288b4f
 """
 Tug + 2-link probe + debris, retraction configuration (see derivation/chain.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'retraction'
 LINKS = 2
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = 'ac107cda8ab69554e8c4237cb906957399edfd1d7ced7946e1e5f98fc3bb688b'
+INPUTS_SHA256 = '6e4a6f378111fb6e546107bda1e5a983cf65051bf5be9707bea134f1ea288b4f'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point')
 
 
@@ -32,63 +32,50 @@ def mass_matrix():
     x_tug, y_tug, theta_tug, phi_1, phi_2 = ca.vertsplit(q)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = l_probe*mu
-    w1 = m_debris + m_tug + w0
-    w2 = ca.sin(theta_tug)
-    w3 = a_root*m_debris
-    w4 = a_root*w0
-    w5 = -w2*w3 - w2*w4
-    w6 = ca.sin(phi_1)
-    w7 = l_probe/2
-    w8 = m_debris*w7
-    w9 = (l_probe)**2
-    w10 = mu*w9
-    w11 = 3*w10/8
-    w12 = -w11*w6 - w6*w8
-    w13 = ca.sin(phi_2)
-    w14 = w10/8
-    w15 = m_debris*(-d_throat*w13 - w13*w7) - w13*w14
-    w16 = ca.cos(theta_tug)
-    w17 = w16*w3 + w16*w4
-    w18 = ca.cos(phi_1)
-    w19 = w11*w18 + w18*w8
-    w20 = ca.cos(phi_2)
-    w21 = m_debris*(d_throat*w20 + w20*w7) + w14*w20
-    w22 = (a_root)**2
-    w23 = -theta_tug
-    w24 = ca.cos(phi_1 + w23)
-    w25 = a_root*w11*w24 + w24*w3*w7
-    w26 = a_root*ca.cos(phi_2 + w23)
-    w27 = m_debris*(d_throat*w26 + w26*w7) + w14*w26
-    w28 = w9/4
-    w29 = (l_probe)**3*mu
-    w30 = ca.cos(phi_1 - phi_2)
-    w31 = d_throat*l_probe
-    w32 = m_debris*(w28*w30 + w30*w31/2) + w29*w30/16
+    w0 = m_debris + m_tug + l_probe*mu
+    w1 = a_root*m_debris + a_root*l_probe*mu
+    w2 = -w1*ca.sin(theta_tug)
+    w3 = (1/2)*l_probe*m_debris
+    w4 = l_probe**2
+    w5 = w3 + (3/8)*mu*w4
+    w6 = -w5*ca.sin(phi_1)
+    w7 = d_throat*m_debris + w3 + (1/8)*mu*w4
+    w8 = -w7*ca.sin(phi_2)
+    w9 = w1*ca.cos(theta_tug)
+    w10 = w5*ca.cos(phi_1)
+    w11 = w7*ca.cos(phi_2)
+    w12 = a_root**2
+    w13 = (1/2)*a_root*l_probe*m_debris
+    w14 = -theta_tug
+    w15 = (w13 + (3/8)*a_root*mu*w4)*ca.cos(phi_1 + w14)
+    w16 = (a_root*d_throat*m_debris + w13 + (1/8)*a_root*mu*w4)*ca.cos(phi_2 + w14)
+    w17 = (1/4)*m_debris*w4
+    w18 = l_probe**3
+    w19 = (w17 + (1/16)*mu*w18 + (1/2)*d_throat*l_probe*m_debris)*ca.cos(phi_1 - phi_2)
     out_M = ca.SX(ca.Sparsity.triplet(5, 5, [0, 2, 3, 4, 1, 2, 3, 4, 0, 1, 2, 3, 4, 0, 1, 2, 3, 4, 0, 1, 2, 3, 4], [0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4]), ca.vertcat(
-        w1,
-        w5,
-        w12,
+        w0,
+        w2,
+        w6,
+        w8,
+        w0,
+        w9,
+        w10,
+        w11,
+        w2,
+        w9,
+        J_tug + m_debris*w12 + l_probe*mu*w12,
         w15,
-        w1,
-        w17,
-        w19,
-        w21,
-        w5,
-        w17,
-        J_tug + m_debris*w22 + w0*w22,
-        w25,
-        w27,
-        w12,
-        w19,
-        w25,
-        m_debris*w28 + w29/6,
-        w32,
+        w16,
+        w6,
+        w10,
         w15,
-        w21,
-        w27,
-        w32,
-        J_debris + m_debris*((d_throat)**2 + w28 + w31) + w29/24,
+        w17 + (1/6)*mu*w18,
+        w19,
+        w8,
+        w11,
+        w16,
+        w19,
+        J_debris + m_debris*(d_throat**2) + w17 + (1/24)*mu*w18 + d_throat*l_probe*m_debris,
     ))
     return ca.Function("mass_matrix", [q, p], [out_M], ["q", "p"], ["M"])
 
@@ -104,53 +91,27 @@ def forces():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, phi_2_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = a_root*(theta_tug_dot)**2
-    w1 = w0*ca.cos(theta_tug)
-    w2 = (phi_1_dot)**2
-    w3 = w2*ca.cos(phi_1)
-    w4 = l_probe/4
-    w5 = l_probe/2
-    w6 = mu*w5
-    w7 = (phi_2_dot)**2
-    w8 = ca.cos(phi_2)
-    w9 = w7*w8
-    w10 = w1 + w3*w5
-    w11 = d_throat*w7
-    w12 = w0*ca.sin(theta_tug)
-    w13 = w2*ca.sin(phi_1)
-    w14 = ca.sin(phi_2)
-    w15 = w14*w7
-    w16 = w12 + w13*w5
-    w17 = 2*phi_1_dot
-    w18 = -2*theta_tug_dot + w17
-    w19 = (1/(l_probe)**1)
-    w20 = D_bend*w19
-    w21 = 2*phi_1
-    w22 = -2*theta_tug + w21
-    w23 = EJ*w19
-    w24 = (l_probe)**2
-    w25 = -theta_tug
-    w26 = ca.sin(phi_1 + w25)
-    w27 = w26*w5
-    w28 = a_root*w2*w27
-    w29 = ca.sin(phi_2 + w25)
-    w30 = a_root*w29
-    w31 = w30*w7
-    w32 = -2*phi_2_dot + w17
-    w33 = -2*phi_2 + w21
-    w34 = w0*w27
-    w35 = ca.sin(phi_1 - phi_2)
-    w36 = w24*w35
-    w37 = w36*w7
-    w38 = w35*w5
-    w39 = w0*w29
-    w40 = w2*w36
+    w0 = theta_tug_dot**2
+    w1 = l_probe**2
+    w2 = phi_1_dot**2
+    w3 = phi_2_dot**2
+    w4 = -theta_tug
+    w5 = phi_1 + w4
+    w6 = ca.sin(w5)
+    w7 = ca.sin(phi_2 + w4)
+    w8 = 1/l_probe
+    w9 = phi_1_dot - theta_tug_dot
+    w10 = (1/2)*a_root*l_probe*m_debris*w0
+    w11 = l_probe**3
+    w12 = ca.sin(phi_1 - phi_2)
+    w13 = phi_2_dot - phi_1_dot
+    w14 = phi_2 - phi_1
     out_F = ca.SX(ca.Sparsity.triplet(5, 1, [0, 1, 2, 3, 4], [0, 0, 0, 0, 0]), ca.vertcat(
-        -m_debris*(-w10 - w11*w8 - w5*w9) - w6*(-w1 - w3*w4) - w6*(-w10 - w4*w9),
-        -m_debris*(-w11*w14 - w15*w5 - w16) - w6*(-w12 - w13*w4) - w6*(-w15*w4 - w16),
-        a_root*mu*w2*w24*w26/8 - m_debris*(-w11*w30 - w28 - w31*w5) + w18*w20 + w22*w23 - w6*(-w28 - w31*w4),
-        -m_debris*(w11*w38 + w34 + w37/4) - mu*w0*w24*w26/8 - w18*w20 - w20*w32 - w22*w23 - w23*w33 - w6*(w34 + w37/8),
-        -m_debris*(-d_throat*w2*w38 + d_throat*w39 + w39*w5 - w40/4) + w20*w32 + w23*w33 - w6*(w39*w4 - w40/8),
+        -(-a_root*m_debris*w0 - a_root*l_probe*mu*w0)*ca.cos(theta_tug) - (-(3/8)*mu*w1*w2 - (1/2)*l_probe*m_debris*w2)*ca.cos(phi_1) - (-d_throat*m_debris*w3 - (1/2)*l_probe*m_debris*w3 - (1/8)*mu*w1*w3)*ca.cos(phi_2),
+        (a_root*m_debris*w0 + a_root*l_probe*mu*w0)*ca.sin(theta_tug) + ((1/2)*l_probe*m_debris*w2 + (3/8)*mu*w1*w2)*ca.sin(phi_1) + (d_throat*m_debris*w3 + (1/2)*l_probe*m_debris*w3 + (1/8)*mu*w1*w3)*ca.sin(phi_2),
+        -(-(3/8)*a_root*mu*w1*w2 - (1/2)*a_root*l_probe*m_debris*w2)*w6 - (-a_root*d_throat*m_debris*w3 - (1/2)*a_root*l_probe*m_debris*w3 - (1/8)*a_root*mu*w1*w3)*w7 + 2*D_bend*w8*w9 + 2*EJ*w8*w5,
+        -(w10 + (3/8)*a_root*mu*w1*w0)*w6 - ((1/4)*m_debris*w1*w3 + (1/16)*mu*w11*w3 + (1/2)*d_throat*l_probe*m_debris*w3)*w12 - 2*D_bend*w8*w9 - 2*EJ*w8*w5 + 2*D_bend*w8*w13 + 2*EJ*w8*w14,
+        -(-(1/4)*m_debris*w1*w2 - (1/16)*mu*w11*w2 - (1/2)*d_throat*l_probe*m_debris*w2)*w12 - (a_root*d_throat*m_debris*w0 + w10 + (1/8)*a_root*mu*w1*w0)*w7 - 2*D_bend*w8*w13 - 2*EJ*w8*w14,
     ))
     return ca.Function("forces", [q, qd, p], [out_F], ["q", "qd", "p"], ["F"])
 
@@ -165,45 +126,24 @@ def energy():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, phi_2_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = (phi_2_dot)**2
-    w1 = (theta_tug_dot)**2
-    w2 = (phi_1_dot)**2
-    w3 = (l_probe)**3*mu/192
-    w4 = (x_tug_dot)**2 + (y_tug_dot)**2
-    w5 = (l_probe)**2
-    w6 = w5/16
-    w7 = l_probe*y_tug_dot
-    w8 = phi_1_dot*w7*ca.cos(phi_1)
-    w9 = l_probe*x_tug_dot
-    w10 = phi_1_dot*w9*ca.sin(phi_1)
-    w11 = phi_1_dot/2
-    w12 = -theta_tug
-    w13 = phi_1 + w12
-    w14 = a_root*theta_tug_dot
-    w15 = l_probe*w14
-    w16 = w15*ca.cos(w13)
-    w17 = 2*x_tug_dot
-    w18 = 2*y_tug_dot
-    w19 = (a_root)**2*w1 - w14*w17*ca.sin(theta_tug) + w14*w18*ca.cos(theta_tug) + w4
-    w20 = l_probe*mu/4
-    w21 = phi_2_dot*ca.cos(phi_2)
-    w22 = w21*w7
-    w23 = phi_2_dot*ca.sin(phi_2)
-    w24 = w23*w9
-    w25 = w5/4
-    w26 = phi_1 - phi_2
-    w27 = phi_2_dot*ca.cos(w26)
-    w28 = phi_1_dot*w27
-    w29 = phi_2_dot*ca.cos(phi_2 + w12)
-    w30 = w15*w29
-    w31 = phi_1_dot*w16 - w10 + w19 + w2*w25 + w8
-    w32 = d_throat*l_probe
-    w33 = EJ/l_probe
+    w0 = l_probe**2
+    w1 = (1/4)*m_debris*w0
+    w2 = l_probe**3
+    w3 = a_root**2
+    w4 = m_debris + m_tug + l_probe*mu
+    w5 = (1/2)*a_root*l_probe*m_debris
+    w6 = -theta_tug
+    w7 = phi_1 + w6
+    w8 = (1/2)*l_probe*m_debris
+    w9 = w8 + (3/8)*mu*w0
+    w10 = d_throat*m_debris + w8 + (1/8)*mu*w0
+    w11 = a_root*m_debris + a_root*l_probe*mu
+    w12 = 1/l_probe
     out_kinetic = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        J_debris*w0/2 + J_tug*w1/2 + m_debris*((d_throat)**2*w0 + 2*d_throat*w14*w29 - d_throat*w17*w23 + d_throat*w18*w21 + w0*w25 + w0*w32 + w11*w27*w5 + w22 - w24 + w28*w32 + w30 + w31)/2 + m_tug*w4/2 + w0*w3 + w2*w3 + w20*(-w10/2 + w11*w16 + w19 + w2*w6 + w8/2) + w20*(w0*w6 + w22/2 - w24/2 + w25*w28 + w30/2 + w31),
+        (1/2)*(phi_1_dot**2)*(w1 + (1/6)*mu*w2) + (1/2)*(phi_2_dot**2)*(J_debris + m_debris*(d_throat**2) + w1 + (1/24)*mu*w2 + d_throat*l_probe*m_debris) + (1/2)*(theta_tug_dot**2)*(J_tug + m_debris*w3 + l_probe*mu*w3) + (1/2)*(x_tug_dot**2)*w4 + (1/2)*(y_tug_dot**2)*w4 + phi_1_dot*phi_2_dot*(w1 + (1/16)*mu*w2 + (1/2)*d_throat*l_probe*m_debris)*ca.cos(phi_1 - phi_2) + phi_1_dot*theta_tug_dot*(w5 + (3/8)*a_root*mu*w0)*ca.cos(w7) + phi_1_dot*y_tug_dot*w9*ca.cos(phi_1) + phi_2_dot*theta_tug_dot*(a_root*d_throat*m_debris + w5 + (1/8)*a_root*mu*w0)*ca.cos(phi_2 + w6) + phi_2_dot*y_tug_dot*w10*ca.cos(phi_2) + theta_tug_dot*y_tug_dot*w11*ca.cos(theta_tug) - phi_1_dot*x_tug_dot*w9*ca.sin(phi_1) - phi_2_dot*x_tug_dot*w10*ca.sin(phi_2) - theta_tug_dot*x_tug_dot*w11*ca.sin(theta_tug),
     ))
     out_elastic = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        (w13)**2*w33 + (w26)**2*w33,
+        EJ*w12*(w7**2) + EJ*w12*((phi_2 - phi_1)**2),
     ))
     out_contact = ca.SX(1, 1)
     return ca.Function("energy", [q, qd, p], [out_kinetic, out_elastic, out_contact], ["q", "qd", "p"], ["kinetic", "elastic", "contact"])
@@ -220,63 +160,30 @@ def momentum():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, phi_2_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = a_root*ca.sin(theta_tug)
-    w1 = m_debris*theta_tug_dot
-    w2 = ca.sin(phi_2)
-    w3 = d_throat*phi_2_dot
-    w4 = m_debris*w3
-    w5 = l_probe/2
-    w6 = m_debris*w5
-    w7 = ca.sin(phi_1)
-    w8 = phi_1_dot*w7
-    w9 = phi_2_dot*w6
-    w10 = l_probe*mu
-    w11 = theta_tug_dot*w0
-    w12 = (l_probe)**2
-    w13 = phi_1_dot*w12
-    w14 = 3*mu*w13/8
-    w15 = phi_2_dot*w12
-    w16 = mu*w15/8
-    w17 = a_root*ca.cos(theta_tug)
-    w18 = ca.cos(phi_2)
-    w19 = ca.cos(phi_1)
-    w20 = phi_1_dot*w19
-    w21 = theta_tug_dot*w17
-    w22 = (l_probe)**3*mu/96
-    w23 = x_tug*y_tug_dot - x_tug_dot*y_tug
-    w24 = w12/16
-    w25 = w7*x_tug_dot
-    w26 = l_probe/4
-    w27 = w19*y_tug_dot
-    w28 = -theta_tug
-    w29 = a_root*ca.cos(phi_1 + w28)
-    w30 = theta_tug_dot*w29
-    w31 = w20*x_tug
-    w32 = w8*y_tug
-    w33 = (a_root)**2*theta_tug_dot - w0*x_tug_dot + w11*y_tug + w17*y_tug_dot + w21*x_tug + w23
-    w34 = w10/2
-    w35 = w2*x_tug_dot
-    w36 = w18*y_tug_dot
-    w37 = ca.cos(phi_1 - phi_2)
-    w38 = w37/8
-    w39 = a_root*ca.cos(phi_2 + w28)
-    w40 = phi_2_dot*w26
-    w41 = theta_tug_dot*w39
-    w42 = w18*x_tug
-    w43 = w2*y_tug
-    w44 = w12/4
-    w45 = phi_1_dot*w44
-    w46 = phi_1_dot*w5
-    w47 = -w25*w5 + w27*w5 + w29*w46 + w30*w5 + w31*w5 + w32*w5 + w33 + w45
-    w48 = phi_2_dot*w44
-    w49 = l_probe*w3
-    w50 = phi_2_dot*w5
+    w0 = a_root*m_debris*theta_tug_dot + a_root*l_probe*mu*theta_tug_dot
+    w1 = ca.sin(theta_tug)
+    w2 = l_probe**2
+    w3 = (1/2)*l_probe*m_debris*phi_1_dot + (3/8)*mu*phi_1_dot*w2
+    w4 = ca.sin(phi_1)
+    w5 = d_throat*m_debris*phi_2_dot + (1/2)*l_probe*m_debris*phi_2_dot + (1/8)*mu*phi_2_dot*w2
+    w6 = ca.sin(phi_2)
+    w7 = ca.cos(theta_tug)
+    w8 = ca.cos(phi_1)
+    w9 = ca.cos(phi_2)
+    w10 = (1/2)*l_probe*m_debris*y_tug_dot
+    w11 = (1/2)*a_root*l_probe*m_debris*theta_tug_dot
+    w12 = -theta_tug
+    w13 = (1/4)*m_debris*phi_1_dot*w2
+    w14 = (1/4)*m_debris*phi_2_dot*w2
+    w15 = l_probe**3
+    w16 = (1/2)*l_probe*m_debris*x_tug_dot
+    w17 = a_root**2
     out_linear = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        l_probe*mu*x_tug_dot + m_debris*x_tug_dot + m_tug*x_tug_dot - w0*w1 - w10*w11 - w14*w7 - w16*w2 - w2*w4 - w2*w9 - w6*w8,
-        m_debris*y_tug_dot + m_tug*y_tug_dot + w1*w17 + w10*w21 + w10*y_tug_dot + w14*w19 + w16*w18 + w18*w4 + w18*w9 + w20*w6,
+        m_debris*x_tug_dot + m_tug*x_tug_dot - w0*w1 - w3*w4 - w5*w6 + l_probe*mu*x_tug_dot,
+        m_debris*y_tug_dot + m_tug*y_tug_dot + w0*w7 + w3*w8 + w5*w9 + l_probe*mu*y_tug_dot,
     ))
     out_angular = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        J_debris*phi_2_dot + J_tug*theta_tug_dot + m_debris*((d_throat)**2*phi_2_dot - d_throat*w35 + d_throat*w36 + d_throat*w37*w46 + d_throat*w41 + w3*w39 + w3*w42 + w3*w43 - w35*w5 + w36*w5 + w37*w45 + w37*w48 + w37*w49/2 + w39*w50 + w41*w5 + w42*w50 + w43*w50 + w47 + w48 + w49) + m_tug*w23 + phi_1_dot*w22 + phi_2_dot*w22 + w34*(phi_1_dot*w24 + phi_1_dot*w26*w29 - w25*w26 + w26*w27 + w26*w30 + w26*w31 + w26*w32 + w33) + w34*(phi_2_dot*w24 + w13*w38 + w15*w38 - w26*w35 + w26*w36 + w26*w41 + w39*w40 + w40*w42 + w40*w43 + w47),
+        J_debris*phi_2_dot + J_tug*theta_tug_dot + (a_root*m_debris*y_tug_dot + a_root*l_probe*mu*y_tug_dot + a_root*m_debris*theta_tug_dot*x_tug + a_root*l_probe*mu*theta_tug_dot*x_tug)*w7 + (w10 + (3/8)*mu*y_tug_dot*w2 + (1/2)*l_probe*m_debris*phi_1_dot*x_tug + (3/8)*mu*phi_1_dot*x_tug*w2)*w8 + ((1/2)*a_root*l_probe*m_debris*phi_1_dot + w11 + (3/8)*a_root*mu*phi_1_dot*w2 + (3/8)*a_root*mu*theta_tug_dot*w2)*ca.cos(phi_1 + w12) + (d_throat*m_debris*y_tug_dot + w10 + (1/8)*mu*y_tug_dot*w2 + d_throat*m_debris*phi_2_dot*x_tug + (1/2)*l_probe*m_debris*phi_2_dot*x_tug + (1/8)*mu*phi_2_dot*x_tug*w2)*w9 + (w13 + w14 + (1/16)*mu*phi_1_dot*w15 + (1/16)*mu*phi_2_dot*w15 + (1/2)*d_throat*l_probe*m_debris*phi_1_dot + (1/2)*d_throat*l_probe*m_debris*phi_2_dot)*ca.cos(phi_1 - phi_2) + (a_root*d_throat*m_debris*phi_2_dot + a_root*d_throat*m_debris*theta_tug_dot + (1/2)*a_root*l_probe*m_debris*phi_2_dot + w11 + (1/8)*a_root*mu*phi_2_dot*w2 + (1/8)*a_root*mu*theta_tug_dot*w2)*ca.cos(phi_2 + w12) - (a_root*m_debris*x_tug_dot + a_root*l_probe*mu*x_tug_dot - a_root*m_debris*theta_tug_dot*y_tug - a_root*l_probe*mu*theta_tug_dot*y_tug)*w1 - (w16 + (3/8)*mu*x_tug_dot*w2 - (3/8)*mu*phi_1_dot*y_tug*w2 - (1/2)*l_probe*m_debris*phi_1_dot*y_tug)*w4 - (d_throat*m_debris*x_tug_dot + w16 + (1/8)*mu*x_tug_dot*w2 - d_throat*m_debris*phi_2_dot*y_tug - (1/2)*l_probe*m_debris*phi_2_dot*y_tug - (1/8)*mu*phi_2_dot*y_tug*w2)*w6 + m_debris*phi_2_dot*(d_throat**2) + m_debris*theta_tug_dot*w17 + m_debris*x_tug*y_tug_dot + m_tug*x_tug*y_tug_dot - m_debris*x_tug_dot*y_tug - m_tug*x_tug_dot*y_tug + w13 + w14 + (1/6)*mu*phi_1_dot*w15 + (1/24)*mu*phi_2_dot*w15 + d_throat*l_probe*m_debris*phi_2_dot + l_probe*mu*theta_tug_dot*w17 + l_probe*mu*x_tug*y_tug_dot - l_probe*mu*x_tug_dot*y_tug,
     ))
     return ca.Function("momentum", [q, qd, p], [out_linear, out_angular], ["q", "qd", "p"], ["linear", "angular"])
 
@@ -290,52 +197,36 @@ def mass_properties():
     x_tug, y_tug, theta_tug, phi_1, phi_2 = ca.vertsplit(q)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = l_probe*mu
-    w1 = m_debris + m_tug + w0
-    w2 = (1/(w1)**1)
-    w3 = ca.cos(theta_tug)
-    w4 = a_root*m_debris
-    w5 = ca.cos(phi_2)
-    w6 = d_throat*m_debris
-    w7 = ca.cos(phi_1)
-    w8 = l_probe*m_debris/2
-    w9 = a_root*w0
-    w10 = (l_probe)**2
-    w11 = mu*w10
-    w12 = 3*w11/8
-    w13 = w11/8
-    w14 = ca.sin(theta_tug)
-    w15 = ca.sin(phi_2)
-    w16 = ca.sin(phi_1)
-    w17 = (x_tug)**2 + (y_tug)**2
-    w18 = -theta_tug
-    w19 = a_root*l_probe
-    w20 = w19*ca.cos(phi_1 + w18)
-    w21 = l_probe*x_tug
-    w22 = w21*w7
-    w23 = l_probe*y_tug
-    w24 = w16*w23
-    w25 = 2*a_root
-    w26 = (a_root)**2 + w14*w25*y_tug + w17 + w25*w3*x_tug
-    w27 = w0/2
-    w28 = ca.cos(phi_1 - phi_2)
-    w29 = ca.cos(phi_2 + w18)
-    w30 = w19*w29
-    w31 = w21*w5
-    w32 = w15*w23
-    w33 = w20 + w22 + w24 + w26
-    w34 = w10/2
-    w35 = d_throat*l_probe
-    w36 = 2*d_throat
+    w0 = m_debris + m_tug + l_probe*mu
+    w1 = 1/w0
+    w2 = ca.cos(theta_tug)
+    w3 = (1/2)*l_probe*m_debris
+    w4 = l_probe**2
+    w5 = ca.cos(phi_1)
+    w6 = ca.cos(phi_2)
+    w7 = ca.sin(theta_tug)
+    w8 = -(1/2)*l_probe*m_debris
+    w9 = ca.sin(phi_1)
+    w10 = ca.sin(phi_2)
+    w11 = a_root**2
+    w12 = x_tug**2
+    w13 = y_tug**2
+    w14 = a_root*l_probe*m_debris
+    w15 = -theta_tug
+    w16 = l_probe*m_debris*x_tug
+    w17 = (1/2)*m_debris*w4
+    w18 = l_probe**3
+    w19 = d_throat*l_probe*m_debris
+    w20 = -l_probe*m_debris*y_tug
     out_mass = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        w1,
+        w0,
     ))
     out_centre = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        w2*(m_debris*x_tug + m_tug*x_tug + w0*x_tug + w12*w7 + w13*w5 + w3*w4 + w3*w9 + w5*w6 + w5*w8 + w7*w8),
-        w2*(m_debris*y_tug + m_tug*y_tug + w0*y_tug + w12*w16 + w13*w15 + w14*w4 + w14*w9 + w15*w6 + w15*w8 + w16*w8),
+        w1*(m_debris*x_tug + m_tug*x_tug + (a_root*m_debris + a_root*l_probe*mu)*w2 + (w3 + (3/8)*mu*w4)*w5 + (d_throat*m_debris + w3 + (1/8)*mu*w4)*w6 + l_probe*mu*x_tug),
+        w1*(m_debris*y_tug + m_tug*y_tug - (-a_root*m_debris - a_root*l_probe*mu)*w7 - (-(3/8)*mu*w4 + w8)*w9 - (-d_throat*m_debris + w8 - (1/8)*mu*w4)*w10 + l_probe*mu*y_tug),
     ))
     out_polar_inertia = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        J_debris + J_tug + (l_probe)**3*mu/48 + m_debris*((d_throat)**2 + d_throat*w25*w29 + w15*w36*y_tug + w28*w34 + w28*w35 + w30 + w31 + w32 + w33 + w34 + w35 + w36*w5*x_tug) + m_tug*w17 + w27*(w10/16 + w20/2 + w22/2 + w24/2 + w26) + w27*(w10*w28/4 + 5*w10/16 + w30/2 + w31/2 + w32/2 + w33),
+        J_debris + J_tug + m_debris*w11 + m_debris*(d_throat**2) + m_debris*w12 + m_debris*w13 + m_tug*w12 + m_tug*w13 + (w14 + (3/4)*a_root*mu*w4)*ca.cos(phi_1 + w15) + (w16 + (3/4)*mu*x_tug*w4)*w5 + (2*a_root*m_debris*x_tug + 2*a_root*l_probe*mu*x_tug)*w2 + (w17 + (1/8)*mu*w18 + w19)*ca.cos(phi_1 - phi_2) + (w14 + 2*a_root*d_throat*m_debris + (1/4)*a_root*mu*w4)*ca.cos(phi_2 + w15) + (w16 + 2*d_throat*m_debris*x_tug + (1/4)*mu*x_tug*w4)*w6 + w17 - (w20 - (3/4)*mu*y_tug*w4)*w9 - (-2*a_root*m_debris*y_tug - 2*a_root*l_probe*mu*y_tug)*w7 - (w20 - 2*d_throat*m_debris*y_tug - (1/4)*mu*y_tug*w4)*w10 + (5/24)*mu*w18 + w19 + l_probe*mu*w11 + l_probe*mu*w12 + l_probe*mu*w13,
     ))
     return ca.Function("mass_properties", [q, p], [out_mass, out_centre, out_polar_inertia], ["q", "p"], ["mass", "centre", "polar_inertia"])
 
@@ -369,12 +260,10 @@ def joint_moments():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, phi_2_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = 2/l_probe
-    w1 = D_bend*w0
-    w2 = EJ*w0
+    w0 = 1/l_probe
     out_moments = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        -w1*(phi_1_dot - theta_tug_dot) - w2*(phi_1 - theta_tug),
-        -w1*(-phi_1_dot + phi_2_dot) - w2*(-phi_1 + phi_2),
+        -2*D_bend*w0*(phi_1_dot - theta_tug_dot) - 2*EJ*w0*(phi_1 - theta_tug),
+        -2*D_bend*w0*(phi_2_dot - phi_1_dot) - 2*EJ*w0*(phi_2 - phi_1),
     ))
     return ca.Function("joint_moments", [q, qd, p], [out_moments], ["q", "qd", "p"], ["moments"])
 
@@ -389,17 +278,16 @@ def mid_point():
     x_tug_dot, y_tug_dot, theta_tug_dot, phi_1_dot, phi_2_dot = ca.vertsplit(qd)
     p = ca.SX.sym("p", 18)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
-    w0 = a_root*ca.cos(theta_tug)
-    w1 = l_probe/2
-    w2 = w1*ca.cos(phi_1)
-    w3 = a_root*ca.sin(theta_tug)
-    w4 = w1*ca.sin(phi_1)
+    w0 = ca.cos(theta_tug)
+    w1 = ca.cos(phi_1)
+    w2 = ca.sin(theta_tug)
+    w3 = ca.sin(phi_1)
     out_position = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        w0 + w2 + x_tug,
-        w3 + w4 + y_tug,
+        x_tug + a_root*w0 + (1/2)*l_probe*w1,
+        y_tug + a_root*w2 + (1/2)*l_probe*w3,
     ))
     out_velocity = ca.SX(ca.Sparsity.triplet(2, 1, [0, 1], [0, 0]), ca.vertcat(
-        -phi_1_dot*w4 - theta_tug_dot*w3 + x_tug_dot,
-        phi_1_dot*w2 + theta_tug_dot*w0 + y_tug_dot,
+        x_tug_dot - a_root*theta_tug_dot*w2 - (1/2)*l_probe*phi_1_dot*w3,
+        y_tug_dot + a_root*theta_tug_dot*w0 + (1/2)*l_probe*phi_1_dot*w1,
     ))
     return ca.Function("mid_point", [q, qd, p], [out_position, out_velocity], ["q", "qd", "p"], ["position", "velocity"])
