@@ -12,6 +12,14 @@ tip's position in the nozzle decides whether the run goes on:
 Accelerations (the tug's angular acceleration of Fig. 7 among them) are evaluated from the
 model, ``M(q)^-1 F(q, qd)``, at every grid point, never by differencing the output.
 
+Three peaks of the tug's angular acceleration are reported (docs/docking.md shows why):
+``peak_tug_angular_acceleration_deg_s2``, the raw peak over the whole docking (the
+quantity of the paper's Fig. 7; it grows with the number of links and, over the late,
+chaotic sequence of bounces, is sensitive to round-off); ``..._filtered_deg_s2``, the same
+after a zero-phase low-pass filter at ``options.filter_hz``; and
+``peak_first_phase_filtered_deg_s2``, the filtered peak within ``options.first_phase``
+seconds of the first contact, which converges as the link count grows.
+
 The contact law max(0, -c_N g - k_N g') is continuous in the state for k_N = 0 (the paper's
 case), so an adaptive integrator steps onto and off a contact under its own error control
 and needs no event handling; with k_N > 0 the force jumps at g = 0 and the error control
@@ -30,6 +38,7 @@ import numpy as np
 
 from .model import ChainModel, chain_model
 from .params import ParameterError, Scenario, validate
+from .signals import low_pass
 
 INTEGRATORS = ("cvodes", "erk", "rosenbrock")
 OUTCOMES = ("docked", "exited", "timeout")
@@ -45,12 +54,15 @@ class SimulationOptions:
     chunk: float = 0.02  # s, integrated per call before the outcome is checked
     reltol: float = 1e-10
     abstol: float = 1e-10
+    filter_hz: float = 20.0  # Hz, cut-off of the low-pass filtered peak (see docs/docking.md)
+    first_phase: float = 0.2  # s after the first contact: the window of the first-phase peak
 
     def __post_init__(self):
         if self.integrator not in INTEGRATORS:
             raise ParameterError(f"integrator must be one of {', '.join(INTEGRATORS)}, not {self.integrator!r}")
         for name, lo, hi, unit in (("time_limit", 0, 1e4, "s"), ("output_step", 0, 1e-2, "s"),
-                                   ("chunk", 0, 10, "s"), ("reltol", 0, 1e-2, "1"), ("abstol", 0, 1, "1")):
+                                   ("chunk", 0, 10, "s"), ("reltol", 0, 1e-2, "1"), ("abstol", 0, 1, "1"),
+                                   ("filter_hz", 0, 1e5, "Hz"), ("first_phase", 0, 1e4, "s")):
             v = getattr(self, name)
             if not (lo < v <= hi):
                 raise ParameterError(f"{name} = {v!r} {unit} is out of range: must be > {lo:g} and <= {hi:g} {unit}")
@@ -209,6 +221,13 @@ def _result(scenario, options, model: ChainModel, p, outcome, t, X, t_event, wal
 
     count, first = _contact_episodes(normal)
     p0 = np.linalg.norm(lin[0])
+    dt = options.chunk / max(1, round(options.chunk / options.output_step))
+    filtered = low_pass(alpha, dt, options.filter_hz)
+    if first is None:
+        first_phase_peak = 0.0
+    else:
+        window = (t >= t[first]) & (t <= t[first] + options.first_phase)
+        first_phase_peak = float(np.degrees(np.abs(filtered[window]).max()))
     summary = {
         "case_length_m": scenario.probe.length,
         "links": scenario.probe.links,
@@ -217,6 +236,10 @@ def _result(scenario, options, model: ChainModel, p, outcome, t, X, t_event, wal
         "t_first_contact_s": None if first is None else float(t[first]),
         "t_dock_s": float(t_event) if outcome == "docked" else None,
         "peak_tug_angular_acceleration_deg_s2": float(np.degrees(np.abs(alpha).max())),
+        "peak_tug_angular_acceleration_filtered_deg_s2": float(np.degrees(np.abs(filtered).max())),
+        "peak_first_phase_filtered_deg_s2": first_phase_peak,
+        "filter_hz": options.filter_hz,
+        "first_phase_s": options.first_phase,
         "peak_contact_force_N": float(normal.max()),
         "contacts": count,
         "momentum_drift_rel": float(np.linalg.norm(lin - lin[0], axis=1).max() / p0),
