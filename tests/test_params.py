@@ -1,0 +1,60 @@
+"""Parameters: presets, validation messages, overrides, TOML files."""
+
+import pytest
+
+from casadock import presets
+from casadock.params import ParameterError, Scenario, iter_parameters, load_scenario
+
+
+def test_presets_are_the_paper_values_and_fresh():
+    long_, short = presets.paper_long(), presets.paper_short()
+    assert (long_.probe.length, long_.probe.bending_stiffness) == (10.0, 1900.0)
+    assert (short.probe.length, short.probe.bending_stiffness) == (5.0, 30680.0)
+    assert (long_.tug.mass, long_.tug.inertia, long_.debris.mass, long_.debris.inertia) == (150, 100, 1500, 3000)
+    assert long_.contact.stiffness == 1e8 and long_.debris.angular_velocity_deg_s == 10.0
+    assert presets.paper_long() is not presets.paper_long()
+
+
+def test_every_parameter_has_unit_and_source():
+    for name, value, meta in iter_parameters(Scenario()):
+        assert meta["unit"], name
+        assert meta["source"], name
+
+
+@pytest.mark.parametrize("name, value, fragment", [
+    ("tug.mass", 0.0, "tug.mass = 0.0 kg is out of range: must be > 0 kg"),
+    ("probe.links", 0, "probe.links = 0 1 is out of range: must be >= 1 and <= 200 1"),
+    ("contact.friction", -0.1, "contact.friction"),
+    ("nozzle.throat_radius", 2.0, "must be > nozzle.throat_radius"),
+    ("contact.tip_radius", 0.3, "must fit through the throat"),
+    ("nozzle.throat_distance", 3.0, "nozzle.exit_distance"),
+])
+def test_out_of_range_names_parameter_unit_and_range(name, value, fragment):
+    with pytest.raises(ParameterError) as exc:
+        Scenario().with_values({name: value})
+    assert fragment in str(exc.value)
+
+
+def test_non_integer_links_rejected():
+    with pytest.raises(ParameterError, match="probe.links must be an integer"):
+        Scenario().with_values({"probe.links": 2.5})
+
+
+def test_nan_rejected():
+    with pytest.raises(ParameterError, match="probe.length"):
+        Scenario().with_values({"probe.length": float("nan")})
+
+
+def test_toml_roundtrip(tmp_path):
+    f = tmp_path / "s.toml"
+    f.write_text("[debris]\nangular_velocity_deg_s = 5.0\n[initial]\nspeed = 1.5\n")
+    sc = load_scenario(f)
+    assert sc.debris.angular_velocity_deg_s == 5.0 and sc.initial.speed == 1.5
+    assert sc.probe.length == 10.0
+
+
+def test_toml_top_level_key_must_be_a_section(tmp_path):
+    f = tmp_path / "s.toml"
+    f.write_text("length = 5\n")
+    with pytest.raises(ParameterError, match="section"):
+        load_scenario(f)
