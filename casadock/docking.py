@@ -54,6 +54,7 @@ class SimulationOptions:
     chunk: float = 0.02  # s, integrated per call before the outcome is checked
     reltol: float = 1e-10
     abstol: float = 1e-10
+    max_step: float = 0.0  # s, bound on the integrator's step (0: none)
     filter_hz: float = 20.0  # Hz, cut-off of the low-pass filtered peak (see docs/docking.md)
     first_phase: float = 0.2  # s after the first contact: the window of the first-phase peak
 
@@ -66,6 +67,9 @@ class SimulationOptions:
             v = getattr(self, name)
             if not (lo < v <= hi):
                 raise ParameterError(f"{name} = {v!r} {unit} is out of range: must be > {lo:g} and <= {hi:g} {unit}")
+        if not 0 <= self.max_step <= self.chunk:
+            raise ParameterError(f"max_step = {self.max_step!r} s is out of range: must be >= 0 and <= chunk "
+                                 f"({self.chunk:g}) s")
         if self.chunk < self.output_step:
             raise ParameterError(f"chunk = {self.chunk:g} s must be >= output_step = {self.output_step:g} s")
 
@@ -196,6 +200,8 @@ def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray)
     dae = {"x": x, "p": p, "ode": model.ode(x, p)}
     opts: dict = {"reltol": options.reltol, "abstol": options.abstol}
     opts["max_num_steps"] = 100000
+    if options.max_step:
+        opts["max_step_size"] = options.max_step
     if options.integrator == "cvodes":
         opts["linear_multistep_method"] = "adams"  # beats BDF 2-5x on this chain (DESIGN.md)
     return ca.integrator("docking", options.integrator, dae, 0.0, grid, opts)

@@ -129,3 +129,13 @@ def test_long_probe_loads_the_tug_several_times_less_than_the_short_one():
              / long_.summary["peak_tug_angular_acceleration_deg_s2"])
     assert ratio > 4
     assert math.isfinite(ratio)
+
+
+def test_adaptive_steps_do_not_step_over_contacts():
+    """The default, unbounded adaptive steps against steps bounded to 1/10 of the shortest
+    contact (about 0.2 ms): the same contacts, the same trajectory."""
+    sc = _scenario()
+    free = simulate_docking(sc, WINDOW)
+    bounded = simulate_docking(sc, SimulationOptions(time_limit=WINDOW.time_limit, max_step=2e-5))
+    assert free.summary["contacts"] == bounded.summary["contacts"] >= 1
+    np.testing.assert_allclose(free.x, bounded.x, rtol=0, atol=1e-7)
