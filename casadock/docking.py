@@ -75,16 +75,29 @@ class SimulationOptions:
 
 
 def initial_state(model: ChainModel, scenario: Scenario) -> np.ndarray:
-    """x0 of Fig. 6: debris centre at the origin, nozzle pointing at -x (theta_debris = pi),
-    tug axis along +x offset by ``initial.offset``, probe straight with its tip on the exit
-    plane, tug and probe moving at ``initial.speed``, debris spinning at omega0."""
+    """x0 of Fig. 6, generalised: the debris centre at the origin, its nozzle pointing at -x
+    turned by ``initial.debris_attitude_deg``; the probe tip on the exit plane at lateral
+    offset ``initial.offset`` from the nozzle axis; tug and straight probe along
+    ``initial.tug_attitude_deg``, translating at (``speed``, ``lateral_speed``); the debris
+    at rest in translation and spinning at omega0; no bending."""
+    ini = scenario.initial
     nq = model.nq
-    x = np.zeros(2 * nq)
+    theta2 = math.pi + math.radians(ini.debris_attitude_deg)
+    theta1 = math.radians(ini.tug_attitude_deg)
+    axis = np.array([math.cos(theta2), math.sin(theta2)])
+    lateral = np.array([-axis[1], axis[0]])
+    # zeta = -offset: at zero attitude, the lateral axis of a nozzle facing -x is -y.
+    tip = scenario.nozzle.exit_distance * axis - ini.offset * lateral
     reach = scenario.tug.probe_offset + scenario.probe.length
-    x[model.index("x_tug")] = -scenario.nozzle.exit_distance - reach
-    x[model.index("y_tug")] = scenario.initial.offset
-    x[model.index("theta_debris")] = math.pi
-    x[nq + model.index("x_tug")] = scenario.initial.speed
+    tug = tip - reach * np.array([math.cos(theta1), math.sin(theta1)])
+    x = np.zeros(2 * nq)
+    x[model.index("x_tug")], x[model.index("y_tug")] = tug
+    x[model.index("theta_tug")] = theta1
+    for i in range(1, model.links + 1):
+        x[model.index(f"phi_{i}")] = theta1
+    x[model.index("theta_debris")] = theta2
+    x[nq + model.index("x_tug")] = ini.speed
+    x[nq + model.index("y_tug")] = ini.lateral_speed
     x[nq + model.index("theta_debris")] = math.radians(scenario.debris.angular_velocity_deg_s)
     return x
 

@@ -86,8 +86,16 @@ class Contact:
 class Initial:
     """Initial relative state (Section 4.2, Fig. 6)."""
 
-    offset: float = _p(1.0, "m", source="Section 4.2", doc="lateral offset y0 of the tug axis from the debris axis")
-    speed: float = _p(2.0, "m/s", 0, low_open=True, source="Section 4.2", doc="approach speed V0")
+    offset: float = _p(1.0, "m", source="Section 4.2",
+                       doc="lateral offset y0 of the probe tip from the nozzle axis, on the exit plane")
+    speed: float = _p(2.0, "m/s", 0, low_open=True, source="Section 4.2",
+                      doc="approach speed V0 of tug and probe along the line of approach (+x)")
+    lateral_speed: float = _p(0.0, "m/s", -10, 10, source="paper: 0",
+                              doc="tug and probe velocity across the line of approach (+y)")
+    tug_attitude_deg: float = _p(0.0, "deg", -60, 60, source="paper: 0 (axes parallel)",
+                                 doc="misalignment of the tug (and straight probe) axis from the line of approach")
+    debris_attitude_deg: float = _p(0.0, "deg", -60, 60, source="paper: 0 (nozzle facing the tug)",
+                                    doc="initial rotation of the nozzle axis from the line of approach")
 
 
 @dataclass(frozen=True)
@@ -193,14 +201,19 @@ def validate(scenario: Scenario) -> Scenario:
         raise ParameterError(
             f"contact.tip_radius = {c.tip_radius:g} m must be < nozzle.throat_radius = {nz.throat_radius:g} m "
             "(the tip must fit through the throat)")
-    # The tip starts on the exit plane; it must be clear of the wall there.
-    slant = math.hypot(nz.exit_distance - nz.throat_distance, nz.exit_radius - nz.throat_radius)
-    clear = nz.exit_radius - c.tip_radius * slant / (nz.exit_distance - nz.throat_distance)
+    clear = max_offset(scenario)
     if abs(scenario.initial.offset) >= clear:
         raise ParameterError(
             f"initial.offset = {scenario.initial.offset:g} m puts the tip outside the nozzle at the start: "
             f"|initial.offset| must be < {clear:g} m (nozzle.exit_radius less the tip's clearance)")
     return scenario
+
+
+def max_offset(scenario: Scenario) -> float:
+    """Largest |initial.offset| [m] that starts the tip on the exit plane clear of the wall."""
+    nz, c = scenario.nozzle, scenario.contact
+    slant = math.hypot(nz.exit_distance - nz.throat_distance, nz.exit_radius - nz.throat_radius)
+    return nz.exit_radius - c.tip_radius * slant / (nz.exit_distance - nz.throat_distance)
 
 
 def load_scenario(path: str | Path, base: Scenario | None = None) -> Scenario:

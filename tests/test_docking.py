@@ -139,3 +139,24 @@ def test_adaptive_steps_do_not_step_over_contacts():
     bounded = simulate_docking(sc, SimulationOptions(time_limit=WINDOW.time_limit, max_step=2e-5))
     assert free.summary["contacts"] == bounded.summary["contacts"] >= 1
     np.testing.assert_allclose(free.x, bounded.x, rtol=0, atol=1e-7)
+
+
+def test_initial_state_with_misalignments():
+    """Attitudes and lateral speed move the start as documented: the tip still on the exit
+    plane at the given offset, the probe straight along the tug axis, the whole tug and
+    probe translating together."""
+    sc = presets.paper_long().with_values({"initial.tug_attitude_deg": 7.0, "initial.debris_attitude_deg": -5.0,
+                                           "initial.lateral_speed": 0.3, "initial.offset": -0.4})
+    model = chain_model("docking", 10)
+    x0 = initial_state(model, sc)
+    p = model.parameter_vector(sc)
+    nq = model.nq
+    (s, zeta), _ = (v.full().ravel() for v in model["tip"](x0[:nq], x0[nq:], p))
+    assert s == pytest.approx(sc.nozzle.exit_distance, abs=1e-12)
+    assert abs(zeta) == pytest.approx(0.4, abs=1e-12)
+    assert x0[model.index("theta_tug")] == pytest.approx(math.radians(7.0))
+    assert x0[model.index("theta_debris")] == pytest.approx(math.pi - math.radians(5.0))
+    phis = x0[[model.index(f"phi_{i}") for i in range(1, 11)]]
+    np.testing.assert_allclose(phis, math.radians(7.0))
+    mid_velocity = model["mid_point"](x0[:nq], x0[nq:], p)[1].full().ravel()
+    np.testing.assert_allclose(mid_velocity, [2.0, 0.3], atol=1e-12)
