@@ -119,8 +119,9 @@ class DockingResult:
     tug_angular_acceleration: np.ndarray  # (N,) rad/s^2
     contact_force: np.ndarray  # (N, 2) N, upper and lower wall
     tip: np.ndarray  # (N, 2) m, (s, zeta) in the debris frame
-    energy: np.ndarray  # (N,) J, kinetic + elastic + contact
-    momentum: np.ndarray  # (N, 3) px, py [kg m/s], H about the initial centre of mass [kg m^2/s]
+    diagnostic_t: np.ndarray  # (K,) s, the output points where energy and momenta were evaluated
+    energy: np.ndarray  # (K,) J, kinetic + elastic + contact
+    momentum: np.ndarray  # (K, 3) px, py [kg m/s], H about the initial centre of mass [kg m^2/s]
     t_event: float  # s, time of docking/exit, or the time limit
     wall_s: float
     summary: dict = field(default_factory=dict)
@@ -132,13 +133,13 @@ class DockingResult:
 
 def write_history(result: DockingResult, path) -> None:
     """CSV of the time history: t, every coordinate and speed, tug angular acceleration,
-    contact forces, tip position in the debris frame, total energy."""
+    contact forces, tip position in the debris frame."""
     q_names = list(result.coordinates)
     cols = (["t_s"] + q_names + [f"{c}_dot" for c in q_names]
             + ["tug_angular_acceleration_rad_s2", "normal_force_upper_N", "normal_force_lower_N",
-               "tip_s_m", "tip_zeta_m", "energy_J"])
+               "tip_s_m", "tip_zeta_m"])
     data = np.column_stack([result.t, result.x, result.tug_angular_acceleration, result.contact_force,
-                            result.tip, result.energy])
+                            result.tip])
     np.savetxt(path, data, delimiter=",", header=",".join(cols), comments="", fmt="%.10g")
 
 
@@ -171,6 +172,7 @@ def simulate_docking(
     x = initial_state(model, scenario)
     s_last = d_e
     ts, xs = [np.zeros(1)], [x[None, :]]
+    tips = [model["tip"](x[:nq], x[nq:], p)[0].full().T]
     t0, outcome, t_event = 0.0, "timeout", options.time_limit
     while t0 < options.time_limit - 1e-12:
         try:
@@ -184,7 +186,8 @@ def simulate_docking(
         X, T = X[keep], T[keep]
         if not np.all(np.isfinite(X)):
             raise RuntimeError(f"the state became non-finite near t = {t0:.6f} s")
-        s = model["tip"](X[:, :nq].T, X[:, nq:].T, p)[0].full()[0]
+        tip = model["tip"](X[:, :nq].T, X[:, nq:].T, p)[0].full().T  # (steps, 2): s, zeta
+        s = tip[:, 0]
         s_prev = np.concatenate(([s_last], s[:-1]))
         # The first grid point past the throat plane (docked) or the exit plane (exited).
         past = np.flatnonzero((s < d_t) | (s > d_e))
@@ -196,15 +199,16 @@ def simulate_docking(
             t_event = T[first] - dt + frac * dt
             ts.append(T[: first + 1])
             xs.append(X[: first + 1])
+            tips.append(tip[: first + 1])
             break
         ts.append(T)
         xs.append(X)
+        tips.append(tip)
         x, t0, s_last = X[-1], T[-1], s[-1]
         if progress:
             progress(t0, options.time_limit)
-    t = np.concatenate(ts)
-    X = np.concatenate(xs)
-    return _result(scenario, options, model, p, outcome, t, X, min(t_event, t[-1]), wall0)
+    t, X, tip = np.concatenate(ts), np.concatenate(xs), np.concatenate(tips)
+    return _result(scenario, options, model, p, outcome, t, X, tip, min(t_event, t[-1]), wall0)
 
 
 def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
@@ -220,15 +224,24 @@ def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray)
     return ca.integrator("docking", options.integrator, dae, 0.0, grid, opts)
 
 
-def _result(scenario, options, model: ChainModel, p, outcome, t, X, t_event, wall0) -> DockingResult:
+#: Energy and momenta (diagnostics) are evaluated at every DIAGNOSTIC_STRIDE-th output point
+#: and at every point in contact, where the integrator's error is made.
+DIAGNOSTIC_STRIDE = 10
+
+
+def _result(scenario, options, model: ChainModel, p, outcome, t, X, tip, t_event, wall0) -> DockingResult:
     nq = model.nq
     Q, QD = X[:, :nq].T, X[:, nq:].T
-    qdd = model.accelerations(X.T, p).full()
-    alpha = qdd[model.index("theta_tug")]
+    alpha = model.accelerations(X.T, p).full()[model.index("theta_tug")]
     normal = model["contact"](Q, QD, p)[2].full().T
-    tip = model["tip"](Q, QD, p)[0].full().T
-    kin, el, con = (v.full()[0] for v in model["energy"](Q, QD, p))
-    lin, ang = model["momentum"](Q, QD, p)
+
+    pick = np.zeros(t.size, dtype=bool)
+    pick[::DIAGNOSTIC_STRIDE] = True
+    pick[-1] = True
+    pick |= normal.max(axis=1) > 0
+    Qd, QDd = Q[:, pick], QD[:, pick]
+    kin, el, con = (v.full()[0] for v in model["energy"](Qd, QDd, p))
+    lin, ang = model["momentum"](Qd, QDd, p)
     lin = lin.full().T
     _, centre, _ = model["mass_properties"](Q[:, :1], p)
     cx, cy = centre.full().ravel()
@@ -236,7 +249,6 @@ def _result(scenario, options, model: ChainModel, p, outcome, t, X, t_event, wal
     H = ang.full()[0] - (cx * lin[:, 1] - cy * lin[:, 0])
     energy = kin + el + con
     momentum = np.column_stack([lin, H])
-    wall = time.perf_counter() - wall0
 
     count, first = _contact_episodes(normal)
     p0 = np.linalg.norm(lin[0])
@@ -247,6 +259,7 @@ def _result(scenario, options, model: ChainModel, p, outcome, t, X, t_event, wal
     else:
         window = (t >= t[first]) & (t <= t[first] + options.first_phase)
         first_phase_peak = float(np.degrees(np.abs(filtered[window]).max()))
+    wall = time.perf_counter() - wall0
     summary = {
         "case_length_m": scenario.probe.length,
         "links": scenario.probe.links,
@@ -267,4 +280,4 @@ def _result(scenario, options, model: ChainModel, p, outcome, t, X, t_event, wal
         "wall_s": wall,
     }
     return DockingResult(scenario, options, outcome, t, X, model.coordinates, alpha, normal, tip,
-                         energy, momentum, float(t_event), wall, summary)
+                         t[pick], energy, momentum, float(t_event), wall, summary)
