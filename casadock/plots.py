@@ -37,3 +37,41 @@ def tug_angular_acceleration(results: dict, path: Path) -> Path:
     fig.savefig(path, dpi=130)
     plt.close(fig)
     return path
+
+
+def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (10, 8)) -> Path:
+    """Docking success probability over (initial offset [m], debris angular velocity [deg/s]),
+    one panel per probe: the fraction of the Monte Carlo samples in each cell that docked
+    (the other sampled quantities marginalised), with the cell's sample count."""
+    names = list(results)
+    fig, axes = plt.subplots(1, len(names), figsize=(5.2 * len(names) + 1.2, 4.6), squeeze=False)
+    axes = axes[0]
+    rows = {n: np.array([(r.values[0], r.values[5], r.outcome == "docked") for r in results[n].runs], dtype=float)
+            for n in names}
+    allrows = np.concatenate(list(rows.values()))
+    x_edges = np.linspace(allrows[:, 0].min(), allrows[:, 0].max() + 1e-12, bins[0] + 1)
+    y_edges = np.linspace(allrows[:, 1].min(), allrows[:, 1].max() + 1e-12, bins[1] + 1)
+    image = None
+    for ax, name in zip(axes, names):
+        v = rows[name]
+        total, _, _ = np.histogram2d(v[:, 0], v[:, 1], bins=(x_edges, y_edges))
+        docked, _, _ = np.histogram2d(v[:, 0], v[:, 1], bins=(x_edges, y_edges), weights=v[:, 2])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            prob = np.where(total > 0, docked / total, np.nan)
+        image = ax.pcolormesh(x_edges, y_edges, prob.T, vmin=0, vmax=1, cmap="RdYlGn", shading="flat")
+        xc, yc = 0.5 * (x_edges[1:] + x_edges[:-1]), 0.5 * (y_edges[1:] + y_edges[:-1])
+        for i, x in enumerate(xc):
+            for j, y in enumerate(yc):
+                if total[i, j]:
+                    ax.text(x, y, f"{int(total[i, j])}", ha="center", va="center", fontsize=6, color="0.2")
+        sc, s = results[name].scenario, results[name].summary()
+        lo, hi = s["ci95"]
+        ax.set_title(f"{name}: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$\n"
+                     f"P(docked) = {s['success_probability']:.3f} [{lo:.3f}, {hi:.3f}], n = {s['samples']}",
+                     fontsize=9)
+        ax.set_xlabel("initial offset of the tip from the nozzle axis [m]")
+        ax.set_ylabel("debris angular velocity [deg/s]")
+    fig.colorbar(image, ax=list(axes), label="fraction docked (numbers: samples per cell)")
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    return path

@@ -1,0 +1,75 @@
+"""Monte Carlo throughput: runs per second, long probe, n = 10 links, default uncertainty.
+
+    python benchmarks/bench_montecarlo.py              # 40 samples, workers 1 and 2
+    python benchmarks/bench_montecarlo.py --samples 20 --workers 2
+
+Prints runs/s for each worker count (the pool's start-up included), where one run's time
+goes (integration vs post-processing inside simulate_docking, measured serially on a few
+samples), and checks that every worker count gave identical results.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from casadock import docking, presets
+from casadock.montecarlo import MC_OPTIONS, Uncertainty, draw_samples, run_montecarlo, sample_scenario
+from casadock.params import max_offset
+
+
+def where_time_goes(scenario, samples: int, seed: int) -> dict:
+    """Serial: total per run, and the part spent in docking._result (accelerations at every
+    output point, contact forces, energy/momentum diagnostics)."""
+    rows = [r for r in draw_samples(Uncertainty(), samples * 3, seed) if abs(r[0]) < max_offset(scenario)][:samples]
+    docking.simulate_docking(sample_scenario(scenario, rows[0]), MC_OPTIONS)  # warm the model cache
+    post, total = [], []
+    original = docking._result
+
+    def timed(*args):
+        t0 = time.perf_counter()
+        out = original(*args)
+        post.append(time.perf_counter() - t0)
+        return out
+
+    docking._result = timed
+    try:
+        for row in rows:
+            t0 = time.perf_counter()
+            docking.simulate_docking(sample_scenario(scenario, row), MC_OPTIONS)
+            total.append(time.perf_counter() - t0)
+    finally:
+        docking._result = original
+    return {"per_run_s": float(np.mean(total)), "post_processing_s": float(np.mean(post)),
+            "integration_s": float(np.mean(total) - np.mean(post))}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--samples", type=int, default=40)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--workers", type=int, nargs="+", default=[1, 2])
+    args = ap.parse_args()
+    scenario = presets.case("long")
+    print(f"long probe, n = {scenario.probe.links} links, {args.samples} samples, seed {args.seed}, options: "
+          f"output_step {MC_OPTIONS.output_step:g} s, tol {MC_OPTIONS.reltol:g}, {MC_OPTIONS.integrator}")
+    split = where_time_goes(scenario, 5, args.seed)
+    print(f"one run (serial mean of 5): {split['per_run_s']:.3f} s = integration {split['integration_s']:.3f} s "
+          f"+ post-processing {split['post_processing_s']:.3f} s")
+    reference = None
+    for k in args.workers:
+        r = run_montecarlo(scenario, args.samples, args.seed, workers=k)
+        s = r.summary()
+        print(f"workers {k}: {s['runs_per_second']:.2f} runs/s ({s['simulated_runs_per_second']:.2f} simulated/s; "
+              f"{s['simulated_runs']} of {s['samples']} simulated, {r.wall_s:.1f} s wall); outcomes {s['outcomes']}")
+        if reference is None:
+            reference = r.runs
+        elif r.runs != reference:
+            raise SystemExit(f"workers {k} gave different results from workers {args.workers[0]}")
+    print("identical results for every worker count")
+
+
+if __name__ == "__main__":
+    main()

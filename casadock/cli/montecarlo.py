@@ -1,0 +1,121 @@
+"""``casadock montecarlo``: docking success probability over initial-condition uncertainty.
+
+Distributions (see :mod:`casadock.montecarlo`) come from a ``[montecarlo]`` table in the
+``--scenario`` file and from ``--set montecarlo.QUANTITY=SPEC`` (``normal(0, 0.6)``,
+``uniform(-20, 20)``, a number, or one field: ``--set montecarlo.offset_sd=0.3``); every
+other section and ``--set`` is the scenario's, as for ``casadock dock``.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+from .. import plots, presets
+from ..docking import SimulationOptions
+from ..montecarlo import BACKENDS, MC_OPTIONS, csv_text, paired, run_montecarlo, uncertainty_from
+from ..params import ParameterError, parse_assignment
+from ..progress import Progress
+from .common import add_scenario_options, emit_json, output_dir
+
+SECTION = "montecarlo"
+
+
+def register(sub) -> None:
+    ap = sub.add_parser("montecarlo", help="docking success probability over initial-condition uncertainty")
+    add_scenario_options(ap)
+    ap.add_argument("--compare", action="store_true",
+                    help="run both probes (long and short) over the same samples")
+    ap.add_argument("--samples", type=int, default=100, metavar="N", help="number of samples [%(default)s]")
+    ap.add_argument("--seed", type=int, default=0, metavar="S", help="random seed [%(default)s]")
+    ap.add_argument("--workers", type=int, default=1, metavar="K",
+                    help="worker processes (local) or LocalCluster workers (dask) [%(default)s]")
+    ap.add_argument("--backend", default="local", metavar="{" + ",".join(BACKENDS) + "}",
+                    help="local: this machine's process pool; dask: dask.distributed [%(default)s]")
+    ap.add_argument("--scheduler", metavar="ADDRESS",
+                    help="Dask scheduler address (tcp://host:8786); default: a LocalCluster")
+    ap.add_argument("--time-limit", type=float, default=MC_OPTIONS.time_limit, metavar="S",
+                    help="simulated time before a run is a timeout [%(default)s]")
+    ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
+    ap.add_argument("--out", type=Path, metavar="DIR",
+                    help="write the samples and outcomes (CSV) and the success-probability map (PNG) here")
+    ap.set_defaults(func=run)
+
+
+def _split_inputs(args):
+    """Scenario values and Monte Carlo distributions from --scenario and --set, kept apart
+    (params.load_scenario would reject the [montecarlo] section)."""
+    scenario_values: dict = {}
+    mc_values: dict = {}
+    if args.scenario:
+        try:
+            data = tomllib.loads(Path(args.scenario).read_text())
+        except FileNotFoundError:
+            raise ParameterError(f"scenario file {str(args.scenario)!r} does not exist") from None
+        except tomllib.TOMLDecodeError as exc:
+            raise ParameterError(f"scenario file {str(args.scenario)!r} is not valid TOML: {exc}") from None
+        for section, table in data.items():
+            if not isinstance(table, dict):
+                raise ParameterError(f"scenario file {str(args.scenario)!r}: top-level key {section!r} must be a "
+                                     "[section] table")
+            for key, val in table.items():
+                (mc_values if section == SECTION else scenario_values)[key if section == SECTION
+                                                                       else f"{section}.{key}"] = val
+    for text in args.set:
+        name, val = parse_assignment(text)
+        if name.startswith(SECTION + "."):
+            mc_values[name[len(SECTION) + 1:]] = val
+        else:
+            scenario_values[name] = val
+    if args.links is not None:
+        scenario_values["probe.links"] = args.links
+    return scenario_values, uncertainty_from(mc_values)
+
+
+def run(args) -> int:
+    if args.backend not in BACKENDS:
+        raise ParameterError(f"--backend must be one of {', '.join(BACKENDS)}, not {args.backend!r}")
+    if args.scheduler and args.backend != "dask":
+        raise ParameterError("--scheduler needs --backend dask")
+    for name in ("samples", "workers"):
+        if getattr(args, name) < 1:
+            raise ParameterError(f"--{name} must be >= 1, not {getattr(args, name)}")
+    values, uncertainty = _split_inputs(args)
+    cases = presets.CASES if args.compare else (args.case,)
+    scenarios = {c: presets.case(c).with_values(values) for c in cases}
+    options = SimulationOptions(**{**{f: getattr(MC_OPTIONS, f) for f in MC_OPTIONS.__dataclass_fields__},
+                                   "time_limit": args.time_limit})
+    out = output_dir(args.out)
+    results = {}
+    for c, sc in scenarios.items():
+        bar = Progress(f"montecarlo {c:5s}")
+        try:
+            results[c] = run_montecarlo(sc, args.samples, args.seed, uncertainty, options, workers=args.workers,
+                                        backend=args.backend, scheduler=args.scheduler, progress=bar)
+        finally:
+            bar.close()
+        if out:
+            (out / f"montecarlo_{c}.csv").write_text(csv_text(results[c]))
+    if out:
+        plots.success_probability_map(results, out / "success_map.png")
+    summaries = {c: r.summary() for c, r in results.items()}
+    if args.json:
+        if args.compare:
+            obj = dict(summaries)
+            obj["paired_long_vs_short"] = paired(results["long"], results["short"])
+            emit_json(obj)
+        else:
+            emit_json(summaries[args.case])
+        return 0
+    for c, s in summaries.items():
+        lo, hi = s["ci95"]
+        counts = ", ".join(f"{k} {v}" for k, v in s["outcomes"].items())
+        print(f"{c:5s} probe: P(docked) = {s['success_probability']:.3f} (95 % CI {lo:.3f}-{hi:.3f}) over "
+              f"{s['samples']} samples [{counts}]; {s['runs_per_second']:.2f} runs/s")
+    if args.compare:
+        pr = paired(results["long"], results["short"])
+        print(f"paired: only long docked {pr['first_only']}, only short docked {pr['second_only']} "
+              f"(McNemar p = {pr['mcnemar_p']:.3g})")
+    if out:
+        print(f"wrote {out}/")
+    return 0
