@@ -14,6 +14,10 @@ HERE = Path(__file__).resolve().parent
 #: The derivation files that determine the chain modules' text.
 CHAIN_SOURCES = ("symbols.py", "planar.py", "chain.py", "emit.py", "chain_module.py")
 
+#: The derivation files that determine the boundary-problem module's text (chain_module.py
+#: supplies its header and parameter argument).
+BOUNDARY_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "boundary.py", "boundary_module.py")
+
 
 def inputs_hash(sources: tuple[str, ...], *extra: str) -> str:
     h = hashlib.sha256()
@@ -27,3 +31,7 @@ def inputs_hash(sources: tuple[str, ...], *extra: str) -> str:
 
 def chain_hash(configuration: str, links: int) -> str:
     return inputs_hash(CHAIN_SOURCES, configuration, str(links))
+
+
+def boundary_hash() -> str:
+    return inputs_hash(BOUNDARY_SOURCES, "boundary")

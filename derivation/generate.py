@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
-from . import chain_module
+from . import boundary_module, chain_module
 from .fingerprint import HERE
 
 #: generated/ beside derivation/ (repo) or casadock/generated beside casadock/derivation (installed).
@@ -33,7 +33,7 @@ def chain_target(configuration: str, links: int) -> Target:
 
 def committed() -> list[Target]:
     """Every module that lives in the repository's generated/."""
-    return [chain_target(c, n) for c in COMMITTED_CONFIGURATIONS for n in COMMITTED_LINKS]
+    return [chain_target(c, n) for c in COMMITTED_CONFIGURATIONS for n in COMMITTED_LINKS] + [Target(boundary_module.MODULE, boundary_module.render)]
 
 
 def write(target: Target, into: Path = DEFAULT_TARGET) -> Path:
