@@ -1,0 +1,21 @@
+"""``casadock reproduce``: every result of the paper that casadock covers, with a report."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..reproduce import reproduce
+from .common import output_dir
+
+
+def register(sub) -> None:
+    ap = sub.add_parser("reproduce", help="regenerate the paper's results into DIR with a report.md")
+    ap.add_argument("--out", type=Path, default=Path("results"), metavar="DIR",
+                    help="output folder [%(default)s]")
+    ap.set_defaults(func=run)
+
+
+def run(args) -> int:
+    report = reproduce(output_dir(args.out))
+    print(f"wrote {report}")
+    return 0
