@@ -10,9 +10,9 @@ import argparse
 import sys
 
 from ..params import ParameterError
-from . import dock, montecarlo, params_cmd, regenerate
+from . import dock, modes, montecarlo, params_cmd, regenerate
 
-COMMANDS = (dock, params_cmd, regenerate, montecarlo)
+COMMANDS = (dock, params_cmd, regenerate, montecarlo, modes)
 
 
 class _Parser(argparse.ArgumentParser):
