@@ -67,8 +67,11 @@ WALL_TOLERANCE = 0.01
 
 #: Lean numerical settings for batch runs. Against the defaults (output_step 1e-5 s,
 #: tolerances 1e-10) they are ~7x faster (long probe) for the same outcome; the costs in
-#: peak accuracy are measured in docs/success.md.
-MC_OPTIONS = SimulationOptions(output_step=1e-4, reltol=1e-8, abstol=1e-8)
+#: peak accuracy are measured in docs/success.md. max_step = 1 ms: without a bound, erk (at
+#: 1e-8 and at the default 1e-10 alike) can take one step over a whole grazing contact at
+#: the throat's lip, whose stages all miss it, and the tip passes through the wall
+#: (docs/success.md; seed 1, sample 915 of the long probe).
+MC_OPTIONS = SimulationOptions(output_step=1e-4, reltol=1e-8, abstol=1e-8, max_step=1e-3)
 
 
 # ----------------------------------------------------------------------------------------
@@ -433,7 +436,7 @@ class MonteCarloResult:
             "distributions": self.uncertainty.describe(),
             "options": {"integrator": self.options.integrator, "output_step_s": self.options.output_step,
                         "reltol": self.options.reltol, "abstol": self.options.abstol,
-                        "time_limit_s": self.options.time_limit},
+                        "max_step_s": self.options.max_step, "time_limit_s": self.options.time_limit},
         }
 
 

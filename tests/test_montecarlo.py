@@ -215,3 +215,14 @@ def test_quantities_map_onto_scenario_parameters():
     sc = presets.case("long")
     for _, param, _ in QUANTITIES:
         sc.value(param)  # raises ParameterError if the vocabulary moved
+
+
+def test_batch_options_do_not_step_over_a_grazing_contact():
+    """Seed 1, sample 915, long probe: the tip grazes the throat's lip. Without a bound on the
+    step, erk jumps over the whole contact and the tip leaves through the wall (classified
+    missed); with MC_OPTIONS' 1 ms bound the wall deflects it into the throat."""
+    row = draw_samples(Uncertainty(), 916, 1)[915]
+    sc = presets.case("long")
+    r = run_sample(sc, MC_OPTIONS, 915, row)
+    assert r.outcome == "docked" and abs(r.tip_zeta_m) < sc.nozzle.throat_radius
+    assert r.peak_contact_force_N < 1e5  # the unbounded step let it reach 1.4e6 N, 17 mm deep
