@@ -75,3 +75,53 @@ def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (
     fig.savefig(path, dpi=130)
     plt.close(fig)
     return path
+
+
+# --- Modes of the probe with tip bodies (Section 3.2, Figs. 8-12) -----------------------------
+
+def mode_shapes_figure(modes, path: Path, title: str) -> Path:
+    """Figs. 8-9: elastic mode shapes along the probe, each scaled to a largest |Phi| of 1."""
+    L = modes.length
+    xi = np.linspace(0.0, L, 201)
+    shapes = modes.shape(xi)
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    for i, (phi, w) in enumerate(zip(shapes, modes.omega), start=1):
+        ax.plot(xi, phi / np.abs(phi).max(), label=f"mode {i}: $\\omega$ = {w:.4g} rad/s")
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_xlabel("position along the probe $\\xi$ [m] (tug at 0, debris at l)")
+    ax.set_ylabel("$\\Phi_i / \\max|\\Phi_i|$ [1]")
+    ax.set_title(title, fontsize=10)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    return path
+
+
+def mid_probe_history_figure(t, deflection, path: Path, title: str) -> Path:
+    """Figs. 10-11: deflection of the probe's middle [m] against time [s]."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    ax.plot(t, deflection, lw=0.9)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("mid-probe deflection $\\eta(l/2, t)$ [m]")
+    ax.set_title(title, fontsize=9)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    return path
+
+
+def mid_acceleration_vs_length_figure(lengths, peaks, path: Path, title: str) -> Path:
+    """Fig. 12: peak acceleration of the probe's middle [m/s^2] against the probe length [m]."""
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    ax.plot(lengths, peaks, "o-", ms=3)
+    ax.set_xlabel("probe length l [m]")
+    ax.set_ylabel("peak $|\\partial^2\\eta/\\partial t^2|$ at l/2 [m/s$^2$]")
+    ax.set_title(title, fontsize=9)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    return path

@@ -57,10 +57,10 @@ from .symbols import P
 
 CONVENTIONS = ("physical", "paper")
 
-#: Terms kept in the series P_i: for lambda <= KRYLOV_LAMBDA_MAX the first neglected term is
-#: below 1e-30 of the sum (lambda^(4K)/(4K)! with K = 18, lambda = 8 is ~1e-44).
-KRYLOV_TERMS = 18
-KRYLOV_LAMBDA_MAX = 8.0
+#: Terms kept in the series P_i: for lambda <= KRYLOV_LAMBDA_MAX the first neglected term,
+#: lambda^(4K)/(4K)! = 6^48/48! ~ 2e-24, is below 1e-26 of the sum (P_1 ~ cosh 6 / 2).
+KRYLOV_TERMS = 12
+KRYLOV_LAMBDA_MAX = 6.0
 
 lam = sp.Symbol("lam", positive=True)
 x = sp.Symbol("x", nonnegative=True)
@@ -371,7 +371,7 @@ def krylov_reduction(convention: str) -> KrylovReduction:
     R = sp.Matrix(2, 2, lambda i, j: sp.expand(sp.expand(rows[i, j]) / Omega))
     # Every term carried a factor Omega: no negative power of lambda is left.
     assert all(_min_power(e) >= 0 for e in R)
-    det = sp.expand(R[0, 0] * R[1, 1] - R[0, 1] * R[1, 0])
+    det = R[0, 0] * R[1, 1] - R[0, 1] * R[1, 0]  # not expanded: R's entries are shared by CSE
     return KrylovReduction(E=E, R=R, det=det, P=Ps)
 
 

@@ -53,7 +53,7 @@ def render() -> str:
             FunctionSpec(
                 f"krylov_{conv}",
                 f"Deflated frequency determinant, {conv} convention, in the scaled Krylov-Duncan\n"
-                "basis psi_i (valid for lambda <= 8): (A3, A4) = Omega E (A1, A2), R (A1, A2) = 0 with\n"
+                "basis psi_i (valid for lambda <= KRYLOV_LAMBDA_MAX): (A3, A4) = Omega E (A1, A2), R (A1, A2) = 0 with\n"
                 "the two rigid-body roots divided out, det R; Omega = lambda^4.\n\n" + order,
                 (lam, p), (Output("E", _to_parameters(kr.E), "1"), Output("R", _to_parameters(kr.R), "1"),
                            Output("det", _to_parameters(sp.Matrix([kr.det])), "1"))),
@@ -82,7 +82,7 @@ def render() -> str:
                      (p,), (Output("Mhat", _to_parameters(sp.diag(*signs) * bd.paper_conditions()), "1"),)),
         FunctionSpec("end_matrices_exp", f"{ends}\nBasis (cos, sin, exp(-lambda x), exp(-lambda (1 - x))).",
                      (lam,), (Output("U", U_exp, "1"), Output("F", F_exp, "1"))),
-        FunctionSpec("end_matrices_krylov", f"{ends}\nScaled Krylov-Duncan basis (lambda <= 8).",
+        FunctionSpec("end_matrices_krylov", f"{ends}\nScaled Krylov-Duncan basis (lambda <= KRYLOV_LAMBDA_MAX).",
                      (lam,), (Output("U", _to_parameters(U_kr), "1"), Output("F", _to_parameters(F_kr), "1"))),
         FunctionSpec("basis_paper", "Paper basis (cos, cosh, sin, sinh)(lambda x) and its first two\n"
                      "x-derivatives (rows), at x = xi/l.",
@@ -91,7 +91,7 @@ def render() -> str:
                      "first two x-derivatives (rows), at x = xi/l.",
                      (lam, xa), (Output("values", bd.basis_derivatives(bd.exp_basis(bd.x), 2), "1"),)),
         FunctionSpec("basis_krylov", "Scaled Krylov-Duncan basis psi_1..psi_4 and its first two\n"
-                     "x-derivatives (rows), at x = xi/l (lambda x <= 8).",
+                     "x-derivatives (rows), at x = xi/l (lambda x <= KRYLOV_LAMBDA_MAX).",
                      (lam, xa), (Output("values", bd.krylov_basis_derivatives(2, bd.x), "1"),)),
         FunctionSpec("scales", "Dimensionless groups (alpha1, j1, alpha2, j2, a/l, d/l) and the frequency\n"
                      "scale sqrt(EJ/(mu l^4)) [rad/s]: omega = lambda^2 sqrt(EJ/(mu l^4)) (eq. 22 corrected).\n\n"

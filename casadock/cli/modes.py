@@ -1,0 +1,116 @@
+"""``casadock modes``: natural frequencies of the probe with its tip bodies (Table 2, Figs. 8-12)."""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .. import modes, plots, presets
+from ..params import ParameterError, load_scenario, parse_assignment
+from .common import emit_json, output_dir
+
+
+def register(sub) -> None:
+    ap = sub.add_parser("modes", help="natural frequencies and mode shapes of the probe with the tug "
+                        "and debris at its ends (Table 2, Figs. 8-12)")
+    ap.add_argument("--lengths", default="5:10:1", metavar="START:STOP:STEP",
+                    help="probe lengths [m], STOP included [%(default)s]")
+    ap.add_argument("--count", type=int, default=3, metavar="N",
+                    help="number of elastic modes (rigid-body modes excluded) [%(default)s]")
+    ap.add_argument("--convention", default="physical", metavar="{physical,paper}",
+                    help="boundary conditions: physical (Hamilton's principle) or paper "
+                    "(eqs. 5-6 as printed) [%(default)s]")
+    ap.add_argument("--scenario", type=Path, metavar="FILE.toml", help="TOML file of [section] key = value")
+    ap.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                    help="override one parameter (repeatable). The tip bodies' centres are at the "
+                    "probe's ends (nozzle.throat_distance = tug.probe_offset = 0) unless set here")
+    ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
+    ap.add_argument("--out", type=Path, metavar="DIR", help="write the table (CSV) and Figs. 8-12 (PNG) here")
+    ap.set_defaults(func=run)
+
+
+def parse_lengths(text: str) -> list[float]:
+    """``"5:10:1"`` -> [5, 6, ..., 10] [m]; STOP is included when the steps reach it."""
+    parts = text.split(":")
+    try:
+        start, stop, step = (float(v) for v in parts) if len(parts) == 3 else (float(text),) * 2 + (1.0,)
+    except ValueError:
+        raise ParameterError(f"--lengths expects START:STOP:STEP in m (e.g. 5:10:1), not {text!r}") from None
+    if not all(math.isfinite(v) for v in (start, stop, step)):
+        raise ParameterError(f"--lengths {text!r}: values must be finite numbers [m]")
+    if start <= 0:
+        raise ParameterError(f"--lengths START = {start:g} m is out of range: must be > 0 m")
+    if stop < start:
+        raise ParameterError(f"--lengths STOP = {stop:g} m is out of range: must be >= START = {start:g} m")
+    if step <= 0:
+        raise ParameterError(f"--lengths STEP = {step:g} m is out of range: must be > 0 m")
+    n = int(math.floor((stop - start) / step + 1e-9)) + 1
+    if n > 1000:
+        raise ParameterError(f"--lengths {text!r} gives {n} lengths: at most 1000")
+    return [round(start + i * step, 12) for i in range(n)]
+
+
+def scenario(args):
+    base = modes.classic(presets.paper_long())
+    if args.scenario:
+        base = load_scenario(args.scenario, base)
+    values = dict(parse_assignment(s) for s in args.set)
+    return base.with_values(values) if values else base
+
+
+def run(args) -> int:
+    if args.convention not in modes.CONVENTIONS:
+        raise ParameterError(f"--convention must be one of {', '.join(modes.CONVENTIONS)}, not {args.convention!r}")
+    if args.count < 1:
+        raise ParameterError(f"--count (number of elastic modes) = {args.count} is out of range: must be >= 1")
+    lengths = parse_lengths(args.lengths)
+    sc = scenario(args)
+    out = output_dir(args.out)
+    spectra = modes.spectra(sc, lengths, args.count, args.convention)
+    if out:
+        _write_outputs(out, sc, spectra, args)
+    if args.json:
+        emit_json({"convention": args.convention,
+                   "rows": [{"length_m": s.length, "omega_rad_s": [float(w) for w in s.omega]} for s in spectra]})
+        return 0
+    offsets = (sc.tug.probe_offset, sc.nozzle.throat_distance)
+    where = ("tip bodies' centres at the probe's ends" if offsets == (0.0, 0.0) else
+             f"tug centre {offsets[0]:g} m behind the root, debris centre {offsets[1]:g} m beyond the tip")
+    print(f"Natural frequencies omega_i [rad/s], {args.convention} convention ({where}); "
+          f"rigid-body modes excluded")
+    print(" i " + "".join(f"{f'l={s.length:g} m':>11s}" for s in spectra))
+    for i in range(args.count):
+        print(f"{i + 1:2d} " + "".join(f"{s.omega[i]:11.4g}" for s in spectra))
+    if out:
+        print(f"wrote {out}/")
+    return 0
+
+
+def _write_outputs(out: Path, sc, spectra, args) -> None:
+    with open(out / "modes_frequencies.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["length_m"] + [f"omega_{i + 1}_rad_s" for i in range(args.count)])
+        for s in spectra:
+            w.writerow([f"{s.length:g}"] + [f"{v:.10g}" for v in s.omega])
+    conv = args.convention
+    for L, fig in ((10.0, 8), (5.0, 9)):
+        m = modes.mode_shapes(sc, L, max(args.count, 3) if fig == 8 else max(args.count, 4), conv)
+        plots.mode_shapes_figure(m, out / f"fig{fig}_mode_shapes_l{L:g}.png",
+                                 f"Fig. {fig}: mode shapes, l = {L:g} m ({conv})")
+    initial = modes.InitialBow()
+    for L, fig in ((10.0, 10), (5.0, 11)):
+        m = modes.mode_shapes(sc, L, 8, conv)
+        t = np.linspace(0.0, 3 * 2 * np.pi / m.omega[0], 3000)
+        r = modes.modal_response(m, modes.bow(initial, L))
+        plots.mid_probe_history_figure(t, r.deflection([L / 2], t)[:, 0], out / f"fig{fig}_mid_probe_l{L:g}.png",
+                                       f"Fig. {fig}: mid-probe deflection, l = {L:g} m ({conv}); initial half-sine "
+                                       f"bow {initial.amplitude:g} m, rigid part removed, at rest")
+    lo, hi = min(s.length for s in spectra), max(s.length for s in spectra)
+    fine = np.linspace(lo, hi, 21) if hi > lo else np.array([lo])
+    peaks = modes.mid_probe_peak_acceleration(sc, fine, 8, conv, initial)
+    plots.mid_acceleration_vs_length_figure(fine, peaks, out / "fig12_mid_probe_acceleration.png",
+                                            f"Fig. 12: peak mid-probe acceleration ({conv}); initial half-sine "
+                                            f"bow {initial.amplitude:g} m")
