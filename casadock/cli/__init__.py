@@ -10,9 +10,9 @@ import argparse
 import sys
 
 from ..params import ParameterError
-from . import dock, modes, montecarlo, params_cmd, regenerate
+from . import dock, modes, montecarlo, params_cmd, regenerate, reproduce
 
-COMMANDS = (dock, params_cmd, regenerate, montecarlo, modes)
+COMMANDS = (dock, params_cmd, regenerate, montecarlo, reproduce, modes)
 
 
 class _Parser(argparse.ArgumentParser):
