@@ -7,6 +7,7 @@ valid range, and exit status 2; no traceback.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from ..params import ParameterError
@@ -43,6 +44,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("casadock: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # e.g. `casadock params | head`: the reader left, not an error
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
 
 
 if __name__ == "__main__":
