@@ -11,7 +11,7 @@ from .fingerprint import boundary_hash
 from .symbols import PARAMETERS
 
 MODULE = "boundary"
-COMMAND = "casadock regenerate   (in the repository: python -m derivation)"
+COMMAND = "casadock regenerate"
 
 
 def _to_parameters(expr):
