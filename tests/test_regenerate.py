@@ -129,9 +129,20 @@ def test_check_passes_on_an_up_to_date_folder_and_reports_a_missing_module(tmp_p
     assert sorted(p.name for p in tmp_path.iterdir()) == ["retraction_n1.py"]  # --check writes nothing
 
 
+def _expected_header(name: str) -> tuple[str, str, dict]:
+    """(regenerate command, inputs hash, constants) that module ``name`` must carry."""
+    if name == "boundary":
+        digest = fingerprint.boundary_hash()
+        return "casadock regenerate", digest, {"INPUTS_SHA256": digest}
+    configuration, links = _parse_name(name)
+    digest = fingerprint.chain_hash(configuration, links)
+    return (f"casadock regenerate --links {links} --configuration {configuration}", digest,
+            {"INPUTS_SHA256": digest, "CONFIGURATION": configuration, "LINKS": links})
+
+
 @pytest.mark.parametrize("name", list(TARGETS))
 def test_header_names_command_versions_and_inputs_hash(name):
-    configuration, links = _parse_name(name)
+    command, digest, constants = _expected_header(name)
     text = _committed_bytes(name).decode("ascii")
     header = []
     for line in text.splitlines():
@@ -139,9 +150,8 @@ def test_header_names_command_versions_and_inputs_hash(name):
             break
         header.append(line)
     joined = "\n".join(header)
-    digest = fingerprint.chain_hash(configuration, links)
     assert "do not edit" in joined.lower()
-    assert f"# Regenerate: casadock regenerate --links {links} --configuration {configuration}" in header
+    assert f"# Regenerate: {command}" in header
     assert f"SymPy {sympy.__version__}" in joined
     major_minor = ".".join(casadi.__version__.split(".")[:2])
     assert f"CasADi {major_minor}" in joined
@@ -152,7 +162,7 @@ def test_header_names_command_versions_and_inputs_hash(name):
     consts = {node.targets[0].id: ast.literal_eval(node.value) for node in module.body
               if isinstance(node, ast.Assign) and isinstance(node.targets[0], ast.Name)
               and node.targets[0].id in ("INPUTS_SHA256", "CONFIGURATION", "LINKS")}
-    assert consts == {"INPUTS_SHA256": digest, "CONFIGURATION": configuration, "LINKS": links}
+    assert consts == constants
 
 
 def test_the_header_command_works():
@@ -208,10 +218,10 @@ for path in sys.argv[1:]:
     spec = importlib.util.spec_from_file_location("gen_" + path.stem, path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
-    nq, npar = len(module.COORDINATES), len(module.PARAMETERS)
     for name in module.FUNCTIONS:
         f = getattr(module, name)()
-        args = [np.linspace(0.1, 0.2, nq) if n != "p" else np.linspace(1.0, 2.0, npar) for n in f.name_in()]
+        args = [np.linspace(1.0, 2.0, f.size1_in(i)) if n == "p" else np.linspace(0.1, 0.2, f.size1_in(i))
+                for i, n in enumerate(f.name_in())]
         out = f(*args)
         for o in (out if isinstance(out, (tuple, list)) else [out]):
             assert np.all(np.isfinite(np.array(o))), (path.stem, name)
