@@ -8,16 +8,28 @@ without touching the others.
 
 from __future__ import annotations
 
+import csv
 import json
 import time
 from pathlib import Path
 
-from . import plots, presets
+import numpy as np
+
+from . import modes, plots, presets
 from .docking import SimulationOptions, simulate_docking, write_history
+from .params import Scenario
 from .progress import Progress
 
 #: The paper's Fig. 7 values (Section 4.2).
 PAPER_FIG7 = {"long": "< 50", "short": "520"}
+
+#: The paper's Table 2: natural frequencies [rad/s] of modes 1-3 at l = 5..10 m.
+PAPER_TABLE2_LENGTHS = (5.0, 6.0, 7.0, 8.0, 9.0, 10.0)
+PAPER_TABLE2 = (
+    (0.321, 0.395, 0.412, 0.411, 0.403, 0.392),
+    (27.15, 18.80, 13.79, 10.55, 8.34, 6.75),
+    (89.21, 61.45, 44.95, 34.33, 27.08, 21.92),
+)
 
 
 def docking_section(out: Path, options: SimulationOptions = SimulationOptions()) -> str:
@@ -63,7 +75,81 @@ peak, which converges with n, gives the more robust comparison.
 """
 
 
-SECTIONS = (docking_section,)
+def write_modes_outputs(out: Path, sc: Scenario, spectra, count: int, convention: str) -> None:
+    """The modes table (CSV) and Figs. 8-12 into ``out``; the initial condition of Figs. 10-12
+    is ``modes.InitialBow()``, a half-sine bow with its rigid-body part removed, at rest."""
+    with open(out / "modes_frequencies.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["length_m"] + [f"omega_{i + 1}_rad_s" for i in range(count)])
+        for s in spectra:
+            w.writerow([f"{s.length:g}"] + [f"{v:.10g}" for v in s.omega])
+    conv = convention
+    for L, fig in ((10.0, 8), (5.0, 9)):
+        m = modes.mode_shapes(sc, L, max(count, 3) if fig == 8 else max(count, 4), conv)
+        plots.mode_shapes_figure(m, out / f"fig{fig}_mode_shapes_l{L:g}.png",
+                                 f"Fig. {fig}: mode shapes, l = {L:g} m ({conv})")
+    initial = modes.InitialBow()
+    for L, fig in ((10.0, 10), (5.0, 11)):
+        m = modes.mode_shapes(sc, L, 8, conv)
+        t = np.linspace(0.0, 3 * 2 * np.pi / m.omega[0], 3000)
+        r = modes.modal_response(m, modes.bow(initial, L))
+        plots.mid_probe_history_figure(t, r.deflection([L / 2], t)[:, 0], out / f"fig{fig}_mid_probe_l{L:g}.png",
+                                       f"Fig. {fig}: mid-probe deflection, l = {L:g} m ({conv}); initial half-sine "
+                                       f"bow {initial.amplitude:g} m, rigid part removed, at rest")
+    lo, hi = min(s.length for s in spectra), max(s.length for s in spectra)
+    fine = np.linspace(lo, hi, 21) if hi > lo else np.array([lo])
+    peaks = modes.mid_probe_peak_acceleration(sc, fine, 8, conv, initial)
+    plots.mid_acceleration_vs_length_figure(fine, peaks, out / "fig12_mid_probe_acceleration.png",
+                                            f"Fig. 12: peak mid-probe acceleration ({conv}); initial half-sine "
+                                            f"bow {initial.amplitude:g} m")
+
+
+def modes_section(out: Path) -> str:
+    """Table 2 in both conventions, and the paper's printed equations, against the paper."""
+    base = modes.classic(presets.paper_long())
+    # Eq. 13 as printed divides J1 by an extra EJ: the paper's numbers used J1/EJ for J1.
+    printed = base.with_values({"tug.inertia": base.tug.inertia / base.probe.bending_stiffness})
+    runs = {
+        "physical": modes.spectra(base, PAPER_TABLE2_LENGTHS, 3, "physical"),
+        "paper (eqs. 5-6 as printed)": modes.spectra(base, PAPER_TABLE2_LENGTHS, 3, "paper"),
+        "paper, with eq. 13's J1/EJ": modes.spectra(printed, PAPER_TABLE2_LENGTHS, 3, "paper"),
+    }
+    write_modes_outputs(out, base, runs["physical"], 3, "physical")
+    header = "| mode | source | " + " | ".join(f"l = {L:g} m" for L in PAPER_TABLE2_LENGTHS) + " |"
+    lines = [header, "|" + "---|" * (2 + len(PAPER_TABLE2_LENGTHS))]
+    worst = 0.0
+    for i in range(3):
+        lines.append(f"| {i + 1} | paper, Table 2 | " + " | ".join(f"{v:g}" for v in PAPER_TABLE2[i]) + " |")
+        for name, spectra in runs.items():
+            vals = [s.omega[i] for s in spectra]
+            lines.append(f"| {i + 1} | {name} | " + " | ".join(f"{v:.4g}" for v in vals) + " |")
+            if name.startswith("paper, with"):
+                worst = max(worst, max(abs(v / ref - 1) for v, ref in zip(vals, PAPER_TABLE2[i])))
+    table = "\n".join(lines)
+    return f"""## Natural frequencies of the probe with the tug and debris at its ends (Section 3.2, Table 2)
+
+{table}
+
+Frequencies in rad/s, rigid-body modes excluded, ω = λ² √(EJ/(μ l⁴)) (eq. 22 as printed,
+ω = (EJ/(μ l⁴)) λ², is not dimensionally right). **Table 2 is reproduced** (all 18 entries
+within {100 * worst:.2f} %) by the boundary conditions as printed (eqs. 5-6) together with
+eq. 13's extra 1/EJ on the tug's inertia; the remaining uniform offset of about 0.4 % is not
+explained by anything in the paper. Derived from Hamilton's principle, the tug-end conditions
+(eq. 5) have the opposite signs: the physical spectrum has two slow modes in which the tug and
+debris rock on the probe (`physical` modes 1 and 2), and the paper's first row (0.32-0.41
+rad/s) is an artefact of the sign error. Full derivation, the FEM and chain validations and
+the row-by-row discussion: docs/modes.md.
+
+Physical convention, l = 10 m and 5 m: ![Fig. 8](fig8_mode_shapes_l10.png) ![Fig. 9](fig9_mode_shapes_l5.png)
+
+Mid-probe deflection after a 0.1 m half-sine bow released at rest (the paper does not give
+its initial condition): ![Fig. 10](fig10_mid_probe_l10.png) ![Fig. 11](fig11_mid_probe_l5.png)
+
+Peak mid-probe acceleration against length (Fig. 12): ![Fig. 12](fig12_mid_probe_acceleration.png)
+"""
+
+
+SECTIONS = (docking_section, modes_section)
 
 
 def reproduce(out: Path) -> Path:

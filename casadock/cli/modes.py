@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import csv
 import math
 from pathlib import Path
 
-import numpy as np
-
-from .. import modes, plots, presets
+from .. import modes, presets
 from ..params import ParameterError, load_scenario, parse_assignment
+from ..reproduce import write_modes_outputs
 from .common import emit_json, output_dir
 
 
@@ -71,7 +69,7 @@ def run(args) -> int:
     out = output_dir(args.out)
     spectra = modes.spectra(sc, lengths, args.count, args.convention)
     if out:
-        _write_outputs(out, sc, spectra, args)
+        write_modes_outputs(out, sc, spectra, args.count, args.convention)
     if args.json:
         emit_json({"convention": args.convention,
                    "rows": [{"length_m": s.length, "omega_rad_s": [float(w) for w in s.omega]} for s in spectra]})
@@ -87,30 +85,3 @@ def run(args) -> int:
     if out:
         print(f"wrote {out}/")
     return 0
-
-
-def _write_outputs(out: Path, sc, spectra, args) -> None:
-    with open(out / "modes_frequencies.csv", "w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["length_m"] + [f"omega_{i + 1}_rad_s" for i in range(args.count)])
-        for s in spectra:
-            w.writerow([f"{s.length:g}"] + [f"{v:.10g}" for v in s.omega])
-    conv = args.convention
-    for L, fig in ((10.0, 8), (5.0, 9)):
-        m = modes.mode_shapes(sc, L, max(args.count, 3) if fig == 8 else max(args.count, 4), conv)
-        plots.mode_shapes_figure(m, out / f"fig{fig}_mode_shapes_l{L:g}.png",
-                                 f"Fig. {fig}: mode shapes, l = {L:g} m ({conv})")
-    initial = modes.InitialBow()
-    for L, fig in ((10.0, 10), (5.0, 11)):
-        m = modes.mode_shapes(sc, L, 8, conv)
-        t = np.linspace(0.0, 3 * 2 * np.pi / m.omega[0], 3000)
-        r = modes.modal_response(m, modes.bow(initial, L))
-        plots.mid_probe_history_figure(t, r.deflection([L / 2], t)[:, 0], out / f"fig{fig}_mid_probe_l{L:g}.png",
-                                       f"Fig. {fig}: mid-probe deflection, l = {L:g} m ({conv}); initial half-sine "
-                                       f"bow {initial.amplitude:g} m, rigid part removed, at rest")
-    lo, hi = min(s.length for s in spectra), max(s.length for s in spectra)
-    fine = np.linspace(lo, hi, 21) if hi > lo else np.array([lo])
-    peaks = modes.mid_probe_peak_acceleration(sc, fine, 8, conv, initial)
-    plots.mid_acceleration_vs_length_figure(fine, peaks, out / "fig12_mid_probe_acceleration.png",
-                                            f"Fig. 12: peak mid-probe acceleration ({conv}); initial half-sine "
-                                            f"bow {initial.amplitude:g} m")
