@@ -1,0 +1,21 @@
+"""casadock reproduce: the modes section against the paper's printed Table 2."""
+
+import re
+
+from casadock import reproduce
+
+
+def test_modes_section_reproduces_table_2_as_printed(tmp_path):
+    text = reproduce.modes_section(tmp_path)
+    for fig in ("fig8_mode_shapes_l10.png", "fig9_mode_shapes_l5.png", "fig10_mid_probe_l10.png",
+                "fig11_mid_probe_l5.png", "fig12_mid_probe_acceleration.png", "modes_frequencies.csv"):
+        assert (tmp_path / fig).stat().st_size > 0
+        if fig.endswith(".png"):
+            assert fig in text  # the report shows every figure
+    rows = [ln for ln in text.splitlines() if "paper, with eq. 13" in ln]
+    assert len(rows) == 3
+    for i, row in enumerate(rows):
+        values = [float(v) for v in re.findall(r"\|\s*([0-9.]+)\s*(?=\|)", row)[1:]]
+        # The paper's printed equations give its printed table to within half a per cent.
+        for v, ref in zip(values, reproduce.PAPER_TABLE2[i], strict=True):
+            assert abs(v / ref - 1) < 5e-3, (i, v, ref)
