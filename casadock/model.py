@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from types import ModuleType
+from typing import Callable
 
 import casadi as ca
 import numpy as np
@@ -43,27 +44,38 @@ def _from_file(path: Path, name: str) -> ModuleType:
     return module
 
 
-def generated_module(configuration: str, links: int) -> ModuleType:
-    """The generated module for a configuration and link count, generating it if needed."""
-    name = _module_name(configuration, links)
-    want = chain_hash(configuration, links)
+def load_generated(name: str, inputs_sha256: str, target: Callable[[], object], what: str) -> ModuleType:
+    """The generated module ``name`` whose derivation-input hash is ``inputs_sha256``: the
+    committed one if current, else the user cache's, else generated into the cache by
+    ``target()`` (a ``derivation.generate.Target``; building it imports SymPy)."""
     try:
         module = importlib.import_module(f"casadock.generated.{name}")
-        if module.INPUTS_SHA256 == want:
+        if module.INPUTS_SHA256 == inputs_sha256:
             return module
     except ModuleNotFoundError:
         pass
     path = cache_dir() / "generated" / f"{name}.py"
     if path.exists():
         module = _from_file(path, name)
-        if getattr(module, "INPUTS_SHA256", None) == want:
+        if getattr(module, "INPUTS_SHA256", None) == inputs_sha256:
             return module
     from .derivation import generate  # needs SymPy: only on this path
 
-    print(f"casadock: generating the {configuration} model for {links} links into {path.parent} "
-          "(once; later runs reuse it)", file=sys.stderr)
-    generate.write(generate.chain_target(configuration, links), path.parent)
+    print(f"casadock: generating {what} into {path.parent} (once; later runs reuse it)", file=sys.stderr)
+    generate.write(target(), path.parent)
     return _from_file(path, name)
+
+
+def generated_module(configuration: str, links: int) -> ModuleType:
+    """The generated chain module for a configuration and link count."""
+
+    def target():
+        from .derivation import generate
+
+        return generate.chain_target(configuration, links)
+
+    return load_generated(_module_name(configuration, links), chain_hash(configuration, links), target,
+                          f"the {configuration} model for {links} links")
 
 
 @dataclass(frozen=True)

@@ -37,10 +37,7 @@ conditions on the modes with this inner product.
 
 from __future__ import annotations
 
-import importlib
-import importlib.util
 import math
-import sys
 from dataclasses import dataclass, replace
 from functools import lru_cache
 from types import ModuleType
@@ -50,7 +47,7 @@ import casadi as ca
 import numpy as np
 
 from .derivation.fingerprint import boundary_hash
-from .model import cache_dir
+from .model import load_generated
 from .params import ParameterError, Scenario
 
 CONVENTIONS = ("physical", "paper")
@@ -67,33 +64,16 @@ RIGID_MODES = 2
 # The generated module
 # ---------------------------------------------------------------------------------------------
 
-def _from_file(path, name: str) -> ModuleType:
-    spec = importlib.util.spec_from_file_location(f"casadock_cache_{name}", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 @lru_cache(maxsize=None)
 def generated_module() -> ModuleType:
     """casadock.generated.boundary if current, else the user cache (regenerated if stale)."""
-    want = boundary_hash()
-    try:
-        module = importlib.import_module(f"casadock.generated.{MODULE}")
-        if module.INPUTS_SHA256 == want:
-            return module
-    except ModuleNotFoundError:
-        pass
-    path = cache_dir() / "generated" / f"{MODULE}.py"
-    if path.exists():
-        module = _from_file(path, MODULE)
-        if getattr(module, "INPUTS_SHA256", None) == want:
-            return module
-    from .derivation import boundary_module, generate  # needs SymPy: only on this path
 
-    print(f"casadock: generating the boundary-problem module into {path.parent} (once)", file=sys.stderr)
-    generate.write(generate.Target(boundary_module.MODULE, boundary_module.render), path.parent)
-    return _from_file(path, MODULE)
+    def target():
+        from .derivation import generate
+
+        return generate.boundary_target()
+
+    return load_generated(MODULE, boundary_hash(), target, "the boundary-problem module")
 
 
 @lru_cache(maxsize=None)

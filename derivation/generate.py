@@ -31,9 +31,14 @@ def chain_target(configuration: str, links: int) -> Target:
                   lambda: chain_module.render(configuration, links))
 
 
+def boundary_target() -> Target:
+    return Target(boundary_module.MODULE, boundary_module.render)
+
+
 def committed() -> list[Target]:
     """Every module that lives in the repository's generated/."""
-    return [chain_target(c, n) for c in COMMITTED_CONFIGURATIONS for n in COMMITTED_LINKS] + [Target(boundary_module.MODULE, boundary_module.render)]
+    chains = [chain_target(c, n) for c in COMMITTED_CONFIGURATIONS for n in COMMITTED_LINKS]
+    return chains + [boundary_target()]
 
 
 def write(target: Target, into: Path = DEFAULT_TARGET) -> Path:
