@@ -7,7 +7,9 @@ tip's position in the nozzle decides whether the run goes on:
 
 * ``docked``: the tip crossed the throat plane (s < d_throat) inside the nozzle;
 * ``exited``: the tip left the nozzle back through the exit plane (s > d_exit);
-* ``timeout``: neither within ``options.time_limit``.
+* ``missed``: the tip crossed either plane outside the wall (by more than
+  ``WALL_TOLERANCE``): it went through the wall, not along it;
+* ``timeout``: none of these within ``options.time_limit``.
 
 Accelerations (the tug's angular acceleration of Fig. 7 among them) are evaluated from the
 model, ``M(q)^-1 F(q, qd)``, at every grid point, never by differencing the output.
@@ -23,7 +25,8 @@ seconds of the first contact, which converges as the link count grows.
 The contact law max(0, -c_N g - k_N g') is continuous in the state for k_N = 0 (the paper's
 case), so an adaptive integrator steps onto and off a contact under its own error control
 and needs no event handling; with k_N > 0 the force jumps at g = 0 and the error control
-shortens the step there (measured in docs/docking.md).
+shortens the step there. What error control cannot see is a contact that begins and ends
+between two steps, so the step is bounded (``options.max_step``).
 """
 
 from __future__ import annotations
@@ -37,11 +40,16 @@ import casadi as ca
 import numpy as np
 
 from .model import ChainModel, chain_model
-from .params import ParameterError, Scenario, validate
+from .params import ParameterError, Scenario, validate, wall_radius
 from .signals import low_pass
 
 INTEGRATORS = ("cvodes", "erk", "rosenbrock")
-OUTCOMES = ("docked", "exited", "timeout")
+OUTCOMES = ("docked", "exited", "missed", "timeout")
+
+#: A tip more than this far [m] beyond the nozzle wall where it crosses the throat or the exit
+#: plane went through the wall rather than along it (the penalty wall's penetration is ~1e-4 m
+#: at the forces seen here: c_N = 1e8 N/m, forces ~1e4 N).
+WALL_TOLERANCE = 0.01
 
 
 @dataclass(frozen=True)
@@ -54,7 +62,10 @@ class SimulationOptions:
     chunk: float = 0.02  # s, integrated per call before the outcome is checked
     reltol: float = 1e-10
     abstol: float = 1e-10
-    max_step: float = 0.0  # s, bound on the integrator's step (0: none)
+    # s, bound on the integrator's step (0: none). Unbounded, erk stepped over whole grazing
+    # contacts at the throat's lip (4 of 966 Monte Carlo samples); 0.1 ms, about the shortest
+    # contact at n = 10, costs nothing measurable (docs/docking.md).
+    max_step: float = 1e-4
     filter_hz: float = 20.0  # Hz, cut-off of the low-pass filtered peak (see docs/docking.md)
     first_phase: float = 0.2  # s after the first contact: the window of the first-phase peak
 
@@ -193,8 +204,10 @@ def simulate_docking(
         past = np.flatnonzero((s < d_t) | (s > d_e))
         if past.size:
             first = past[0]
-            outcome = "docked" if s[first] < d_t else "exited"
-            bound = d_t if outcome == "docked" else d_e
+            bound = d_t if s[first] < d_t else d_e
+            outcome = "docked" if bound == d_t else "exited"
+            if abs(tip[first, 1]) > wall_radius(scenario, bound) + WALL_TOLERANCE:
+                outcome = "missed"
             frac = (s_prev[first] - bound) / (s_prev[first] - s[first])
             t_event = T[first] - dt + frac * dt
             ts.append(T[: first + 1])

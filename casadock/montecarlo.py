@@ -54,16 +54,12 @@ from typing import Any, Callable
 
 import numpy as np
 
-from .docking import SimulationOptions, simulate_docking
-from .params import ParameterError, Scenario, max_offset, range_text, spec
+from .docking import WALL_TOLERANCE, SimulationOptions, simulate_docking
+from .params import ParameterError, Scenario, max_offset, range_text, spec, wall_radius
 
 OUTCOMES = ("docked", "exited", "missed", "timeout", "failed")
 BACKENDS = ("local", "dask")
 
-#: A tip more than this far [m] beyond the nozzle wall, where it crosses the throat or the
-#: exit plane, went through the wall rather than along it (the penalty wall's penetration is
-#: ~1e-4 m at the forces seen here: c_N = 1e8 N/m, forces ~1e4 N).
-WALL_TOLERANCE = 0.01
 
 #: Lean numerical settings for batch runs. Against the defaults (output_step 1e-5 s,
 #: tolerances 1e-10) they are ~7x faster (long probe) for the same outcome; the costs in
@@ -334,22 +330,12 @@ class SampleResult:
     wall_s: float = field(default=0.0, compare=False)  # s, not part of the (reproducible) result
 
 
-def wall_radius(scenario: Scenario, s: float) -> float:
-    """Largest |zeta| [m] of the tip's centre at axial position s clear of the cone's wall
-    (the cone extended beyond its exit and throat planes)."""
-    nz, r = scenario.nozzle, scenario.contact.tip_radius
-    length = nz.exit_distance - nz.throat_distance
-    slant = math.hypot(length, nz.exit_radius - nz.throat_radius)
-    radius = nz.throat_radius + (s - nz.throat_distance) * (nz.exit_radius - nz.throat_radius) / length
-    return radius - r * slant / length
-
-
 def classify(scenario: Scenario, simulated_outcome: str, contacts: int, tip_s: float, tip_zeta: float) -> str:
     """The outcome of a simulated sample (module docstring): ``simulate_docking``'s outcome,
     the number of wall contacts, and the tip (s, zeta) [m] at the first output point past the
     throat or exit plane (or at the time limit)."""
-    if simulated_outcome == "timeout":
-        return "timeout"
+    if simulated_outcome in ("timeout", "missed"):
+        return simulated_outcome
     outside = abs(tip_zeta) > wall_radius(scenario, tip_s) + WALL_TOLERANCE
     if simulated_outcome == "docked":
         return "missed" if outside else "docked"

@@ -209,11 +209,19 @@ def validate(scenario: Scenario) -> Scenario:
     return scenario
 
 
+def wall_radius(scenario: Scenario, s: float) -> float:
+    """Largest |zeta| [m] of the tip's centre at axial position s [m] clear of the cone's wall
+    (the cone extended beyond its exit and throat planes)."""
+    nz, r = scenario.nozzle, scenario.contact.tip_radius
+    length = nz.exit_distance - nz.throat_distance
+    slant = math.hypot(length, nz.exit_radius - nz.throat_radius)
+    radius = nz.throat_radius + (s - nz.throat_distance) * (nz.exit_radius - nz.throat_radius) / length
+    return radius - r * slant / length
+
+
 def max_offset(scenario: Scenario) -> float:
     """Largest |initial.offset| [m] that starts the tip on the exit plane clear of the wall."""
-    nz, c = scenario.nozzle, scenario.contact
-    slant = math.hypot(nz.exit_distance - nz.throat_distance, nz.exit_radius - nz.throat_radius)
-    return nz.exit_radius - c.tip_radius * slant / (nz.exit_distance - nz.throat_distance)
+    return wall_radius(scenario, scenario.nozzle.exit_distance)
 
 
 def load_scenario(path: str | Path, base: Scenario | None = None) -> Scenario:

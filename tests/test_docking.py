@@ -131,14 +131,31 @@ def test_long_probe_loads_the_tug_several_times_less_than_the_short_one():
     assert math.isfinite(ratio)
 
 
-def test_adaptive_steps_do_not_step_over_contacts():
-    """The default, unbounded adaptive steps against steps bounded to 1/10 of the shortest
-    contact (about 0.2 ms): the same contacts, the same trajectory."""
+def test_default_steps_do_not_step_over_contacts():
+    """The default step bound against one ten times finer (a tenth of the shortest contact,
+    about 0.2 ms): the same contacts, the same trajectory."""
     sc = _scenario()
-    free = simulate_docking(sc, WINDOW)
-    bounded = simulate_docking(sc, SimulationOptions(time_limit=WINDOW.time_limit, max_step=2e-5))
-    assert free.summary["contacts"] == bounded.summary["contacts"] >= 1
-    np.testing.assert_allclose(free.x, bounded.x, rtol=0, atol=1e-7)
+    default = simulate_docking(sc, WINDOW)
+    fine = simulate_docking(sc, SimulationOptions(time_limit=WINDOW.time_limit, max_step=2e-5))
+    assert default.summary["contacts"] == fine.summary["contacts"] >= 1
+    np.testing.assert_allclose(default.x, fine.x, rtol=0, atol=1e-7)
+
+
+def test_default_steps_catch_a_grazing_contact_at_the_throat():
+    """Monte Carlo sample 915 of seed 1 (long probe): the tip grazes the throat's lip. With
+    unbounded steps erk jumped over the whole contact and the tip went 17 mm into the wall
+    unopposed (the output grid then showed 1.4 MN); the default step bound feels the wall."""
+    from casadock.montecarlo import Uncertainty, draw_samples, sample_scenario
+
+    row = draw_samples(Uncertainty(), 916, 1)[915]
+    sc = sample_scenario(presets.paper_long(), row)
+    r = simulate_docking(sc)
+    assert r.docked
+    assert r.summary["peak_contact_force_N"] < 1e5
+    assert abs(r.tip[-1, 1]) < sc.nozzle.throat_radius
+    # Unbounded, the same run goes through the wall, and the classifier says so.
+    unbounded = simulate_docking(sc, SimulationOptions(max_step=0.0))
+    assert unbounded.outcome == "missed"
 
 
 def test_initial_state_with_misalignments():
