@@ -9,7 +9,6 @@ textbook element matrices, sharing no code with casadock.
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg as sl
 
 
 def element_matrices(EJ: float, mu: float, h: float) -> tuple[np.ndarray, np.ndarray]:
@@ -45,9 +44,9 @@ def frequencies(*, length, EJ, mu, m1, J1, m2, J2, a=0.0, d=0.0, elements=200, c
     # element modes are ~1e9 times higher and the tip masses ~1e5 times the element masses.
     sigma = 1.0 if max(m1, m2) > 0 else 0.1
     L = np.linalg.cholesky(K + sigma * M)
-    X = sl.solve_triangular(L, M, lower=True)
-    A = sl.solve_triangular(L, X.T, lower=True)
-    theta = sl.eigh((A + A.T) / 2, eigvals_only=True, subset_by_index=[n - count - 2, n - 1])[::-1]
+    X = np.linalg.solve(L, M)
+    A = np.linalg.solve(L, X.T)
+    theta = np.linalg.eigvalsh((A + A.T) / 2)[::-1][: count + 2]
     w2 = 1.0 / theta - sigma
     return np.sqrt(w2[2:])
 

@@ -13,7 +13,6 @@ import math
 import casadi as ca
 import numpy as np
 import pytest
-import scipy.linalg as sl
 
 from casadock import modes
 from casadock.cli import main
@@ -172,7 +171,10 @@ def test_chain_converges_to_the_boundary_problem():
         zero = np.zeros(m.nq)
         K = np.asarray(stiffness(zero, zero))
         M = np.asarray(m["mass_matrix"](zero, p))
-        w2 = sl.eigh((K + K.T) / 2, M, eigvals_only=True)
+        # K v = w^2 M v through the Cholesky factor of M (numpy only: scipy is no test dependency)
+        L = np.linalg.cholesky(M)
+        A = np.linalg.solve(L, np.linalg.solve(L, (K + K.T) / 2).T)
+        w2 = np.linalg.eigvalsh((A + A.T) / 2)
         # three rigid modes (x, y, rotation), zero to round-off (eps times cond(M) ~ 1e-8)
         assert np.all(np.abs(w2[:3]) < 1e-6 * w2[3])
         errors.append(np.sqrt(w2[3:6]) / ref - 1)
