@@ -64,9 +64,9 @@ def test_argparse_errors_are_one_line_exit_2(capsys):
     assert len(err) == 1 and "--case" in err[0]
 
 
-def test_no_traceback_from_a_real_process():
+def test_no_traceback_from_a_real_process(tmp_path):
     proc = subprocess.run([sys.executable, "-m", "casadock", "dock", "--set", "debris.mass=0"],
-                          capture_output=True, text=True)
+                          capture_output=True, text=True, cwd=tmp_path)
     assert proc.returncode == 2
     assert "Traceback" not in proc.stderr
     assert "debris.mass" in proc.stderr
