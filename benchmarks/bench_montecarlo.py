@@ -11,6 +11,7 @@ samples), and checks that every worker count gave identical results.
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 import time
 
 import numpy as np
@@ -20,11 +21,11 @@ from casadock.montecarlo import MC_OPTIONS, Uncertainty, draw_samples, run_monte
 from casadock.params import max_offset
 
 
-def where_time_goes(scenario, samples: int, seed: int) -> dict:
+def where_time_goes(scenario, samples: int, seed: int, options=MC_OPTIONS) -> dict:
     """Serial: total per run, and the part spent in docking._result (accelerations at every
     output point, contact forces, energy/momentum diagnostics)."""
     rows = [r for r in draw_samples(Uncertainty(), samples * 3, seed) if abs(r[0]) < max_offset(scenario)][:samples]
-    docking.simulate_docking(sample_scenario(scenario, rows[0]), MC_OPTIONS)  # warm the model cache
+    docking.simulate_docking(sample_scenario(scenario, rows[0]), options)  # warm the model cache
     post, total = [], []
     original = docking._result
 
@@ -38,7 +39,7 @@ def where_time_goes(scenario, samples: int, seed: int) -> dict:
     try:
         for row in rows:
             t0 = time.perf_counter()
-            docking.simulate_docking(sample_scenario(scenario, row), MC_OPTIONS)
+            docking.simulate_docking(sample_scenario(scenario, row), options)
             total.append(time.perf_counter() - t0)
     finally:
         docking._result = original
@@ -55,9 +56,12 @@ def main() -> None:
     scenario = presets.case("long")
     print(f"long probe, n = {scenario.probe.links} links, {args.samples} samples, seed {args.seed}, options: "
           f"output_step {MC_OPTIONS.output_step:g} s, tol {MC_OPTIONS.reltol:g}, {MC_OPTIONS.integrator}")
+    base = where_time_goes(scenario, 5, args.seed, replace(MC_OPTIONS, compiled=False))
     split = where_time_goes(scenario, 5, args.seed)
-    print(f"one run (serial mean of 5): {split['per_run_s']:.3f} s = integration {split['integration_s']:.3f} s "
-          f"+ post-processing {split['post_processing_s']:.3f} s")
+    for name, sp in (("interpreted (baseline)", base), ("compiled (MC_OPTIONS)", split)):
+        print(f"one run, {name}, serial mean of 5: {sp['per_run_s']:.3f} s = integration "
+              f"{sp['integration_s']:.3f} s + post-processing {sp['post_processing_s']:.3f} s")
+    print(f"compiled / interpreted speed-up: x{base['per_run_s'] / split['per_run_s']:.2f}")
     reference = None
     for k in args.workers:
         r = run_montecarlo(scenario, args.samples, args.seed, workers=k)

@@ -66,6 +66,7 @@ class SimulationOptions:
     # contacts at the throat's lip (4 of 966 Monte Carlo samples); 0.1 ms, about the shortest
     # contact at n = 10, costs nothing measurable (docs/docking.md).
     max_step: float = 1e-4
+    compiled: bool = False  # the model's ODE and output functions compiled to C (erk only; ~2x)
     filter_hz: float = 20.0  # Hz, cut-off of the low-pass filtered peak (see docs/docking.md)
     first_phase: float = 0.2  # s after the first contact: the window of the first-phase peak
 
@@ -81,6 +82,9 @@ class SimulationOptions:
         if not 0 <= self.max_step <= self.chunk:
             raise ParameterError(f"max_step = {self.max_step!r} s is out of range: must be >= 0 and <= chunk "
                                  f"({self.chunk:g}) s")
+        if self.compiled and self.integrator != "erk":
+            raise ParameterError(f"compiled = True needs integrator = 'erk', not {self.integrator!r}: compiled "
+                                 "functions carry no derivatives, which cvodes and rosenbrock need")
         if self.chunk < self.output_step:
             raise ParameterError(f"chunk = {self.chunk:g} s must be >= output_step = {self.output_step:g} s")
 
@@ -171,7 +175,7 @@ def simulate_docking(
     """
     validate(scenario)
     wall0 = time.perf_counter()
-    model = chain_model("docking", scenario.probe.links)
+    model = chain_model("docking", scenario.probe.links, options.compiled)
     p = model.parameter_vector(scenario)
     nq = model.nq
     steps = max(1, round(options.chunk / options.output_step))

@@ -12,7 +12,11 @@ from __future__ import annotations
 import importlib
 import importlib.util
 import os
+import shutil
+import subprocess
 import sys
+import tempfile
+import warnings
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -109,8 +113,39 @@ class ChainModel:
         return self.functions[name]
 
 
+#: Besides the ODE and the accelerations, the functions evaluated at every output point,
+#: which ``compiled`` models turn into machine code.
+HOT_FUNCTIONS = ("tip", "contact", "energy", "momentum")
+
+
+def compile_function(f: ca.Function) -> ca.Function:
+    """``f`` as C code (CasADi's code generator), compiled by ``$CC`` (default gcc) -O1 into a
+    temporary folder and loaded back. Raises RuntimeError naming the compiler when that fails."""
+    folder = Path(tempfile.mkdtemp(prefix="casadock_jit_"))
+    source = f"{f.name()}.c"
+    generator = ca.CodeGenerator(source)
+    generator.add(f)
+    generator.generate(f"{folder}{os.sep}")
+    library = folder / f"{f.name()}.so"
+    command = [os.environ.get("CC", "gcc"), "-O1", "-fPIC", "-shared", str(folder / source), "-o", str(library)]
+    try:
+        subprocess.run(command, check=True, capture_output=True, text=True)
+        # The library stays mapped once loaded, so its folder can go at once.
+        return ca.external(f.name(), str(library))
+    except (OSError, subprocess.CalledProcessError) as exc:
+        detail = getattr(exc, "stderr", None) or str(exc)
+        raise RuntimeError(f"compiling {f.name()} with {command[0]} failed: {detail.strip().splitlines()[-1]}") from None
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
 @lru_cache(maxsize=None)
-def chain_model(configuration: str, links: int) -> ChainModel:
+def chain_model(configuration: str, links: int, compiled: bool = False) -> ChainModel:
+    """The model of ``configuration`` with ``links`` links. ``compiled`` turns the ODE, the
+    accelerations and the HOT_FUNCTIONS into C (a few seconds of gcc once per process; the
+    docking run is then about twice as fast), falling back to the interpreted functions, with
+    a warning, where compilation fails. Compiled functions have no derivatives: for explicit
+    integrators and output evaluation only."""
     module = generated_module(configuration, links)
     functions = {name: getattr(module, name)() for name in module.FUNCTIONS}
     nq = len(module.COORDINATES)
@@ -122,6 +157,13 @@ def chain_model(configuration: str, links: int) -> ChainModel:
     qdd = ca.solve(M, F, "ldl")
     ode = ca.Function("ode", [x, p], [ca.vertcat(qd, qdd)], ["x", "p"], ["xdot"])
     acc = ca.Function("accelerations", [x, p], [qdd], ["x", "p"], ["qdd"])
+    if compiled:
+        try:
+            ode, acc = compile_function(ode), compile_function(acc)
+            functions.update({name: compile_function(functions[name]) for name in HOT_FUNCTIONS
+                              if name in functions})
+        except RuntimeError as exc:
+            warnings.warn(f"{exc}; using the interpreted functions", RuntimeWarning, stacklevel=2)
     return ChainModel(
         configuration=configuration,
         links=links,

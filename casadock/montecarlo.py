@@ -55,6 +55,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .docking import WALL_TOLERANCE, SimulationOptions, simulate_docking
+from .model import chain_model
 from .params import ParameterError, Scenario, max_offset, range_text, spec, wall_radius
 
 OUTCOMES = ("docked", "exited", "missed", "timeout", "failed")
@@ -67,7 +68,7 @@ BACKENDS = ("local", "dask")
 #: 1e-8 and at the default 1e-10 alike) can take one step over a whole grazing contact at
 #: the throat's lip, whose stages all miss it, and the tip passes through the wall
 #: (docs/success.md; seed 1, sample 915 of the long probe).
-MC_OPTIONS = SimulationOptions(output_step=1e-4, reltol=1e-8, abstol=1e-8, max_step=1e-3)
+MC_OPTIONS = SimulationOptions(output_step=1e-4, reltol=1e-8, abstol=1e-8, max_step=1e-3, compiled=True)
 
 
 # ----------------------------------------------------------------------------------------
@@ -502,6 +503,7 @@ def _batches(tasks, workers: int):
 
 def _pool(scenario, options, tasks, workers, progress):
     results: list[SampleResult] = []
+    chain_model("docking", scenario.probe.links, options.compiled)  # built (compiled) once, before the fork
     # fork where there is one (fast start, no __main__ guard needed in user scripts).
     context = get_context("fork" if "fork" in get_all_start_methods() else "spawn")
     with ProcessPoolExecutor(max_workers=workers, mp_context=context) as pool:

@@ -10,6 +10,7 @@ import pytest
 from casadock import presets
 from casadock.docking import SimulationOptions, initial_state, simulate_docking
 from casadock.model import chain_model
+from casadock.params import ParameterError
 
 # 0.3 s covers the approach and the first contacts with the nozzle wall (first at 0.13 s).
 WINDOW = SimulationOptions(time_limit=0.3)
@@ -177,3 +178,22 @@ def test_initial_state_with_misalignments():
     np.testing.assert_allclose(phis, math.radians(7.0))
     mid_velocity = model["mid_point"](x0[:nq], x0[nq:], p)[1].full().ravel()
     np.testing.assert_allclose(mid_velocity, [2.0, 0.3], atol=1e-12)
+
+
+def test_compiled_model_gives_the_same_run():
+    """The model's functions compiled to C against the interpreted ones: the same contacts,
+    the same trajectory (round-off differs, so compare as two integrators are compared)."""
+    sc = _scenario()
+    opts = dict(time_limit=WINDOW.time_limit)
+    interpreted = simulate_docking(sc, SimulationOptions(**opts))
+    compiled = simulate_docking(sc, SimulationOptions(compiled=True, **opts))
+    assert interpreted.summary["contacts"] == compiled.summary["contacts"] >= 1
+    np.testing.assert_allclose(compiled.x, interpreted.x, rtol=0, atol=1e-7)
+    np.testing.assert_allclose(compiled.tug_angular_acceleration, interpreted.tug_angular_acceleration,
+                               rtol=0, atol=1e-6 * np.abs(interpreted.tug_angular_acceleration).max())
+    assert compiled.summary["momentum_drift_rel"] < 1e-9
+
+
+def test_compiled_needs_erk():
+    with pytest.raises(ParameterError, match="erk"):
+        SimulationOptions(compiled=True, integrator="cvodes")
