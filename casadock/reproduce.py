@@ -69,7 +69,7 @@ Where and why this differs from the paper: the long probe agrees (the paper's cu
 when the tip rattles in the narrow part of the cone just before the throat. The paper does not
 give the nozzle's geometry (exit and throat radii and distances are chosen here: DESIGN.md) nor
 the sense of the debris' spin, and that late phase depends on both; it is also a chaotic
-sequence of bounces whose peak moves by about ±15 % under micrometre changes of the initial
+sequence of bounces whose peak moves by about ±10 % under micrometre changes of the initial
 offset, and it grows with the number of links (docs/docking.md). The filtered first-phase
 peak, which converges with n, gives the more robust comparison.
 """
