@@ -15,6 +15,14 @@ from .signals import low_pass  # noqa: E402
 _STYLE = {"long": dict(color="tab:blue", ls="--"), "short": dict(color="tab:red", ls="-")}
 
 
+def _save(fig, path: Path) -> Path:
+    """Lay out, write (PNG, 130 dpi) and close a figure."""
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    return path
+
+
 def tug_angular_acceleration(results: dict, path: Path) -> Path:
     """Fig. 7: the tug's angular acceleration [deg/s^2] against time, one line per probe."""
     fig, ax = plt.subplots(figsize=(8, 4.5))
@@ -33,10 +41,7 @@ def tug_angular_acceleration(results: dict, path: Path) -> Path:
     ax.set_title("Docking: tug angular acceleration (paper Fig. 7)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (10, 8)) -> Path:
@@ -93,10 +98,7 @@ def mode_shapes_figure(modes, path: Path, title: str) -> Path:
     ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def mid_probe_history_figure(t, deflection, path: Path, title: str) -> Path:
@@ -107,10 +109,7 @@ def mid_probe_history_figure(t, deflection, path: Path, title: str) -> Path:
     ax.set_ylabel("mid-probe deflection $\\eta(l/2, t)$ [m]")
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def mid_acceleration_vs_length_figure(lengths, peaks, path: Path, title: str) -> Path:
@@ -121,7 +120,4 @@ def mid_acceleration_vs_length_figure(lengths, peaks, path: Path, title: str) ->
     ax.set_ylabel("peak $|\\partial^2\\eta/\\partial t^2|$ at l/2 [m/s$^2$]")
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
