@@ -274,6 +274,8 @@ def draw_samples(uncertainty: Uncertainty, samples: int, seed: int) -> np.ndarra
     Row i depends only on (seed, i). A normal draw outside its parameter's valid range
     (other than the offset) raises ParameterError: shrink that distribution."""
     _check_count("samples", samples)
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ParameterError(f"seed must be an integer >= 0, not {seed!r}")
     u = np.random.default_rng(seed).random((samples, len(QUANTITIES)))
     u = np.clip(u, 2.0**-54, 1 - 2.0**-53)  # inv_cdf needs 0 < u < 1
     out = np.column_stack([getattr(uncertainty, q).ppf(u[:, j]) for j, q in enumerate(_NAMES)])

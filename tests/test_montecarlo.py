@@ -226,3 +226,8 @@ def test_batch_options_do_not_step_over_a_grazing_contact():
     r = run_sample(sc, MC_OPTIONS, 915, row)
     assert r.outcome == "docked" and abs(r.tip_zeta_m) < sc.nozzle.throat_radius
     assert r.peak_contact_force_N < 1e5  # the unbounded step let it reach 1.4e6 N, 17 mm deep
+
+
+def test_negative_seed_is_a_clear_error():
+    with pytest.raises(ParameterError, match="seed must be an integer >= 0"):
+        draw_samples(Uncertainty(), 3, -1)
