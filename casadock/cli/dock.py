@@ -19,6 +19,9 @@ def register(sub) -> None:
                     help="CasADi integrator plugin [%(default)s]")
     ap.add_argument("--time-limit", type=float, default=SimulationOptions.time_limit, metavar="S",
                     help="give up after this many seconds of simulated time [%(default)s]")
+    ap.add_argument("--compiled", action="store_true",
+                    help="compile the model to C first (needs gcc, erk only; a few seconds once, "
+                    "then about twice as fast)")
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
     ap.add_argument("--out", type=Path, metavar="DIR",
                     help="write the time histories (CSV) and Fig. 7 (PNG) here")
@@ -28,7 +31,7 @@ def register(sub) -> None:
 def run(args) -> int:
     cases = CASES if args.compare else (args.case,)
     scenarios = {c: scenario_from(args, c) for c in cases}
-    options = SimulationOptions(integrator=args.integrator, time_limit=args.time_limit)
+    options = SimulationOptions(integrator=args.integrator, time_limit=args.time_limit, compiled=args.compiled)
     out = output_dir(args.out)
     results = {}
     for c, sc in scenarios.items():
