@@ -158,10 +158,16 @@ def write_history(result: DockingResult, path) -> None:
     np.savetxt(path, data, delimiter=",", header=",".join(cols), comments="", fmt="%.10g")
 
 
-def _contact_episodes(force: np.ndarray) -> tuple[int, float | None]:
+def _contact_episodes(force: np.ndarray) -> tuple[int, int | None, int]:
+    """Number of contact episodes, index of the first contact's first point, and the number
+    of output points the first contact lasts."""
     touching = force.max(axis=1) > 0
     starts = np.flatnonzero(touching & ~np.concatenate(([False], touching[:-1])))
-    return len(starts), (None if not len(starts) else int(starts[0]))
+    if not len(starts):
+        return 0, None, 0
+    first = int(starts[0])
+    after = np.flatnonzero(~touching[first:])
+    return len(starts), first, int(after[0]) if after.size else int(touching.size - first)
 
 
 def simulate_docking(
@@ -267,7 +273,7 @@ def _result(scenario, options, model: ChainModel, p, outcome, t, X, tip, t_event
     energy = kin + el + con
     momentum = np.column_stack([lin, H])
 
-    count, first = _contact_episodes(normal)
+    count, first, first_length = _contact_episodes(normal)
     p0 = np.linalg.norm(lin[0])
     dt = options.chunk / max(1, round(options.chunk / options.output_step))
     filtered = low_pass(alpha, dt, options.filter_hz)
@@ -283,6 +289,7 @@ def _result(scenario, options, model: ChainModel, p, outcome, t, X, tip, t_event
         "docked": outcome == "docked",
         "outcome": outcome,
         "t_first_contact_s": None if first is None else float(t[first]),
+        "first_contact_duration_s": None if first is None else first_length * dt,
         "t_dock_s": float(t_event) if outcome == "docked" else None,
         "peak_tug_angular_acceleration_deg_s2": float(np.degrees(np.abs(alpha).max())),
         "peak_tug_angular_acceleration_filtered_deg_s2": float(np.degrees(np.abs(filtered).max())),

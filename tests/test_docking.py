@@ -35,6 +35,13 @@ def lossless_run():
 def test_window_contains_contacts(lossless_run, lossy_run):
     assert lossless_run.summary["contacts"] >= 1
     assert lossy_run.summary["contacts"] >= 1
+    # The first contact's duration, against the contact force history it summarises.
+    r = lossless_run
+    touching = np.flatnonzero(r.contact_force.max(axis=1) > 0)
+    first = touching[0]
+    end = first + np.flatnonzero(r.contact_force[first:].max(axis=1) <= 0)[0]
+    assert r.summary["first_contact_duration_s"] == pytest.approx(r.t[end] - r.t[first], rel=1e-9)
+    assert 1e-5 < r.summary["first_contact_duration_s"] < 5e-3
 
 
 @pytest.mark.parametrize("run", ["lossless_run", "lossy_run"])
