@@ -18,7 +18,8 @@ Three peaks of the tug's angular acceleration are reported (docs/docking.md show
 ``peak_tug_angular_acceleration_deg_s2``, the raw peak over the whole docking (the
 quantity of the paper's Fig. 7; it grows with the number of links and, over the late,
 chaotic sequence of bounces, is sensitive to round-off); ``..._filtered_deg_s2``, the same
-after a zero-phase low-pass filter at ``options.filter_hz``; and
+after a zero-phase low-pass filter at ``options.filter_hz`` (computed from the tug's angular
+velocity, so it does not alias on a coarse output grid); and
 ``peak_first_phase_filtered_deg_s2``, the filtered peak within ``options.first_phase``
 seconds of the first contact, which converges as the link count grows.
 
@@ -41,7 +42,7 @@ import numpy as np
 
 from .model import ChainModel, chain_model
 from .params import ParameterError, Scenario, validate, wall_radius
-from .signals import low_pass
+from .signals import low_pass_derivative
 
 INTEGRATORS = ("cvodes", "erk", "rosenbrock")
 OUTCOMES = ("docked", "exited", "missed", "timeout")
@@ -132,6 +133,7 @@ class DockingResult:
     x: np.ndarray  # (N, 2 nq) state (q, qd)
     coordinates: tuple[str, ...]
     tug_angular_acceleration: np.ndarray  # (N,) rad/s^2
+    tug_angular_acceleration_filtered: np.ndarray  # (N,) rad/s^2, low-pass at options.filter_hz
     contact_force: np.ndarray  # (N, 2) N, upper and lower wall
     tip: np.ndarray  # (N, 2) m, (s, zeta) in the debris frame
     diagnostic_t: np.ndarray  # (K,) s, the output points where energy and momenta were evaluated
@@ -276,7 +278,9 @@ def _result(scenario, options, model: ChainModel, p, outcome, t, X, tip, t_event
     count, first, first_length = _contact_episodes(normal)
     p0 = np.linalg.norm(lin[0])
     dt = options.chunk / max(1, round(options.chunk / options.output_step))
-    filtered = low_pass(alpha, dt, options.filter_hz)
+    # The filtered angular acceleration from the tug's angular velocity, a state: exact at
+    # any output step, where filtering the sampled acceleration would alias its kHz content.
+    filtered = low_pass_derivative(X[:, nq + model.index("theta_tug")], dt, options.filter_hz)
     if first is None:
         first_phase_peak = 0.0
     else:
@@ -303,5 +307,5 @@ def _result(scenario, options, model: ChainModel, p, outcome, t, X, tip, t_event
         "energy_drift_rel": float(np.abs(energy - energy[0]).max() / energy[0]),
         "wall_s": wall,
     }
-    return DockingResult(scenario, options, outcome, t, X, model.coordinates, alpha, normal, tip,
+    return DockingResult(scenario, options, outcome, t, X, model.coordinates, alpha, filtered, normal, tip,
                          t[pick], energy, momentum, float(t_event), wall, summary)

@@ -10,7 +10,6 @@ matplotlib.use("Agg")  # files only: no display needed
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .signals import low_pass  # noqa: E402
 
 _STYLE = {"long": dict(color="tab:blue", ls="--"), "short": dict(color="tab:red", ls="-")}
 
@@ -32,8 +31,7 @@ def tug_angular_acceleration(results: dict, path: Path) -> Path:
         label = (f"{name}: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$, "
                  f"peak {s['peak_tug_angular_acceleration_deg_s2']:.0f} deg/s$^2$")
         ax.plot(r.t, np.degrees(r.tug_angular_acceleration), lw=0.6, alpha=0.55, label=label, **style)
-        dt = r.t[1] - r.t[0]
-        ax.plot(r.t, np.degrees(low_pass(r.tug_angular_acceleration, dt, s["filter_hz"])), lw=1.8,
+        ax.plot(r.t, np.degrees(r.tug_angular_acceleration_filtered), lw=1.8,
                 color=style.get("color"),
                 label=f"{name}, {s['filter_hz']:g} Hz low-pass: peak {s['peak_tug_angular_acceleration_filtered_deg_s2']:.0f}")
     ax.set_xlabel("time [s]")

@@ -15,11 +15,26 @@ def low_pass(signal: np.ndarray, dt: float, cutoff_hz: float) -> np.ndarray:
     padding does) so that the filter sees no jump at the edges; constants and straight
     lines pass unchanged.
     """
+    return _filtered(signal, dt, cutoff_hz, derivative=False)
+
+
+def low_pass_derivative(signal: np.ndarray, dt: float, cutoff_hz: float) -> np.ndarray:
+    """d/dt of ``low_pass(signal)``, by the same filter times i 2 pi f [signal units / s].
+
+    Since the filter is linear and time-invariant, low_pass(x') = (low_pass(x))': the filtered
+    tug angular acceleration follows from the tug's angular *velocity*, a state that is
+    accurate at every output point however coarse the grid, where sampling the acceleration
+    itself (kHz content during contacts) would alias.
+    """
+    return _filtered(signal, dt, cutoff_hz, derivative=True)
+
+
+def _filtered(signal, dt: float, cutoff_hz: float, derivative: bool) -> np.ndarray:
     x = np.asarray(signal, dtype=float)
     if cutoff_hz <= 0 or dt <= 0:
         raise ValueError(f"cutoff_hz and dt must be > 0, not {cutoff_hz!r}, {dt!r}")
     if x.size < 3:
-        return x.copy()
+        return np.gradient(x, dt) if derivative and x.size > 1 else (np.zeros_like(x) if derivative else x.copy())
     pad = min(x.size - 1, max(3, int(round(3.0 / (cutoff_hz * dt)))))  # three cut-off periods
     head = 2 * x[0] - x[pad:0:-1]
     tail = 2 * x[-1] - x[-2 : -pad - 2 : -1]
@@ -29,6 +44,13 @@ def low_pass(signal: np.ndarray, dt: float, cutoff_hz: float) -> np.ndarray:
     # periodic copy has no jump to ring at.
     line = np.linspace(ext[0], ext[-1], ext.size)
     f = np.fft.rfftfreq(ext.size, dt)
-    gain = 1.0 / (1.0 + (f / cutoff_hz) ** 4)
-    y = np.fft.irfft(np.fft.rfft(ext - line) * gain, n=ext.size) + line
+    response = 1.0 / (1.0 + (f / cutoff_hz) ** 4)
+    if derivative:
+        response = response * (2j * np.pi * f)
+        if ext.size % 2 == 0:
+            response[-1] = 0.0  # the Nyquist bin of a real signal has no derivative
+        trend = np.full(ext.size, (ext[-1] - ext[0]) / ((ext.size - 1) * dt))
+    else:
+        trend = line
+    y = np.fft.irfft(np.fft.rfft(ext - line) * response, n=ext.size) + trend
     return y[pad : pad + x.size]
