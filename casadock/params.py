@@ -224,8 +224,9 @@ def max_offset(scenario: Scenario) -> float:
     return wall_radius(scenario, scenario.nozzle.exit_distance)
 
 
-def load_scenario(path: str | Path, base: Scenario | None = None) -> Scenario:
-    """Read a TOML scenario file (sections as in the vocabulary) over ``base``."""
+def read_scenario_file(path: str | Path) -> dict[str, Any]:
+    """The values of a TOML scenario file (``[section]`` tables of ``key = value``) as dotted
+    names, unvalidated: sections other than the scenario's (``[montecarlo]``) pass through."""
     path = Path(path)
     try:
         data = tomllib.loads(path.read_text())
@@ -240,7 +241,12 @@ def load_scenario(path: str | Path, base: Scenario | None = None) -> Scenario:
                                  f"[section] table, one of {', '.join(SECTIONS)}")
         for key, val in table.items():
             values[f"{section}.{key}"] = val
-    return (base or Scenario()).with_values(values)
+    return values
+
+
+def load_scenario(path: str | Path, base: Scenario | None = None) -> Scenario:
+    """Read a TOML scenario file (sections as in the vocabulary) over ``base``."""
+    return (base or Scenario()).with_values(read_scenario_file(path))
 
 
 def parse_assignment(text: str) -> tuple[str, str]:

@@ -8,13 +8,12 @@ other section and ``--set`` is the scenario's, as for ``casadock dock``.
 
 from __future__ import annotations
 
-import tomllib
 from pathlib import Path
 
 from .. import plots, presets
 from ..docking import SimulationOptions
 from ..montecarlo import BACKENDS, MC_OPTIONS, csv_text, paired, run_montecarlo, uncertainty_from
-from ..params import ParameterError, parse_assignment
+from ..params import ParameterError, parse_assignment, read_scenario_file
 from ..progress import Progress
 from .common import add_scenario_options, emit_json, output_dir
 
@@ -43,24 +42,15 @@ def register(sub) -> None:
 
 
 def _split_inputs(args):
-    """Scenario values and Monte Carlo distributions from --scenario and --set, kept apart
-    (params.load_scenario would reject the [montecarlo] section)."""
+    """Scenario values and Monte Carlo distributions from --scenario and --set, kept apart."""
     scenario_values: dict = {}
     mc_values: dict = {}
     if args.scenario:
-        try:
-            data = tomllib.loads(Path(args.scenario).read_text())
-        except FileNotFoundError:
-            raise ParameterError(f"scenario file {str(args.scenario)!r} does not exist") from None
-        except tomllib.TOMLDecodeError as exc:
-            raise ParameterError(f"scenario file {str(args.scenario)!r} is not valid TOML: {exc}") from None
-        for section, table in data.items():
-            if not isinstance(table, dict):
-                raise ParameterError(f"scenario file {str(args.scenario)!r}: top-level key {section!r} must be a "
-                                     "[section] table")
-            for key, val in table.items():
-                (mc_values if section == SECTION else scenario_values)[key if section == SECTION
-                                                                       else f"{section}.{key}"] = val
+        for name, val in read_scenario_file(args.scenario).items():
+            if name.startswith(SECTION + "."):
+                mc_values[name[len(SECTION) + 1:]] = val
+            else:
+                scenario_values[name] = val
     for text in args.set:
         name, val = parse_assignment(text)
         if name.startswith(SECTION + "."):
