@@ -233,7 +233,7 @@ def simulate_docking(
         if progress:
             progress(t0, options.time_limit)
     t, X, tip = np.concatenate(ts), np.concatenate(xs), np.concatenate(tips)
-    return _result(scenario, options, model, p, outcome, t, X, tip, min(t_event, t[-1]), wall0)
+    return _result(scenario, options, model, p, outcome, t, dt, X, tip, min(t_event, t[-1]), wall0)
 
 
 def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
@@ -254,7 +254,7 @@ def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray)
 DIAGNOSTIC_STRIDE = 10
 
 
-def _result(scenario, options, model: ChainModel, p, outcome, t, X, tip, t_event, wall0) -> DockingResult:
+def _result(scenario, options, model: ChainModel, p, outcome, t, dt, X, tip, t_event, wall0) -> DockingResult:
     nq = model.nq
     Q, QD = X[:, :nq].T, X[:, nq:].T
     alpha = model.accelerations(X.T, p).full()[model.index("theta_tug")]
@@ -277,7 +277,6 @@ def _result(scenario, options, model: ChainModel, p, outcome, t, X, tip, t_event
 
     count, first, first_length = _contact_episodes(normal)
     p0 = np.linalg.norm(lin[0])
-    dt = options.chunk / max(1, round(options.chunk / options.output_step))
     # The filtered angular acceleration from the tug's angular velocity, a state: exact at
     # any output step, where filtering the sampled acceleration would alias its kHz content.
     filtered = low_pass_derivative(X[:, nq + model.index("theta_tug")], dt, options.filter_hz)
