@@ -3,9 +3,17 @@
 Coordinates (absolute angles, so the mass matrix is a sum of cos(phi_i - phi_j) terms):
 
 * ``docking``:    q = (x_tug, y_tug, theta_tug, phi_1 .. phi_n, x_debris, y_debris, theta_debris)
-* ``retraction``: q = (x_tug, y_tug, theta_tug, phi_1 .. phi_n), the debris welded to link n
-  (its nozzle axis along the link, its centre ``d_throat`` beyond the tip);
-* ``retraction_pinned``: as ``retraction`` plus theta_debris, the debris pinned at the tip.
+* ``retraction``: q = (x_tug, y_tug, theta_tug, phi_1 .. phi_n, length), the debris welded to
+  link n (its nozzle axis along the link, its centre ``d_throat`` beyond the tip);
+* ``retraction_pinned``: q = (x_tug, y_tug, theta_tug, phi_1 .. phi_n, theta_debris, length),
+  the debris pinned at the tip.
+
+Retraction. The deployed length l (coordinate ``length``) varies; ``probe.length`` is then the
+whole probe, deployed plus stowed, whose mass mu * probe.length is conserved. The probe
+shortens uniformly: every link has length h = l/n, mass mu h and inertia mu h^3/12, and the
+joint springs stiffen to EJ/h; the stowed part, mu (probe.length - l), is a point mass at the
+probe root riding with the tug. The actuator that reels the probe in is the generalised force
+conjugate to l (the l-row of M q'' = F plus that force), so its power is force * l'.
 
 Geometry. The tug's axis is e(theta_tug); the probe root is ``a_root`` ahead of the tug's
 centre on that axis; link i (length h = l/n, mass mu h, inertia mu h^3/12) points along
@@ -72,6 +80,9 @@ def coordinates(configuration: str, links: int) -> tuple[list[sp.Symbol], list[s
     elif configuration == "retraction_pinned":
         names += ["theta_debris"]
         units += ["rad"]
+    if configuration != "docking":
+        names += ["length"]
+        units += ["m"]
     return [sp.Symbol(nm) for nm in names], units
 
 
@@ -97,17 +108,27 @@ def derive(configuration: str, links: int) -> ChainModel:
     l, EJ, mu, D = P["probe.length"], P["probe.bending_stiffness"], P["probe.mass_per_length"], P["probe.joint_damping"]
     m2, J2 = P["debris.mass"], P["debris.inertia"]
     d_t = P["nozzle.throat_distance"]
-    h = l / n
+    # The deployed length: the parameter when docking, the coordinate ``length`` (the last
+    # one) when retracting. ``link(f, angle)`` is the vector f * h * e(angle), h = length / n.
+    deployed = l if configuration == "docking" else q[-1]
+    h = deployed / n
+
+    def link(fraction, angle) -> Vec:
+        if configuration == "docking":
+            return along(fraction * h, angle)
+        return along(sp.Rational(fraction) / n, angle, factor=deployed)
 
     sys = System(q, qd)
     tug_centre = cartesian(x1, y1)
     sys.bodies.append(Body("tug", m1, J1, tug_centre, th1))
     joint = tug_centre + along(a, th1)
+    if configuration != "docking":  # the stowed probe rides with the tug at the root
+        sys.bodies.append(Body("stowed_probe", mu * (l - deployed), sp.S.Zero, joint, th1))
     for i, ph in enumerate(phi, start=1):
-        sys.bodies.append(Body(f"link_{i}", mu * h, mu * h**3 / 12, joint + along(h / 2, ph), ph))
-        joint = joint + along(h, ph)
+        sys.bodies.append(Body(f"link_{i}", mu * h, mu * h**3 / 12, joint + link(sp.Rational(1, 2), ph), ph))
+        joint = joint + link(1, ph)
     tip = joint
-    mid = _probe_point(a, th1, phi, tug_centre, h, sp.Rational(1, 2))
+    mid = _probe_point(a, th1, phi, tug_centre, link, sp.Rational(1, 2))
 
     # The debris' nozzle axis e(theta_debris), from its centre out through the exit.
     if configuration == "docking":
@@ -120,9 +141,9 @@ def derive(configuration: str, links: int) -> ChainModel:
         debris_centre = tip - axis.scale(d_t)
         debris_attitude = phi[-1]
     else:  # pinned at the tip
-        axis = along(1, q[-1])
+        axis = along(1, q[-2])
         debris_centre = tip - axis.scale(d_t)
-        debris_attitude = q[-1]
+        debris_attitude = q[-2]
     sys.bodies.append(Body("debris", m2, J2, debris_centre, debris_attitude))
 
     # Springs and dampers: joint j between body j-1 (the tug for j = 1) and link j; the
@@ -137,6 +158,8 @@ def derive(configuration: str, links: int) -> ChainModel:
         Q[q.index(o)] += m_j
         Q[q.index(i)] -= m_j
     V_el = sp.Add(*[k_joint * (o - i) ** 2 / 2 for o, i in zip(outer, inner)])
+    if configuration != "docking":  # springs stiffen as the probe shortens: -dV/dl = V/l
+        Q[-1] += V_el / deployed
 
     # Tip in the debris frame: axial s and lateral zeta, with their gradients over q.
     rel_tip = tip - debris_centre
@@ -180,17 +203,18 @@ def derive(configuration: str, links: int) -> ChainModel:
     )
 
 
-def _probe_point(a, th1, phi, tug_centre: Vec, h, fraction) -> Vec:
-    """The point of the probe at ``fraction`` of its length from the root."""
+def _probe_point(a, th1, phi, tug_centre: Vec, link, fraction) -> Vec:
+    """The point of the probe at ``fraction`` of its length from the root; ``link(f, angle)``
+    is f link lengths along ``angle``."""
     n = len(phi)
     reach = fraction * n  # in links
     point = tug_centre + along(a, th1)
     whole = int(reach)
     for ph in phi[:whole]:
-        point = point + along(h, ph)
+        point = point + link(1, ph)
     rest = reach - whole
     if rest != 0:
-        point = point + along(rest * h, phi[whole])
+        point = point + link(rest, phi[whole])
     return point
 
 

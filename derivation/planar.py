@@ -19,10 +19,14 @@ Equations of motion (Kane's form of Lagrange's equations, holonomic, scleronomic
 
     M(q) q'' = Q(q, q') - b(q, q'),
     M_kl = sum_bodies  m w_k . w_l + J (d theta_b/d q_k)(d theta_b/d q_l),
-    b_k  = sum_bodies  m w_k . (sum_ij  d w_i/d q_j  q'_i q'_j),
+    b_k  = sum_bodies  m w_k . (sum_ij  d w_i/d q_j  q'_i q'_j)
+                       + m' v . w_k - (dm/dq_k) |v|^2 / 2  +  J' omega [k = b] - (dJ/dq_k) omega^2 / 2,
 
-where ``w_k = d r/d q_k`` is the velocity Jacobian column of a body's centre of mass and
-``theta_b`` its attitude (a coordinate plus a constant, so it adds no velocity-product term).
+where ``w_k = d r/d q_k`` is the velocity Jacobian column of a body's centre of mass, ``v``
+its velocity, ``theta_b`` its attitude (a coordinate plus a constant, so it adds no
+velocity-product term) and ``omega`` its rate. The second line is Lagrange's equations for a
+mass m(q) and inertia J(q) that depend on the coordinates (the links of a probe whose deployed
+length is a coordinate); ``m' = sum_j (dm/dq_j) q'_j``. It vanishes for constant bodies.
 """
 
 from __future__ import annotations
@@ -76,9 +80,10 @@ class Vec:
         return dot(self, along(1)).expr(), dot(self, along(1, quarter=1)).expr()
 
 
-def along(length, angle: sp.Symbol | None = None, quarter: int = 0) -> Vec:
-    """``length * e(angle + quarter pi/2)``."""
-    return Vec((Term(sp.sympify(length), None, angle, quarter % 4),))
+def along(length, angle: sp.Symbol | None = None, quarter: int = 0, factor: sp.Symbol | None = None) -> Vec:
+    """``length * factor * e(angle + quarter pi/2)``; ``factor`` a coordinate (a deployed
+    length) or None."""
+    return Vec((Term(sp.sympify(length), factor, angle, quarter % 4),))
 
 
 def cartesian(x: sp.Symbol, y: sp.Symbol) -> Vec:
@@ -232,12 +237,33 @@ class System:
                     dwij = w[i].diff(self.q[j])
                     if dwij.terms:
                         bias = bias + dwij.scale(self.qd[i] * self.qd[j])
-            if not bias.terms:
-                continue
-            for k in range(n):
-                if w[k].terms:
-                    accumulate(sums[k], w[k], bias, body.mass)
+            if bias.terms:
+                for k in range(n):
+                    if w[k].terms:
+                        accumulate(sums[k], w[k], bias, body.mass)
+            self._variable_inertia_forces(body, w, sums)
         return sp.Matrix([s.expr() for s in sums])
+
+    def _variable_inertia_forces(self, body: Body, w: list[Vec], sums: list[TrigSum]) -> None:
+        """The terms of b from a mass and inertia that depend on q (see the module docstring)."""
+        dm = [sp.diff(body.mass, qk) for qk in self.q]
+        if any(d != 0 for d in dm):
+            v = self.velocity(body.centre)
+            m_rate = sp.Add(*[d * qdk for d, qdk in zip(dm, self.qd)])
+            speed2 = dot(v, v).expr()
+            for k in range(len(self.q)):
+                if w[k].terms:
+                    accumulate(sums[k], w[k], v, m_rate)
+                if dm[k] != 0:
+                    sums[k].parts[("1", None, None)].append(-dm[k] * speed2 / 2)
+        dJ = [sp.diff(body.inertia, qk) for qk in self.q]
+        if any(d != 0 for d in dJ):
+            j = self.q.index(body.attitude)
+            omega = self.qd[j]
+            sums[j].parts[("1", None, None)].append(sp.Add(*[d * qdk for d, qdk in zip(dJ, self.qd)]) * omega)
+            for k, d in enumerate(dJ):
+                if d != 0:
+                    sums[k].parts[("1", None, None)].append(-d * omega**2 / 2)
 
     def kinetic_energy(self, M: sp.Matrix) -> sp.Expr:
         """T = qd' M qd / 2, from the mass matrix (O(n^2) terms)."""

@@ -100,12 +100,12 @@ def _e(angle):
 def random_state(rng, configuration: str, links: int, p: dict[str, float], k: int):
     """A random (q, qd); for docking, the debris is placed so that the tip is where the draw
     wants it relative to the nozzle (written here from chain.py's docstring geometry)."""
-    nq = 3 + links + (3 if configuration == "docking" else 0)
+    nq = 3 + links + (3 if configuration == "docking" else 1)
     q = np.concatenate([rng.uniform(-3, 3, 2), rng.uniform(-np.pi, np.pi, 1),
                         rng.uniform(-np.pi, np.pi, 1) + rng.uniform(-0.4, 0.4, links)])
     qd = rng.uniform(-1.0, 1.0, nq)
-    if configuration != "docking":
-        return q, qd
+    if configuration != "docking":  # the deployed length, a tenth to all of the probe
+        return np.append(q, rng.uniform(0.1, 1.0) * p["probe.length"]), qd
     h = p["probe.length"] / links
     tip = q[0:2] + p["tug.probe_offset"] * _e(q[2]) + sum(h * _e(ph) for ph in q[3:3 + links])
     d_t, d_e = p["nozzle.throat_distance"], p["nozzle.exit_distance"]

@@ -168,9 +168,11 @@ def test_chain_converges_to_the_boundary_problem():
         p = m.parameter_vector(sc)
         q, qd = ca.SX.sym("q", m.nq), ca.SX.sym("qd", m.nq)
         stiffness = ca.Function("K", [q, qd], [-ca.jacobian(m["forces"](q, qd, p), q)])
-        zero = np.zeros(m.nq)
-        K = np.asarray(stiffness(zero, zero))
-        M = np.asarray(m["mass_matrix"](zero, p))
+        straight = np.zeros(m.nq)
+        straight[m.index("length")] = 10.0  # all deployed; the length itself is held fixed
+        free = [k for k in range(m.nq) if k != m.index("length")]
+        K = np.asarray(stiffness(straight, np.zeros(m.nq)))[np.ix_(free, free)]
+        M = np.asarray(m["mass_matrix"](straight, p))[np.ix_(free, free)]
         # K v = w^2 M v through the Cholesky factor of M (numpy only: scipy is no test dependency)
         L = np.linalg.cholesky(M)
         A = np.linalg.solve(L, np.linalg.solve(L, (K + K.T) / 2).T)

@@ -40,11 +40,15 @@ mpmath.mp.dps = 50
 def lagrange_by_hand(configuration: str):
     """(q, qd, p symbols, M, F_without_contact, T, V, R) of the one-link configuration."""
     x1, y1, th1, ph = sp.symbols("x1 y1 th1 ph", real=True)
-    m1, J1, a, l, EJ, mu, D, m2, J2, d_t = sp.symbols("m1 J1 a l EJ mu D m2 J2 d_t", positive=True)
+    m1, J1, a, L, EJ, mu, D, m2, J2, d_t = sp.symbols("m1 J1 a L EJ mu D m2 J2 d_t", positive=True)
     q = [x1, y1, th1, ph]
     if configuration == "docking":
         x2, y2, th2 = sp.symbols("x2 y2 th2", real=True)
         q += [x2, y2, th2]
+        l = L  # deployed = whole probe
+    else:  # the deployed length is a coordinate; the rest of the probe is stowed at the root
+        l = sp.Symbol("l", positive=True)
+        q += [l]
     qd = [sp.Symbol(f"{s.name}_d", real=True) for s in q]
     t = sp.Symbol("t")
     path = {s: sp.Function(s.name)(t) for s in q}
@@ -63,6 +67,8 @@ def lagrange_by_hand(configuration: str):
     else:  # welded: centre d_throat beyond the tip along the link, axis pointing back at the tip
         debris, debris_angle = (tip[0] + d_t * sp.cos(ph), tip[1] + d_t * sp.sin(ph)), ph + sp.pi
     bodies = [(m1, J1, (x1, y1), th1), (mu * l, mu * l**3 / 12, centre, ph), (m2, J2, debris, debris_angle)]
+    if configuration != "docking":
+        bodies.append((mu * (L - l), 0, root, th1))
     T = 0
     for m, J, r, ang in bodies:
         T += m * (vel(r[0]) ** 2 + vel(r[1]) ** 2) / 2 + J * vel(ang) ** 2 / 2
@@ -75,7 +81,7 @@ def lagrange_by_hand(configuration: str):
         - sum(sp.diff(T, qd[k], q[j]) * qd[j] for j in range(len(q)))
         for k in range(len(q))])
     # the hand model's parameter symbols in the order of the generated p
-    p = {"tug.mass": m1, "tug.inertia": J1, "tug.probe_offset": a, "probe.length": l,
+    p = {"tug.mass": m1, "tug.inertia": J1, "tug.probe_offset": a, "probe.length": L,
          "probe.bending_stiffness": EJ, "probe.mass_per_length": mu, "probe.joint_damping": D,
          "debris.mass": m2, "debris.inertia": J2, "nozzle.throat_distance": d_t}
     return q, qd, p, M, F, T, V
@@ -194,10 +200,10 @@ def random_state(rng, configuration, p, k, links=1):
     q = [rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-np.pi, np.pi)]
     base = rng.uniform(-np.pi, np.pi)
     q += list(base + rng.uniform(-0.4, 0.4, links))
-    nq = 3 + links + (3 if configuration == "docking" else 0)
+    nq = 3 + links + (3 if configuration == "docking" else 1)
     qd = rng.uniform(-1, 1, nq)
-    if configuration != "docking":
-        return np.array(q), qd
+    if configuration != "docking":  # deployed length between a tenth and all of the probe
+        return np.array(q + [rng.uniform(0.1, 1.0) * p["probe.length"]]), qd
     h = p["probe.length"] / links
     tip = np.array(q[0:2]) + p["tug.probe_offset"] * np.array([np.cos(q[2]), np.sin(q[2])])
     tip = tip + sum(h * np.array([np.cos(ph), np.sin(ph)]) for ph in q[3:])
@@ -274,7 +280,7 @@ def _f64(x):
 def test_coordinates(hand):
     configuration, *_, module = hand
     want = ["x_tug", "y_tug", "theta_tug", "phi_1"] + (["x_debris", "y_debris", "theta_debris"]
-                                                       if configuration == "docking" else [])
+                                                       if configuration == "docking" else ["length"])
     assert [c for c, _ in module.COORDINATES] == want
     assert [n for n, _ in module.PARAMETERS] == NAMES
 
@@ -314,14 +320,18 @@ def test_other_outputs_by_hand(hand):
         out = {name: {k: np.array(v.full()).ravel() for k, v in f.call(
             {"q": q, "qd": qd, "p": pv} if "qd" in f.name_in() else {"q": q, "p": pv}).items()}
             for name, f in fns.items()}
-        a, l, mu = pm["tug.probe_offset"], pm["probe.length"], pm["probe.mass_per_length"]
+        a, L, mu = pm["tug.probe_offset"], pm["probe.length"], pm["probe.mass_per_length"]
         m1, J1, m2, J2 = pm["tug.mass"], pm["tug.inertia"], pm["debris.mass"], pm["debris.inertia"]
         r1, th1, ph = (qm[0], qm[1]), qm[2], qm[3]
         v1, om1, omp = (qdm[0], qdm[1]), qdm[2], qdm[3]
+        # deployed length and its rate: the probe, or the coordinate when retracting
+        l, l_d = (L, 0) if configuration == "docking" else (qm[-1], qdm[-1])
         root = _lin((1, r1), (a, _e(th1)))
         root_v = _lin((1, v1), (a * om1, _perp(_e(th1))))
-        mid, mid_v = _lin((1, root), (l / 2, _e(ph))), _lin((1, root_v), (l / 2 * omp, _perp(_e(ph))))
-        tip, tip_v = _lin((1, root), (l, _e(ph))), _lin((1, root_v), (l * omp, _perp(_e(ph))))
+        mid = _lin((1, root), (l / 2, _e(ph)))
+        mid_v = _lin((1, root_v), (l / 2 * omp, _perp(_e(ph))), (l_d / 2, _e(ph)))
+        tip = _lin((1, root), (l, _e(ph)))
+        tip_v = _lin((1, root_v), (l * omp, _perp(_e(ph))), (l_d, _e(ph)))
         if configuration == "docking":
             r2, v2, th2, om2 = (qm[4], qm[5]), (qdm[4], qdm[5]), qm[6], qdm[6]
         else:
@@ -329,6 +339,8 @@ def test_other_outputs_by_hand(hand):
             r2, v2 = _lin((1, tip), (d_t, _e(ph))), _lin((1, tip_v), (d_t * omp, _perp(_e(ph))))
             th2, om2 = ph + mpmath.pi, omp
         bodies = [(m1, J1, r1, v1, om1), (mu * l, mu * l**3 / 12, mid, mid_v, omp), (m2, J2, r2, v2, om2)]
+        if configuration != "docking":  # the stowed probe, a point mass at the root
+            bodies.append((mu * (L - l), 0, root, root_v, om1))
         # energy
         T = sum(m * _dot(v, v) / 2 + J * om**2 / 2 for m, J, r, v, om in bodies)
         assert _close(out["energy"]["kinetic"], [T])
@@ -339,7 +351,7 @@ def test_other_outputs_by_hand(hand):
         P = _lin(*[(m, v) for m, J, r, v, om in bodies])
         H = sum(m * (r[0] * v[1] - r[1] * v[0]) + J * om for m, J, r, v, om in bodies)
         assert _close(out["momentum"]["linear"], P) and _close(out["momentum"]["angular"], [H])
-        total = m1 + mu * l + m2
+        total = m1 + mu * L + m2  # the whole probe, deployed or stowed
         G = _lin(*[(m / total, r) for m, J, r, v, om in bodies])
         polar = sum(m * _dot(r, r) + J for m, J, r, v, om in bodies)
         assert _close(out["mass_properties"]["mass"], [total])
@@ -357,6 +369,7 @@ def test_other_outputs_by_hand(hand):
         if configuration == "retraction":
             # welded at the throat: s = d_throat, zeta = 0, no relative motion
             assert abs(out["tip"]["position"][0] - p["nozzle.throat_distance"]) <= 1e-13 * (1 + abs(q[:2]).sum() + p["probe.length"])
+            # the tip and the debris both move with the deployed length: no relative motion
             assert np.all(np.abs(out["tip"]["velocity"]) <= 1e-13 * (1 + np.abs(qd).sum()) * (1 + p["probe.length"]))
             assert out["energy"]["contact"][0] == 0
             continue
@@ -395,7 +408,7 @@ def test_energy_balance(configuration, links):
     for q, qd, p in draws(configuration, 31 + links, links):
         pv = np.array([p[n] for n in NAMES])
         dE, scale = (float(v) for v in rate(q, qd, pv))
-        h = p["probe.length"] / links
+        h = (p["probe.length"] if configuration == "docking" else q[-1]) / links
         rel = np.diff(np.concatenate([[qd[2]], qd[3:3 + links]]))
         P = -p["probe.joint_damping"] / h * float(np.sum(rel**2))
         if configuration == "docking":
