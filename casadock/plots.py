@@ -119,3 +119,28 @@ def mid_acceleration_vs_length_figure(lengths, peaks, path: Path, title: str) ->
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
     return _save(fig, path)
+
+
+def retraction_figure(study, path: Path) -> Path:
+    """Retraction, constant rate against optimal: length, rate, vibration energy and the
+    mid-probe transverse acceleration against time."""
+    runs = [("constant rate", study.baseline, dict(color="tab:gray", ls="--"))]
+    if study.optimal is not None:
+        runs.append(("optimal", study.optimal, dict(color="tab:blue", ls="-")))
+    fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
+    for label, r, style in runs:
+        axes[0].plot(r.t, r.length, label=label, **style)
+        axes[1].plot(r.t, r.rate, **style)
+        axes[2].plot(r.t, r.vibration_energy, label=f"{label}: {r.vibration_energy[-1]:.3g} J at the end", **style)
+        axes[3].plot(r.t, r.mid_acceleration, lw=0.7, **style)
+    for ax, ylabel in zip(axes, ("deployed length [m]", "rate dl/dt [m/s]", "vibration energy [J]",
+                                 "mid-probe transverse\nacceleration [m/s$^2$]")):
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3)
+    axes[0].legend()
+    axes[2].legend()
+    axes[-1].set_xlabel("time [s]")
+    m = study.manoeuvre
+    axes[0].set_title(f"Retraction {m.initial_length:g} -> {m.final_length:g} m in {m.duration:g} s "
+                      f"({study.start} start)")
+    return _save(fig, path)

@@ -416,11 +416,12 @@ class RetractionResult:
 
 
 def simulate(model: RetractionModel, p: np.ndarray, x0: np.ndarray, profile: Profile, substeps: int = 10,
-             reltol: float = 1e-10, abstol: float = 1e-10, fractions=None) -> RetractionResult:
+             reltol: float = 1e-8, abstol: float = 1e-8, fractions=None) -> RetractionResult:
     """Integrate the driven model over ``profile`` with CVODES (Adams), the actuator work as
     a quadrature. Output at
     ``substeps`` equal points per control interval, or at the given ``fractions`` of each
-    interval (increasing, ending at 1)."""
+    interval (increasing, ending at 1). The default tolerances keep the energy balance to
+    ~1e-6 of the work done at the mode start, ~3e-4 at the latched one (high link modes)."""
     N, h = profile.intervals, profile.duration / profile.intervals
     fr = np.asarray(fractions if fractions is not None else np.arange(1, substeps + 1) / substeps, float)
     grid = (np.arange(N)[:, None] * h + fr[None, :] * h).ravel()
@@ -483,3 +484,59 @@ def _result(model: RetractionModel, p, t, X, U, W) -> RetractionResult:
         "energy_balance_error_J": float(abs(T[-1] + V[-1] - T[0] - V[0] - W[-1])),
     }
     return replace(res, summary=summary)
+
+
+def initial_state(scenario: Scenario, model: RetractionModel, manoeuvre: Manoeuvre, start: str = "latched",
+                  mode_energy: float = 1.0) -> np.ndarray:
+    """x0 of the retraction. ``latched``: the long-probe docking simulation of ``scenario`` run
+    to the docking instant and mapped by :func:`latched_state` (the probe all deployed, so
+    ``initial_length`` must be ``probe.length``). ``mode``: the frozen first elastic mode at
+    ``initial_length`` with vibration energy ``mode_energy`` [J], at rest otherwise."""
+    check_start(scenario, manoeuvre, start, mode_energy)
+    p = model.chain.parameter_vector(scenario)
+    if start == "mode":
+        return mode_state(model, p, manoeuvre.initial_length, mode_energy)
+    from .docking import SimulationOptions, simulate_docking
+
+    docking = simulate_docking(scenario, SimulationOptions(compiled=True))
+    if not docking.docked:
+        raise ParameterError(f"the docking simulation of this scenario ended {docking.outcome!r}, not docked: "
+                             "there is no latched state to retract from (use start = mode)")
+    return latched_state(model, p, docking.x[-1])
+
+
+def check_start(scenario: Scenario, manoeuvre: Manoeuvre, start: str, mode_energy: float = 1.0) -> None:
+    """ParameterError unless ``start`` can begin ``manoeuvre``."""
+    if start not in STARTS:
+        raise ParameterError(f"start must be one of {', '.join(STARTS)}, not {start!r}")
+    if start == "mode" and not (math.isfinite(mode_energy) and mode_energy > 0):
+        raise ParameterError(f"mode_energy = {mode_energy!r} J is out of range: must be > 0 J")
+    if start == "latched" and abs(manoeuvre.initial_length - scenario.probe.length) > 1e-9:
+        raise ParameterError(f"initial_length = {manoeuvre.initial_length:g} m: the latched start begins with the "
+                             f"whole probe deployed, probe.length = {scenario.probe.length:g} m (or use start = mode)")
+
+
+def frequencies_along(scenario: Scenario, manoeuvre: Manoeuvre, count: int = 2, samples: int = 11):
+    """First ``count`` elastic frequencies [rad/s] of the frozen problem (modes API, stowed mass
+    on the tug) at ``samples`` lengths spanning the manoeuvre: (lengths [m], omegas (samples, count))."""
+    from . import modes
+
+    lo, hi = sorted((manoeuvre.final_length, manoeuvre.initial_length))
+    lengths = np.linspace(lo, hi, samples)
+    return lengths, np.array([modes.natural_frequencies(frozen_scenario(scenario, L), L, count) for L in lengths])
+
+
+def write_history(result: RetractionResult, path, frequencies=None) -> None:
+    """CSV of a retraction: t, l, l', l'', torque, E_vib, T + V, work, mid-probe transverse
+    acceleration, actuator force, and (given ``frequencies_along``'s output) the first elastic
+    frequencies of the frozen problem at the current length, interpolated."""
+    cols = ["t_s", "length_m", "rate_m_s", "acceleration_m_s2", "torque_N_m", "vibration_energy_J", "energy_J",
+            "work_J", "mid_acceleration_m_s2", "actuator_force_N"]
+    data = [result.t, result.length, result.rate, result.acceleration, result.torque, result.vibration_energy,
+            result.energy, result.work, result.mid_acceleration, result.actuator_force]
+    if frequencies is not None:
+        lengths, omegas = frequencies
+        for k in range(omegas.shape[1]):
+            cols.append(f"omega{k + 1}_rad_s")
+            data.append(np.interp(result.length, lengths, omegas[:, k]))
+    np.savetxt(path, np.column_stack(data), delimiter=",", header=",".join(cols), comments="", fmt="%.10g")

@@ -31,13 +31,13 @@ def test_energy_conserved_at_fixed_length(small):
     sc, m, p = small
     x0 = _spinning_mode(m, p, 10.0, 5.0, 0.1)
     hold = R.Profile(8.0, np.zeros(40), np.zeros(40))
-    res = R.simulate(m, p, x0, hold, substeps=2)
+    res = R.simulate(m, p, x0, hold, substeps=2, reltol=1e-10, abstol=1e-10)
     assert np.allclose(res.length, 10.0, rtol=0, atol=1e-12) and np.all(res.work == 0)
     drift = np.abs(res.energy - res.energy[0]).max() / res.energy[0]
     assert drift < 1e-8, drift
     # without spin a pure mode keeps its vibration energy (up to the small nonlinearity; with
     # spin, centrifugal stiffening trades energy between the rigid rotation and the mode)
-    still = R.simulate(m, p, R.mode_state(m, p, 10.0, 5.0), hold, substeps=2)
+    still = R.simulate(m, p, R.mode_state(m, p, 10.0, 5.0), hold, substeps=2, reltol=1e-10, abstol=1e-10)
     assert np.abs(still.vibration_energy / 5.0 - 1).max() < 1e-3
 
 

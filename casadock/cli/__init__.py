@@ -11,9 +11,9 @@ import os
 import sys
 
 from ..params import ParameterError
-from . import dock, modes, montecarlo, params_cmd, regenerate, reproduce
+from . import dock, modes, montecarlo, params_cmd, regenerate, reproduce, retract
 
-COMMANDS = (dock, params_cmd, regenerate, montecarlo, reproduce, modes)
+COMMANDS = (dock, params_cmd, regenerate, montecarlo, reproduce, modes, retract)
 
 
 class _Parser(argparse.ArgumentParser):

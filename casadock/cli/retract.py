@@ -1,0 +1,89 @@
+"""``casadock retract``: reel the latched probe in at constant rate, or by the optimal profile."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from ..control import HESSIANS, STRATEGIES, ControlOptions, retract
+from ..params import ParameterError
+from ..retraction import STARTS, Bounds, Manoeuvre, write_history
+from .common import add_scenario_options, emit_json, output_dir, scenario_from
+
+
+def register(sub) -> None:
+    ap = sub.add_parser("retract", help="retraction stage: reel the latched probe in at constant rate or by "
+                        "the optimal rate profile that damps its vibration (CasADi + IPOPT)")
+    ap.add_argument("--strategy", default="optimal", metavar="{constant,optimal}",
+                    help="constant rate with smooth ramps, or the IPOPT-optimal profile [%(default)s]")
+    ap.add_argument("--from", dest="initial", type=float, default=10.0, metavar="M",
+                    help="deployed length at the start [m] [%(default)s]")
+    ap.add_argument("--to", dest="final", type=float, default=5.0, metavar="M",
+                    help="deployed length at the end [m] [%(default)s]")
+    ap.add_argument("--duration", type=float, default=60.0, metavar="S", help="duration [s] [%(default)s]")
+    ap.add_argument("--start", default="latched", metavar="{latched,mode}",
+                    help="latched: the state the long-probe docking simulation ends in; mode: a pure first "
+                    "elastic mode [%(default)s]")
+    ap.add_argument("--mode-energy", type=float, default=1.0, metavar="J",
+                    help="vibration energy of the --start mode state [J] [%(default)s]")
+    ap.add_argument("--intervals", type=int, default=200, metavar="N", help="control intervals [%(default)s]")
+    ap.add_argument("--max-rate", type=float, default=Bounds.rate, metavar="M/S", help="|dl/dt| bound [%(default)s]")
+    ap.add_argument("--max-acceleration", type=float, default=Bounds.acceleration, metavar="M/S2",
+                    help="|d2l/dt2| bound [%(default)s]")
+    ap.add_argument("--max-jerk", type=float, default=Bounds.jerk, metavar="M/S3",
+                    help="|d3l/dt3| bound [%(default)s]")
+    ap.add_argument("--extension", action="store_true", help="allow the optimal profile to extend the probe too")
+    ap.add_argument("--torque", type=float, default=None, metavar="N_M",
+                    help="also optimise the tug's attitude torque, bounded by this [N m] (e.g. 50)")
+    ap.add_argument("--hessian", default="exact", metavar="{exact,limited-memory}", help="IPOPT's Hessian [%(default)s]")
+    add_scenario_options(ap, case=False)
+    ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
+    ap.add_argument("--out", type=Path, metavar="DIR",
+                    help="write the histories (CSV) and the comparison plot (PNG), constant vs optimal")
+    ap.set_defaults(func=run)
+
+
+def run(args) -> int:
+    for name, value, allowed in (("--strategy", args.strategy, STRATEGIES), ("--start", args.start, STARTS),
+                                 ("--hessian", args.hessian, HESSIANS)):
+        if value not in allowed:
+            raise ParameterError(f"{name} must be one of {', '.join(allowed)}, not {value!r}")
+    if args.torque is not None and not args.torque > 0:
+        raise ParameterError(f"--torque = {args.torque:g} N m is out of range: must be > 0 N m")
+    sc = scenario_from(args, "long")
+    bounds = Bounds(rate=args.max_rate, acceleration=args.max_acceleration, jerk=args.max_jerk,
+                    torque=args.torque if args.torque is not None else Bounds.torque)
+    manoeuvre = Manoeuvre(args.initial, args.final, args.duration, args.intervals, bounds=bounds)
+    options = ControlOptions(extension=args.extension, torque=args.torque is not None, hessian=args.hessian)
+    out = output_dir(args.out)
+    study = retract(sc, manoeuvre, args.strategy, args.start, options, args.mode_energy,
+                    log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr, flush=True))
+    summary = study.summary()
+    if out:
+        from ..plots import retraction_figure
+
+        write_history(study.baseline, out / "retraction_constant.csv", study.frequencies)
+        if study.optimal is not None:
+            write_history(study.optimal, out / "retraction_optimal.csv", study.frequencies)
+        retraction_figure(study, out / "retraction.png")
+    if args.json:
+        emit_json(summary)
+    else:
+        _print(summary)
+    return 0 if study.result is not None else 1
+
+
+def _print(s: dict) -> None:
+    print(f"Retraction {s['from_m']:g} -> {s['to_m']:g} m in {s['duration_s']:g} s, {s['strategy']} "
+          f"({s['start']} start): {s['status']}")
+    print(f"  vibration energy: {s['initial_vibration_energy_J']:.4g} J at the start")
+    print(f"  constant rate:    {s['constant_rate_final_vibration_energy_J']:.4g} J at the end, peak mid-probe "
+          f"acceleration {s['constant_rate_peak_mid_acceleration_m_s2']:.4g} m/s^2")
+    if s["strategy"] == "optimal":
+        if s["final_vibration_energy_J"] is None:
+            print(f"  optimal:          IPOPT failed ({s['status']}); no profile")
+            return
+        print(f"  optimal:          {s['final_vibration_energy_J']:.4g} J at the end "
+              f"({s['ratio_to_constant_rate']:.3f} x constant rate), peak mid-probe acceleration "
+              f"{s['peak_mid_acceleration_m_s2']:.4g} m/s^2; IPOPT {s['ipopt_iterations']} iterations, "
+              f"{s['solve_s']:.1f} s")

@@ -1,0 +1,418 @@
+"""Optimal control of the retraction: the drive profile that leaves the least vibration.
+
+Problem (fixed duration T, N equal intervals h = T/N):
+
+    min  E_vib(T) / E_ref + w_int / T int_0^T E_vib dt / E_ref + w_jerk / T int_0^T (j / J)^2 dt
+
+over the jerk j (piecewise constant), optionally the tug's attitude torque tau, subject to
+the retraction model (casadock.retraction), |l'| <= v (and l' <= 0 unless extension is
+allowed), |l''| <= a, |j| <= J, |tau| <= tau_max, l(T) = l_final, l'(T) = l''(T) = 0, from
+the given initial state (l' = l'' = 0). E_ref is the constant-rate profile's E_vib(T), so
+the objective is the ratio the issue asks for.
+
+Transcription: direct collocation, Radau IIA of degree d (default 3, order 2d - 1) on every
+interval, of the implicit equations of motion: the accelerations q''_r at the collocation
+points are variables and the r-rows M q'' - F - tau e = 0 constraints, so no linear system is
+solved symbolically and every constraint involves one point. One SX function per interval,
+mapped over the N intervals, keeps the problem small to build and gives IPOPT exact Hessians
+(CasADi's forward-over-reverse AD). Start: the simulated constant-rate profile sampled at the
+collocation points. If that solve fails, a continuation solves on a coarser grid first and
+interpolates its solution as the next start.
+
+The collocation grid (h = 0.3 s at the defaults) resolves the first two elastic modes, not the
+high link modes (above ~10 rad/s), which Radau IIA damps numerically; the optimum's vibration
+is therefore always re-measured by simulating its profile with CVODES (what the results report).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+from .params import ParameterError
+from .retraction import Manoeuvre, Profile, RetractionModel, RetractionResult, simulate
+
+HESSIANS = ("exact", "limited-memory")
+
+
+@dataclass(frozen=True)
+class ControlOptions:
+    """Settings of the retraction OCP."""
+
+    degree: int = 3  # Radau IIA collocation points per interval
+    integral_weight: float = 0.1  # w_int: weight of the time-averaged E_vib, relative to E_vib(T)
+    jerk_weight: float = 1e-3  # w_jerk: weight of the mean squared jerk / J^2
+    extension: bool = False  # allow l' > 0 (extending the probe back out)
+    torque: bool = False  # the tug's attitude torque as a second control
+    hessian: str = "exact"  # or "limited-memory"
+    max_iter: int = 1000
+    tol: float = 1e-8
+    print_level: int = 0  # IPOPT's
+    continuation: bool = True  # retry from a coarser grid when the direct solve fails
+
+    def __post_init__(self):
+        if self.hessian not in HESSIANS:
+            raise ParameterError(f"hessian must be one of {', '.join(HESSIANS)}, not {self.hessian!r}")
+        if not (isinstance(self.degree, int) and 1 <= self.degree <= 9):
+            raise ParameterError(f"degree = {self.degree!r} is out of range: must be an integer in [1, 9]")
+        for name in ("integral_weight", "jerk_weight"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and v >= 0):
+                raise ParameterError(f"{name} = {v!r} is out of range: must be >= 0")
+
+
+@dataclass(frozen=True)
+class Solution:
+    """IPOPT's answer. ``profile`` is None unless IPOPT reported success."""
+
+    status: str  # IPOPT's return status
+    success: bool
+    iterations: int
+    solve_s: float  # wall time of the IPOPT calls (all continuation stages)
+    build_s: float
+    profile: Profile | None
+    objective: float
+    predicted_final_vibration_energy_J: float  # on the collocation grid
+    stages: list = field(default_factory=list)  # (intervals, status, iterations) per solve
+
+
+def collocation(degree: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Radau points tau_1..tau_d, the derivative matrix C (C[r, j]: d/dtau of the r-th
+    Lagrange basis at tau_j, r = 0 the interval start) and the quadrature weights B."""
+    tau = np.append(0.0, ca.collocation_points(degree, "radau"))
+    d = degree
+    C = np.zeros((d + 1, d + 1))
+    for r in range(d + 1):
+        C[r] = np.polyder(_lagrange(tau, r))(tau)
+    # the Radau quadrature: the collocation points' own basis (the start is not a node)
+    B = np.array([np.polyint(_lagrange(tau[1:], j))(1.0) for j in range(d)])
+    return tau[1:], C[:, 1:], B
+
+
+def _lagrange(nodes: np.ndarray, r: int) -> np.poly1d:
+    poly = np.poly1d([1.0])
+    for s, node in enumerate(nodes):
+        if s != r:
+            poly *= np.poly1d([1.0, -node]) / (nodes[r] - node)
+    return poly
+
+
+def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, with_torque: bool, h: float,
+                        weights: tuple[float, float, float], row_scale: np.ndarray) -> dict[str, ca.Function]:
+    """SX functions of one interval's variables v = (x_start, x at the d collocation points,
+    q''_r at them, controls): its objective share f_k and constraints g_k, with their
+    gradient, Jacobian and the upper triangle of the Hessian of sigma f_k + lambda' g_k.
+    ``weights`` = (integral weight / T / E_ref, jerk weight / T / J^2, terminal weight / E_ref);
+    the terminal term is switched on by the input ``last``."""
+    nx, nq, il = model.nx, model.nq, model.length_index
+    r = [k for k in range(nq) if k != il]
+    nr = len(r)
+    nu = 2 if with_torque else 1
+    tau, C, B = collocation(degree)
+    xs = ca.SX.sym("xs", nx)
+    xc = ca.SX.sym("xc", nx, degree)
+    zc = ca.SX.sym("zc", nr, degree)
+    u = ca.SX.sym("u", nu)
+    last = ca.SX.sym("last")
+    v = ca.vertcat(xs, ca.vec(xc), ca.vec(zc), u)
+    jerk = u[0]
+    torque = u[1] if with_torque else 0
+    points = ca.horzcat(xs, xc)
+    g, a_mid, E_int = [], [], 0
+    for j in range(degree):
+        x = xc[:, j]
+        q, qd, acc = x[:nq], x[nq:2 * nq], x[2 * nq]
+        qdd = ca.SX.zeros(nq)
+        qdd[r] = zc[:, j]
+        qdd[il] = acc
+        xdot = ca.mtimes(points, C[:, j]) / h
+        g.append(xdot - ca.vertcat(qd, qdd, jerk))
+        g.append(model.residual(q, qd, qdd, p, torque) * row_scale)
+        a_mid.append(model.mid_acceleration(q, qd, qdd, p))
+        E_int += h * B[j] * model.vibration_energy(q, qd, p)
+    x_end = xc[:, -1]
+    w_int, w_jerk, w_end = weights
+    f = w_int * E_int + w_jerk * h * jerk**2 + last * w_end * model.vibration_energy(x_end[:nq], x_end[nq:2 * nq], p)
+    # equalities (collocation, equations of motion), then the mid-probe accelerations, bounded
+    g = ca.vertcat(*g, *a_mid)
+    sigma = ca.SX.sym("sigma")
+    lam = ca.SX.sym("lam", g.numel())
+    H = ca.triu(ca.hessian(sigma * f + ca.dot(lam, g), v)[0])
+    return {
+        "fg": ca.Function("interval_fg", [v, last], [f, g]),
+        "grad": ca.Function("interval_gradient", [v, last], [ca.gradient(f, v)]),
+        "jac": ca.Function("interval_jacobian", [v], [ca.jacobian(g, v)]),
+        "hess": ca.Function("interval_hessian", [v, last, sigma, lam], [H]),
+        "E_int": ca.Function("interval_energy", [v], [E_int]),
+        "sizes": (v.numel(), g.numel(), nu, degree),
+    }
+
+
+def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Manoeuvre, baseline: Profile,
+             options: ControlOptions = ControlOptions(), log=None, baseline_run: RetractionResult | None = None) -> Solution:
+    """Solve the OCP (module docstring) from the simulated ``baseline`` profile (``baseline_run``
+    if given: its simulation at :func:`output_fractions`); ``log(msg)`` reports each stage."""
+    stages = []
+    solve_s, iterations = 0.0, 0
+    start = _warm_start(model, p, x0, baseline, options, baseline_run)
+    peak_mid = start["peak_mid"]
+    E_ref = float(model.vibration_energy(start["x_end"][:model.nq], start["x_end"][model.nq:2 * model.nq], p))
+    E_ref = max(E_ref, 1e-12)
+    build_s = 0.0
+    attempt = _solve(model, p, x0, manoeuvre, options, start, E_ref)
+    build_s += attempt["build_s"]
+    solve_s += attempt["solve_s"]
+    iterations += attempt["iterations"]
+    stages.append((manoeuvre.intervals, attempt["status"], attempt["iterations"]))
+    if log:
+        log(f"IPOPT on {manoeuvre.intervals} intervals: {attempt['status']} after {attempt['iterations']} iterations "
+            f"({attempt['solve_s']:.1f} s)")
+    if not attempt["success"] and options.continuation and manoeuvre.intervals >= 40 and manoeuvre.intervals % 4 == 0:
+        coarse = Manoeuvre(manoeuvre.initial_length, manoeuvre.final_length, manoeuvre.duration,
+                           manoeuvre.intervals // 4, manoeuvre.ramp, manoeuvre.bounds)
+        c_start = {**_warm_start(model, p, x0, _coarsen(baseline, 4), options), "peak_mid": peak_mid}
+        c = _solve(model, p, x0, coarse, options, c_start, E_ref)
+        build_s += c["build_s"]
+        solve_s += c["solve_s"]
+        iterations += c["iterations"]
+        stages.insert(0, (coarse.intervals, c["status"], c["iterations"]))
+        if log:
+            log(f"continuation: IPOPT on {coarse.intervals} intervals: {c['status']} after {c['iterations']} iterations")
+        if c["success"]:
+            fine = Profile(manoeuvre.duration, np.repeat(c["profile"].jerk, 4), np.repeat(c["profile"].torque, 4))
+            attempt = _solve(model, p, x0, manoeuvre, options,
+                             {**_warm_start(model, p, x0, fine, options), "peak_mid": peak_mid}, E_ref)
+            build_s += attempt["build_s"]
+            solve_s += attempt["solve_s"]
+            iterations += attempt["iterations"]
+            stages.append((manoeuvre.intervals, attempt["status"], attempt["iterations"]))
+            if log:
+                log(f"IPOPT on {manoeuvre.intervals} intervals from the coarse solution: {attempt['status']} "
+                    f"after {attempt['iterations']} iterations")
+    return Solution(status=attempt["status"], success=attempt["success"], iterations=iterations, solve_s=solve_s,
+                    build_s=build_s, profile=attempt["profile"] if attempt["success"] else None,
+                    objective=attempt["objective"], predicted_final_vibration_energy_J=attempt["E_final"],
+                    stages=stages)
+
+
+def _coarsen(profile: Profile, k: int) -> Profile:
+    return Profile(profile.duration, profile.jerk.reshape(-1, k).mean(axis=1), profile.torque.reshape(-1, k).mean(axis=1))
+
+
+def output_fractions(degree: int, substeps: int = 10) -> np.ndarray:
+    """Output points within each control interval: ``substeps`` equal steps and the Radau
+    points, so that one simulation both shows the run and starts the OCP."""
+    tau, _, _ = collocation(degree)
+    return np.unique(np.round(np.concatenate([np.arange(1, substeps + 1) / substeps, tau]), 12))
+
+
+def _warm_start(model: RetractionModel, p, x0, profile: Profile, options: ControlOptions,
+                run: RetractionResult | None = None) -> dict:
+    """States, accelerations and controls of ``profile`` simulated (or ``run``, simulated at
+    :func:`output_fractions`) at the collocation points."""
+    tau, _, _ = collocation(options.degree)
+    fr = output_fractions(options.degree)
+    if run is None:
+        run = simulate(model, p, x0, profile, fractions=fr)
+    at = np.searchsorted(fr, np.round(tau, 12))
+    rows = 1 + (np.arange(profile.intervals)[:, None] * len(fr) + at[None, :]).ravel()
+    X = run.x[rows].T  # (nx, N d)
+    nq, il = model.nq, model.length_index
+    r = [k for k in range(nq) if k != il]
+    U = np.vstack([np.repeat(profile.jerk, len(tau)), np.repeat(profile.torque, len(tau))])
+    qdd, _ = model.accelerations.map(X.shape[1])(X, U, p)
+    Z = np.asarray(qdd)[r]
+    return {"X": X, "Z": Z, "jerk": profile.jerk, "torque": profile.torque, "x_end": run.x[-1],
+            "peak_mid": float(np.abs(run.mid_acceleration[rows]).max())}
+
+
+def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: ControlOptions, start: dict, E_ref: float) -> dict:
+    """One IPOPT solve. Every interval has its own variables (its start state too, tied to the
+    previous interval's end by linear continuity constraints), so the constraint Jacobian and
+    the Lagrangian's Hessian are block diagonal: they are given to IPOPT as the N blocks of one
+    small SX function, mapped, rather than left to CasADi's AD of the whole problem (measured:
+    that took 0.35 s per Hessian at N = 20 against a few ms)."""
+    t0 = time.perf_counter()
+    N, d, h = manoeuvre.intervals, options.degree, manoeuvre.dt
+    nx, nq, il = model.nx, model.nq, model.length_index
+    r = [k for k in range(nq) if k != il]
+    nr = nq - 1
+    b = manoeuvre.bounds
+    # rows of M q'' = F in units of the diagonal of M at the start: O(1) accelerations
+    row_scale = 1.0 / np.abs(np.diag(np.asarray(model.chain["mass_matrix"](x0[:nq], p))))[r]
+    weights = (options.integral_weight / manoeuvre.duration / E_ref,
+               options.jerk_weight / manoeuvre.duration / b.jerk**2, 1.0 / E_ref)
+    fn = _interval_functions(model, p, d, options.torque, h, weights, row_scale)
+    nv, ng, nu, n_mid = fn["sizes"]
+    last = np.zeros(N)
+    last[-1] = 1.0
+    V = ca.MX.sym("V", nv * N)
+    Vb = ca.reshape(V, nv, N)
+    f_k, g_k = fn["fg"].map(N)(Vb, last.reshape(1, N))
+    # continuity: x_start of interval k+1 = x at the last collocation point of interval k
+    i_start = np.arange(nx)
+    i_end = nx + nx * (d - 1) + np.arange(nx)
+    rows, cols, vals = [], [], []
+    for k in range(N - 1):
+        for i in range(nx):
+            rows += [k * nx + i, k * nx + i]
+            cols += [(k + 1) * nv + i_start[i], k * nv + i_end[i]]
+            vals += [1.0, -1.0]
+    Cmat = ca.DM(ca.Sparsity.triplet(nx * (N - 1), nv * N, rows, cols), vals)
+    f = ca.sum2(f_k)
+    g = ca.vertcat(ca.vec(g_k), ca.mtimes(Cmat, V))
+    P = ca.MX.sym("P", 0)
+    grad = ca.vec(fn["grad"].map(N)(Vb, last.reshape(1, N)))
+    jac = ca.vertcat(ca.diagcat(*ca.horzsplit(fn["jac"].map(N)(Vb), nv)), Cmat)
+    sigma = ca.MX.sym("sigma")
+    lam = ca.MX.sym("lam", ng * N + nx * (N - 1))
+    Hb = fn["hess"].map(N)(Vb, last.reshape(1, N), sigma, ca.reshape(lam[:ng * N], ng, N))
+    hess = ca.diagcat(*ca.horzsplit(Hb, nv))
+    custom = {
+        "grad_f": ca.Function("grad_f", [V, P], [f, grad]),
+        "jac_g": ca.Function("jac_g", [V, P], [g, jac]),
+        "hess_lag": ca.Function("hess_lag", [V, P, sigma, lam], [hess]),
+    }
+    # bounds of each interval's variables
+    lbv, ubv = np.full((nv, N), -np.inf), np.full((nv, N), np.inf)
+    for j in range(d + 1):  # the start and the collocation states
+        o = j * nx
+        lbv[o + nq + il], ubv[o + nq + il] = -b.rate, (b.rate if options.extension else 0.0)
+        lbv[o + 2 * nq], ubv[o + 2 * nq] = -b.acceleration, b.acceleration
+        lbv[o + il] = 1e-3
+        ubv[o + il] = float(p[model.chain.parameter_names.index("probe.length")]) if options.extension \
+            else max(manoeuvre.initial_length, manoeuvre.final_length)
+    lbv[:nx, 0] = ubv[:nx, 0] = x0
+    e = i_end
+    lbv[e[il], -1] = ubv[e[il], -1] = manoeuvre.final_length
+    lbv[e[nq + il], -1] = ubv[e[nq + il], -1] = 0.0
+    lbv[e[2 * nq], -1] = ubv[e[2 * nq], -1] = 0.0
+    iu = nv - nu
+    lbv[iu], ubv[iu] = -b.jerk, b.jerk
+    if options.torque:
+        lbv[iu + 1], ubv[iu + 1] = -b.torque, b.torque
+    # the start: the simulated baseline at the collocation points
+    Xs = start["X"]  # (nx, N d)
+    V0 = np.zeros((nv, N))
+    V0[:nx, 0] = x0
+    V0[:nx, 1:] = Xs[:, d - 1::d][:, :N - 1]
+    V0[nx:nx + nx * d] = np.stack([Xs[:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
+    V0[nx + nx * d:iu] = np.stack([start["Z"][:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
+    V0[iu] = start["jerk"]
+    if options.torque:
+        V0[iu + 1] = start["torque"]
+    lbw, ubw = lbv.ravel(order="F"), ubv.ravel(order="F")
+    w0 = np.clip(V0.ravel(order="F"), lbw, ubw)
+    ipopt = {"print_level": options.print_level, "max_iter": options.max_iter, "tol": options.tol,
+             "sb": "yes", "mu_strategy": "adaptive", "linear_solver": "mumps",
+             # MUMPS' own (permuting) scaling cost 3x the factorisation here (measured at
+             # N = 100: 9.4 s -> 2.2 s for three iterations); METIS ordering a little more
+             "mumps_permuting_scaling": 0, "mumps_scaling": 0, "mumps_pivot_order": 5}
+    if options.hessian == "limited-memory":
+        ipopt["hessian_approximation"] = "limited-memory"
+        custom.pop("hess_lag")
+    solver = ca.nlpsol("retraction_ocp", "ipopt", {"x": V, "f": f, "g": g},
+                       {"ipopt": ipopt, "print_time": False, **custom})
+    build_s = time.perf_counter() - t0
+    t1 = time.perf_counter()
+    # the last n_mid rows of each interval: |a_mid| <= the constant-rate profile's peak
+    lbg, ubg = np.zeros((ng, N)), np.zeros((ng, N))
+    lbg[ng - n_mid:], ubg[ng - n_mid:] = -start["peak_mid"], start["peak_mid"]
+    lbg = np.concatenate([lbg.ravel(order="F"), np.zeros(nx * (N - 1))])
+    ubg = np.concatenate([ubg.ravel(order="F"), np.zeros(nx * (N - 1))])
+    sol = solver(x0=w0, lbx=lbw, ubx=ubw, lbg=lbg, ubg=ubg)
+    solve_s = time.perf_counter() - t1
+    stats = solver.stats()
+    Vopt = np.asarray(sol["x"]).reshape(nv, N, order="F")
+    xe = Vopt[e, -1]
+    profile = Profile(manoeuvre.duration, Vopt[iu].copy(), Vopt[iu + 1].copy() if options.torque else np.zeros(N))
+    return {"status": stats["return_status"], "success": bool(stats["success"]), "iterations": int(stats["iter_count"]),
+            "build_s": build_s, "solve_s": solve_s, "profile": profile, "objective": float(sol["f"]),
+            "E_final": float(model.vibration_energy(xe[:nq], xe[nq:2 * nq], p)), "stats": stats}
+
+
+# --------------------------------------------------------------------------- the study
+STRATEGIES = ("constant", "optimal")
+
+
+@dataclass(frozen=True)
+class RetractionStudy:
+    """A retraction by one strategy, with the constant-rate baseline over the same duration.
+
+    ``optimal`` is None for the constant strategy and when IPOPT failed (``solution`` then
+    says how); every energy and acceleration is measured by simulating the profile (CVODES),
+    not taken from the collocation grid."""
+
+    strategy: str
+    start: str
+    manoeuvre: Manoeuvre
+    baseline: RetractionResult
+    baseline_profile: Profile
+    solution: Solution | None
+    optimal: RetractionResult | None
+    frequencies: tuple[np.ndarray, np.ndarray]  # lengths [m], first elastic omegas [rad/s] (modes API)
+
+    @property
+    def result(self) -> RetractionResult | None:
+        return self.baseline if self.strategy == "constant" else self.optimal
+
+    def summary(self) -> dict:
+        res = self.result
+        out = {
+            "strategy": self.strategy,
+            "start": self.start,
+            "status": "simulated" if self.strategy == "constant" else self.solution.status,
+            "duration_s": self.manoeuvre.duration,
+            "from_m": self.manoeuvre.initial_length,
+            "to_m": self.manoeuvre.final_length,
+            "initial_vibration_energy_J": self.baseline.summary["initial_vibration_energy_J"],
+            "final_vibration_energy_J": res.summary["final_vibration_energy_J"] if res else None,
+            "peak_mid_acceleration_m_s2": res.summary["peak_mid_acceleration_m_s2"] if res else None,
+            "peak_actuator_force_N": res.summary["peak_actuator_force_N"] if res else None,
+            "solve_s": self.solution.solve_s if self.solution else 0.0,
+            "ipopt_iterations": self.solution.iterations if self.solution else 0,
+            "constant_rate_final_vibration_energy_J": self.baseline.summary["final_vibration_energy_J"],
+            "constant_rate_peak_mid_acceleration_m_s2": self.baseline.summary["peak_mid_acceleration_m_s2"],
+        }
+        if self.strategy == "optimal":
+            out["ratio_to_constant_rate"] = (res.summary["final_vibration_energy_J"]
+                                             / self.baseline.summary["final_vibration_energy_J"]) if res else None
+            out["predicted_final_vibration_energy_J"] = self.solution.predicted_final_vibration_energy_J
+            out["ipopt_stages"] = [list(s) for s in self.solution.stages]
+        return out
+
+
+def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optimal", start: str = "latched",
+            options: ControlOptions = ControlOptions(), mode_energy: float = 1.0, log=None) -> RetractionStudy:
+    """Retract by ``strategy`` (constant or optimal) from the ``start`` state (latched or mode),
+    for ``scenario.probe.links`` links; ``log(message)`` reports progress. A failed IPOPT solve
+    gives a study whose ``optimal`` is None and whose status is IPOPT's."""
+    from .params import validate
+    from .retraction import check_manoeuvre, check_start, constant_rate_profile, frequencies_along, initial_state, retraction_model
+
+    if strategy not in STRATEGIES:
+        raise ParameterError(f"strategy must be one of {', '.join(STRATEGIES)}, not {strategy!r}")
+    validate(scenario)
+    check_manoeuvre(scenario, manoeuvre, allow_extension=options.extension)
+    check_start(scenario, manoeuvre, start, mode_energy)
+    say = log or (lambda msg: None)
+    model = retraction_model(scenario.probe.links)
+    p = model.chain.parameter_vector(scenario)
+    base = constant_rate_profile(manoeuvre)
+    say(f"initial state: {start}")
+    x0 = initial_state(scenario, model, manoeuvre, start, mode_energy)
+    say("simulating the constant-rate retraction")
+    fractions = output_fractions(options.degree)
+    baseline = simulate(model, p, x0, base, fractions=fractions)
+    solution = optimal = None
+    if strategy == "optimal":
+        say(f"solving the optimal control problem ({manoeuvre.intervals} intervals, {options.hessian} Hessian)")
+        solution = optimise(model, p, x0, manoeuvre, base, options, log=say, baseline_run=baseline)
+        if solution.success:
+            say("simulating the optimal retraction")
+            optimal = simulate(model, p, x0, solution.profile, fractions=fractions)
+    freqs = frequencies_along(scenario, manoeuvre)
+    return RetractionStudy(strategy, start, manoeuvre, baseline, base, solution, optimal, freqs)

@@ -1,0 +1,98 @@
+"""The retraction OCP: its collocation, its optimum measured by simulation, failures reported as
+failures, and the command line."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from casadock import control as C
+from casadock import presets
+from casadock import retraction as R
+from casadock.cli import main
+
+
+def test_radau_collocation_is_exact_on_polynomials():
+    """Independent of the OCP: the derivative matrix differentiates polynomials of degree d
+    exactly at the Radau points, the weights integrate degree 2d - 2 exactly on [0, 1]."""
+    for d in (1, 2, 3, 4):
+        tau, Cm, B = C.collocation(d)
+        assert math.isclose(tau[-1], 1.0, rel_tol=0, abs_tol=1e-15)  # Radau: the interval's end
+        nodes = np.append(0.0, tau)
+        for k in range(d + 1):
+            values = nodes**k
+            np.testing.assert_allclose(values @ Cm, k * tau ** max(k - 1, 0) * (k > 0), atol=1e-11)
+        for k in range(2 * d - 1):
+            assert math.isclose(B @ tau**k, 1 / (k + 1), rel_tol=1e-12)
+
+
+@pytest.fixture(scope="module")
+def study():
+    sc = presets.paper_long().with_values({"probe.links": 3})
+    man = R.Manoeuvre(duration=40.0, intervals=40)
+    return C.retract(sc, man, "optimal", "mode")
+
+
+def test_optimum_beats_constant_rate_in_simulation(study):
+    s = study.summary()
+    assert s["status"] == "Solve_Succeeded" and study.optimal is not None
+    # constant rate grows the first mode's energy like its frequency; the optimum does less
+    assert s["constant_rate_final_vibration_energy_J"] > 1.6 * s["initial_vibration_energy_J"]
+    assert s["ratio_to_constant_rate"] < 0.8, s
+    # the collocation grid's prediction agrees with the CVODES simulation of the same profile
+    assert abs(s["predicted_final_vibration_energy_J"] / s["final_vibration_energy_J"] - 1) < 0.02, s
+
+
+def test_optimal_profile_meets_bounds_and_end_conditions(study):
+    b = study.manoeuvre.bounds
+    l, v, a = study.solution.profile.kinematics(study.manoeuvre.initial_length)
+    tol = 1e-6
+    assert np.abs(study.solution.profile.jerk).max() <= b.jerk + tol
+    assert np.abs(a).max() <= b.acceleration + tol and np.abs(v).max() <= b.rate + tol
+    assert np.all(v <= tol)  # retraction only
+    assert abs(l[-1] - 5.0) < 1e-6 and abs(v[-1]) < 1e-6 and abs(a[-1]) < 1e-6
+    r = study.optimal
+    assert abs(r.length[-1] - 5.0) < 1e-6
+    # at the default 1e-8 tolerances (tests/test_retraction.py checks the balance at 1e-12)
+    assert r.summary["energy_balance_error_J"] < 1e-5 * (r.energy[0] + abs(r.work).max())
+
+
+def test_failed_solve_is_reported_not_returned():
+    sc = presets.paper_long().with_values({"probe.links": 2})
+    man = R.Manoeuvre(duration=40.0, intervals=20)
+    st = C.retract(sc, man, "optimal", "mode", C.ControlOptions(max_iter=2, continuation=False))
+    assert st.solution.success is False and st.solution.profile is None and st.optimal is None
+    s = st.summary()
+    assert s["status"] == "Maximum_Iterations_Exceeded" and s["final_vibration_energy_J"] is None
+
+
+def test_cli_json(capsys, tmp_path):
+    argv = ["retract", "--strategy", "constant", "--start", "mode", "--links", "2", "--duration", "40",
+            "--intervals", "40", "--json", "--out", str(tmp_path)]
+    assert main(argv) == 0
+    obj = json.loads(capsys.readouterr().out)
+    for key in ("strategy", "status", "final_vibration_energy_J", "initial_vibration_energy_J",
+                "peak_mid_acceleration_m_s2", "solve_s", "ipopt_iterations"):
+        assert key in obj
+    assert obj["strategy"] == "constant" and obj["ipopt_iterations"] == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["retraction.png", "retraction_constant.csv"]
+    header = (tmp_path / "retraction_constant.csv").read_text().splitlines()[0].split(",")
+    assert header[:2] == ["t_s", "length_m"] and "omega1_rad_s" in header
+
+
+@pytest.mark.parametrize("argv,word", [
+    (["--duration", "20"], "duration = 20 s is too short"),
+    (["--from", "5", "--to", "7"], "final_length = 7 m must be <= initial_length"),
+    (["--from", "12"], "initial_length = 12 m is out of range"),
+    (["--strategy", "fast"], "--strategy"),
+    (["--max-rate", "0"], "bounds.rate"),
+    (["--torque", "-5"], "--torque"),
+    (["--start", "latched", "--from", "9"], "latched start"),
+])
+def test_cli_rejects_bad_requests_before_any_solve(capsys, argv, word):
+    assert main(["retract", "--links", "2", *argv]) == 2
+    err = capsys.readouterr().err
+    assert word in err and err.count("\n") == 1, err
