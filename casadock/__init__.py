@@ -17,8 +17,8 @@ if not (_Path(__file__).parent / "generated").is_dir():
     if (_root / "generated" / "__init__.py").is_file() and (_root / "derivation" / "__init__.py").is_file():
         __path__.append(str(_root))
 
-from . import presets  # noqa: E402
+from . import control, presets, retraction  # noqa: E402
 from .docking import DockingResult, SimulationOptions, simulate_docking  # noqa: E402
 from .params import ParameterError, Scenario  # noqa: E402
 
-__all__ = ["presets", "simulate_docking", "SimulationOptions", "DockingResult", "Scenario", "ParameterError"]
+__all__ = ["presets", "retraction", "control", "simulate_docking", "SimulationOptions", "DockingResult", "Scenario", "ParameterError"]

@@ -7,21 +7,25 @@ Problem (fixed duration T, N equal intervals h = T/N):
 over the jerk j (piecewise constant), optionally the tug's attitude torque tau, subject to
 the retraction model (casadock.retraction), |l'| <= v (and l' <= 0 unless extension is
 allowed), |l''| <= a, |j| <= J, |tau| <= tau_max, l(T) = l_final, l'(T) = l''(T) = 0, from
-the given initial state (l' = l'' = 0). E_ref is the constant-rate profile's E_vib(T), so
-the objective is the ratio the issue asks for.
+the given initial state (l' = l'' = 0), and two bounds that keep the optimum no harsher than
+the constant-rate profile: the mid-probe transverse acceleration at the collocation points
+within that profile's peak, and every jump of the jerk between intervals within its largest.
+E_ref is the constant-rate profile's E_vib(T): the objective's first term is the ratio asked for.
 
-Transcription: direct collocation, Radau IIA of degree d (default 3, order 2d - 1) on every
-interval, of the implicit equations of motion: the accelerations q''_r at the collocation
+Transcription: direct collocation of the implicit equations of motion, Gauss-Legendre (default:
+one point, the implicit midpoint rule: symplectic, so it neither damps nor excites the modes it
+cannot resolve) or Radau IIA, on every interval. The accelerations q''_r at the collocation
 points are variables and the r-rows M q'' - F - tau e = 0 constraints, so no linear system is
-solved symbolically and every constraint involves one point. One SX function per interval,
-mapped over the N intervals, keeps the problem small to build and gives IPOPT exact Hessians
-(CasADi's forward-over-reverse AD). Start: the simulated constant-rate profile sampled at the
-collocation points. If that solve fails, a continuation solves on a coarser grid first and
-interpolates its solution as the next start.
+solved symbolically and every constraint involves one point. Each interval has its own
+variables, its start state included (tied to the previous end by linear constraints), so the
+constraint Jacobian and the Lagrangian's Hessian are block diagonal; IPOPT gets them as the N
+blocks of one SX function per kind, mapped (exact second derivatives). Start: the simulated
+constant-rate profile at the collocation points. If that solve fails, a continuation solves
+on a four times coarser grid first and starts from its solution.
 
-The collocation grid (h = 0.3 s at the defaults) resolves the first two elastic modes, not the
-high link modes (above ~10 rad/s), which Radau IIA damps numerically; the optimum's vibration
-is therefore always re-measured by simulating its profile with CVODES (what the results report).
+The grid (h = 0.3 s at the defaults) resolves the first two elastic modes, not the high link
+modes (above ~10 rad/s); the optimum's vibration is therefore always re-measured by simulating
+its profile with CVODES (what the results report).
 """
 
 from __future__ import annotations
@@ -36,13 +40,17 @@ from .params import ParameterError
 from .retraction import Manoeuvre, Profile, RetractionModel, RetractionResult, simulate
 
 HESSIANS = ("exact", "limited-memory")
+SCHEMES = ("legendre", "radau")
+#: threads evaluating the interval Jacobians and Hessians (the machine's two cores)
+THREADS = 2
 
 
 @dataclass(frozen=True)
 class ControlOptions:
     """Settings of the retraction OCP."""
 
-    degree: int = 3  # Radau IIA collocation points per interval
+    scheme: str = "legendre"  # collocation points: Gauss-Legendre or Radau IIA
+    degree: int = 1  # points per interval (Gauss-Legendre 1: the implicit midpoint rule)
     integral_weight: float = 0.1  # w_int: weight of the time-averaged E_vib, relative to E_vib(T)
     jerk_weight: float = 1e-3  # w_jerk: weight of the mean squared jerk / J^2
     extension: bool = False  # allow l' > 0 (extending the probe back out)
@@ -56,6 +64,8 @@ class ControlOptions:
     def __post_init__(self):
         if self.hessian not in HESSIANS:
             raise ParameterError(f"hessian must be one of {', '.join(HESSIANS)}, not {self.hessian!r}")
+        if self.scheme not in SCHEMES:
+            raise ParameterError(f"scheme must be one of {', '.join(SCHEMES)}, not {self.scheme!r}")
         if not (isinstance(self.degree, int) and 1 <= self.degree <= 9):
             raise ParameterError(f"degree = {self.degree!r} is out of range: must be an integer in [1, 9]")
         for name in ("integral_weight", "jerk_weight"):
@@ -79,17 +89,22 @@ class Solution:
     stages: list = field(default_factory=list)  # (intervals, status, iterations) per solve
 
 
-def collocation(degree: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Radau points tau_1..tau_d, the derivative matrix C (C[r, j]: d/dtau of the r-th
-    Lagrange basis at tau_j, r = 0 the interval start) and the quadrature weights B."""
-    tau = np.append(0.0, ca.collocation_points(degree, "radau"))
+def collocation(degree: int, scheme: str = "legendre") -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Collocation points tau_1..tau_d of ``scheme`` (legendre or radau) in (0, 1], the
+    derivative matrix C (C[r, j]: d/dtau of the r-th Lagrange basis polynomial on
+    (0, tau_1..tau_d) at tau_j, r = 0 the interval start), the end-point weights D (the state at
+    tau = 1 is sum_r D[r] x_r) and the quadrature weights B over the collocation points."""
+    tau = np.append(0.0, ca.collocation_points(degree, scheme))
     d = degree
     C = np.zeros((d + 1, d + 1))
+    D = np.zeros(d + 1)
     for r in range(d + 1):
-        C[r] = np.polyder(_lagrange(tau, r))(tau)
-    # the Radau quadrature: the collocation points' own basis (the start is not a node)
+        basis = _lagrange(tau, r)
+        C[r] = np.polyder(basis)(tau)
+        D[r] = basis(1.0)
+    # the quadrature: the collocation points' own basis (the start is not a node)
     B = np.array([np.polyint(_lagrange(tau[1:], j))(1.0) for j in range(d)])
-    return tau[1:], C[:, 1:], B
+    return tau[1:], C[:, 1:], D, B
 
 
 def _lagrange(nodes: np.ndarray, r: int) -> np.poly1d:
@@ -100,7 +115,7 @@ def _lagrange(nodes: np.ndarray, r: int) -> np.poly1d:
     return poly
 
 
-def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, with_torque: bool, h: float,
+def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, scheme: str, with_torque: bool, h: float,
                         weights: tuple[float, float, float], row_scale: np.ndarray) -> dict[str, ca.Function]:
     """SX functions of one interval's variables v = (x_start, x at the d collocation points,
     q''_r at them, controls): its objective share f_k and constraints g_k, with their
@@ -111,13 +126,14 @@ def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, with
     r = [k for k in range(nq) if k != il]
     nr = len(r)
     nu = 2 if with_torque else 1
-    tau, C, B = collocation(degree)
+    tau, C, D, B = collocation(degree, scheme)
     xs = ca.SX.sym("xs", nx)
     xc = ca.SX.sym("xc", nx, degree)
     zc = ca.SX.sym("zc", nr, degree)
     u = ca.SX.sym("u", nu)
+    jerk_before = ca.SX.sym("jerk_before")  # the previous interval's jerk (a copy, tied linearly)
     last = ca.SX.sym("last")
-    v = ca.vertcat(xs, ca.vec(xc), ca.vec(zc), u)
+    v = ca.vertcat(xs, ca.vec(xc), ca.vec(zc), u, jerk_before)
     jerk = u[0]
     torque = u[1] if with_torque else 0
     points = ca.horzcat(xs, xc)
@@ -133,11 +149,12 @@ def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, with
         g.append(model.residual(q, qd, qdd, p, torque) * row_scale)
         a_mid.append(model.mid_acceleration(q, qd, qdd, p))
         E_int += h * B[j] * model.vibration_energy(q, qd, p)
-    x_end = xc[:, -1]
+    x_end = ca.mtimes(points, D)
     w_int, w_jerk, w_end = weights
     f = w_int * E_int + w_jerk * h * jerk**2 + last * w_end * model.vibration_energy(x_end[:nq], x_end[nq:2 * nq], p)
-    # equalities (collocation, equations of motion), then the mid-probe accelerations, bounded
-    g = ca.vertcat(*g, *a_mid)
+    # equalities (collocation, equations of motion), then the mid-probe accelerations (bounded)
+    # and the drive at the interval's end (fixed at the last one)
+    g = ca.vertcat(*g, *a_mid, jerk - jerk_before, x_end[il], x_end[nq + il], x_end[2 * nq])
     sigma = ca.SX.sym("sigma")
     lam = ca.SX.sym("lam", g.numel())
     H = ca.triu(ca.hessian(sigma * f + ca.dot(lam, g), v)[0])
@@ -146,7 +163,8 @@ def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, with
         "grad": ca.Function("interval_gradient", [v, last], [ca.gradient(f, v)]),
         "jac": ca.Function("interval_jacobian", [v], [ca.jacobian(g, v)]),
         "hess": ca.Function("interval_hessian", [v, last, sigma, lam], [H]),
-        "E_int": ca.Function("interval_energy", [v], [E_int]),
+        "x_end": ca.Function("interval_end", [v], [x_end]),
+        "D": D,
         "sizes": (v.numel(), g.numel(), nu, degree),
     }
 
@@ -173,7 +191,8 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
     if not attempt["success"] and options.continuation and manoeuvre.intervals >= 40 and manoeuvre.intervals % 4 == 0:
         coarse = Manoeuvre(manoeuvre.initial_length, manoeuvre.final_length, manoeuvre.duration,
                            manoeuvre.intervals // 4, manoeuvre.ramp, manoeuvre.bounds)
-        c_start = {**_warm_start(model, p, x0, _coarsen(baseline, 4), options), "peak_mid": peak_mid}
+        c_start = {**_warm_start(model, p, x0, _coarsen(baseline, 4), options), "peak_mid": peak_mid,
+                   "jerk_step": start["jerk_step"]}
         c = _solve(model, p, x0, coarse, options, c_start, E_ref)
         build_s += c["build_s"]
         solve_s += c["solve_s"]
@@ -184,7 +203,8 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
         if c["success"]:
             fine = Profile(manoeuvre.duration, np.repeat(c["profile"].jerk, 4), np.repeat(c["profile"].torque, 4))
             attempt = _solve(model, p, x0, manoeuvre, options,
-                             {**_warm_start(model, p, x0, fine, options), "peak_mid": peak_mid}, E_ref)
+                             {**_warm_start(model, p, x0, fine, options), "peak_mid": peak_mid,
+                              "jerk_step": start["jerk_step"]}, E_ref)
             build_s += attempt["build_s"]
             solve_s += attempt["solve_s"]
             iterations += attempt["iterations"]
@@ -202,10 +222,10 @@ def _coarsen(profile: Profile, k: int) -> Profile:
     return Profile(profile.duration, profile.jerk.reshape(-1, k).mean(axis=1), profile.torque.reshape(-1, k).mean(axis=1))
 
 
-def output_fractions(degree: int, substeps: int = 10) -> np.ndarray:
+def output_fractions(degree: int, scheme: str = "legendre", substeps: int = 10) -> np.ndarray:
     """Output points within each control interval: ``substeps`` equal steps and the Radau
     points, so that one simulation both shows the run and starts the OCP."""
-    tau, _, _ = collocation(degree)
+    tau = collocation(degree, scheme)[0]
     return np.unique(np.round(np.concatenate([np.arange(1, substeps + 1) / substeps, tau]), 12))
 
 
@@ -213,8 +233,8 @@ def _warm_start(model: RetractionModel, p, x0, profile: Profile, options: Contro
                 run: RetractionResult | None = None) -> dict:
     """States, accelerations and controls of ``profile`` simulated (or ``run``, simulated at
     :func:`output_fractions`) at the collocation points."""
-    tau, _, _ = collocation(options.degree)
-    fr = output_fractions(options.degree)
+    tau = collocation(options.degree, options.scheme)[0]
+    fr = output_fractions(options.degree, options.scheme)
     if run is None:
         run = simulate(model, p, x0, profile, fractions=fr)
     at = np.searchsorted(fr, np.round(tau, 12))
@@ -226,7 +246,11 @@ def _warm_start(model: RetractionModel, p, x0, profile: Profile, options: Contro
     qdd, _ = model.accelerations.map(X.shape[1])(X, U, p)
     Z = np.asarray(qdd)[r]
     return {"X": X, "Z": Z, "jerk": profile.jerk, "torque": profile.torque, "x_end": run.x[-1],
-            "peak_mid": float(np.abs(run.mid_acceleration[rows]).max())}
+            # the constant-rate profile's peak on the whole output grid: the bound of the
+            # optimal one's at its collocation points
+            "peak_mid": float(np.abs(run.mid_acceleration).max()),
+            # its largest jump of the jerk between intervals: the optimal profile is no rougher
+            "jerk_step": float(np.abs(np.diff(np.r_[0.0, profile.jerk, 0.0])).max())}
 
 
 def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: ControlOptions, start: dict, E_ref: float) -> dict:
@@ -245,31 +269,40 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     row_scale = 1.0 / np.abs(np.diag(np.asarray(model.chain["mass_matrix"](x0[:nq], p))))[r]
     weights = (options.integral_weight / manoeuvre.duration / E_ref,
                options.jerk_weight / manoeuvre.duration / b.jerk**2, 1.0 / E_ref)
-    fn = _interval_functions(model, p, d, options.torque, h, weights, row_scale)
+    fn = _interval_functions(model, p, d, options.scheme, options.torque, h, weights, row_scale)
     nv, ng, nu, n_mid = fn["sizes"]
     last = np.zeros(N)
     last[-1] = 1.0
     V = ca.MX.sym("V", nv * N)
     Vb = ca.reshape(V, nv, N)
     f_k, g_k = fn["fg"].map(N)(Vb, last.reshape(1, N))
-    # continuity: x_start of interval k+1 = x at the last collocation point of interval k
-    i_start = np.arange(nx)
-    i_end = nx + nx * (d - 1) + np.arange(nx)
+    # continuity: x_start of interval k+1 = x_end of interval k = sum_r D_r x_r (start, points)
+    Dw = fn["D"]
     rows, cols, vals = [], [], []
     for k in range(N - 1):
         for i in range(nx):
-            rows += [k * nx + i, k * nx + i]
-            cols += [(k + 1) * nv + i_start[i], k * nv + i_end[i]]
-            vals += [1.0, -1.0]
-    Cmat = ca.DM(ca.Sparsity.triplet(nx * (N - 1), nv * N, rows, cols), vals)
+            rows.append(k * nx + i)
+            cols.append((k + 1) * nv + i)
+            vals.append(1.0)
+            for r_, w in enumerate(Dw):
+                if abs(w) > 1e-14:
+                    rows.append(k * nx + i)
+                    cols.append(k * nv + r_ * nx + i)
+                    vals.append(-w)
+    n_cont = (nx + 1) * (N - 1)
+    for k in range(N - 1):
+        rows += [nx * (N - 1) + k] * 2
+        cols += [(k + 1) * nv + nv - 1, k * nv + nv - nu - 1]
+        vals += [1.0, -1.0]
+    Cmat = ca.DM.triplet(rows, cols, vals, n_cont, nv * N)
     f = ca.sum2(f_k)
     g = ca.vertcat(ca.vec(g_k), ca.mtimes(Cmat, V))
     P = ca.MX.sym("P", 0)
     grad = ca.vec(fn["grad"].map(N)(Vb, last.reshape(1, N)))
-    jac = ca.vertcat(ca.diagcat(*ca.horzsplit(fn["jac"].map(N)(Vb), nv)), Cmat)
+    jac = ca.vertcat(ca.diagcat(*ca.horzsplit(fn["jac"].map(N, "thread", THREADS)(Vb), nv)), Cmat)
     sigma = ca.MX.sym("sigma")
-    lam = ca.MX.sym("lam", ng * N + nx * (N - 1))
-    Hb = fn["hess"].map(N)(Vb, last.reshape(1, N), sigma, ca.reshape(lam[:ng * N], ng, N))
+    lam = ca.MX.sym("lam", ng * N + n_cont)
+    Hb = fn["hess"].map(N, "thread", THREADS)(Vb, last.reshape(1, N), sigma, ca.reshape(lam[:ng * N], ng, N))
     hess = ca.diagcat(*ca.horzsplit(Hb, nv))
     custom = {
         "grad_f": ca.Function("grad_f", [V, P], [f, grad]),
@@ -286,11 +319,8 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
         ubv[o + il] = float(p[model.chain.parameter_names.index("probe.length")]) if options.extension \
             else max(manoeuvre.initial_length, manoeuvre.final_length)
     lbv[:nx, 0] = ubv[:nx, 0] = x0
-    e = i_end
-    lbv[e[il], -1] = ubv[e[il], -1] = manoeuvre.final_length
-    lbv[e[nq + il], -1] = ubv[e[nq + il], -1] = 0.0
-    lbv[e[2 * nq], -1] = ubv[e[2 * nq], -1] = 0.0
-    iu = nv - nu
+    iu = nv - nu - 1  # the controls; nv - 1: the previous interval's jerk
+    lbv[nv - 1, 0] = ubv[nv - 1, 0] = 0.0  # the drive starts from rest, jerk 0 before t = 0
     lbv[iu], ubv[iu] = -b.jerk, b.jerk
     if options.torque:
         lbv[iu + 1], ubv[iu + 1] = -b.torque, b.torque
@@ -302,6 +332,7 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     V0[nx:nx + nx * d] = np.stack([Xs[:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
     V0[nx + nx * d:iu] = np.stack([start["Z"][:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
     V0[iu] = start["jerk"]
+    V0[nv - 1] = np.r_[0.0, start["jerk"][:-1]]
     if options.torque:
         V0[iu + 1] = start["torque"]
     lbw, ubw = lbv.ravel(order="F"), ubv.ravel(order="F")
@@ -318,16 +349,21 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
                        {"ipopt": ipopt, "print_time": False, **custom})
     build_s = time.perf_counter() - t0
     t1 = time.perf_counter()
-    # the last n_mid rows of each interval: |a_mid| <= the constant-rate profile's peak
+    # per interval: equalities, n_mid rows |a_mid| <= the constant-rate profile's peak, and the
+    # end state's (l, l', l''), free but at the last interval: (l_final, 0, 0)
     lbg, ubg = np.zeros((ng, N)), np.zeros((ng, N))
-    lbg[ng - n_mid:], ubg[ng - n_mid:] = -start["peak_mid"], start["peak_mid"]
-    lbg = np.concatenate([lbg.ravel(order="F"), np.zeros(nx * (N - 1))])
-    ubg = np.concatenate([ubg.ravel(order="F"), np.zeros(nx * (N - 1))])
+    mid = slice(ng - 4 - n_mid, ng - 4)
+    lbg[mid], ubg[mid] = -start["peak_mid"], start["peak_mid"]
+    lbg[ng - 4], ubg[ng - 4] = -start["jerk_step"], start["jerk_step"]
+    lbg[ng - 3:], ubg[ng - 3:] = -np.inf, np.inf
+    lbg[ng - 3:, -1] = ubg[ng - 3:, -1] = (manoeuvre.final_length, 0.0, 0.0)
+    lbg = np.concatenate([lbg.ravel(order="F"), np.zeros(n_cont)])
+    ubg = np.concatenate([ubg.ravel(order="F"), np.zeros(n_cont)])
     sol = solver(x0=w0, lbx=lbw, ubx=ubw, lbg=lbg, ubg=ubg)
     solve_s = time.perf_counter() - t1
     stats = solver.stats()
     Vopt = np.asarray(sol["x"]).reshape(nv, N, order="F")
-    xe = Vopt[e, -1]
+    xe = np.asarray(fn["x_end"](Vopt[:, -1])).ravel()
     profile = Profile(manoeuvre.duration, Vopt[iu].copy(), Vopt[iu + 1].copy() if options.torque else np.zeros(N))
     return {"status": stats["return_status"], "success": bool(stats["success"]), "iterations": int(stats["iter_count"]),
             "build_s": build_s, "solve_s": solve_s, "profile": profile, "objective": float(sol["f"]),
@@ -405,7 +441,7 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     say(f"initial state: {start}")
     x0 = initial_state(scenario, model, manoeuvre, start, mode_energy)
     say("simulating the constant-rate retraction")
-    fractions = output_fractions(options.degree)
+    fractions = output_fractions(options.degree, options.scheme)
     baseline = simulate(model, p, x0, base, fractions=fractions)
     solution = optimal = None
     if strategy == "optimal":

@@ -149,7 +149,59 @@ Peak mid-probe acceleration against length (Fig. 12): ![Fig. 12](fig12_mid_probe
 """
 
 
-SECTIONS = (docking_section, modes_section)
+def retraction_section(out: Path, links: int | None = None, intervals: int = 200, log=None) -> str:
+    """Retraction 10 -> 5 m in 60 s, constant rate against the optimal profile, from the latched
+    state the long-probe docking ends in and from a pure first mode (beyond the paper)."""
+    from . import control
+    from .retraction import Manoeuvre
+    from .retraction import write_history as write_retraction_history
+
+    sc = presets.paper_long()
+    if links is not None:
+        sc = sc.with_values({"probe.links": links})
+    man = Manoeuvre(intervals=intervals)
+    rows = []
+    for start in ("latched", "mode"):
+        study = control.retract(sc, man, "optimal", start, log=log)
+        write_retraction_history(study.baseline, out / f"retraction_{start}_constant.csv", study.frequencies)
+        if study.optimal is not None:
+            write_retraction_history(study.optimal, out / f"retraction_{start}_optimal.csv", study.frequencies)
+        plots.retraction_figure(study, out / f"retraction_{start}.png")
+        rows.append(study.summary())
+    lines = ["| start | E_vib(0) [J] | constant rate: E_vib(T) [J] | optimal: E_vib(T) [J] | ratio | "
+             "peak mid-probe acceleration, constant / optimal [m/s²] | IPOPT |", "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        opt = r["final_vibration_energy_J"]
+        lines.append(f"| {r['start']} | {r['initial_vibration_energy_J']:.4g} | "
+                     f"{r['constant_rate_final_vibration_energy_J']:.4g} | "
+                     + (f"{opt:.4g} | {r['ratio_to_constant_rate']:.3f} | "
+                        f"{r['constant_rate_peak_mid_acceleration_m_s2']:.3g} / {r['peak_mid_acceleration_m_s2']:.3g} | "
+                        if opt is not None else f"failed | - | {r['constant_rate_peak_mid_acceleration_m_s2']:.3g} / - | ")
+                     + f"{r['status']}, {r['ipopt_iterations']} iterations, {r['solve_s']:.0f} s |")
+    table = "\n".join(lines)
+    return f"""## Retraction: damping the probe's vibration with the retraction rate (beyond the paper)
+
+The paper stops at "the oscillations of the probe should be damped" (Section 4.3). Reeling the
+latched probe in from {man.initial_length:g} m to {man.final_length:g} m in {man.duration:g} s
+({sc.probe.links} links; |dl/dt| <= {man.bounds.rate:g} m/s, |d²l/dt²| <= {man.bounds.acceleration:g} m/s²,
+|d³l/dt³| <= {man.bounds.jerk:g} m/s³), at constant rate with smooth ramps and by the profile IPOPT finds
+({intervals} intervals); energies are measured by simulating each profile with CVODES:
+
+{table}
+
+A slow constant-rate retraction multiplies each mode's vibration energy by its frequency ratio
+(E/ω is an adiabatic invariant): ×{rows[1]['constant_rate_final_vibration_energy_J'] / rows[1]['initial_vibration_energy_J']:.2f}
+for the pure first mode. The latched state carries most of its vibration energy in the high link
+modes the docking impact excites, which grow by up to ×4 and which no rate profile this slow can
+reach: see docs/retraction.md for the model, the ratio against the duration and the bounds, and
+what limits it.
+
+Latched start: ![retraction, latched](retraction_latched.png)
+First-mode start: ![retraction, mode](retraction_mode.png)
+"""
+
+
+SECTIONS = (docking_section, modes_section, retraction_section)
 
 
 def reproduce(out: Path) -> Path:

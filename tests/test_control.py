@@ -15,24 +15,26 @@ from casadock import retraction as R
 from casadock.cli import main
 
 
-def test_radau_collocation_is_exact_on_polynomials():
-    """Independent of the OCP: the derivative matrix differentiates polynomials of degree d
-    exactly at the Radau points, the weights integrate degree 2d - 2 exactly on [0, 1]."""
+@pytest.mark.parametrize("scheme", C.SCHEMES)
+def test_collocation_is_exact_on_polynomials(scheme):
+    """Independent of the OCP: at the collocation points the derivative matrix differentiates
+    polynomials of degree <= d exactly, D extrapolates them to the interval's end, and the
+    weights integrate degree 2d - 1 (Gauss-Legendre) or 2d - 2 (Radau) exactly on [0, 1]."""
     for d in (1, 2, 3, 4):
-        tau, Cm, B = C.collocation(d)
-        assert math.isclose(tau[-1], 1.0, rel_tol=0, abs_tol=1e-15)  # Radau: the interval's end
+        tau, Cm, D, B = C.collocation(d, scheme)
         nodes = np.append(0.0, tau)
         for k in range(d + 1):
-            values = nodes**k
-            np.testing.assert_allclose(values @ Cm, k * tau ** max(k - 1, 0) * (k > 0), atol=1e-11)
-        for k in range(2 * d - 1):
+            np.testing.assert_allclose(nodes**k @ Cm, k * tau ** max(k - 1, 0) * (k > 0), atol=1e-11)
+            assert math.isclose(nodes**k @ D, 1.0, rel_tol=1e-12)
+        exact = 2 * d - 1 if scheme == "legendre" else 2 * d - 2
+        for k in range(exact + 1):
             assert math.isclose(B @ tau**k, 1 / (k + 1), rel_tol=1e-12)
 
 
 @pytest.fixture(scope="module")
 def study():
     sc = presets.paper_long().with_values({"probe.links": 3})
-    man = R.Manoeuvre(duration=40.0, intervals=40)
+    man = R.Manoeuvre(duration=40.0, intervals=100)  # h = 0.4 s: the first mode well resolved
     return C.retract(sc, man, "optimal", "mode")
 
 

@@ -19,3 +19,12 @@ def test_modes_section_reproduces_table_2_as_printed(tmp_path):
         # The paper's printed equations give its printed table to within half a per cent.
         for v, ref in zip(values, reproduce.PAPER_TABLE2[i], strict=True):
             assert abs(v / ref - 1) < 5e-3, (i, v, ref)
+
+
+def test_retraction_section_writes_its_table_and_figures(tmp_path):
+    text = reproduce.retraction_section(tmp_path, links=2, intervals=60)
+    for name in ("retraction_latched.png", "retraction_mode.png", "retraction_mode_constant.csv",
+                 "retraction_mode_optimal.csv", "retraction_latched_constant.csv"):
+        assert (tmp_path / name).stat().st_size > 0
+    rows = [ln for ln in text.splitlines() if ln.startswith(("| latched", "| mode"))]
+    assert len(rows) == 2 and all("Solve_Succeeded" in r for r in rows), rows

@@ -1,0 +1,64 @@
+"""Benchmark: the retraction OCP for n = 10 links on 200 intervals, IPOPT with the exact
+Hessian (casadock's block-structured second derivatives) against the limited-memory (L-BFGS)
+Hessian, in the same run, from the same warm start.
+
+Both solve the problem of :func:`casadock.control.optimise` for the default manoeuvre
+(10 -> 5 m in 60 s) from the pure first-mode start (the latched start adds two minutes of
+CVODES simulation of the docking-excited high link modes, not OCP time). Reported: IPOPT's
+wall time (``solve_s``: the IPOPT call, function evaluations included, problem construction
+excluded and printed separately), iterations, status, and the final vibration energy
+re-measured by simulating each optimal profile.
+
+    /tmp/venv/bin/python benchmarks/bench_control.py [--links 10] [--intervals 200] [--start mode]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+from casadock import control as C
+from casadock import presets
+from casadock import retraction as R
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--links", type=int, default=10)
+    ap.add_argument("--intervals", type=int, default=200)
+    ap.add_argument("--duration", type=float, default=60.0)
+    ap.add_argument("--start", default="mode", choices=R.STARTS)
+    ap.add_argument("--lbfgs-max-iter", type=int, default=3000)
+    args = ap.parse_args()
+
+    sc = presets.paper_long().with_values({"probe.links": args.links})
+    man = R.Manoeuvre(duration=args.duration, intervals=args.intervals)
+    model = R.retraction_model(args.links)
+    p = model.chain.parameter_vector(sc)
+    t0 = time.perf_counter()
+    x0 = R.initial_state(sc, model, man, args.start)
+    base = R.constant_rate_profile(man)
+    fr = C.output_fractions(C.ControlOptions().degree, C.ControlOptions().scheme)
+    run = R.simulate(model, p, x0, base, fractions=fr)
+    print(f"n = {args.links}, {args.intervals} intervals, {args.start} start; warm start simulated in "
+          f"{time.perf_counter() - t0:.1f} s; constant rate ends with {run.summary['final_vibration_energy_J']:.4g} J")
+    rows = []
+    for hessian, max_iter in (("exact", 1000), ("limited-memory", args.lbfgs_max_iter)):
+        opts = C.ControlOptions(hessian=hessian, max_iter=max_iter, continuation=False)
+        sol = C.optimise(model, p, x0, man, base, opts, baseline_run=run)
+        E = R.simulate(model, p, x0, sol.profile, fractions=fr).summary["final_vibration_energy_J"] \
+            if sol.success else float("nan")
+        rows.append({"hessian": hessian, "status": sol.status, "iterations": sol.iterations,
+                     "build_s": round(sol.build_s, 2), "solve_s": round(sol.solve_s, 2),
+                     "final_vibration_energy_J": E,
+                     "ratio_to_constant_rate": E / run.summary["final_vibration_energy_J"]})
+        print(json.dumps(rows[-1]), flush=True)
+    exact, lbfgs = rows
+    print(f"\nexact Hessian: {exact['solve_s']:.1f} s, {exact['iterations']} iterations; limited-memory: "
+          f"{lbfgs['solve_s']:.1f} s, {lbfgs['iterations']} iterations ({lbfgs['status']}); "
+          f"time ratio limited-memory / exact = {lbfgs['solve_s'] / exact['solve_s']:.1f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,66 @@
+"""The tables of docs/retraction.md: the optimal retraction against constant rate, by duration,
+bounds, direction and the tug's torque, from both starts (n = 10, 200 intervals).
+
+    python docs/retraction_study.py [--start latched|mode|both] [--json FILE]
+
+Each row is one `casadock.control.retract` call (what `casadock retract ... --json` prints);
+energies are measured by simulating the profiles with CVODES. About 1 min per mode-start row
+and 3-4 min per latched-start row on this machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+
+from casadock import control as C
+from casadock import presets
+from casadock import retraction as R
+
+CASES = [  # label, duration, bounds, options
+    ("T = 30 s", 30.0, {}, {}),
+    ("T = 60 s", 60.0, {}, {}),
+    ("T = 120 s", 120.0, {}, {}),
+    ("T = 60 s, |d2l/dt2| <= 0.1 m/s2", 60.0, {"acceleration": 0.1}, {}),
+    ("T = 60 s, extension allowed", 60.0, {}, {"extension": True}),
+    ("T = 60 s, tug torque |tau| <= 50 N m", 60.0, {"torque": 50.0}, {"torque": True}),
+]
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--start", default="both", choices=["both", *R.STARTS])
+    ap.add_argument("--json", default=None)
+    args = ap.parse_args()
+    starts = R.STARTS if args.start == "both" else (args.start,)
+    sc = presets.paper_long()
+    rows = []
+    for start in starts:
+        for label, T, bounds, opts in CASES:
+            t0 = time.perf_counter()
+            man = R.Manoeuvre(duration=T, bounds=R.Bounds(**bounds))
+            study = C.retract(sc, man, "optimal", start, C.ControlOptions(**opts))
+            s = study.summary()
+            s.update(label=label, wall_s=time.perf_counter() - t0)
+            rows.append(s)
+            print(json.dumps(s), file=sys.stderr, flush=True)
+    print("| start | case | E_vib(0) [J] | constant rate E_vib(T) [J] | optimal E_vib(T) [J] | ratio | "
+          "peak mid-probe acc. constant / optimal [m/s²] | IPOPT |")
+    print("|---|---|---|---|---|---|---|---|")
+    for s in rows:
+        opt = s["final_vibration_energy_J"]
+        cells = ([f"{opt:.4g}", f"{s['ratio_to_constant_rate']:.3f}",
+                  f"{s['constant_rate_peak_mid_acceleration_m_s2']:.3g} / {s['peak_mid_acceleration_m_s2']:.3g}"]
+                 if opt is not None else ["failed", "-", "-"])
+        print(f"| {s['start']} | {s['label']} | {s['initial_vibration_energy_J']:.4g} | "
+              f"{s['constant_rate_final_vibration_energy_J']:.4g} | " + " | ".join(cells)
+              + f" | {s['status']}, {s['ipopt_iterations']} it., {s['solve_s']:.0f} s |")
+    if args.json:
+        with open(args.json, "w") as fh:
+            json.dump(rows, fh, indent=1)
+
+
+if __name__ == "__main__":
+    main()
