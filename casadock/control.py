@@ -56,10 +56,14 @@ class ControlOptions:
     extension: bool = False  # allow l' > 0 (extending the probe back out)
     torque: bool = False  # the tug's attitude torque as a second control
     hessian: str = "exact"  # or "limited-memory"
-    max_iter: int = 1000
+    max_iter: int = 300  # the first-mode start converges in 20-150
     tol: float = 1e-8
     print_level: int = 0  # IPOPT's
     continuation: bool = True  # retry from a coarser grid when the direct solve fails
+    # elastic modes of the latched state the OCP starts from (retraction.slow_part): the grid
+    # resolves the first two; the link modes above carry the docking impact's energy at
+    # 10-1100 rad/s, which no profile on it can act on (docs/retraction.md)
+    resolved_modes: int = 2
 
     def __post_init__(self):
         if self.hessian not in HESSIANS:
@@ -150,6 +154,10 @@ def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, sche
         a_mid.append(model.mid_acceleration(q, qd, qdd, p))
         E_int += h * B[j] * model.vibration_energy(q, qd, p)
     x_end = ca.mtimes(points, D)
+    # one interval of the discretised motion for given start and controls: the warm start
+    inner = ca.vertcat(ca.vec(xc), ca.vec(zc))
+    residual = ca.Function("collocation_residual", [inner, ca.vertcat(xs, u)], [ca.vertcat(*g)])
+    step = ca.rootfinder("collocation_step", "newton", residual, {"abstol": 1e-11, "max_iter": 30})
     w_int, w_jerk, w_end = weights
     f = w_int * E_int + w_jerk * h * jerk**2 + last * w_end * model.vibration_energy(x_end[:nq], x_end[nq:2 * nq], p)
     # equalities (collocation, equations of motion), then the mid-probe accelerations (bounded)
@@ -164,6 +172,8 @@ def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, sche
         "jac": ca.Function("interval_jacobian", [v], [ca.jacobian(g, v)]),
         "hess": ca.Function("interval_hessian", [v, last, sigma, lam], [H]),
         "x_end": ca.Function("interval_end", [v], [x_end]),
+        "step": step,
+        "end_of": ca.Function("end_of", [inner, xs], [x_end]),
         "D": D,
         "sizes": (v.numel(), g.numel(), nu, degree),
     }
@@ -216,6 +226,27 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
                     build_s=build_s, profile=attempt["profile"] if attempt["success"] else None,
                     objective=attempt["objective"], predicted_final_vibration_energy_J=attempt["E_final"],
                     stages=stages)
+
+
+def _discretised(fn: dict, V0: np.ndarray, x0: np.ndarray, nx: int, iu: int, nu: int) -> None:
+    """Replace the simulated start (collocation states and accelerations, in place) by the
+    discretised motion under the same controls, interval by interval (Newton on each interval's
+    collocation equations from the simulated values): IPOPT then starts feasible but for the
+    end conditions, instead of at the simulation's distance from the discrete equations (large
+    for the high link modes the grid cannot resolve). Intervals whose Newton fails keep the
+    simulated values."""
+    xs = np.asarray(x0, float)
+    inner = slice(nx, iu)
+    for k in range(V0.shape[1]):
+        V0[:nx, k] = xs
+        try:
+            w = np.asarray(fn["step"](V0[inner, k], np.r_[xs, V0[iu:iu + nu, k]])).ravel()
+        except RuntimeError:
+            w = None
+        if w is None or not np.all(np.isfinite(w)):
+            w = V0[inner, k]
+        V0[inner, k] = w
+        xs = np.asarray(fn["end_of"](w, xs)).ravel()
 
 
 def _coarsen(profile: Profile, k: int) -> Profile:
@@ -333,6 +364,7 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     V0[nx + nx * d:iu] = np.stack([start["Z"][:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
     V0[iu] = start["jerk"]
     V0[nv - 1] = np.r_[0.0, start["jerk"][:-1]]
+    _discretised(fn, V0, x0, nx, iu, nu)
     if options.torque:
         V0[iu + 1] = start["torque"]
     lbw, ubw = lbv.ravel(order="F"), ubv.ravel(order="F")
@@ -427,7 +459,8 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     for ``scenario.probe.links`` links; ``log(message)`` reports progress. A failed IPOPT solve
     gives a study whose ``optimal`` is None and whose status is IPOPT's."""
     from .params import validate
-    from .retraction import check_manoeuvre, check_start, constant_rate_profile, frequencies_along, initial_state, retraction_model
+    from .retraction import (check_manoeuvre, check_start, constant_rate_profile, frequencies_along, initial_state,
+                             retraction_model, slow_part)
 
     if strategy not in STRATEGIES:
         raise ParameterError(f"strategy must be one of {', '.join(STRATEGIES)}, not {strategy!r}")
@@ -445,8 +478,14 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     baseline = simulate(model, p, x0, base, fractions=fractions)
     solution = optimal = None
     if strategy == "optimal":
+        x0_ocp, run = x0, baseline
+        if start == "latched":
+            x0_ocp = slow_part(model, p, x0, options.resolved_modes)
+            say(f"simulating the constant-rate retraction of the latched state's first {options.resolved_modes} "
+                "modes (the optimisation's start)")
+            run = simulate(model, p, x0_ocp, base, fractions=fractions)
         say(f"solving the optimal control problem ({manoeuvre.intervals} intervals, {options.hessian} Hessian)")
-        solution = optimise(model, p, x0, manoeuvre, base, options, log=say, baseline_run=baseline)
+        solution = optimise(model, p, x0_ocp, manoeuvre, base, options, log=say, baseline_run=run)
         if solution.success:
             say("simulating the optimal retraction")
             optimal = simulate(model, p, x0, solution.profile, fractions=fractions)

@@ -540,3 +540,52 @@ def write_history(result: RetractionResult, path, frequencies=None) -> None:
             cols.append(f"omega{k + 1}_rad_s")
             data.append(np.interp(result.length, lengths, omegas[:, k]))
     np.savetxt(path, np.column_stack(data), delimiter=",", header=",".join(cols), comments="", fmt="%.10g")
+
+
+def slow_part(model: RetractionModel, p: np.ndarray, x: np.ndarray, keep: int = 2) -> np.ndarray:
+    """``x`` without its elastic modes above the first ``keep``: the deformation from the
+    straight probe along the tug's axis, in the tug's axes, is expanded in the frozen-length
+    modes (linear, mass-orthonormal: eta = S' M delta) and the higher modes' part removed from
+    the coordinates and the speeds; the rigid motion (translation, spin) is left as it is.
+    What the retraction OCP starts from when the state carries link modes its grid cannot
+    resolve (the latched state: docs/retraction.md)."""
+    nq, il = model.nq, model.length_index
+    free = [k for k in range(nq) if k != il]
+    length = float(x[il])
+    M, _, _ = linearised(model, p, length)
+    _, S = chain_modes(model, p, length)
+    high = S[:, keep:]
+    q, qd = x[:nq].copy(), x[nq:2 * nq].copy()
+    th = q[model.chain.index("theta_tug")]
+    c, s = math.cos(th), math.sin(th)
+    to_tug = np.array([[c, s], [-s, c]])
+    angles = [model.chain.index(n) for n in model.chain.coordinates if n.startswith(("theta", "phi"))]
+    # coordinates: the straight probe along the tug's axis is the reference; translation free
+    delta = np.zeros(nq)
+    delta[angles] = q[angles] - th
+    rate = qd.copy()
+    rate[0:2] = to_tug @ qd[0:2]
+    d_f, r_f = delta[free], rate[free]
+    d_f = d_f - high @ (high.T @ M @ d_f)
+    r_f = r_f - high @ (high.T @ M @ r_f)
+    out = np.array(x, float)
+    q_new = q.copy()
+    q_new[free] = np.where(np.isin(free, angles), d_f + th, q[free])
+    rate[free] = r_f
+    qd_new = qd.copy()
+    qd_new[free] = rate[free]
+    qd_new[0:2] = to_tug.T @ rate[0:2]
+    # The docking leaves the links turning at up to 14 rad/s on a probe bent by 0.15 rad, where
+    # the straight-probe modes are no longer momentum-free: restore the linear and angular
+    # momentum exactly with a rigid translation and spin (momentum is linear in the speeds).
+    rigid = np.zeros((nq, 3))
+    rigid[0, 0] = rigid[1, 1] = 1.0
+    rigid[angles, 2] = 1.0
+    qs = ca.SX.sym("qd", nq)
+    lin, H = model.chain["momentum"](q_new, qs, p)
+    mom = ca.Function("momentum", [qs], [ca.vertcat(lin, H)])
+    target = np.concatenate([np.asarray(v).ravel() for v in model.chain["momentum"](q, qd, p)])
+    A = np.column_stack([np.asarray(mom(rigid[:, k])).ravel() for k in range(3)])
+    qd_new = qd_new + rigid @ np.linalg.solve(A, target - np.asarray(mom(qd_new)).ravel())
+    out[:nq], out[nq:2 * nq] = q_new, qd_new
+    return out

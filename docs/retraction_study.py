@@ -1,5 +1,6 @@
 """The tables of docs/retraction.md: the optimal retraction against constant rate, by duration,
-bounds, direction and the tug's torque, from both starts (n = 10, 200 intervals).
+bounds, direction and the tug's torque, from both starts (n = 10, intervals of 0.3 s: 200 at
+T = 60 s).
 
     python docs/retraction_study.py [--start latched|mode|both] [--json FILE]
 
@@ -19,13 +20,16 @@ from casadock import control as C
 from casadock import presets
 from casadock import retraction as R
 
-CASES = [  # label, duration, bounds, options
-    ("T = 30 s", 30.0, {}, {}),
-    ("T = 60 s", 60.0, {}, {}),
-    ("T = 120 s", 120.0, {}, {}),
-    ("T = 60 s, |d2l/dt2| <= 0.1 m/s2", 60.0, {"acceleration": 0.1}, {}),
-    ("T = 60 s, extension allowed", 60.0, {}, {"extension": True}),
-    ("T = 60 s, tug torque |tau| <= 50 N m", 60.0, {"torque": 50.0}, {"torque": True}),
+CASES = [  # label, duration, bounds, options, scenario values
+    ("T = 30 s", 30.0, {}, {}, {}),
+    ("T = 60 s", 60.0, {}, {}, {}),
+    ("T = 120 s", 120.0, {}, {}, {}),
+    ("T = 60 s, |d2l/dt2| <= 0.1 m/s2", 60.0, {"acceleration": 0.1}, {}, {}),
+    ("T = 60 s, extension allowed", 60.0, {}, {"extension": True}, {}),
+    ("T = 60 s, tug torque |tau| <= 50 N m", 60.0, {"torque": 50.0}, {"torque": True}, {}),
+    # Kelvin-Voigt damping D/EJ = 1e-3 s: the high link modes decay in seconds, the first two
+    # modes hardly at all (damping ratio omega D / (2 EJ) < 0.002)
+    ("T = 60 s, joint damping 1.9 N m2 s", 60.0, {}, {}, {"probe.joint_damping": 1.9}),
 ]
 
 
@@ -38,10 +42,13 @@ def main() -> None:
     sc = presets.paper_long()
     rows = []
     for start in starts:
-        for label, T, bounds, opts in CASES:
+        for label, T, bounds, opts, values in CASES:
             t0 = time.perf_counter()
-            man = R.Manoeuvre(duration=T, bounds=R.Bounds(**bounds))
-            study = C.retract(sc, man, "optimal", start, C.ControlOptions(**opts))
+            # h = 0.3 s whatever the duration: the midpoint rule's phase error on the first
+            # mode stays ~0.5 % (at T = 120 s on 200 intervals the prediction was 11 % off)
+            man = R.Manoeuvre(duration=T, intervals=round(T / 0.3), bounds=R.Bounds(**bounds))
+            study = C.retract(sc.with_values(values) if values else sc, man, "optimal", start,
+                              C.ControlOptions(**opts))
             s = study.summary()
             s.update(label=label, wall_s=time.perf_counter() - t0)
             rows.append(s)

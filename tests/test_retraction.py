@@ -170,3 +170,20 @@ def test_latched_state_conserves_momentum_of_the_docking_state():
     lin_r, _ = m.chain["momentum"](x[:m.nq], x[m.nq:2 * m.nq], p)
     assert np.allclose(np.asarray(lin_r).ravel(), np.asarray(lin_d).ravel(), rtol=1e-12, atol=1e-10)
     assert float(m.vibration_energy(x[:m.nq], x[m.nq:2 * m.nq], p)) > 0
+
+
+def test_slow_part_keeps_the_first_modes_and_the_momenta(small):
+    sc, m, p = small
+    rng = np.random.default_rng(5)
+    x = _spinning_mode(m, p, 9.0, 2.0, 0.1)
+    x[m.nq:2 * m.nq] += rng.normal(0, 0.3, m.nq) * (np.arange(m.nq) != m.length_index)
+    nq = m.nq
+    full = R.slow_part(m, p, x, keep=m.chain.links)  # every elastic mode kept: nothing changes
+    np.testing.assert_allclose(full, x, rtol=0, atol=1e-12)
+    slow = R.slow_part(m, p, x, keep=1)
+    for a, b in zip(m.chain["momentum"](x[:nq], x[nq:2 * nq], p), m.chain["momentum"](slow[:nq], slow[nq:2 * nq], p)):
+        np.testing.assert_allclose(np.asarray(b), np.asarray(a), rtol=1e-12, atol=1e-9)
+    E = lambda y: float(m.vibration_energy(y[:nq], y[nq:2 * nq], p))  # noqa: E731
+    assert 0 < E(slow) < E(x)
+    pure = R.mode_state(m, p, 9.0, 2.0)  # a pure first mode is its own slow part
+    assert math.isclose(E(R.slow_part(m, p, pure, keep=1)), E(pure), rel_tol=1e-9)
