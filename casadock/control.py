@@ -64,6 +64,8 @@ class ControlOptions:
     # resolves the first two; the link modes above carry the docking impact's energy at
     # 10-1100 rad/s, which no profile on it can act on (docs/retraction.md)
     resolved_modes: int = 2
+    # bound every jump of the jerk by the constant-rate profile's largest (False: free jumps)
+    limit_jerk_steps: bool = True
 
     def __post_init__(self):
         if self.hessian not in HESSIANS:
@@ -386,7 +388,8 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     lbg, ubg = np.zeros((ng, N)), np.zeros((ng, N))
     mid = slice(ng - 4 - n_mid, ng - 4)
     lbg[mid], ubg[mid] = -start["peak_mid"], start["peak_mid"]
-    lbg[ng - 4], ubg[ng - 4] = -start["jerk_step"], start["jerk_step"]
+    step = start["jerk_step"] if options.limit_jerk_steps else np.inf
+    lbg[ng - 4], ubg[ng - 4] = -step, step
     lbg[ng - 3:], ubg[ng - 3:] = -np.inf, np.inf
     lbg[ng - 3:, -1] = ubg[ng - 3:, -1] = (manoeuvre.final_length, 0.0, 0.0)
     lbg = np.concatenate([lbg.ravel(order="F"), np.zeros(n_cont)])

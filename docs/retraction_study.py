@@ -25,6 +25,7 @@ CASES = [  # label, duration, bounds, options, scenario values
     ("T = 60 s", 60.0, {}, {}, {}),
     ("T = 120 s", 120.0, {}, {}, {}),
     ("T = 60 s, |d2l/dt2| <= 0.1 m/s2", 60.0, {"acceleration": 0.1}, {}, {}),
+    ("T = 60 s, jerk steps unbounded", 60.0, {}, {"limit_jerk_steps": False}, {}),
     ("T = 60 s, extension allowed", 60.0, {}, {"extension": True}, {}),
     ("T = 60 s, tug torque |tau| <= 50 N m", 60.0, {"torque": 50.0}, {"torque": True}, {}),
     # Kelvin-Voigt damping D/EJ = 1e-3 s: the high link modes decay in seconds, the first two
@@ -37,12 +38,15 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--start", default="both", choices=["both", *R.STARTS])
     ap.add_argument("--json", default=None)
+    ap.add_argument("--only", default=None, help="run only the case with this label")
     args = ap.parse_args()
     starts = R.STARTS if args.start == "both" else (args.start,)
     sc = presets.paper_long()
     rows = []
     for start in starts:
         for label, T, bounds, opts, values in CASES:
+            if args.only and label != args.only:
+                continue
             t0 = time.perf_counter()
             # h = 0.3 s whatever the duration: the midpoint rule's phase error on the first
             # mode stays ~0.5 % (at T = 120 s on 200 intervals the prediction was 11 % off)
