@@ -64,6 +64,10 @@ class ControlOptions:
     # resolves the first two; the link modes above carry the docking impact's energy at
     # 10-1100 rad/s, which no profile on it can act on (docs/retraction.md)
     resolved_modes: int = 2
+    # Kelvin-Voigt damping D/EJ [s] added to the optimisation's model of the latched start, so
+    # that the link modes the grid cannot follow decay there instead of ringing (first-mode
+    # damping ratio omega1 D / (2 EJ) < 0.001); the profile is then simulated undamped
+    model_damping: float = 1e-3
     # bound every jump of the jerk by the constant-rate profile's largest (False: free jumps)
     limit_jerk_steps: bool = True
 
@@ -74,7 +78,7 @@ class ControlOptions:
             raise ParameterError(f"scheme must be one of {', '.join(SCHEMES)}, not {self.scheme!r}")
         if not (isinstance(self.degree, int) and 1 <= self.degree <= 9):
             raise ParameterError(f"degree = {self.degree!r} is out of range: must be an integer in [1, 9]")
-        for name in ("integral_weight", "jerk_weight"):
+        for name in ("integral_weight", "jerk_weight", "model_damping"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and v >= 0):
                 raise ParameterError(f"{name} = {v!r} is out of range: must be >= 0")
@@ -92,6 +96,7 @@ class Solution:
     profile: Profile | None
     objective: float
     predicted_final_vibration_energy_J: float  # on the collocation grid
+    reference_final_vibration_energy_J: float  # E_ref: the start's constant-rate E_vib(T), simulated
     stages: list = field(default_factory=list)  # (intervals, status, iterations) per solve
 
 
@@ -227,6 +232,7 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
     return Solution(status=attempt["status"], success=attempt["success"], iterations=iterations, solve_s=solve_s,
                     build_s=build_s, profile=attempt["profile"] if attempt["success"] else None,
                     objective=attempt["objective"], predicted_final_vibration_energy_J=attempt["E_final"],
+                    reference_final_vibration_energy_J=E_ref,
                     stages=stages)
 
 
@@ -452,6 +458,9 @@ class RetractionStudy:
             out["ratio_to_constant_rate"] = (res.summary["final_vibration_energy_J"]
                                              / self.baseline.summary["final_vibration_energy_J"]) if res else None
             out["predicted_final_vibration_energy_J"] = self.solution.predicted_final_vibration_energy_J
+            # the optimisation's own model and start (for the latched start: its first modes,
+            # damped), at constant rate: the reference of the prediction
+            out["model_constant_rate_final_vibration_energy_J"] = self.solution.reference_final_vibration_energy_J
             out["ipopt_stages"] = [list(s) for s in self.solution.stages]
         return out
 
@@ -481,14 +490,17 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     baseline = simulate(model, p, x0, base, fractions=fractions)
     solution = optimal = None
     if strategy == "optimal":
-        x0_ocp, run = x0, baseline
+        x0_ocp, p_ocp, run = x0, p, baseline
         if start == "latched":
             x0_ocp = slow_part(model, p, x0, options.resolved_modes)
+            p_ocp = p.copy()
+            iD = model.chain.parameter_names.index("probe.joint_damping")
+            p_ocp[iD] = max(p[iD], options.model_damping * scenario.probe.bending_stiffness)
             say(f"simulating the constant-rate retraction of the latched state's first {options.resolved_modes} "
-                "modes (the optimisation's start)")
-            run = simulate(model, p, x0_ocp, base, fractions=fractions)
+                f"modes with D/EJ = {options.model_damping:g} s (the optimisation's model and start)")
+            run = simulate(model, p_ocp, x0_ocp, base, fractions=fractions)
         say(f"solving the optimal control problem ({manoeuvre.intervals} intervals, {options.hessian} Hessian)")
-        solution = optimise(model, p, x0_ocp, manoeuvre, base, options, log=say, baseline_run=run)
+        solution = optimise(model, p_ocp, x0_ocp, manoeuvre, base, options, log=say, baseline_run=run)
         if solution.success:
             say("simulating the optimal retraction")
             optimal = simulate(model, p, x0, solution.profile, fractions=fractions)

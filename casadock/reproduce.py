@@ -161,10 +161,8 @@ def retraction_section(out: Path, links: int | None = None, intervals: int = 200
         sc = sc.with_values({"probe.links": links})
     man = Manoeuvre(intervals=intervals)
     rows = []
-    # The optimal retraction from the latched state does not converge yet (docs/retraction.md):
-    # that start is shown at constant rate only.
-    for start, strategy in (("latched", "constant"), ("mode", "optimal")):
-        study = control.retract(sc, man, strategy, start, log=log)
+    for start in ("latched", "mode"):
+        study = control.retract(sc, man, "optimal", start, log=log)
         write_retraction_history(study.baseline, out / f"retraction_{start}_constant.csv", study.frequencies)
         if study.optimal is not None:
             write_retraction_history(study.optimal, out / f"retraction_{start}_optimal.csv", study.frequencies)
@@ -173,14 +171,14 @@ def retraction_section(out: Path, links: int | None = None, intervals: int = 200
     lines = ["| start | E_vib(0) [J] | constant rate: E_vib(T) [J] | optimal: E_vib(T) [J] | ratio | "
              "peak mid-probe acceleration, constant / optimal [m/s²] | IPOPT |", "|---|---|---|---|---|---|---|"]
     for r in rows:
-        opt = r["final_vibration_energy_J"] if r["strategy"] == "optimal" else None
+        opt = r["final_vibration_energy_J"]
         lines.append(f"| {r['start']} | {r['initial_vibration_energy_J']:.4g} | "
                      f"{r['constant_rate_final_vibration_energy_J']:.4g} | "
                      + (f"{opt:.4g} | {r['ratio_to_constant_rate']:.3f} | "
                         f"{r['constant_rate_peak_mid_acceleration_m_s2']:.3g} / {r['peak_mid_acceleration_m_s2']:.3g} | "
                         f"{r['status']}, {r['ipopt_iterations']} iterations, {r['solve_s']:.0f} s |"
                         if opt is not None else
-                        f"not solved | - | {r['constant_rate_peak_mid_acceleration_m_s2']:.3g} / - | - |"))
+                        f"failed | - | {r['constant_rate_peak_mid_acceleration_m_s2']:.3g} / - | {r['status']} |"))
     table = "\n".join(lines)
     return f"""## Retraction: damping the probe's vibration with the retraction rate (beyond the paper)
 
@@ -197,8 +195,10 @@ A slow constant-rate retraction multiplies each mode's vibration energy by its f
 for the pure first mode, whose frequency grows ×1.75. The latched state carries most of its
 vibration energy in the high link modes the docking impact excites, which grow ×3.9-4.0 and
 which no rate profile this slow can reach (×{rows[0]['constant_rate_final_vibration_energy_J'] / rows[0]['initial_vibration_energy_J']:.2f}
-here); the optimisation from it does not converge yet. See docs/retraction.md for the model,
-the ratio against the duration and the bounds, and what limits it.
+at constant rate): the optimisation, on the latched state's first two modes with a little
+damping on the link modes its grid cannot follow, removes what it can of the first two. See
+docs/retraction.md for the model, the ratio against the duration and the bounds, and what
+limits it.
 
 Latched start: ![retraction, latched](retraction_latched.png)
 First-mode start: ![retraction, mode](retraction_mode.png)

@@ -98,3 +98,19 @@ def test_cli_rejects_bad_requests_before_any_solve(capsys, argv, word):
     assert main(["retract", "--links", "2", *argv]) == 2
     err = capsys.readouterr().err
     assert word in err and err.count("\n") == 1, err
+
+
+def test_latched_optimum_is_measured_on_the_true_model():
+    """The latched start's optimisation runs on its slow part with added damping; what is
+    reported is the true (undamped) model from the true latched state: the baseline equals
+    the constant strategy's, and the optimum is simulated with the same parameters."""
+    sc = presets.paper_long().with_values({"probe.links": 2})
+    man = R.Manoeuvre(duration=40.0, intervals=60)
+    opt = C.retract(sc, man, "optimal", "latched")
+    const = C.retract(sc, man, "constant", "latched")
+    assert opt.solution.success
+    assert opt.baseline.summary == const.baseline.summary
+    assert opt.optimal.x[0].tolist() == const.baseline.x[0].tolist()  # the true latched state
+    # undamped: the simulated optimum balances its energy with the actuator's work alone
+    r = opt.optimal
+    assert r.summary["energy_balance_error_J"] < 1e-5 * (r.energy[0] + np.abs(r.work).max())

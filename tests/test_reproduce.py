@@ -27,4 +27,4 @@ def test_retraction_section_writes_its_table_and_figures(tmp_path):
                  "retraction_mode_optimal.csv", "retraction_latched_constant.csv"):
         assert (tmp_path / name).stat().st_size > 0
     rows = [ln for ln in text.splitlines() if ln.startswith(("| latched", "| mode"))]
-    assert len(rows) == 2 and "Solve_Succeeded" in rows[1] and "not solved" in rows[0], rows
+    assert len(rows) == 2 and all("Solve_Succeeded" in r for r in rows), rows
