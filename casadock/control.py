@@ -31,7 +31,7 @@ its profile with CVODES (what the results report).
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import casadi as ca
 import numpy as np
@@ -178,7 +178,6 @@ def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, sche
         "grad": ca.Function("interval_gradient", [v, last], [ca.gradient(f, v)]),
         "jac": ca.Function("interval_jacobian", [v], [ca.jacobian(g, v)]),
         "hess": ca.Function("interval_hessian", [v, last, sigma, lam], [H]),
-        "x_end": ca.Function("interval_end", [v], [x_end]),
         "step": step,
         "end_of": ca.Function("end_of", [inner, xs], [x_end]),
         "D": D,
@@ -190,49 +189,36 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
              options: ControlOptions = ControlOptions(), log=None, baseline_run: RetractionResult | None = None) -> Solution:
     """Solve the OCP (module docstring) from the simulated ``baseline`` profile (``baseline_run``
     if given: its simulation at :func:`output_fractions`); ``log(msg)`` reports each stage."""
-    stages = []
-    solve_s, iterations = 0.0, 0
     start = _warm_start(model, p, x0, baseline, options, baseline_run)
-    peak_mid = start["peak_mid"]
     E_ref = float(model.vibration_energy(start["x_end"][:model.nq], start["x_end"][model.nq:2 * model.nq], p))
     E_ref = max(E_ref, 1e-12)
-    build_s = 0.0
-    attempt = _solve(model, p, x0, manoeuvre, options, start, E_ref)
-    build_s += attempt["build_s"]
-    solve_s += attempt["solve_s"]
-    iterations += attempt["iterations"]
-    stages.append((manoeuvre.intervals, attempt["status"], attempt["iterations"]))
-    if log:
-        log(f"IPOPT on {manoeuvre.intervals} intervals: {attempt['status']} after {attempt['iterations']} iterations "
-            f"({attempt['solve_s']:.1f} s)")
-    if not attempt["success"] and options.continuation and manoeuvre.intervals >= 40 and manoeuvre.intervals % 4 == 0:
-        coarse = Manoeuvre(manoeuvre.initial_length, manoeuvre.final_length, manoeuvre.duration,
-                           manoeuvre.intervals // 4, manoeuvre.ramp, manoeuvre.bounds)
-        c_start = {**_warm_start(model, p, x0, _coarsen(baseline, 4), options), "peak_mid": peak_mid,
-                   "jerk_step": start["jerk_step"]}
-        c = _solve(model, p, x0, coarse, options, c_start, E_ref)
-        build_s += c["build_s"]
-        solve_s += c["solve_s"]
-        iterations += c["iterations"]
-        stages.insert(0, (coarse.intervals, c["status"], c["iterations"]))
+    # every stage keeps the first start's bounds (its mid-probe peak and jerk step)
+    limits = {"peak_mid": start["peak_mid"], "jerk_step": start["jerk_step"]}
+    stages, totals = [], {"build_s": 0.0, "solve_s": 0.0, "iterations": 0}
+
+    def stage(man: Manoeuvre, warm: dict, what: str, first: bool = False) -> dict:
+        out = _solve(model, p, x0, man, options, warm, E_ref)
+        for key in totals:
+            totals[key] += out[key]
+        stages.insert(0 if first else len(stages), (man.intervals, out["status"], out["iterations"]))
         if log:
-            log(f"continuation: IPOPT on {coarse.intervals} intervals: {c['status']} after {c['iterations']} iterations")
+            log(f"{what}IPOPT on {man.intervals} intervals: {out['status']} after {out['iterations']} "
+                f"iterations ({out['solve_s']:.1f} s)")
+        return out
+
+    attempt = stage(manoeuvre, start, "")
+    if not attempt["success"] and options.continuation and manoeuvre.intervals >= 40 and manoeuvre.intervals % 4 == 0:
+        coarse = replace(manoeuvre, intervals=manoeuvre.intervals // 4)
+        c = stage(coarse, {**_warm_start(model, p, x0, _coarsen(baseline, 4), options), **limits},
+                  "continuation: ", first=True)
         if c["success"]:
             fine = Profile(manoeuvre.duration, np.repeat(c["profile"].jerk, 4), np.repeat(c["profile"].torque, 4))
-            attempt = _solve(model, p, x0, manoeuvre, options,
-                             {**_warm_start(model, p, x0, fine, options), "peak_mid": peak_mid,
-                              "jerk_step": start["jerk_step"]}, E_ref)
-            build_s += attempt["build_s"]
-            solve_s += attempt["solve_s"]
-            iterations += attempt["iterations"]
-            stages.append((manoeuvre.intervals, attempt["status"], attempt["iterations"]))
-            if log:
-                log(f"IPOPT on {manoeuvre.intervals} intervals from the coarse solution: {attempt['status']} "
-                    f"after {attempt['iterations']} iterations")
-    return Solution(status=attempt["status"], success=attempt["success"], iterations=iterations, solve_s=solve_s,
-                    build_s=build_s, profile=attempt["profile"] if attempt["success"] else None,
-                    objective=attempt["objective"], predicted_final_vibration_energy_J=attempt["E_final"],
-                    reference_final_vibration_energy_J=E_ref,
+            attempt = stage(manoeuvre, {**_warm_start(model, p, x0, fine, options), **limits},
+                            "from the coarse solution: ")
+    return Solution(status=attempt["status"], success=attempt["success"], iterations=totals["iterations"],
+                    solve_s=totals["solve_s"], build_s=totals["build_s"],
+                    profile=attempt["profile"] if attempt["success"] else None, objective=attempt["objective"],
+                    predicted_final_vibration_energy_J=attempt["E_final"], reference_final_vibration_energy_J=E_ref,
                     stages=stages)
 
 
@@ -262,8 +248,8 @@ def _coarsen(profile: Profile, k: int) -> Profile:
 
 
 def output_fractions(degree: int, scheme: str = "legendre", substeps: int = 10) -> np.ndarray:
-    """Output points within each control interval: ``substeps`` equal steps and the Radau
-    points, so that one simulation both shows the run and starts the OCP."""
+    """Output points within each control interval: ``substeps`` equal steps and the
+    collocation points, so that one simulation both shows the run and starts the OCP."""
     tau = collocation(degree, scheme)[0]
     return np.unique(np.round(np.concatenate([np.arange(1, substeps + 1) / substeps, tau]), 12))
 
@@ -404,7 +390,7 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     solve_s = time.perf_counter() - t1
     stats = solver.stats()
     Vopt = np.asarray(sol["x"]).reshape(nv, N, order="F")
-    xe = np.asarray(fn["x_end"](Vopt[:, -1])).ravel()
+    xe = np.asarray(fn["end_of"](Vopt[nx:iu, -1], Vopt[:nx, -1])).ravel()
     profile = Profile(manoeuvre.duration, Vopt[iu].copy(), Vopt[iu + 1].copy() if options.torque else np.zeros(N))
     return {"status": stats["return_status"], "success": bool(stats["success"]), "iterations": int(stats["iter_count"]),
             "build_s": build_s, "solve_s": solve_s, "profile": profile, "objective": float(sol["f"]),

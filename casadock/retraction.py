@@ -40,6 +40,14 @@ STARTS = ("latched", "mode")
 
 
 # --------------------------------------------------------------------------- the manoeuvre
+def _require_positive(obj, fields, prefix: str = "") -> None:
+    """ParameterError naming the first of ``fields`` ((name, unit) pairs) not finite and > 0."""
+    for name, unit in fields:
+        v = getattr(obj, name)
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+            raise ParameterError(f"{prefix}{name} = {v!r} {unit} is out of range: must be > 0 {unit}")
+
+
 @dataclass(frozen=True)
 class Bounds:
     """Bounds of the retraction drive and the attitude torque."""
@@ -50,10 +58,8 @@ class Bounds:
     torque: float = 50.0  # N m, |tau| when the tug's attitude torque is a control
 
     def __post_init__(self):
-        for name, unit in (("rate", "m/s"), ("acceleration", "m/s^2"), ("jerk", "m/s^3"), ("torque", "N m")):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ParameterError(f"bounds.{name} = {v!r} {unit} is out of range: must be > 0 {unit}")
+        _require_positive(self, (("rate", "m/s"), ("acceleration", "m/s^2"), ("jerk", "m/s^3"), ("torque", "N m")),
+                          "bounds.")
 
 
 @dataclass(frozen=True)
@@ -69,10 +75,7 @@ class Manoeuvre:
     bounds: Bounds = field(default_factory=Bounds)
 
     def __post_init__(self):
-        for name, unit in (("initial_length", "m"), ("final_length", "m"), ("duration", "s"), ("ramp", "s")):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ParameterError(f"{name} = {v!r} {unit} is out of range: must be > 0 {unit}")
+        _require_positive(self, (("initial_length", "m"), ("final_length", "m"), ("duration", "s"), ("ramp", "s")))
         if not (isinstance(self.intervals, int) and 10 <= self.intervals <= 20000):
             raise ParameterError(f"intervals = {self.intervals!r} is out of range: must be an integer in [10, 20000]")
 
@@ -139,10 +142,6 @@ class Profile:
     def intervals(self) -> int:
         return len(self.jerk)
 
-    @property
-    def t(self) -> np.ndarray:
-        return np.linspace(0.0, self.duration, self.intervals + 1)
-
     def kinematics(self, l0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """l [m], l' [m/s], l'' [m/s^2] at the grid points, from rest at l0 (exact: l'' is
         piecewise linear, l' piecewise quadratic, l piecewise cubic)."""
@@ -195,19 +194,20 @@ def constant_rate_profile(manoeuvre: Manoeuvre) -> Profile:
 # --------------------------------------------------------------------------- the model
 @dataclass(frozen=True)
 class RetractionModel:
-    """CasADi functions of the driven retraction model (SX, so that an OCP can expand them).
+    """CasADi functions of the driven retraction model.
 
-    ``ode(x, u, p) -> xdot`` (with the actuator work as a quadrature ``work``),
-    ``residual(q, qd, qdd, p, u_tau)``: the r-rows of M q'' - F - tau e_theta, zero on the
-    motion (for implicit transcriptions), ``actuator_force(q, qd, qdd, p)``,
-    ``vibration_energy(q, qd, p)``, ``mid_acceleration(q, qd, qdd, p)`` (transverse, m/s^2).
+    For simulation (MX, the linear system solved by LDL): ``ode(x, u, p) -> (xdot, power)``,
+    power the actuator's and the torque's [W] (integrated as the work), and
+    ``accelerations(x, u, p) -> (qdd, force)``, force the actuator's [N]. For the OCP's
+    implicit transcription (SX): ``residual(q, qd, qdd, p, tau)``, the r-rows of
+    M q'' - F - tau e_theta (zero on the motion), ``vibration_energy(q, qd, p)`` [J] and
+    ``mid_acceleration(q, qd, qdd, p)`` (transverse, m/s^2).
     """
 
     chain: ChainModel
     ode: ca.Function
     accelerations: ca.Function
     residual: ca.Function
-    actuator_force: ca.Function
     vibration_energy: ca.Function
     mid_acceleration: ca.Function
 
@@ -259,13 +259,11 @@ def retraction_model(links: int, configuration: str = "retraction") -> Retractio
     qdd_s = ca.SX.sym("qdd", nq)
     res = (ca.mtimes(M, qdd_s) - F - F_tau)[r]
     residual = ca.Function("residual", [q, qd, qdd_s, p, tau], [res], ["q", "qd", "qdd", "p", "tau"], ["residual"])
-    actuator = ca.Function("actuator_force", [q, qd, qdd_s, p], [ca.mtimes(M[il, :], qdd_s) - F[il]],
-                           ["q", "qd", "qdd", "p"], ["force"])
     vib = ca.Function("vibration_energy", [q, qd, p], [_vibration_energy(chain, q, qd, p)],
                       ["q", "qd", "p"], ["E_vib"])
     mid = ca.Function("mid_acceleration", [q, qd, qdd_s, p], [_mid_transverse(chain, q, qd, qdd_s, p, links)],
                       ["q", "qd", "qdd", "p"], ["a_mid"])
-    return RetractionModel(chain, ode, accelerations, residual, actuator, vib, mid)
+    return RetractionModel(chain, ode, accelerations, residual, vib, mid)
 
 
 def _vibration_energy(chain: ChainModel, q, qd, p):
@@ -302,9 +300,9 @@ def frozen_scenario(scenario: Scenario, length: float) -> Scenario:
 
 
 def straight_state(model: RetractionModel, length: float, spin: float = 0.0) -> np.ndarray:
-    """x at rest (or spinning rigidly at ``spin`` rad/s about the origin... see below): tug at
-    the origin, probe straight along +x, l'' = 0. With ``spin`` every angle rate is ``spin``
-    and the translational speeds are those of a rigid rotation about the tug's centre."""
+    """x with the tug at the origin, the probe straight along +x, l'' = 0, at rest or spinning
+    rigidly at ``spin`` [rad/s] about the tug's centre (every angle rate ``spin``, the tug's
+    centre still)."""
     chain = model.chain
     nq = model.nq
     x = np.zeros(model.nx)

@@ -71,6 +71,15 @@ def test_failed_solve_is_reported_not_returned():
     assert s["status"] == "Maximum_Iterations_Exceeded" and s["final_vibration_energy_J"] is None
 
 
+def test_continuation_runs_the_coarse_grid_first_when_the_solve_fails():
+    sc = presets.paper_long().with_values({"probe.links": 2})
+    man = R.Manoeuvre(duration=40.0, intervals=40)
+    st = C.retract(sc, man, "optimal", "mode", C.ControlOptions(max_iter=2))
+    # the fine solve fails, then the coarse one (10 intervals) fails too: no third stage
+    assert [s[0] for s in st.solution.stages] == [10, 40]
+    assert st.solution.success is False and st.solution.iterations == 4
+
+
 def test_cli_json(capsys, tmp_path):
     argv = ["retract", "--strategy", "constant", "--start", "mode", "--links", "2", "--duration", "40",
             "--intervals", "40", "--json", "--out", str(tmp_path)]

@@ -74,10 +74,8 @@ def test_torque_changes_angular_momentum_by_its_impulse(small):
 
 def test_vibration_energy_is_zero_for_rigid_motion_and_positive_otherwise(small):
     sc, m, p = small
-    rigid = R.straight_state(m, 7.0, spin=0.2)
-    # a rigid rotation about the tug's centre: the translational speeds of a rigid body
+    rigid = R.straight_state(m, 7.0, spin=0.2)  # a rigid rotation about the tug's centre
     nq = m.nq
-    # rigid motion: every point turns about the origin (tug centre) at 0.2 rad/s
     assert abs(float(m.vibration_energy(rigid[:nq], rigid[nq:2 * nq], p))) < 1e-9
     bent = R.mode_state(m, p, 7.0, 3.0)
     assert math.isclose(float(m.vibration_energy(bent[:nq], bent[nq:2 * nq], p)), 3.0, rel_tol=1e-3)
