@@ -9,7 +9,7 @@ wall time (``solve_s``: the IPOPT call, function evaluations included, problem c
 excluded and printed separately), iterations, status, and the final vibration energy
 re-measured by simulating each optimal profile.
 
-    /tmp/venv/bin/python benchmarks/bench_control.py [--links 10] [--intervals 200] [--start mode]
+    python benchmarks/bench_control.py [--links 10] [--intervals 200] [--start mode] [--print-level 5]
 """
 
 from __future__ import annotations
@@ -30,6 +30,7 @@ def main() -> None:
     ap.add_argument("--duration", type=float, default=60.0)
     ap.add_argument("--start", default="mode", choices=R.STARTS)
     ap.add_argument("--lbfgs-max-iter", type=int, default=3000)
+    ap.add_argument("--print-level", type=int, default=0, help="IPOPT's (5: the iteration log)")
     args = ap.parse_args()
 
     sc = presets.paper_long().with_values({"probe.links": args.links})
@@ -45,14 +46,24 @@ def main() -> None:
           f"{time.perf_counter() - t0:.1f} s; constant rate ends with {run.summary['final_vibration_energy_J']:.4g} J")
     rows = []
     for hessian, max_iter in (("exact", 1000), ("limited-memory", args.lbfgs_max_iter)):
-        opts = C.ControlOptions(hessian=hessian, max_iter=max_iter, continuation=False)
+        opts = C.ControlOptions(hessian=hessian, max_iter=max_iter, continuation=False, print_level=args.print_level)
         sol = C.optimise(model, p, x0, man, base, opts, baseline_run=run)
         E = R.simulate(model, p, x0, sol.profile, fractions=fr).summary["final_vibration_energy_J"] \
             if sol.success else float("nan")
+        ev = sum(sol.evaluation_s.values())
         rows.append({"hessian": hessian, "status": sol.status, "iterations": sol.iterations,
                      "build_s": round(sol.build_s, 2), "solve_s": round(sol.solve_s, 2),
+                     # per iteration: CasADi's evaluations (the Hessian's apart), and the rest:
+                     # IPOPT's linear algebra (MUMPS) and bookkeeping
+                     "per_iteration_s": round(sol.solve_s / max(sol.iterations, 1), 3),
+                     "hessian_per_iteration_s": round(sol.evaluation_s.get("hess_l", 0.0) / max(sol.iterations, 1), 3),
+                     "other_evaluations_per_iteration_s":
+                         round((ev - sol.evaluation_s.get("hess_l", 0.0)) / max(sol.iterations, 1), 3),
+                     "ipopt_per_iteration_s": round((sol.solve_s - ev) / max(sol.iterations, 1), 3),
                      "final_vibration_energy_J": E,
                      "ratio_to_constant_rate": E / run.summary["final_vibration_energy_J"]})
+        if len(rows) == 1:
+            print(f"NLP: {sol.size[0]} variables, {sol.size[1]} constraints", flush=True)
         print(json.dumps(rows[-1]), flush=True)
     exact, lbfgs = rows
     print(f"\nexact Hessian: {exact['solve_s']:.1f} s, {exact['iterations']} iterations; limited-memory: "

@@ -10,6 +10,7 @@ allowed), |l''| <= a, |j| <= J, |tau| <= tau_max, l(T) = l_final, l'(T) = l''(T)
 the given initial state (l' = l'' = 0), and two bounds that keep the optimum no harsher than
 the constant-rate profile: the mid-probe transverse acceleration at the collocation points
 within that profile's peak, and every jump of the jerk between intervals within its largest.
+The torque starts from zero and slews: |tau_k - tau_(k-1)| <= tau_rate h, and |tau_N| too.
 E_ref is the constant-rate profile's E_vib(T): the objective's first term is the ratio asked for.
 
 Transcription: direct collocation of the implicit equations of motion, Gauss-Legendre (default:
@@ -40,6 +41,8 @@ from .params import ParameterError
 from .retraction import Manoeuvre, Profile, RetractionModel, RetractionResult, simulate
 
 HESSIANS = ("exact", "limited-memory")
+#: the NLP functions whose evaluation time IPOPT's interface reports
+EVALUATIONS = ("f", "g", "grad_f", "jac_g", "hess_l")
 SCHEMES = ("legendre", "radau")
 #: threads evaluating the interval Jacobians and Hessians (the machine's two cores)
 THREADS = 2
@@ -96,8 +99,13 @@ class Solution:
     profile: Profile | None
     objective: float
     predicted_final_vibration_energy_J: float  # on the collocation grid
+    predicted_peak_mid_acceleration_m_s2: float  # |a_mid| at the collocation points
     reference_final_vibration_energy_J: float  # E_ref: the start's constant-rate E_vib(T), simulated
     stages: list = field(default_factory=list)  # (intervals, status, iterations) per solve
+    # wall time [s] of CasADi's evaluations within solve_s, by function (f, g, grad_f, jac_g,
+    # hess_l); the rest of solve_s is IPOPT's own work, MUMPS' factorisations above all
+    evaluation_s: dict = field(default_factory=dict)
+    size: tuple = (0, 0)  # the (last) NLP's variables and constraints
 
 
 def collocation(degree: int, scheme: str = "legendre") -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -142,9 +150,9 @@ def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, sche
     xc = ca.SX.sym("xc", nx, degree)
     zc = ca.SX.sym("zc", nr, degree)
     u = ca.SX.sym("u", nu)
-    jerk_before = ca.SX.sym("jerk_before")  # the previous interval's jerk (a copy, tied linearly)
+    u_before = ca.SX.sym("u_before", nu)  # the previous interval's controls (a copy, tied linearly)
     last = ca.SX.sym("last")
-    v = ca.vertcat(xs, ca.vec(xc), ca.vec(zc), u, jerk_before)
+    v = ca.vertcat(xs, ca.vec(xc), ca.vec(zc), u, u_before)
     jerk = u[0]
     torque = u[1] if with_torque else 0
     points = ca.horzcat(xs, xc)
@@ -167,9 +175,9 @@ def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, sche
     step = ca.rootfinder("collocation_step", "newton", residual, {"abstol": 1e-11, "max_iter": 30})
     w_int, w_jerk, w_end = weights
     f = w_int * E_int + w_jerk * h * jerk**2 + last * w_end * model.vibration_energy(x_end[:nq], x_end[nq:2 * nq], p)
-    # equalities (collocation, equations of motion), then the mid-probe accelerations (bounded)
-    # and the drive at the interval's end (fixed at the last one)
-    g = ca.vertcat(*g, *a_mid, jerk - jerk_before, x_end[il], x_end[nq + il], x_end[2 * nq])
+    # equalities (collocation, equations of motion), then the mid-probe accelerations, the
+    # controls' steps (bounded) and the drive at the interval's end (fixed at the last one)
+    g = ca.vertcat(*g, *a_mid, u - u_before, x_end[il], x_end[nq + il], x_end[2 * nq])
     sigma = ca.SX.sym("sigma")
     lam = ca.SX.sym("lam", g.numel())
     H = ca.triu(ca.hessian(sigma * f + ca.dot(lam, g), v)[0])
@@ -194,12 +202,14 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
     E_ref = max(E_ref, 1e-12)
     # every stage keeps the first start's bounds (its mid-probe peak and jerk step)
     limits = {"peak_mid": start["peak_mid"], "jerk_step": start["jerk_step"]}
-    stages, totals = [], {"build_s": 0.0, "solve_s": 0.0, "iterations": 0}
+    stages, totals, evaluation = [], {"build_s": 0.0, "solve_s": 0.0, "iterations": 0}, {}
 
     def stage(man: Manoeuvre, warm: dict, what: str, first: bool = False) -> dict:
         out = _solve(model, p, x0, man, options, warm, E_ref)
         for key in totals:
             totals[key] += out[key]
+        for key in EVALUATIONS:
+            evaluation[key] = evaluation.get(key, 0.0) + float(out["stats"].get(f"t_wall_nlp_{key}", 0.0))
         stages.insert(0 if first else len(stages), (man.intervals, out["status"], out["iterations"]))
         if log:
             log(f"{what}IPOPT on {man.intervals} intervals: {out['status']} after {out['iterations']} "
@@ -218,8 +228,9 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
     return Solution(status=attempt["status"], success=attempt["success"], iterations=totals["iterations"],
                     solve_s=totals["solve_s"], build_s=totals["build_s"],
                     profile=attempt["profile"] if attempt["success"] else None, objective=attempt["objective"],
-                    predicted_final_vibration_energy_J=attempt["E_final"], reference_final_vibration_energy_J=E_ref,
-                    stages=stages)
+                    predicted_final_vibration_energy_J=attempt["E_final"],
+                    predicted_peak_mid_acceleration_m_s2=attempt["peak_mid"], reference_final_vibration_energy_J=E_ref,
+                    stages=stages, evaluation_s=evaluation, size=attempt["size"])
 
 
 def _discretised(fn: dict, V0: np.ndarray, x0: np.ndarray, nx: int, iu: int, nu: int) -> None:
@@ -314,11 +325,14 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
                     rows.append(k * nx + i)
                     cols.append(k * nv + r_ * nx + i)
                     vals.append(-w)
-    n_cont = (nx + 1) * (N - 1)
+    # the copies of the controls: u_before of interval k+1 = u of interval k
+    n_cont = (nx + nu) * (N - 1)
+    iu = nv - 2 * nu  # the controls; then their copies from the previous interval
     for k in range(N - 1):
-        rows += [nx * (N - 1) + k] * 2
-        cols += [(k + 1) * nv + nv - 1, k * nv + nv - nu - 1]
-        vals += [1.0, -1.0]
+        for c in range(nu):
+            rows += [nx * (N - 1) + nu * k + c] * 2
+            cols += [(k + 1) * nv + iu + nu + c, k * nv + iu + c]
+            vals += [1.0, -1.0]
     Cmat = ca.DM.triplet(rows, cols, vals, n_cont, nv * N)
     f = ca.sum2(f_k)
     g = ca.vertcat(ca.vec(g_k), ca.mtimes(Cmat, V))
@@ -344,11 +358,12 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
         ubv[o + il] = float(p[model.chain.parameter_names.index("probe.length")]) if options.extension \
             else max(manoeuvre.initial_length, manoeuvre.final_length)
     lbv[:nx, 0] = ubv[:nx, 0] = x0
-    iu = nv - nu - 1  # the controls; nv - 1: the previous interval's jerk
-    lbv[nv - 1, 0] = ubv[nv - 1, 0] = 0.0  # the drive starts from rest, jerk 0 before t = 0
+    lbv[iu + nu:, 0] = ubv[iu + nu:, 0] = 0.0  # the drive starts from rest: no jerk, no torque before t = 0
     lbv[iu], ubv[iu] = -b.jerk, b.jerk
     if options.torque:
         lbv[iu + 1], ubv[iu + 1] = -b.torque, b.torque
+        # and ends within one step of switching off
+        lbv[iu + 1, -1], ubv[iu + 1, -1] = -b.torque_rate * h, b.torque_rate * h
     # the start: the simulated baseline at the collocation points
     Xs = start["X"]  # (nx, N d)
     V0 = np.zeros((nv, N))
@@ -357,10 +372,11 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     V0[nx:nx + nx * d] = np.stack([Xs[:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
     V0[nx + nx * d:iu] = np.stack([start["Z"][:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
     V0[iu] = start["jerk"]
-    V0[nv - 1] = np.r_[0.0, start["jerk"][:-1]]
-    _discretised(fn, V0, x0, nx, iu, nu)
+    V0[iu + nu] = np.r_[0.0, start["jerk"][:-1]]
     if options.torque:
         V0[iu + 1] = start["torque"]
+        V0[iu + nu + 1] = np.r_[0.0, start["torque"][:-1]]
+    _discretised(fn, V0, x0, nx, iu, nu)
     lbw, ubw = lbv.ravel(order="F"), ubv.ravel(order="F")
     w0 = np.clip(V0.ravel(order="F"), lbw, ubw)
     ipopt = {"print_level": options.print_level, "max_iter": options.max_iter, "tol": options.tol,
@@ -375,13 +391,17 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
                        {"ipopt": ipopt, "print_time": False, **custom})
     build_s = time.perf_counter() - t0
     t1 = time.perf_counter()
-    # per interval: equalities, n_mid rows |a_mid| <= the constant-rate profile's peak, and the
-    # end state's (l, l', l''), free but at the last interval: (l_final, 0, 0)
+    # per interval: equalities, n_mid rows |a_mid| <= the constant-rate profile's peak, the
+    # controls' steps, and the end state's (l, l', l''), free but at the last interval:
+    # (l_final, 0, 0)
     lbg, ubg = np.zeros((ng, N)), np.zeros((ng, N))
-    mid = slice(ng - 4 - n_mid, ng - 4)
+    steps = ng - 3 - nu
+    mid = slice(steps - n_mid, steps)
     lbg[mid], ubg[mid] = -start["peak_mid"], start["peak_mid"]
     step = start["jerk_step"] if options.limit_jerk_steps else np.inf
-    lbg[ng - 4], ubg[ng - 4] = -step, step
+    lbg[steps], ubg[steps] = -step, step
+    if options.torque:
+        lbg[steps + 1], ubg[steps + 1] = -b.torque_rate * h, b.torque_rate * h
     lbg[ng - 3:], ubg[ng - 3:] = -np.inf, np.inf
     lbg[ng - 3:, -1] = ubg[ng - 3:, -1] = (manoeuvre.final_length, 0.0, 0.0)
     lbg = np.concatenate([lbg.ravel(order="F"), np.zeros(n_cont)])
@@ -391,10 +411,13 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     stats = solver.stats()
     Vopt = np.asarray(sol["x"]).reshape(nv, N, order="F")
     xe = np.asarray(fn["end_of"](Vopt[nx:iu, -1], Vopt[:nx, -1])).ravel()
+    G = np.asarray(fn["fg"].map(N)(Vopt, last.reshape(1, N))[1])
     profile = Profile(manoeuvre.duration, Vopt[iu].copy(), Vopt[iu + 1].copy() if options.torque else np.zeros(N))
     return {"status": stats["return_status"], "success": bool(stats["success"]), "iterations": int(stats["iter_count"]),
             "build_s": build_s, "solve_s": solve_s, "profile": profile, "objective": float(sol["f"]),
-            "E_final": float(model.vibration_energy(xe[:nq], xe[nq:2 * nq], p)), "stats": stats}
+            "E_final": float(model.vibration_energy(xe[:nq], xe[nq:2 * nq], p)), "stats": stats,
+            "peak_mid": float(np.abs(G[mid]).max()),
+            "size": (nv * N, ng * N + n_cont)}
 
 
 # --------------------------------------------------------------------------- the study
@@ -435,6 +458,7 @@ class RetractionStudy:
             "final_vibration_energy_J": res.summary["final_vibration_energy_J"] if res else None,
             "peak_mid_acceleration_m_s2": res.summary["peak_mid_acceleration_m_s2"] if res else None,
             "peak_actuator_force_N": res.summary["peak_actuator_force_N"] if res else None,
+            "peak_torque_N_m": res.summary["peak_torque_N_m"] if res else None,
             "solve_s": self.solution.solve_s if self.solution else 0.0,
             "ipopt_iterations": self.solution.iterations if self.solution else 0,
             "constant_rate_final_vibration_energy_J": self.baseline.summary["final_vibration_energy_J"],
@@ -444,6 +468,7 @@ class RetractionStudy:
             out["ratio_to_constant_rate"] = (res.summary["final_vibration_energy_J"]
                                              / self.baseline.summary["final_vibration_energy_J"]) if res else None
             out["predicted_final_vibration_energy_J"] = self.solution.predicted_final_vibration_energy_J
+            out["predicted_peak_mid_acceleration_m_s2"] = self.solution.predicted_peak_mid_acceleration_m_s2
             # the optimisation's own model and start (for the latched start: its first modes,
             # damped), at constant rate: the reference of the prediction
             out["model_constant_rate_final_vibration_energy_J"] = self.solution.reference_final_vibration_energy_J

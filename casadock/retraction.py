@@ -56,10 +56,15 @@ class Bounds:
     acceleration: float = 0.05  # m/s^2, |l''|
     jerk: float = 0.1  # m/s^3, |l'''|: a continuous l'' spares the probe's high link modes
     torque: float = 50.0  # N m, |tau| when the tug's attitude torque is a control
+    # N m/s: the torque's slew rate, |tau_k - tau_(k-1)| <= torque_rate h between intervals.
+    # Steps ring the link modes the control grid cannot see: unlimited, the optimum from the
+    # first-mode start ended with 0.30 J in simulation against 3e-8 J on the grid (n = 10);
+    # at 1 N m/s both agree (docs/retraction.md)
+    torque_rate: float = 1.0
 
     def __post_init__(self):
-        _require_positive(self, (("rate", "m/s"), ("acceleration", "m/s^2"), ("jerk", "m/s^3"), ("torque", "N m")),
-                          "bounds.")
+        _require_positive(self, (("rate", "m/s"), ("acceleration", "m/s^2"), ("jerk", "m/s^3"), ("torque", "N m"),
+                                 ("torque_rate", "N m/s")), "bounds.")
 
 
 @dataclass(frozen=True)
@@ -477,6 +482,7 @@ def _result(model: RetractionModel, p, t, X, U, W) -> RetractionResult:
         "peak_vibration_energy_J": float(E_vib.max()),
         "peak_mid_acceleration_m_s2": float(np.abs(a_mid).max()),
         "peak_actuator_force_N": float(np.abs(force).max()),
+        "peak_torque_N_m": float(np.abs(U[1]).max()),
         "final_length_m": float(X[-1, il]),
         "actuator_work_J": float(W[-1]),
         "energy_balance_error_J": float(abs(T[-1] + V[-1] - T[0] - V[0] - W[-1])),

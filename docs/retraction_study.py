@@ -2,7 +2,7 @@
 bounds, direction and the tug's torque, from both starts (n = 10, intervals of 0.3 s: 200 at
 T = 60 s).
 
-    python docs/retraction_study.py [--start latched|mode|both] [--json FILE]
+    python docs/retraction_study.py [--start latched|mode|both] [--only TEXT] [--json FILE]
 
 Each row is one `casadock.control.retract` call (what `casadock retract ... --json` prints);
 energies are measured by simulating the profiles with CVODES. About 1 min per mode-start row
@@ -27,7 +27,12 @@ CASES = [  # label, duration, bounds, options, scenario values
     ("T = 60 s, |d2l/dt2| <= 0.1 m/s2", 60.0, {"acceleration": 0.1}, {}, {}),
     ("T = 60 s, jerk steps unbounded", 60.0, {}, {"limit_jerk_steps": False}, {}),
     ("T = 60 s, extension allowed", 60.0, {}, {"extension": True}, {}),
-    ("T = 60 s, tug torque |tau| <= 50 N m", 60.0, {"torque": 50.0}, {"torque": True}, {}),
+    # the torque's slew rate: the default 1 N m/s, and either side of it
+    ("T = 60 s, tug torque |tau| <= 50 N m, slew <= 1 N m/s", 60.0, {"torque": 50.0}, {"torque": True}, {}),
+    ("T = 60 s, tug torque, slew <= 0.5 N m/s", 60.0, {"torque": 50.0, "torque_rate": 0.5}, {"torque": True}, {}),
+    ("T = 60 s, tug torque, slew <= 2 N m/s", 60.0, {"torque": 50.0, "torque_rate": 2.0}, {"torque": True}, {}),
+    ("T = 60 s, tug torque, slew <= 1000 N m/s (steps free)", 60.0, {"torque": 50.0, "torque_rate": 1000.0},
+     {"torque": True}, {}),
     # Kelvin-Voigt damping D/EJ = 1e-3 s: the high link modes decay in seconds, the first two
     # modes hardly at all (damping ratio omega D / (2 EJ) < 0.002)
     ("T = 60 s, joint damping 1.9 N m2 s", 60.0, {}, {}, {"probe.joint_damping": 1.9}),
@@ -38,14 +43,14 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--start", default="both", choices=["both", *R.STARTS])
     ap.add_argument("--json", default=None)
-    ap.add_argument("--only", default=None, help="run only the case with this label")
+    ap.add_argument("--only", default=None, help="run only the cases whose label contains this")
     args = ap.parse_args()
     starts = R.STARTS if args.start == "both" else (args.start,)
     sc = presets.paper_long()
     rows = []
     for start in starts:
         for label, T, bounds, opts, values in CASES:
-            if args.only and label != args.only:
+            if args.only and args.only not in label:
                 continue
             t0 = time.perf_counter()
             # h = 0.3 s whatever the duration: the midpoint rule's phase error on the first
@@ -62,10 +67,11 @@ def main() -> None:
     print("|---|---|---|---|---|---|---|---|")
     for s in rows:
         opt = s["final_vibration_energy_J"]
-        cells = ([f"{opt:.4g}", f"{s['ratio_to_constant_rate']:.3f}",
+        cells = ([f"{opt:.4g}", f"{s['ratio_to_constant_rate']:.3g}",
                   f"{s['constant_rate_peak_mid_acceleration_m_s2']:.3g} / {s['peak_mid_acceleration_m_s2']:.3g}"]
                  if opt is not None else ["failed", "-", "-"])
-        print(f"| {s['start']} | {s['label']} | {s['initial_vibration_energy_J']:.4g} | "
+        label = s['label'].replace('|', '\\|')
+        print(f"| {s['start']} | {label} | {s['initial_vibration_energy_J']:.4g} | "
               f"{s['constant_rate_final_vibration_energy_J']:.4g} | " + " | ".join(cells)
               + f" | {s['status']}, {s['ipopt_iterations']} it., {s['solve_s']:.0f} s |")
     if args.json:

@@ -56,10 +56,32 @@ def test_optimal_profile_meets_bounds_and_end_conditions(study):
     assert np.abs(a).max() <= b.acceleration + tol and np.abs(v).max() <= b.rate + tol
     assert np.all(v <= tol)  # retraction only
     assert abs(l[-1] - 5.0) < 1e-6 and abs(v[-1]) < 1e-6 and abs(a[-1]) < 1e-6
+    # the mid-probe bound at the collocation points: within the constant-rate profile's peak
+    assert study.solution.predicted_peak_mid_acceleration_m_s2 <= \
+        study.baseline.summary["peak_mid_acceleration_m_s2"] * (1 + 1e-6)
+    steps = np.abs(np.diff(np.r_[0.0, study.solution.profile.jerk]))
+    assert steps.max() <= np.abs(np.diff(np.r_[0.0, study.baseline_profile.jerk, 0.0])).max() + tol
     r = study.optimal
     assert abs(r.length[-1] - 5.0) < 1e-6
     # at the default 1e-8 tolerances (tests/test_retraction.py checks the balance at 1e-12)
     assert r.summary["energy_balance_error_J"] < 1e-5 * (r.energy[0] + abs(r.work).max())
+
+
+def test_tug_torque_damps_the_first_mode_within_its_slew_rate():
+    """The attitude torque acts on the first mode directly (the rate only parametrically): the
+    optimum, re-simulated, keeps under a tenth of the constant rate's energy, and its torque
+    starts from zero, slews at most torque_rate h per interval and ends within a step of zero."""
+    sc = presets.paper_long().with_values({"probe.links": 3})
+    man = R.Manoeuvre(duration=60.0, intervals=150)  # the default bounds, h = 0.4 s
+    st = C.retract(sc, man, "optimal", "mode", C.ControlOptions(torque=True))
+    s = st.summary()
+    assert s["status"] == "Solve_Succeeded", s
+    assert s["ratio_to_constant_rate"] < 0.1, s
+    tau = st.solution.profile.torque
+    step = man.bounds.torque_rate * man.dt * (1 + 1e-6)
+    assert np.abs(np.diff(np.r_[0.0, tau, 0.0])).max() <= step
+    assert np.abs(tau).max() <= man.bounds.torque * (1 + 1e-6)
+    assert np.abs(tau).max() > 10 * step  # the torque is used, not left at zero
 
 
 def test_failed_solve_is_reported_not_returned():

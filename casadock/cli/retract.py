@@ -35,6 +35,8 @@ def register(sub) -> None:
     ap.add_argument("--extension", action="store_true", help="allow the optimal profile to extend the probe too")
     ap.add_argument("--torque", type=float, default=None, metavar="N_M",
                     help="also optimise the tug's attitude torque, bounded by this [N m] (e.g. 50)")
+    ap.add_argument("--torque-rate", type=float, default=Bounds.torque_rate, metavar="N_M/S",
+                    help="the torque's slew-rate bound [N m/s] [%(default)s]")
     ap.add_argument("--hessian", default="exact", metavar="{exact,limited-memory}", help="IPOPT's Hessian [%(default)s]")
     add_scenario_options(ap, case=False)
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
@@ -52,7 +54,7 @@ def run(args) -> int:
         raise ParameterError(f"--torque = {args.torque:g} N m is out of range: must be > 0 N m")
     sc = scenario_from(args, "long")
     bounds = Bounds(rate=args.max_rate, acceleration=args.max_acceleration, jerk=args.max_jerk,
-                    torque=args.torque if args.torque is not None else Bounds.torque)
+                    torque=args.torque if args.torque is not None else Bounds.torque, torque_rate=args.torque_rate)
     manoeuvre = Manoeuvre(args.initial, args.final, args.duration, args.intervals, bounds=bounds)
     options = ControlOptions(extension=args.extension, torque=args.torque is not None, hessian=args.hessian)
     out = output_dir(args.out)
