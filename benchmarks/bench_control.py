@@ -1,6 +1,7 @@
 """Benchmark: the retraction OCP for n = 10 links on 200 intervals, IPOPT with the exact
-Hessian (casadock's block-structured second derivatives) against the limited-memory (L-BFGS)
-Hessian, in the same run, from the same warm start.
+Hessian (casadock's block-structured second derivatives), its interval functions interpreted
+by CasADi and compiled to C (casadock.compiled), against the limited-memory (L-BFGS) Hessian,
+in the same run, from the same warm start.
 
 Both solve the problem of :func:`casadock.control.optimise` for the default manoeuvre
 (10 -> 5 m in 60 s) from the pure first-mode start (the latched start adds two minutes of
@@ -44,14 +45,19 @@ def main() -> None:
     run = R.simulate(model, p, x0, base, fractions=fr)
     print(f"n = {args.links}, {args.intervals} intervals, {args.start} start; warm start simulated in "
           f"{time.perf_counter() - t0:.1f} s; constant rate ends with {run.summary['final_vibration_energy_J']:.4g} J")
+    t0 = time.perf_counter()
+    C._interval_functions(model, 1, "legendre", False, True, print)  # compiled now, or found in the cache
+    print(f"interval functions built and compiled (or loaded from the cache) in {time.perf_counter() - t0:.1f} s")
     rows = []
-    for hessian, max_iter in (("exact", 1000), ("limited-memory", args.lbfgs_max_iter)):
-        opts = C.ControlOptions(hessian=hessian, max_iter=max_iter, continuation=False, print_level=args.print_level)
+    for hessian, compiled, max_iter in (("exact", False, 1000), ("exact", True, 1000),
+                                        ("limited-memory", True, args.lbfgs_max_iter)):
+        opts = C.ControlOptions(hessian=hessian, compiled=compiled, max_iter=max_iter, continuation=False,
+                                print_level=args.print_level)
         sol = C.optimise(model, p, x0, man, base, opts, baseline_run=run)
         E = R.simulate(model, p, x0, sol.profile, fractions=fr).summary["final_vibration_energy_J"] \
             if sol.success else float("nan")
         ev = sum(sol.evaluation_s.values())
-        rows.append({"hessian": hessian, "status": sol.status, "iterations": sol.iterations,
+        rows.append({"hessian": hessian, "compiled": compiled, "status": sol.status, "iterations": sol.iterations,
                      "build_s": round(sol.build_s, 2), "solve_s": round(sol.solve_s, 2),
                      # per iteration: CasADi's evaluations (the Hessian's apart), and the rest:
                      # IPOPT's linear algebra (MUMPS) and bookkeeping
@@ -65,10 +71,12 @@ def main() -> None:
         if len(rows) == 1:
             print(f"NLP: {sol.size[0]} variables, {sol.size[1]} constraints", flush=True)
         print(json.dumps(rows[-1]), flush=True)
-    exact, lbfgs = rows
-    print(f"\nexact Hessian: {exact['solve_s']:.1f} s, {exact['iterations']} iterations; limited-memory: "
-          f"{lbfgs['solve_s']:.1f} s, {lbfgs['iterations']} iterations ({lbfgs['status']}); "
-          f"time ratio limited-memory / exact = {lbfgs['solve_s'] / exact['solve_s']:.1f}")
+    interpreted, exact, lbfgs = rows
+    print(f"\nexact Hessian, interpreted: {interpreted['solve_s']:.1f} s; compiled: {exact['solve_s']:.1f} s "
+          f"({exact['iterations']} iterations; time ratio compiled / interpreted = "
+          f"{exact['solve_s'] / interpreted['solve_s']:.2f}); limited-memory, compiled: {lbfgs['solve_s']:.1f} s, "
+          f"{lbfgs['iterations']} iterations ({lbfgs['status']}); time ratio limited-memory / exact = "
+          f"{lbfgs['solve_s'] / exact['solve_s']:.2f}")
 
 
 if __name__ == "__main__":

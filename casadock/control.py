@@ -59,6 +59,9 @@ class ControlOptions:
     extension: bool = False  # allow l' > 0 (extending the probe back out)
     torque: bool = False  # the tug's attitude torque as a second control
     hessian: str = "exact"  # or "limited-memory"
+    # the interval functions compiled to C (casadock.compiled: cached, and interpreted if no
+    # compiler is found) rather than interpreted by CasADi's virtual machine
+    compiled: bool = True
     max_iter: int = 300  # the first-mode start converges in 20-150
     tol: float = 1e-8
     print_level: int = 0  # IPOPT's
@@ -134,18 +137,42 @@ def _lagrange(nodes: np.ndarray, r: int) -> np.poly1d:
     return poly
 
 
-def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, scheme: str, with_torque: bool, h: float,
-                        weights: tuple[float, float, float], row_scale: np.ndarray) -> dict[str, ca.Function]:
+#: the interval functions by (id of the model, degree, scheme, torque, compiled): the models
+#: live for the process (retraction.retraction_model caches them), so their ids are stable
+_FUNCTIONS: dict = {}
+
+
+def interval_constants(p: np.ndarray, h: float, weights: tuple[float, float, float], row_scale: np.ndarray) -> np.ndarray:
+    """The numbers the interval functions take as their input ``c``: the model's parameters,
+    the interval h [s], the objective's ``weights`` = (integral weight / T / E_ref, jerk
+    weight / T / J^2, terminal weight / E_ref) and the scale of each equation-of-motion row."""
+    return np.concatenate([np.asarray(p, float), [h], weights, row_scale])
+
+
+def _interval_functions(model: RetractionModel, degree: int, scheme: str, with_torque: bool,
+                        compiled: bool = True, log=None) -> dict[str, ca.Function]:
     """SX functions of one interval's variables v = (x_start, x at the d collocation points,
-    q''_r at them, controls): its objective share f_k and constraints g_k, with their
-    gradient, Jacobian and the upper triangle of the Hessian of sigma f_k + lambda' g_k.
-    ``weights`` = (integral weight / T / E_ref, jerk weight / T / J^2, terminal weight / E_ref);
-    the terminal term is switched on by the input ``last``."""
+    q''_r at them, controls, the previous interval's controls) and the constants c
+    (:func:`interval_constants`): its objective share f_k and constraints g_k, with their
+    gradient, Jacobian and the upper triangle of the Hessian of sigma f_k + lambda' g_k; the
+    terminal term is switched on by the input ``last``. The numbers being inputs, the four are
+    built (and with ``compiled``, compiled to C: casadock.compiled) once per model and kind."""
+    key = (id(model), degree, scheme, with_torque, compiled)
+    if key not in _FUNCTIONS:
+        _FUNCTIONS[key] = _build_interval_functions(model, degree, scheme, with_torque, compiled, log)
+    return _FUNCTIONS[key]
+
+
+def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, with_torque: bool, compiled: bool,
+                              log) -> dict[str, ca.Function]:
     nx, nq, il = model.nx, model.nq, model.length_index
     r = [k for k in range(nq) if k != il]
     nr = len(r)
     nu = 2 if with_torque else 1
     tau, C, D, B = collocation(degree, scheme)
+    c = ca.SX.sym("c", len(model.chain.parameter_names) + 4 + nr)
+    p, h, row_scale = c[:-(4 + nr)], c[-(4 + nr)], c[-nr:]
+    w_int, w_jerk, w_end = c[-(3 + nr)], c[-(2 + nr)], c[-(1 + nr)]
     xs = ca.SX.sym("xs", nx)
     xc = ca.SX.sym("xc", nx, degree)
     zc = ca.SX.sym("zc", nr, degree)
@@ -171,9 +198,8 @@ def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, sche
     x_end = ca.mtimes(points, D)
     # one interval of the discretised motion for given start and controls: the warm start
     inner = ca.vertcat(ca.vec(xc), ca.vec(zc))
-    residual = ca.Function("collocation_residual", [inner, ca.vertcat(xs, u)], [ca.vertcat(*g)])
+    residual = ca.Function("collocation_residual", [inner, ca.vertcat(xs, u, c)], [ca.vertcat(*g)])
     step = ca.rootfinder("collocation_step", "newton", residual, {"abstol": 1e-11, "max_iter": 30})
-    w_int, w_jerk, w_end = weights
     f = w_int * E_int + w_jerk * h * jerk**2 + last * w_end * model.vibration_energy(x_end[:nq], x_end[nq:2 * nq], p)
     # equalities (collocation, equations of motion), then the mid-probe accelerations, the
     # controls' steps (bounded) and the drive at the interval's end (fixed at the last one)
@@ -181,11 +207,24 @@ def _interval_functions(model: RetractionModel, p: np.ndarray, degree: int, sche
     sigma = ca.SX.sym("sigma")
     lam = ca.SX.sym("lam", g.numel())
     H = ca.triu(ca.hessian(sigma * f + ca.dot(lam, g), v)[0])
+    blocks = [ca.Function("interval_fg", [v, last, c], [f, g]),
+              ca.Function("interval_gradient", [v, last, c], [ca.gradient(f, v)]),
+              ca.Function("interval_jacobian", [v, c], [ca.jacobian(g, v)]),
+              ca.Function("interval_hessian", [v, last, sigma, lam, c], [H])]
+    if compiled:
+        from .compiled import compile_functions
+
+        # f and g stay interpreted: CasADi differentiates the NLP's expressions of them when
+        # it sets IPOPT up, and a compiled function has no derivatives (their cost is small).
+        # -O1: the Hessian's 200 blocks in 0.018 s against 0.063 s at -O0 (0.24 s interpreted);
+        # -O1 compiles it in about 30 s, higher levels take far longer on such long functions
+        try:
+            blocks = blocks[:1] + compile_functions(blocks[1:], "-O1", log)
+        except RuntimeError as exc:
+            if log:
+                log(f"{exc}: the OCP's derivatives are interpreted, several times slower")
     return {
-        "fg": ca.Function("interval_fg", [v, last], [f, g]),
-        "grad": ca.Function("interval_gradient", [v, last], [ca.gradient(f, v)]),
-        "jac": ca.Function("interval_jacobian", [v], [ca.jacobian(g, v)]),
-        "hess": ca.Function("interval_hessian", [v, last, sigma, lam], [H]),
+        **dict(zip(("fg", "grad", "jac", "hess"), blocks)),
         "step": step,
         "end_of": ca.Function("end_of", [inner, xs], [x_end]),
         "D": D,
@@ -205,7 +244,7 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
     stages, totals, evaluation = [], {"build_s": 0.0, "solve_s": 0.0, "iterations": 0}, {}
 
     def stage(man: Manoeuvre, warm: dict, what: str, first: bool = False) -> dict:
-        out = _solve(model, p, x0, man, options, warm, E_ref)
+        out = _solve(model, p, x0, man, options, warm, E_ref, log)
         for key in totals:
             totals[key] += out[key]
         for key in EVALUATIONS:
@@ -233,7 +272,7 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
                     stages=stages, evaluation_s=evaluation, size=attempt["size"])
 
 
-def _discretised(fn: dict, V0: np.ndarray, x0: np.ndarray, nx: int, iu: int, nu: int) -> None:
+def _discretised(fn: dict, V0: np.ndarray, x0: np.ndarray, nx: int, iu: int, nu: int, c: np.ndarray) -> None:
     """Replace the simulated start (collocation states and accelerations, in place) by the
     discretised motion under the same controls, interval by interval (Newton on each interval's
     collocation equations from the simulated values): IPOPT then starts feasible but for the
@@ -245,7 +284,7 @@ def _discretised(fn: dict, V0: np.ndarray, x0: np.ndarray, nx: int, iu: int, nu:
     for k in range(V0.shape[1]):
         V0[:nx, k] = xs
         try:
-            w = np.asarray(fn["step"](V0[inner, k], np.r_[xs, V0[iu:iu + nu, k]])).ravel()
+            w = np.asarray(fn["step"](V0[inner, k], np.r_[xs, V0[iu:iu + nu, k], c])).ravel()
         except RuntimeError:
             w = None
         if w is None or not np.all(np.isfinite(w)):
@@ -289,7 +328,8 @@ def _warm_start(model: RetractionModel, p, x0, profile: Profile, options: Contro
             "jerk_step": float(np.abs(np.diff(np.r_[0.0, profile.jerk, 0.0])).max())}
 
 
-def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: ControlOptions, start: dict, E_ref: float) -> dict:
+def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: ControlOptions, start: dict, E_ref: float,
+           log=None) -> dict:
     """One IPOPT solve. Every interval has its own variables (its start state too, tied to the
     previous interval's end by linear continuity constraints), so the constraint Jacobian and
     the Lagrangian's Hessian are block diagonal: they are given to IPOPT as the N blocks of one
@@ -305,13 +345,14 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     row_scale = 1.0 / np.abs(np.diag(np.asarray(model.chain["mass_matrix"](x0[:nq], p))))[r]
     weights = (options.integral_weight / manoeuvre.duration / E_ref,
                options.jerk_weight / manoeuvre.duration / b.jerk**2, 1.0 / E_ref)
-    fn = _interval_functions(model, p, d, options.scheme, options.torque, h, weights, row_scale)
+    fn = _interval_functions(model, d, options.scheme, options.torque, options.compiled, log)
+    cv = ca.DM(interval_constants(p, h, weights, row_scale))
     nv, ng, nu, n_mid = fn["sizes"]
     last = np.zeros(N)
     last[-1] = 1.0
     V = ca.MX.sym("V", nv * N)
     Vb = ca.reshape(V, nv, N)
-    f_k, g_k = fn["fg"].map(N)(Vb, last.reshape(1, N))
+    f_k, g_k = fn["fg"].map(N)(Vb, last.reshape(1, N), cv)
     # continuity: x_start of interval k+1 = x_end of interval k = sum_r D_r x_r (start, points)
     Dw = fn["D"]
     rows, cols, vals = [], [], []
@@ -337,11 +378,11 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     f = ca.sum2(f_k)
     g = ca.vertcat(ca.vec(g_k), ca.mtimes(Cmat, V))
     P = ca.MX.sym("P", 0)
-    grad = ca.vec(fn["grad"].map(N)(Vb, last.reshape(1, N)))
-    jac = ca.vertcat(ca.diagcat(*ca.horzsplit(fn["jac"].map(N, "thread", THREADS)(Vb), nv)), Cmat)
+    grad = ca.vec(fn["grad"].map(N)(Vb, last.reshape(1, N), cv))
+    jac = ca.vertcat(ca.diagcat(*ca.horzsplit(fn["jac"].map(N, "thread", THREADS)(Vb, cv), nv)), Cmat)
     sigma = ca.MX.sym("sigma")
     lam = ca.MX.sym("lam", ng * N + n_cont)
-    Hb = fn["hess"].map(N, "thread", THREADS)(Vb, last.reshape(1, N), sigma, ca.reshape(lam[:ng * N], ng, N))
+    Hb = fn["hess"].map(N, "thread", THREADS)(Vb, last.reshape(1, N), sigma, ca.reshape(lam[:ng * N], ng, N), cv)
     hess = ca.diagcat(*ca.horzsplit(Hb, nv))
     custom = {
         "grad_f": ca.Function("grad_f", [V, P], [f, grad]),
@@ -376,7 +417,7 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     if options.torque:
         V0[iu + 1] = start["torque"]
         V0[iu + nu + 1] = np.r_[0.0, start["torque"][:-1]]
-    _discretised(fn, V0, x0, nx, iu, nu)
+    _discretised(fn, V0, x0, nx, iu, nu, np.asarray(cv).ravel())
     lbw, ubw = lbv.ravel(order="F"), ubv.ravel(order="F")
     w0 = np.clip(V0.ravel(order="F"), lbw, ubw)
     ipopt = {"print_level": options.print_level, "max_iter": options.max_iter, "tol": options.tol,
@@ -411,7 +452,7 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     stats = solver.stats()
     Vopt = np.asarray(sol["x"]).reshape(nv, N, order="F")
     xe = np.asarray(fn["end_of"](Vopt[nx:iu, -1], Vopt[:nx, -1])).ravel()
-    G = np.asarray(fn["fg"].map(N)(Vopt, last.reshape(1, N))[1])
+    G = np.asarray(fn["fg"].map(N)(Vopt, last.reshape(1, N), cv)[1])
     profile = Profile(manoeuvre.duration, Vopt[iu].copy(), Vopt[iu + 1].copy() if options.torque else np.zeros(N))
     return {"status": stats["return_status"], "success": bool(stats["success"]), "iterations": int(stats["iter_count"]),
             "build_s": build_s, "solve_s": solve_s, "profile": profile, "objective": float(sol["f"]),

@@ -12,10 +12,7 @@ from __future__ import annotations
 import importlib
 import importlib.util
 import os
-import shutil
-import subprocess
 import sys
-import tempfile
 import warnings
 from dataclasses import dataclass
 from functools import lru_cache
@@ -26,6 +23,7 @@ from typing import Callable
 import casadi as ca
 import numpy as np
 
+from .compiled import compile_functions
 from .derivation.fingerprint import chain_hash
 from .params import Scenario
 
@@ -118,33 +116,11 @@ class ChainModel:
 HOT_FUNCTIONS = ("tip", "contact", "energy", "momentum")
 
 
-def compile_function(f: ca.Function) -> ca.Function:
-    """``f`` as C code (CasADi's code generator), compiled by ``$CC`` (default gcc) -O2 into a
-    temporary folder and loaded back (-O2 ran the accelerations twice as fast as -O1 for a
-    second more of compilation). Raises RuntimeError naming the compiler when that fails."""
-    folder = Path(tempfile.mkdtemp(prefix="casadock_jit_"))
-    source = f"{f.name()}.c"
-    generator = ca.CodeGenerator(source)
-    generator.add(f)
-    generator.generate(f"{folder}{os.sep}")
-    library = folder / f"{f.name()}.so"
-    command = [os.environ.get("CC", "gcc"), "-O2", "-fPIC", "-shared", str(folder / source), "-o", str(library)]
-    try:
-        subprocess.run(command, check=True, capture_output=True, text=True)
-        # The library stays mapped once loaded, so its folder can go at once.
-        return ca.external(f.name(), str(library))
-    except (OSError, subprocess.CalledProcessError) as exc:
-        detail = getattr(exc, "stderr", None) or str(exc)
-        raise RuntimeError(f"compiling {f.name()} with {command[0]} failed: {detail.strip().splitlines()[-1]}") from None
-    finally:
-        shutil.rmtree(folder, ignore_errors=True)
-
-
 @lru_cache(maxsize=None)
 def chain_model(configuration: str, links: int, compiled: bool = False) -> ChainModel:
     """The model of ``configuration`` with ``links`` links. ``compiled`` turns the ODE, the
-    accelerations and the HOT_FUNCTIONS into C (a few seconds of gcc once per process; the
-    docking run is then about twice as fast), falling back to the interpreted functions, with
+    accelerations and the HOT_FUNCTIONS into C (casadock.compiled: a few seconds of gcc, once
+    per machine; the docking run is then about twice as fast), falling back to the interpreted functions, with
     a warning, where compilation fails. Compiled functions have no derivatives: for explicit
     integrators and output evaluation only."""
     module = generated_module(configuration, links)
@@ -159,10 +135,11 @@ def chain_model(configuration: str, links: int, compiled: bool = False) -> Chain
     ode = ca.Function("ode", [x, p], [ca.vertcat(qd, qdd)], ["x", "p"], ["xdot"])
     acc = ca.Function("accelerations", [x, p], [qdd], ["x", "p"], ["qdd"])
     if compiled:
+        hot = [name for name in HOT_FUNCTIONS if name in functions]
         try:
-            ode, acc = compile_function(ode), compile_function(acc)
-            functions.update({name: compile_function(functions[name]) for name in HOT_FUNCTIONS
-                              if name in functions})
+            # -O2 ran the accelerations twice as fast as -O1 for a second more of compilation
+            ode, acc, *fast = compile_functions([ode, acc, *(functions[name] for name in hot)], "-O2")
+            functions.update(zip(hot, fast))
         except RuntimeError as exc:
             warnings.warn(f"{exc}; using the interpreted functions", RuntimeWarning, stacklevel=2)
     return ChainModel(

@@ -1,0 +1,67 @@
+"""CasADi functions compiled to C by the machine's compiler, cached on disk.
+
+CasADi evaluates an SX function by interpreting its instruction list; the same function
+generated as C and compiled runs several times faster (the docking ODE about twice; the
+n = 10 retraction OCP's interval Hessian, 234k instructions, about thirteen times at -O1).
+Compiling the largest takes tens of seconds, so each shared library is kept in the folder
+``compiled`` of casadock's user cache (casadock.model.cache_dir), named by the hash of its C
+source and flags: a set of functions is compiled once per machine, and reused whatever the
+scenario's numbers as long as those are inputs rather than constants.
+
+The compiler is ``$CC``, else gcc, else cc. Compiled functions have no derivatives.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import casadi as ca
+
+
+def compiler() -> str | None:
+    """Path of the C compiler, or None."""
+    for name in (os.environ.get("CC"), "gcc", "cc"):
+        if name and shutil.which(name):
+            return shutil.which(name)
+    return None
+
+
+def compile_functions(functions: list[ca.Function], optimisation: str = "-O2", log=None) -> list[ca.Function]:
+    """``functions`` compiled into one shared library, or loaded from the cache if it is there,
+    as CasADi external functions with the same names, inputs, outputs and sparsity. ``log(msg)``
+    hears of a compilation. Raises RuntimeError naming the compiler when there is none or it
+    fails."""
+    from .model import cache_dir  # casadock.model compiles through this module
+
+    cc = compiler()
+    if cc is None:
+        raise RuntimeError("no C compiler found (tried $CC, gcc, cc)")
+    flags = (optimisation, "-fPIC", "-shared")
+    gen = ca.CodeGenerator("casadock_functions.c")
+    for f in functions:
+        gen.add(f)
+    source = gen.dump()
+    key = hashlib.sha256((source + " ".join(flags)).encode()).hexdigest()[:20]
+    lib = cache_dir() / "compiled" / f"functions_{key}.so"
+    names = ", ".join(f.name() for f in functions)
+    try:
+        if not lib.exists():
+            lib.parent.mkdir(parents=True, exist_ok=True)
+            if log:
+                log(f"compiling {names} to C with {Path(cc).name} {optimisation} (once per machine: {lib.parent})")
+            with tempfile.TemporaryDirectory(dir=lib.parent) as tmp:
+                c_file, so_file = Path(tmp) / "functions.c", Path(tmp) / "functions.so"
+                c_file.write_text(source)
+                subprocess.run([cc, *flags, str(c_file), "-o", str(so_file), "-lm"], check=True,
+                               capture_output=True, text=True)
+                os.replace(so_file, lib)  # atomic: a concurrent run sees all of the library or none
+        return [ca.external(f.name(), str(lib)) for f in functions]
+    except (OSError, subprocess.CalledProcessError) as exc:
+        detail = (getattr(exc, "stderr", None) or str(exc)).strip()
+        raise RuntimeError(f"compiling {names} with {cc} failed: "
+                           f"{detail.splitlines()[-1] if detail else exc!r}") from None

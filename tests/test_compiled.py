@@ -1,0 +1,55 @@
+"""casadock.compiled: the OCP's interval functions compiled to C agree with CasADi's
+interpreted ones, are compiled once and reused from the cache, and without a compiler the OCP
+falls back to the interpreted functions."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from casadock import compiled as K
+from casadock import control as C
+from casadock import retraction as R
+
+
+@pytest.fixture(scope="module")
+def functions():
+    model = R.retraction_model(2)
+    return (C._build_interval_functions(model, 1, "legendre", True, False, None),
+            C._build_interval_functions(model, 1, "legendre", True, True, None), model)
+
+
+@pytest.mark.skipif(K.compiler() is None, reason="no C compiler on this machine")
+def test_compiled_functions_agree_with_interpreted(functions):
+    interpreted, compiled, model = functions
+    assert compiled["hess"].class_name() == "External"
+    nv, ng, _, _ = interpreted["sizes"]
+    rng = np.random.default_rng(1)
+    c = np.concatenate([rng.uniform(0.5, 2.0, len(model.chain.parameter_names) + 4 + model.nq - 1)])
+    for _ in range(3):
+        v, lam = rng.normal(size=nv), rng.normal(size=ng)
+        pairs = [("grad", (v, 1.0, c)), ("jac", (v, c)), ("hess", (v, 1.0, 0.7, lam, c))]
+        for name, args in pairs:
+            a, b = (np.asarray(fn[name](*args)) for fn in (interpreted, compiled))
+            assert interpreted[name].sparsity_out(0) == compiled[name].sparsity_out(0)
+            np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(a).max()))
+
+
+@pytest.mark.skipif(K.compiler() is None, reason="no C compiler on this machine")
+def test_compiled_once_then_from_the_cache(functions):
+    interpreted = functions[0]
+    blocks = [interpreted["grad"], interpreted["jac"]]
+    messages = []
+    K.compile_functions(blocks, "-O1", messages.append)  # compiled here or by an earlier test
+    messages.clear()
+    again = K.compile_functions(blocks, "-O1", messages.append)
+    assert messages == [] and [f.class_name() for f in again] == ["External", "External"]
+
+
+def test_without_a_compiler_the_ocp_interprets(monkeypatch):
+    monkeypatch.setattr(K, "compiler", lambda: None)
+    with pytest.raises(RuntimeError, match="no C compiler"):
+        K.compile_functions([], "-O1")
+    messages = []
+    fn = C._build_interval_functions(R.retraction_model(2), 1, "legendre", False, True, messages.append)
+    assert fn["hess"].class_name() == "SXFunction" and "interpreted" in messages[0]
