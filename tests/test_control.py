@@ -123,6 +123,7 @@ def test_cli_json(capsys, tmp_path):
     (["--strategy", "fast"], "--strategy"),
     (["--max-rate", "0"], "bounds.rate"),
     (["--torque", "-5"], "--torque"),
+    (["--torque", "50", "--torque-rate", "0"], "bounds.torque_rate = 0.0 N m/s is out of range"),
     (["--start", "latched", "--from", "9"], "latched start"),
 ])
 def test_cli_rejects_bad_requests_before_any_solve(capsys, argv, word):
