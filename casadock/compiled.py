@@ -8,7 +8,8 @@ Compiling the largest takes tens of seconds, so each shared library is kept in t
 source and flags: a set of functions is compiled once per machine, and reused whatever the
 scenario's numbers as long as those are inputs rather than constants.
 
-The compiler is ``$CC``, else gcc, else cc. Compiled functions have no derivatives.
+The compiler is ``$CC``, else gcc, else cc. A compiled function has only the derivatives
+compiled with it.
 """
 
 from __future__ import annotations
@@ -31,11 +32,13 @@ def compiler() -> str | None:
     return None
 
 
-def compile_functions(functions: list[ca.Function], optimisation: str = "-O2", log=None) -> list[ca.Function]:
+def compile_functions(functions: list[ca.Function], optimisation: str = "-O2", log=None,
+                      derivatives: tuple[ca.Function, ...] = ()) -> list[ca.Function]:
     """``functions`` compiled into one shared library, or loaded from the cache if it is there,
-    as CasADi external functions with the same names, inputs, outputs and sparsity. ``log(msg)``
-    hears of a compilation. Raises RuntimeError naming the compiler when there is none or it
-    fails."""
+    as CasADi external functions with the same names, inputs, outputs and sparsity. The
+    ``derivatives`` (e.g. ``f.forward(1)``, ``f.reverse(1)``) go into the library too, where
+    CasADi finds them by name when it differentiates the external ``f``. ``log(msg)`` hears of
+    a compilation. Raises RuntimeError naming the compiler when there is none or it fails."""
     from .model import cache_dir  # casadock.model compiles through this module
 
     cc = compiler()
@@ -43,7 +46,7 @@ def compile_functions(functions: list[ca.Function], optimisation: str = "-O2", l
         raise RuntimeError("no C compiler found (tried $CC, gcc, cc)")
     flags = (optimisation, "-fPIC", "-shared")
     gen = ca.CodeGenerator("casadock_functions.c")
-    for f in functions:
+    for f in (*functions, *derivatives):
         gen.add(f)
     source = gen.dump()
     key = hashlib.sha256((source + " ".join(flags)).encode()).hexdigest()[:20]

@@ -214,15 +214,15 @@ def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, 
     if compiled:
         from .compiled import compile_functions
 
-        # f and g stay interpreted: CasADi differentiates the NLP's expressions of them when
-        # it sets IPOPT up, and a compiled function has no derivatives (their cost is small).
+        # f and g's first derivatives go along: CasADi differentiates the NLP's expressions of
+        # f and g when it sets IPOPT up (the Lagrangian's gradient for the final multipliers).
         # -O1: the Hessian's 200 blocks in 0.018 s against 0.063 s at -O0 (0.24 s interpreted);
         # -O1 compiles it in about 30 s, higher levels take far longer on such long functions
         try:
-            blocks = blocks[:1] + compile_functions(blocks[1:], "-O1", log)
+            blocks = compile_functions(blocks, "-O1", log, (blocks[0].forward(1), blocks[0].reverse(1)))
         except RuntimeError as exc:
             if log:
-                log(f"{exc}: the OCP's derivatives are interpreted, several times slower")
+                log(f"{exc}: the OCP's interval functions are interpreted, about twice as slow")
     return {
         **dict(zip(("fg", "grad", "jac", "hess"), blocks)),
         "step": step,

@@ -22,17 +22,18 @@ def functions():
 @pytest.mark.skipif(K.compiler() is None, reason="no C compiler on this machine")
 def test_compiled_functions_agree_with_interpreted(functions):
     interpreted, compiled, model = functions
-    assert compiled["hess"].class_name() == "External"
+    assert all(compiled[k].class_name() == "External" for k in ("fg", "grad", "jac", "hess"))
     nv, ng, _, _ = interpreted["sizes"]
     rng = np.random.default_rng(1)
     c = np.concatenate([rng.uniform(0.5, 2.0, len(model.chain.parameter_names) + 4 + model.nq - 1)])
     for _ in range(3):
         v, lam = rng.normal(size=nv), rng.normal(size=ng)
-        pairs = [("grad", (v, 1.0, c)), ("jac", (v, c)), ("hess", (v, 1.0, 0.7, lam, c))]
+        pairs = [("fg", (v, 1.0, c)), ("grad", (v, 1.0, c)), ("jac", (v, c)), ("hess", (v, 1.0, 0.7, lam, c))]
         for name, args in pairs:
-            a, b = (np.asarray(fn[name](*args)) for fn in (interpreted, compiled))
-            assert interpreted[name].sparsity_out(0) == compiled[name].sparsity_out(0)
-            np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(a).max()))
+            for k in range(interpreted[name].n_out()):
+                a, b = (np.asarray(fn[name].call(list(args))[k]) for fn in (interpreted, compiled))
+                assert interpreted[name].sparsity_out(k) == compiled[name].sparsity_out(k)
+                np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(a).max()))
 
 
 @pytest.mark.skipif(K.compiler() is None, reason="no C compiler on this machine")
