@@ -3,7 +3,7 @@ Hessian (casadock's block-structured second derivatives), its interval functions
 by CasADi and compiled to C (casadock.compiled), against the limited-memory (L-BFGS) Hessian,
 in the same run, from the same warm start.
 
-Both solve the problem of :func:`casadock.control.optimise` for the default manoeuvre
+All three solve the problem of :func:`casadock.control.optimise` for the default manoeuvre
 (10 -> 5 m in 60 s) from the pure first-mode start (the latched start adds two minutes of
 CVODES simulation of the docking-excited high link modes, not OCP time). Reported: IPOPT's
 wall time (``solve_s``: the IPOPT call, function evaluations included, problem construction

@@ -339,7 +339,6 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     N, d, h = manoeuvre.intervals, options.degree, manoeuvre.dt
     nx, nq, il = model.nx, model.nq, model.length_index
     r = [k for k in range(nq) if k != il]
-    nr = nq - 1
     b = manoeuvre.bounds
     # rows of M q'' = F in units of the diagonal of M at the start: O(1) accelerations
     row_scale = 1.0 / np.abs(np.diag(np.asarray(model.chain["mass_matrix"](x0[:nq], p))))[r]

@@ -120,8 +120,8 @@ HOT_FUNCTIONS = ("tip", "contact", "energy", "momentum")
 def chain_model(configuration: str, links: int, compiled: bool = False) -> ChainModel:
     """The model of ``configuration`` with ``links`` links. ``compiled`` turns the ODE, the
     accelerations and the HOT_FUNCTIONS into C (casadock.compiled: a few seconds of gcc, once
-    per machine; the docking run is then about twice as fast), falling back to the interpreted functions, with
-    a warning, where compilation fails. Compiled functions have no derivatives: for explicit
+    per machine; the docking run is then about twice as fast), falling back to the
+    interpreted functions, with a warning, where compilation fails. Compiled functions have no derivatives: for explicit
     integrators and output evaluation only."""
     module = generated_module(configuration, links)
     functions = {name: getattr(module, name)() for name in module.FUNCTIONS}

@@ -25,7 +25,7 @@ def test_compiled_functions_agree_with_interpreted(functions):
     assert all(compiled[k].class_name() == "External" for k in ("fg", "grad", "jac", "hess"))
     nv, ng, _, _ = interpreted["sizes"]
     rng = np.random.default_rng(1)
-    c = np.concatenate([rng.uniform(0.5, 2.0, len(model.chain.parameter_names) + 4 + model.nq - 1)])
+    c = rng.uniform(0.5, 2.0, len(model.chain.parameter_names) + 4 + model.nq - 1)  # p, h, weights, row scales
     for _ in range(3):
         v, lam = rng.normal(size=nv), rng.normal(size=ng)
         pairs = [("fg", (v, 1.0, c)), ("grad", (v, 1.0, c)), ("jac", (v, c)), ("hess", (v, 1.0, 0.7, lam, c))]
