@@ -15,14 +15,17 @@ E_ref is the constant-rate profile's E_vib(T): the objective's first term is the
 
 Transcription: direct collocation of the implicit equations of motion, Gauss-Legendre (default:
 one point, the implicit midpoint rule: symplectic, so it neither damps nor excites the modes it
-cannot resolve) or Radau IIA, on every interval. The accelerations q''_r at the collocation
-points are variables and the r-rows M q'' - F - tau e = 0 constraints, so no linear system is
-solved symbolically and every constraint involves one point. Each interval has its own
-variables, its start state included (tied to the previous end by linear constraints), so the
-constraint Jacobian and the Lagrangian's Hessian are block diagonal; IPOPT gets them as the N
-blocks of one SX function per kind, mapped (exact second derivatives). Start: the simulated
-constant-rate profile at the collocation points. If that solve fails, a continuation solves
-on a four times coarser grid first and starts from its solution.
+cannot resolve) or Radau IIA, on every interval, in Runge-Kutta form: the variables are the
+interval's start state and the accelerations q''_r at the collocation points, of which the
+points' velocities and positions are linear functions (q'_j = q'_s + h sum_m A_jm q''_m,
+q_j = q_s + h sum_m A_jm q'_m), and the r-rows M q'' - F - tau e = 0 at the points are the
+constraints. No linear system is solved symbolically, and every nonlinear constraint involves
+one point. Each interval has its own variables, its start state included (tied to the previous
+end, a linear function too, by linear constraints), so the constraint Jacobian and the
+Lagrangian's Hessian are block diagonal; IPOPT gets them as the N blocks of one SX function per
+kind, mapped (exact second derivatives). Start: the simulated constant-rate profile at the
+collocation points. If that solve fails, a continuation solves on a four times coarser grid
+first and starts from its solution.
 
 The grid (h = 0.3 s at the defaults) resolves the first two elastic modes, not the high link
 modes (above ~10 rad/s); the optimum's vibration is therefore always re-measured by simulating
@@ -62,7 +65,7 @@ class ControlOptions:
     # the interval functions compiled to C (casadock.compiled: cached, and interpreted if no
     # compiler is found) rather than interpreted by CasADi's virtual machine
     compiled: bool = True
-    max_iter: int = 300  # the first-mode start converges in 20-150
+    max_iter: int = 500  # the study's rows (docs/retraction.md) converge in 17-230
     tol: float = 1e-8
     print_level: int = 0  # IPOPT's
     continuation: bool = True  # retry from a coarser grid when the direct solve fails
@@ -76,6 +79,9 @@ class ControlOptions:
     model_damping: float = 1e-3
     # bound every jump of the jerk by the constant-rate profile's largest (False: free jumps)
     limit_jerk_steps: bool = True
+    # further IPOPT options, over casadock's (e.g. {"linear_solver": "ma57"} where HSL is
+    # installed, or another "mumps_pivot_order")
+    ipopt: dict = field(default_factory=dict)
 
     def __post_init__(self):
         if self.hessian not in HESSIANS:
@@ -84,6 +90,8 @@ class ControlOptions:
             raise ParameterError(f"scheme must be one of {', '.join(SCHEMES)}, not {self.scheme!r}")
         if not (isinstance(self.degree, int) and 1 <= self.degree <= 9):
             raise ParameterError(f"degree = {self.degree!r} is out of range: must be an integer in [1, 9]")
+        if not isinstance(self.ipopt, dict) or not all(isinstance(k, str) for k in self.ipopt):
+            raise ParameterError(f"ipopt must be a dict of IPOPT option names and values, not {self.ipopt!r}")
         for name in ("integral_weight", "jerk_weight", "model_damping"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and v >= 0):
@@ -111,22 +119,17 @@ class Solution:
     size: tuple = (0, 0)  # the (last) NLP's variables and constraints
 
 
-def collocation(degree: int, scheme: str = "legendre") -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Collocation points tau_1..tau_d of ``scheme`` (legendre or radau) in (0, 1], the
-    derivative matrix C (C[r, j]: d/dtau of the r-th Lagrange basis polynomial on
-    (0, tau_1..tau_d) at tau_j, r = 0 the interval start), the end-point weights D (the state at
-    tau = 1 is sum_r D[r] x_r) and the quadrature weights B over the collocation points."""
-    tau = np.append(0.0, ca.collocation_points(degree, scheme))
-    d = degree
-    C = np.zeros((d + 1, d + 1))
-    D = np.zeros(d + 1)
-    for r in range(d + 1):
-        basis = _lagrange(tau, r)
-        C[r] = np.polyder(basis)(tau)
-        D[r] = basis(1.0)
-    # the quadrature: the collocation points' own basis (the start is not a node)
-    B = np.array([np.polyint(_lagrange(tau[1:], j))(1.0) for j in range(d)])
-    return tau[1:], C[:, 1:], D, B
+def collocation(degree: int, scheme: str = "legendre") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Collocation points tau_1..tau_d of ``scheme`` (legendre or radau) in (0, 1] and the
+    method's Runge-Kutta (Butcher) form: A[j, m] = int_0^tau_j L_m and B[m] = int_0^1 L_m, L_m
+    the Lagrange basis polynomials on the points. A state whose derivative is the polynomial of
+    degree d - 1 through f_1..f_d at the points has x(tau_j) = x(0) + sum_m A[j, m] f_m and
+    x(1) = x(0) + sum_m B[m] f_m (B: the quadrature weights)."""
+    tau = np.asarray(ca.collocation_points(degree, scheme), float)
+    integrals = [np.polyint(_lagrange(tau, m)) for m in range(degree)]
+    A = np.array([[L(t) for L in integrals] for t in tau])
+    B = np.array([L(1.0) for L in integrals])
+    return tau, A, B
 
 
 def _lagrange(nodes: np.ndarray, r: int) -> np.poly1d:
@@ -150,9 +153,9 @@ def interval_constants(p: np.ndarray, h: float, weights: tuple[float, float, flo
 
 
 def _interval_functions(model: RetractionModel, degree: int, scheme: str, with_torque: bool,
-                        compiled: bool = True, log=None) -> dict[str, ca.Function]:
-    """SX functions of one interval's variables v = (x_start, x at the d collocation points,
-    q''_r at them, controls, the previous interval's controls) and the constants c
+                        compiled: bool = True, log=None) -> dict:
+    """SX functions of one interval's variables v = (x_start, q''_r at the d collocation
+    points, controls, the previous interval's controls) and the constants c
     (:func:`interval_constants`): its objective share f_k and constraints g_k, with their
     gradient, Jacobian and the upper triangle of the Hessian of sigma f_k + lambda' g_k; the
     terminal term is switched on by the input ``last``. The numbers being inputs, the four are
@@ -164,49 +167,73 @@ def _interval_functions(model: RetractionModel, degree: int, scheme: str, with_t
 
 
 def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, with_torque: bool, compiled: bool,
-                              log) -> dict[str, ca.Function]:
+                              log) -> dict:
     nx, nq, il = model.nx, model.nq, model.length_index
     r = [k for k in range(nq) if k != il]
-    nr = len(r)
+    nr, d = len(r), degree
     nu = 2 if with_torque else 1
-    tau, C, D, B = collocation(degree, scheme)
+    tau, A, B = collocation(degree, scheme)
     c = ca.SX.sym("c", len(model.chain.parameter_names) + 4 + nr)
     p, h, row_scale = c[:-(4 + nr)], c[-(4 + nr)], c[-nr:]
     w_int, w_jerk, w_end = c[-(3 + nr)], c[-(2 + nr)], c[-(1 + nr)]
     xs = ca.SX.sym("xs", nx)
-    xc = ca.SX.sym("xc", nx, degree)
-    zc = ca.SX.sym("zc", nr, degree)
+    Z = ca.SX.sym("Z", nr, d)
     u = ca.SX.sym("u", nu)
     u_before = ca.SX.sym("u_before", nu)  # the previous interval's controls (a copy, tied linearly)
     last = ca.SX.sym("last")
-    v = ca.vertcat(xs, ca.vec(xc), ca.vec(zc), u, u_before)
+    v = ca.vertcat(xs, ca.vec(Z), u, u_before)
     jerk = u[0]
     torque = u[1] if with_torque else 0
-    points = ca.horzcat(xs, xc)
-    g, a_mid, E_int = [], [], 0
-    for j in range(degree):
-        x = xc[:, j]
-        q, qd, acc = x[:nq], x[nq:2 * nq], x[2 * nq]
-        qdd = ca.SX.zeros(nq)
-        qdd[r] = zc[:, j]
-        qdd[il] = acc
-        xdot = ca.mtimes(points, C[:, j]) / h
-        g.append(xdot - ca.vertcat(qd, qdd, jerk))
-        g.append(model.residual(q, qd, qdd, p, torque) * row_scale)
-        a_mid.append(model.mid_acceleration(q, qd, qdd, p))
-        E_int += h * B[j] * model.vibration_energy(q, qd, p)
-    x_end = ca.mtimes(points, D)
+    q_s, qd_s, acc_s = xs[:nq], xs[nq:2 * nq], xs[2 * nq]
+    # the collocation states in Runge-Kutta form, linear in the start and the stage
+    # accelerations: q''_l = l'' = l''_s + h tau_j j, q'_j = q'_s + h sum_m A_jm q''_m,
+    # q_j = q_s + h sum_m A_jm q'_m. Only the equations of motion remain as constraints.
+    QDD = ca.SX.zeros(nq, d)
+    QDD[r, :] = Z
+    for j in range(d):
+        QDD[il, j] = acc_s + h * tau[j] * jerk
+    QD = ca.repmat(qd_s, 1, d) + h * ca.mtimes(QDD, ca.DM(A.T))
+    Q = ca.repmat(q_s, 1, d) + h * ca.mtimes(QD, ca.DM(A.T))
+    x_end = ca.vertcat(q_s + h * ca.mtimes(QD, ca.DM(B)), qd_s + h * ca.mtimes(QDD, ca.DM(B)), acc_s + h * jerk)
+    motion = ca.vertcat(*[model.residual(Q[:, j], QD[:, j], QDD[:, j], p, torque) * row_scale for j in range(d)])
+    a_mid = [model.mid_acceleration(Q[:, j], QD[:, j], QDD[:, j], p) for j in range(d)]
+    E_int = sum(h * B[j] * model.vibration_energy(Q[:, j], QD[:, j], p) for j in range(d))
     # one interval of the discretised motion for given start and controls: the warm start
-    inner = ca.vertcat(ca.vec(xc), ca.vec(zc))
-    residual = ca.Function("collocation_residual", [inner, ca.vertcat(xs, u, c)], [ca.vertcat(*g)])
-    step = ca.rootfinder("collocation_step", "newton", residual, {"abstol": 1e-11, "max_iter": 30})
+    given = ca.vertcat(xs, u, c)
+    step = ca.rootfinder("collocation_step", "newton", ca.Function("motion", [ca.vec(Z), given], [motion]),
+                         {"abstol": 1e-11, "max_iter": 30})
     f = w_int * E_int + w_jerk * h * jerk**2 + last * w_end * model.vibration_energy(x_end[:nq], x_end[nq:2 * nq], p)
-    # equalities (collocation, equations of motion), then the mid-probe accelerations, the
-    # controls' steps (bounded) and the drive at the interval's end (fixed at the last one)
-    g = ca.vertcat(*g, *a_mid, u - u_before, x_end[il], x_end[nq + il], x_end[2 * nq])
+    # the equations of motion (equalities), then the mid-probe accelerations and the drive's
+    # rate at the points, the controls' steps (bounded) and the drive at the interval's end
+    # (fixed at the last one); between intervals x_start = x_end, linear (the map "end_map")
+    g = ca.vertcat(motion, *a_mid, QD[il, :].T, u - u_before, x_end[il], x_end[nq + il], x_end[2 * nq])
     sigma = ca.SX.sym("sigma")
     lam = ca.SX.sym("lam", g.numel())
-    H = ca.triu(ca.hessian(sigma * f + ca.dot(lam, g), v)[0])
+    # The Hessian of sigma f + lam' g in v. Its curvature lies in the states and accelerations
+    # at the points, w_j = (q_j, q'_j, q''_j), and the end state x_e, all linear in v: it is
+    # sum_j T_j' H_j T_j + T_e' H_e T_e + the jerk's, T the Jacobians of those maps, H the
+    # Hessians of a point's and the end's terms in w and x_e (the torque enters the residual
+    # linearly). Built so, its graph has 45 % of the operations of CasADi's Hessian of the
+    # composed expression (tests/test_compiled.py checks that the two agree).
+    q, qd, qdd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq), ca.SX.sym("qdd", nq)
+    l_motion, l_mid, weight = ca.SX.sym("l_motion", nr), ca.SX.sym("l_mid"), ca.SX.sym("weight")
+    w = ca.vertcat(q, qd, qdd)
+    point = (weight * model.vibration_energy(q, qd, p) + ca.dot(l_motion, model.residual(q, qd, qdd, p, 0) * row_scale)
+             + l_mid * model.mid_acceleration(q, qd, qdd, p))
+    H_point = ca.Function("H_point", [w, l_motion, l_mid, weight, c], [ca.hessian(point, w)[0]])
+    H_end = ca.Function("H_end", [ca.vertcat(q, qd), weight, c],
+                        [ca.hessian(weight * model.vibration_energy(q, qd, p), ca.vertcat(q, qd))[0]])
+    H = ca.SX(v.numel(), v.numel())
+    for j in range(d):
+        w_j = ca.vertcat(Q[:, j], QD[:, j], QDD[:, j])
+        T = ca.jacobian(w_j, v)
+        H_j = H_point(w_j, lam[j * nr:(j + 1) * nr], lam[nr * d + j], sigma * w_int * h * B[j], c)
+        H += ca.mtimes([T.T, H_j, T])
+    T = ca.jacobian(x_end[:2 * nq], v)
+    H += ca.mtimes([T.T, H_end(x_end[:2 * nq], sigma * last * w_end, c), T])
+    iu = nx + nr * d  # the jerk
+    H[iu, iu] += 2 * sigma * w_jerk * h
+    H = ca.triu(H)
     blocks = [ca.Function("interval_fg", [v, last, c], [f, g]),
               ca.Function("interval_gradient", [v, last, c], [ca.gradient(f, v)]),
               ca.Function("interval_jacobian", [v, c], [ca.jacobian(g, v)]),
@@ -216,18 +243,22 @@ def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, 
 
         # f and g's first derivatives go along: CasADi differentiates the NLP's expressions of
         # f and g when it sets IPOPT up (the Lagrangian's gradient for the final multipliers).
-        # -O1: the Hessian's 200 blocks in 0.018 s against 0.063 s at -O0 (0.24 s interpreted);
-        # -O1 compiles it in about 30 s, higher levels take far longer on such long functions
+        # -O1: higher levels take far longer to compile on such long functions
         try:
             blocks = compile_functions(blocks, "-O1", log, (blocks[0].forward(1), blocks[0].reverse(1)))
         except RuntimeError as exc:
             if log:
                 log(f"{exc}: the OCP's interval functions are interpreted, about twice as slow")
+    n_motion = nr * d
+    rows = {"mid": slice(n_motion, n_motion + d), "rate": slice(n_motion + d, n_motion + 2 * d),
+            "steps": slice(n_motion + 2 * d, n_motion + 2 * d + nu), "end": slice(g.numel() - 3, g.numel())}
     return {
         **dict(zip(("fg", "grad", "jac", "hess"), blocks)),
         "step": step,
-        "end_of": ca.Function("end_of", [inner, xs], [x_end]),
-        "D": D,
+        "end_of": ca.Function("end_of", [xs, ca.vec(Z), u, c], [x_end]),
+        # x_end = E v: E depends on h only (a Function of c alone, so CasADi checks it is linear)
+        "end_map": ca.Function("end_map", [c], [ca.jacobian(x_end, v)]),
+        "rows": rows,
         "sizes": (v.numel(), g.numel(), nu, degree),
     }
 
@@ -273,9 +304,9 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
 
 
 def _discretised(fn: dict, V0: np.ndarray, x0: np.ndarray, nx: int, iu: int, nu: int, c: np.ndarray) -> None:
-    """Replace the simulated start (collocation states and accelerations, in place) by the
+    """Replace the simulated start (start states and stage accelerations, in place) by the
     discretised motion under the same controls, interval by interval (Newton on each interval's
-    collocation equations from the simulated values): IPOPT then starts feasible but for the
+    equations of motion from the simulated values): IPOPT then starts feasible but for the
     end conditions, instead of at the simulation's distance from the discrete equations (large
     for the high link modes the grid cannot resolve). Intervals whose Newton fails keep the
     simulated values."""
@@ -290,7 +321,7 @@ def _discretised(fn: dict, V0: np.ndarray, x0: np.ndarray, nx: int, iu: int, nu:
         if w is None or not np.all(np.isfinite(w)):
             w = V0[inner, k]
         V0[inner, k] = w
-        xs = np.asarray(fn["end_of"](w, xs)).ravel()
+        xs = np.asarray(fn["end_of"](xs, w, V0[iu:iu + nu, k], c)).ravel()
 
 
 def _coarsen(profile: Profile, k: int) -> Profile:
@@ -306,21 +337,25 @@ def output_fractions(degree: int, scheme: str = "legendre", substeps: int = 10) 
 
 def _warm_start(model: RetractionModel, p, x0, profile: Profile, options: ControlOptions,
                 run: RetractionResult | None = None) -> dict:
-    """States, accelerations and controls of ``profile`` simulated (or ``run``, simulated at
+    """Accelerations and controls of ``profile`` simulated (or ``run``, simulated at
     :func:`output_fractions`) at the collocation points."""
     tau = collocation(options.degree, options.scheme)[0]
-    fr = output_fractions(options.degree, options.scheme)
     if run is None:
-        run = simulate(model, p, x0, profile, fractions=fr)
-    at = np.searchsorted(fr, np.round(tau, 12))
-    rows = 1 + (np.arange(profile.intervals)[:, None] * len(fr) + at[None, :]).ravel()
+        run = simulate(model, p, x0, profile, fractions=output_fractions(options.degree, options.scheme))
+    # the run's output points within an interval, the collocation points among them
+    per = (len(run.t) - 1) // profile.intervals
+    fr = np.round(run.t[1:per + 1] / (profile.duration / profile.intervals), 9)
+    at = np.searchsorted(fr, np.round(tau, 9))
+    if not np.allclose(fr[np.minimum(at, per - 1)], tau, atol=1e-9):
+        raise ValueError("the warm start's run is not sampled at the collocation points (control.output_fractions)")
+    rows = 1 + (np.arange(profile.intervals)[:, None] * per + at[None, :]).ravel()
     X = run.x[rows].T  # (nx, N d)
     nq, il = model.nq, model.length_index
     r = [k for k in range(nq) if k != il]
     U = np.vstack([np.repeat(profile.jerk, len(tau)), np.repeat(profile.torque, len(tau))])
     qdd, _ = model.accelerations.map(X.shape[1])(X, U, p)
     Z = np.asarray(qdd)[r]
-    return {"X": X, "Z": Z, "jerk": profile.jerk, "torque": profile.torque, "x_end": run.x[-1],
+    return {"Z": Z, "jerk": profile.jerk, "torque": profile.torque, "x_end": run.x[-1],
             # the constant-rate profile's peak on the whole output grid: the bound of the
             # optimal one's at its collocation points
             "peak_mid": float(np.abs(run.mid_acceleration).max()),
@@ -346,25 +381,21 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
                options.jerk_weight / manoeuvre.duration / b.jerk**2, 1.0 / E_ref)
     fn = _interval_functions(model, d, options.scheme, options.torque, options.compiled, log)
     cv = ca.DM(interval_constants(p, h, weights, row_scale))
-    nv, ng, nu, n_mid = fn["sizes"]
+    nv, ng, nu, _ = fn["sizes"]
     last = np.zeros(N)
     last[-1] = 1.0
     V = ca.MX.sym("V", nv * N)
     Vb = ca.reshape(V, nv, N)
     f_k, g_k = fn["fg"].map(N)(Vb, last.reshape(1, N), cv)
-    # continuity: x_start of interval k+1 = x_end of interval k = sum_r D_r x_r (start, points)
-    Dw = fn["D"]
+    # continuity: x_start of interval k+1 = x_end of interval k = E v_k
+    E = ca.DM(fn["end_map"](cv))
+    e_rows, e_cols = E.sparsity().get_triplet()
+    e_vals = np.asarray(E.nonzeros())
     rows, cols, vals = [], [], []
     for k in range(N - 1):
-        for i in range(nx):
-            rows.append(k * nx + i)
-            cols.append((k + 1) * nv + i)
-            vals.append(1.0)
-            for r_, w in enumerate(Dw):
-                if abs(w) > 1e-14:
-                    rows.append(k * nx + i)
-                    cols.append(k * nv + r_ * nx + i)
-                    vals.append(-w)
+        rows += [k * nx + i for i in range(nx)] + [k * nx + i for i in e_rows]
+        cols += [(k + 1) * nv + i for i in range(nx)] + [k * nv + j for j in e_cols]
+        vals += [1.0] * nx + list(-e_vals)
     # the copies of the controls: u_before of interval k+1 = u of interval k
     n_cont = (nx + nu) * (N - 1)
     iu = nv - 2 * nu  # the controls; then their copies from the previous interval
@@ -375,13 +406,20 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
             vals += [1.0, -1.0]
     Cmat = ca.DM.triplet(rows, cols, vals, n_cont, nv * N)
     f = ca.sum2(f_k)
-    g = ca.vertcat(ca.vec(g_k), ca.mtimes(Cmat, V))
+    # the end-state rows count at the last interval only: the others are left out of the NLP
+    keep = np.ones((ng, N), bool)
+    keep[fn["rows"]["end"], :-1] = False
+    keep = np.flatnonzero(keep.ravel(order="F"))
+    S = ca.DM.triplet(list(range(len(keep))), list(keep), [1.0] * len(keep), len(keep), ng * N)
+    n_kept = len(keep)
+    g = ca.vertcat(ca.vec(g_k)[keep], ca.mtimes(Cmat, V))
     P = ca.MX.sym("P", 0)
     grad = ca.vec(fn["grad"].map(N)(Vb, last.reshape(1, N), cv))
-    jac = ca.vertcat(ca.diagcat(*ca.horzsplit(fn["jac"].map(N, "thread", THREADS)(Vb, cv), nv)), Cmat)
+    jac = ca.vertcat(ca.diagcat(*ca.horzsplit(fn["jac"].map(N, "thread", THREADS)(Vb, cv), nv))[keep, :], Cmat)
     sigma = ca.MX.sym("sigma")
-    lam = ca.MX.sym("lam", ng * N + n_cont)
-    Hb = fn["hess"].map(N, "thread", THREADS)(Vb, last.reshape(1, N), sigma, ca.reshape(lam[:ng * N], ng, N), cv)
+    lam = ca.MX.sym("lam", n_kept + n_cont)
+    lam_all = ca.reshape(ca.mtimes(S.T, lam[:n_kept]), ng, N)
+    Hb = fn["hess"].map(N, "thread", THREADS)(Vb, last.reshape(1, N), sigma, lam_all, cv)
     hess = ca.diagcat(*ca.horzsplit(Hb, nv))
     custom = {
         "grad_f": ca.Function("grad_f", [V, P], [f, grad]),
@@ -390,13 +428,14 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     }
     # bounds of each interval's variables
     lbv, ubv = np.full((nv, N), -np.inf), np.full((nv, N), np.inf)
-    for j in range(d + 1):  # the start and the collocation states
-        o = j * nx
-        lbv[o + nq + il], ubv[o + nq + il] = -b.rate, (b.rate if options.extension else 0.0)
-        lbv[o + 2 * nq], ubv[o + 2 * nq] = -b.acceleration, b.acceleration
-        lbv[o + il] = 1e-3
-        ubv[o + il] = float(p[model.chain.parameter_names.index("probe.length")]) if options.extension \
-            else max(manoeuvre.initial_length, manoeuvre.final_length)
+    # the start states (l'' is linear in time, so its bound holds throughout; the rate's is
+    # also imposed at the collocation points, in g)
+    rate_bounds = (-b.rate, b.rate if options.extension else 0.0)
+    lbv[nq + il], ubv[nq + il] = rate_bounds
+    lbv[2 * nq], ubv[2 * nq] = -b.acceleration, b.acceleration
+    lbv[il] = 1e-3
+    ubv[il] = float(p[model.chain.parameter_names.index("probe.length")]) if options.extension \
+        else max(manoeuvre.initial_length, manoeuvre.final_length)
     lbv[:nx, 0] = ubv[:nx, 0] = x0
     lbv[iu + nu:, 0] = ubv[iu + nu:, 0] = 0.0  # the drive starts from rest: no jerk, no torque before t = 0
     lbv[iu], ubv[iu] = -b.jerk, b.jerk
@@ -404,13 +443,10 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
         lbv[iu + 1], ubv[iu + 1] = -b.torque, b.torque
         # and ends within one step of switching off
         lbv[iu + 1, -1], ubv[iu + 1, -1] = -b.torque_rate * h, b.torque_rate * h
-    # the start: the simulated baseline at the collocation points
-    Xs = start["X"]  # (nx, N d)
+    # the start: the simulated baseline's accelerations at the collocation points (the start
+    # states follow from them: _discretised)
     V0 = np.zeros((nv, N))
-    V0[:nx, 0] = x0
-    V0[:nx, 1:] = Xs[:, d - 1::d][:, :N - 1]
-    V0[nx:nx + nx * d] = np.stack([Xs[:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
-    V0[nx + nx * d:iu] = np.stack([start["Z"][:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
+    V0[nx:iu] = np.stack([start["Z"][:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
     V0[iu] = start["jerk"]
     V0[iu + nu] = np.r_[0.0, start["jerk"][:-1]]
     if options.torque:
@@ -422,42 +458,53 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     ipopt = {"print_level": options.print_level, "max_iter": options.max_iter, "tol": options.tol,
              "sb": "yes", "mu_strategy": "adaptive", "linear_solver": "mumps",
              # MUMPS' own (permuting) scaling cost 3x the factorisation here (measured at
-             # N = 100: 9.4 s -> 2.2 s for three iterations); METIS ordering a little more
-             "mumps_permuting_scaling": 0, "mumps_scaling": 0, "mumps_pivot_order": 5}
+             # N = 100: 9.4 s -> 2.2 s for three iterations). The approximate-minimum-fill
+             # ordering: METIS' takes 1.6x as long per iteration on these banded KKT systems,
+             # and AMD's pivots took T = 120 s through 533 iterations against AMF's 230
+             # (python benchmarks/bench_control.py [--duration 120 --intervals 400] --orderings)
+             "mumps_permuting_scaling": 0, "mumps_scaling": 0, "mumps_pivot_order": 2}
     if options.hessian == "limited-memory":
         ipopt["hessian_approximation"] = "limited-memory"
         custom.pop("hess_lag")
-    solver = ca.nlpsol("retraction_ocp", "ipopt", {"x": V, "f": f, "g": g},
-                       {"ipopt": ipopt, "print_time": False, **custom})
+    ipopt.update(options.ipopt)
+    try:
+        solver = ca.nlpsol("retraction_ocp", "ipopt", {"x": V, "f": f, "g": g},
+                           {"ipopt": ipopt, "print_time": False, **custom})
+    except RuntimeError as exc:
+        if not options.ipopt:
+            raise
+        reason = str(exc).strip().splitlines()[-1].split(": ", 1)[-1]
+        raise ParameterError(f"ipopt = {options.ipopt!r} is not accepted by IPOPT: {reason}") from None
     build_s = time.perf_counter() - t0
     t1 = time.perf_counter()
-    # per interval: equalities, n_mid rows |a_mid| <= the constant-rate profile's peak, the
-    # controls' steps, and the end state's (l, l', l''), free but at the last interval:
-    # (l_final, 0, 0)
+    # per interval: the equations of motion, |a_mid| <= the constant-rate profile's peak and
+    # the rate's bounds at the points, the controls' steps, and the end state's (l, l', l''),
+    # free but at the last interval: (l_final, 0, 0)
     lbg, ubg = np.zeros((ng, N)), np.zeros((ng, N))
-    steps = ng - 3 - nu
-    mid = slice(steps - n_mid, steps)
+    at = fn["rows"]
+    mid, steps, end = at["mid"], at["steps"].start, at["end"]
     lbg[mid], ubg[mid] = -start["peak_mid"], start["peak_mid"]
+    lbg[at["rate"]], ubg[at["rate"]] = rate_bounds
     step = start["jerk_step"] if options.limit_jerk_steps else np.inf
     lbg[steps], ubg[steps] = -step, step
     if options.torque:
         lbg[steps + 1], ubg[steps + 1] = -b.torque_rate * h, b.torque_rate * h
-    lbg[ng - 3:], ubg[ng - 3:] = -np.inf, np.inf
-    lbg[ng - 3:, -1] = ubg[ng - 3:, -1] = (manoeuvre.final_length, 0.0, 0.0)
-    lbg = np.concatenate([lbg.ravel(order="F"), np.zeros(n_cont)])
-    ubg = np.concatenate([ubg.ravel(order="F"), np.zeros(n_cont)])
+    lbg[end], ubg[end] = -np.inf, np.inf
+    lbg[end, -1] = ubg[end, -1] = (manoeuvre.final_length, 0.0, 0.0)
+    lbg = np.concatenate([lbg.ravel(order="F")[keep], np.zeros(n_cont)])
+    ubg = np.concatenate([ubg.ravel(order="F")[keep], np.zeros(n_cont)])
     sol = solver(x0=w0, lbx=lbw, ubx=ubw, lbg=lbg, ubg=ubg)
     solve_s = time.perf_counter() - t1
     stats = solver.stats()
     Vopt = np.asarray(sol["x"]).reshape(nv, N, order="F")
-    xe = np.asarray(fn["end_of"](Vopt[nx:iu, -1], Vopt[:nx, -1])).ravel()
+    xe = np.asarray(fn["end_of"](Vopt[:nx, -1], Vopt[nx:iu, -1], Vopt[iu:iu + nu, -1], cv)).ravel()
     G = np.asarray(fn["fg"].map(N)(Vopt, last.reshape(1, N), cv)[1])
     profile = Profile(manoeuvre.duration, Vopt[iu].copy(), Vopt[iu + 1].copy() if options.torque else np.zeros(N))
     return {"status": stats["return_status"], "success": bool(stats["success"]), "iterations": int(stats["iter_count"]),
             "build_s": build_s, "solve_s": solve_s, "profile": profile, "objective": float(sol["f"]),
             "E_final": float(model.vibration_energy(xe[:nq], xe[nq:2 * nq], p)), "stats": stats,
             "peak_mid": float(np.abs(G[mid]).max()),
-            "size": (nv * N, ng * N + n_cont)}
+            "size": (nv * N, n_kept + n_cont)}
 
 
 # --------------------------------------------------------------------------- the study
@@ -503,6 +550,8 @@ class RetractionStudy:
             "ipopt_iterations": self.solution.iterations if self.solution else 0,
             "constant_rate_final_vibration_energy_J": self.baseline.summary["final_vibration_energy_J"],
             "constant_rate_peak_mid_acceleration_m_s2": self.baseline.summary["peak_mid_acceleration_m_s2"],
+            # where the peaks were sampled (retract's samples, with the collocation points)
+            "output_points_per_interval": (len(self.baseline.t) - 1) // self.manoeuvre.intervals,
         }
         if self.strategy == "optimal":
             out["ratio_to_constant_rate"] = (res.summary["final_vibration_energy_J"]
@@ -517,16 +566,22 @@ class RetractionStudy:
 
 
 def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optimal", start: str = "latched",
-            options: ControlOptions = ControlOptions(), mode_energy: float = 1.0, log=None) -> RetractionStudy:
+            options: ControlOptions = ControlOptions(), mode_energy: float = 1.0, log=None,
+            samples: int = 10) -> RetractionStudy:
     """Retract by ``strategy`` (constant or optimal) from the ``start`` state (latched or mode),
     for ``scenario.probe.links`` links; ``log(message)`` reports progress. A failed IPOPT solve
-    gives a study whose ``optimal`` is None and whose status is IPOPT's."""
+    gives a study whose ``optimal`` is None and whose status is IPOPT's. The simulations output
+    ``samples`` equal points per control interval (and the collocation points): the peak
+    mid-probe accelerations are the largest at those points, and as the link modes above the
+    grid's reach set them, they grow with ``samples`` (docs/retraction.md)."""
     from .params import validate
     from .retraction import (check_manoeuvre, check_start, constant_rate_profile, frequencies_along, initial_state,
                              retraction_model, slow_part)
 
     if strategy not in STRATEGIES:
         raise ParameterError(f"strategy must be one of {', '.join(STRATEGIES)}, not {strategy!r}")
+    if not (isinstance(samples, int) and 1 <= samples <= 1000):
+        raise ParameterError(f"samples = {samples!r} is out of range: must be an integer in [1, 1000]")
     validate(scenario)
     check_manoeuvre(scenario, manoeuvre, allow_extension=options.extension)
     check_start(scenario, manoeuvre, start, mode_energy)
@@ -537,7 +592,7 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     say(f"initial state: {start}")
     x0 = initial_state(scenario, model, manoeuvre, start, mode_energy)
     say("simulating the constant-rate retraction")
-    fractions = output_fractions(options.degree, options.scheme)
+    fractions = output_fractions(options.degree, options.scheme, samples)
     baseline = simulate(model, p, x0, base, fractions=fractions)
     solution = optimal = None
     if strategy == "optimal":

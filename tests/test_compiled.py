@@ -4,6 +4,7 @@ falls back to the interpreted functions."""
 
 from __future__ import annotations
 
+import casadi as ca
 import numpy as np
 import pytest
 
@@ -34,6 +35,24 @@ def test_compiled_functions_agree_with_interpreted(functions):
                 a, b = (np.asarray(fn[name].call(list(args))[k]) for fn in (interpreted, compiled))
                 assert interpreted[name].sparsity_out(k) == compiled[name].sparsity_out(k)
                 np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(a).max()))
+
+
+@pytest.mark.parametrize("links,degree,scheme,torque", [(2, 1, "legendre", True), (3, 2, "radau", False)])
+def test_structured_hessian_is_casadis_hessian_of_the_lagrangian(links, degree, scheme, torque):
+    """The interval Hessian assembled from the points' and the end's curvature (control.py)
+    equals CasADi's own Hessian of sigma f + lambda' g, taken on the composed expressions."""
+    model = R.retraction_model(links)
+    fn = C._build_interval_functions(model, degree, scheme, torque, False, None)
+    nv, ng, _, _ = fn["sizes"]
+    v, last, sigma = ca.SX.sym("v", nv), ca.SX.sym("last"), ca.SX.sym("sigma")
+    lam, c = ca.SX.sym("lam", ng), ca.SX.sym("c", fn["hess"].size1_in(4))
+    f, g = fn["fg"](v, last, c)
+    reference = ca.Function("reference", [v, last, sigma, lam, c], [ca.triu(ca.hessian(sigma * f + ca.dot(lam, g), v)[0])])
+    rng = np.random.default_rng(2)
+    for _ in range(3):
+        args = [rng.normal(size=nv), 1.0, 0.7, rng.normal(size=ng), rng.uniform(0.5, 2.0, c.numel())]
+        a, b = np.asarray(reference(*args)), np.asarray(fn["hess"](*args))
+        np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-10 * np.abs(a).max())
 
 
 @pytest.mark.skipif(K.compiler() is None, reason="no C compiler on this machine")

@@ -13,22 +13,23 @@ from casadock import control as C
 from casadock import presets
 from casadock import retraction as R
 from casadock.cli import main
+from casadock.params import ParameterError
 
 
 @pytest.mark.parametrize("scheme", C.SCHEMES)
 def test_collocation_is_exact_on_polynomials(scheme):
-    """Independent of the OCP: at the collocation points the derivative matrix differentiates
-    polynomials of degree <= d exactly, D extrapolates them to the interval's end, and the
-    weights integrate degree 2d - 1 (Gauss-Legendre) or 2d - 2 (Radau) exactly on [0, 1]."""
+    """Independent of the OCP: the Runge-Kutta matrix integrates polynomials of degree <= d - 1
+    exactly from 0 to each collocation point, and the weights integrate degree 2d - 1
+    (Gauss-Legendre) or 2d - 2 (Radau) exactly on [0, 1]; Radau's last point is the end."""
     for d in (1, 2, 3, 4):
-        tau, Cm, D, B = C.collocation(d, scheme)
-        nodes = np.append(0.0, tau)
-        for k in range(d + 1):
-            np.testing.assert_allclose(nodes**k @ Cm, k * tau ** max(k - 1, 0) * (k > 0), atol=1e-11)
-            assert math.isclose(nodes**k @ D, 1.0, rel_tol=1e-12)
+        tau, A, B = C.collocation(d, scheme)
+        for k in range(d):
+            np.testing.assert_allclose(A @ tau**k, tau ** (k + 1) / (k + 1), rtol=1e-12, atol=1e-14)
         exact = 2 * d - 1 if scheme == "legendre" else 2 * d - 2
         for k in range(exact + 1):
             assert math.isclose(B @ tau**k, 1 / (k + 1), rel_tol=1e-12)
+        if scheme == "radau":
+            assert tau[-1] == pytest.approx(1.0) and np.allclose(A[-1], B, atol=1e-13)
 
 
 @pytest.fixture(scope="module")
@@ -84,6 +85,27 @@ def test_tug_torque_damps_the_first_mode_within_its_slew_rate():
     assert np.abs(tau).max() > 10 * step  # the torque is used, not left at zero
 
 
+def test_two_points_per_interval_predict_their_simulation():
+    """Two Gauss-Legendre points per interval (order 4): the optimum on a coarse grid
+    (h = 0.8 s) is confirmed by its simulation to 2 %."""
+    sc = presets.paper_long().with_values({"probe.links": 2})
+    man = R.Manoeuvre(duration=40.0, intervals=50)
+    st = C.retract(sc, man, "optimal", "mode", C.ControlOptions(degree=2))
+    s = st.summary()
+    assert s["status"] == "Solve_Succeeded", s
+    assert s["ratio_to_constant_rate"] < 0.9, s
+    assert abs(s["predicted_final_vibration_energy_J"] / s["final_vibration_energy_J"] - 1) < 0.02, s
+
+
+def test_unknown_ipopt_option_is_a_parameter_error():
+    sc = presets.paper_long().with_values({"probe.links": 2})
+    man = R.Manoeuvre(duration=40.0, intervals=20)
+    with pytest.raises(ParameterError, match="ipopt = .*no_such_option.*No such IPOPT option"):
+        C.retract(sc, man, "optimal", "mode", C.ControlOptions(ipopt={"no_such_option": 1}))
+    with pytest.raises(ParameterError, match="ipopt must be a dict"):
+        C.ControlOptions(ipopt=[("tol", 1e-6)])
+
+
 def test_failed_solve_is_reported_not_returned():
     sc = presets.paper_long().with_values({"probe.links": 2})
     man = R.Manoeuvre(duration=40.0, intervals=20)
@@ -104,7 +126,7 @@ def test_continuation_runs_the_coarse_grid_first_when_the_solve_fails():
 
 def test_cli_json(capsys, tmp_path):
     argv = ["retract", "--strategy", "constant", "--start", "mode", "--links", "2", "--duration", "40",
-            "--intervals", "40", "--json", "--out", str(tmp_path)]
+            "--intervals", "40", "--samples", "4", "--json", "--out", str(tmp_path)]
     assert main(argv) == 0
     obj = json.loads(capsys.readouterr().out)
     for key in ("strategy", "status", "final_vibration_energy_J", "initial_vibration_energy_J",
@@ -112,8 +134,11 @@ def test_cli_json(capsys, tmp_path):
         assert key in obj
     assert obj["strategy"] == "constant" and obj["ipopt_iterations"] == 0
     assert sorted(p.name for p in tmp_path.iterdir()) == ["retraction.png", "retraction_constant.csv"]
-    header = (tmp_path / "retraction_constant.csv").read_text().splitlines()[0].split(",")
+    lines = (tmp_path / "retraction_constant.csv").read_text().splitlines()
+    header = lines[0].split(",")
     assert header[:2] == ["t_s", "length_m"] and "omega1_rad_s" in header
+    # 4 points per interval (the midpoint, the collocation point, among them) and t = 0
+    assert obj["output_points_per_interval"] == 4 and len(lines) == 1 + 1 + 40 * 4
 
 
 @pytest.mark.parametrize("argv,word", [
@@ -124,6 +149,7 @@ def test_cli_json(capsys, tmp_path):
     (["--max-rate", "0"], "bounds.rate"),
     (["--torque", "-5"], "--torque"),
     (["--torque", "50", "--torque-rate", "0"], "bounds.torque_rate = 0.0 N m/s is out of range"),
+    (["--samples", "0"], "samples = 0 is out of range"),
     (["--start", "latched", "--from", "9"], "latched start"),
 ])
 def test_cli_rejects_bad_requests_before_any_solve(capsys, argv, word):

@@ -37,6 +37,8 @@ def register(sub) -> None:
                     help="also optimise the tug's attitude torque, bounded by this [N m] (e.g. 50)")
     ap.add_argument("--torque-rate", type=float, default=Bounds.torque_rate, metavar="N_M/S",
                     help="the torque's slew-rate bound [N m/s] [%(default)s]")
+    ap.add_argument("--samples", type=int, default=10, metavar="K",
+                    help="output points per control interval, where the peaks are sampled [%(default)s]")
     ap.add_argument("--hessian", default="exact", metavar="{exact,limited-memory}", help="IPOPT's Hessian [%(default)s]")
     add_scenario_options(ap, case=False)
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
@@ -59,7 +61,8 @@ def run(args) -> int:
     options = ControlOptions(extension=args.extension, torque=args.torque is not None, hessian=args.hessian)
     out = output_dir(args.out)
     study = retract(sc, manoeuvre, args.strategy, args.start, options, args.mode_energy,
-                    log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr, flush=True))
+                    log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr, flush=True),
+                    samples=args.samples)
     summary = study.summary()
     if out:
         from ..plots import retraction_figure
