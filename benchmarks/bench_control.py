@@ -10,8 +10,9 @@ wall time (``solve_s``: the IPOPT call, function evaluations included, problem c
 excluded and printed separately), iterations, status, and the final vibration energy
 re-measured by simulating each optimal profile.
 
-With ``--orderings`` it also solves the exact, compiled problem with each of MUMPS' fill-reducing
-orderings (casadock uses AMF) and prints IPOPT and MUMPS' share of the time per iteration.
+With ``--orderings`` it instead solves the exact, compiled problem with each of MUMPS'
+fill-reducing orderings (casadock uses AMD) and prints IPOPT and MUMPS' share of the time per
+iteration.
 It prints the operation count of the interval Hessian as built (control.py) against CasADi's
 Hessian of the composed Lagrangian.
 
@@ -39,7 +40,7 @@ def main() -> None:
     ap.add_argument("--start", default="mode", choices=R.STARTS)
     ap.add_argument("--lbfgs-max-iter", type=int, default=3000)
     ap.add_argument("--print-level", type=int, default=0, help="IPOPT's (5: the iteration log)")
-    ap.add_argument("--orderings", action="store_true", help="also compare MUMPS' orderings")
+    ap.add_argument("--orderings", action="store_true", help="compare MUMPS' orderings instead")
     args = ap.parse_args()
 
     sc = presets.paper_long().with_values({"probe.links": args.links})
@@ -56,6 +57,18 @@ def main() -> None:
     t0 = time.perf_counter()
     C._interval_functions(model, 1, "legendre", False, True, print)  # compiled now, or found in the cache
     print(f"interval functions built and compiled (or loaded from the cache) in {time.perf_counter() - t0:.1f} s")
+    if args.orderings:
+        print("MUMPS orderings, exact Hessian, compiled:")
+        # mumps_pivot_order: 0 AMD (casadock's), 2 AMF, 5 METIS, 6 QAMD
+        for order, name in ((0, "AMD"), (2, "AMF"), (5, "METIS"), (6, "QAMD")):
+            opts = C.ControlOptions(continuation=False, max_iter=1000, ipopt={"mumps_pivot_order": order})
+            sol = C.optimise(model, p, x0, man, base, opts, baseline_run=run)
+            ev = sum(sol.evaluation_s.values())
+            print(json.dumps({"ordering": name, "status": sol.status, "iterations": sol.iterations,
+                              "solve_s": round(sol.solve_s, 2),
+                              "ipopt_per_iteration_s": round((sol.solve_s - ev) / max(sol.iterations, 1), 3),
+                              "predicted_final_vibration_energy_J": sol.predicted_final_vibration_energy_J}), flush=True)
+        return
     fn = C._interval_functions(model, 1, "legendre", False, False)
     nv, ng, _, _ = fn["sizes"]
     v, last, sigma = ca.SX.sym("v", nv), ca.SX.sym("last"), ca.SX.sym("sigma")
@@ -87,23 +100,12 @@ def main() -> None:
         if len(rows) == 1:
             print(f"NLP: {sol.size[0]} variables, {sol.size[1]} constraints", flush=True)
         print(json.dumps(rows[-1]), flush=True)
-    interpreted, exact, lbfgs = rows[:3]
+    interpreted, exact, lbfgs = rows
     print(f"\nexact Hessian, interpreted: {interpreted['solve_s']:.1f} s; compiled: {exact['solve_s']:.1f} s "
           f"({exact['iterations']} iterations; time ratio compiled / interpreted = "
           f"{exact['solve_s'] / interpreted['solve_s']:.2f}); limited-memory, compiled: {lbfgs['solve_s']:.1f} s, "
           f"{lbfgs['iterations']} iterations ({lbfgs['status']}); time ratio limited-memory / exact = "
           f"{lbfgs['solve_s'] / exact['solve_s']:.2f}")
-    if args.orderings:
-        print("\nMUMPS orderings, exact Hessian, compiled:")
-        # mumps_pivot_order: 0 AMD, 2 AMF (casadock's), 5 METIS, 6 QAMD
-        for order, name in ((0, "AMD"), (2, "AMF"), (5, "METIS"), (6, "QAMD")):
-            opts = C.ControlOptions(continuation=False, ipopt={"mumps_pivot_order": order})
-            sol = C.optimise(model, p, x0, man, base, opts, baseline_run=run)
-            ev = sum(sol.evaluation_s.values())
-            print(json.dumps({"ordering": name, "status": sol.status, "iterations": sol.iterations,
-                              "solve_s": round(sol.solve_s, 2),
-                              "ipopt_per_iteration_s": round((sol.solve_s - ev) / max(sol.iterations, 1), 3),
-                              "predicted_final_vibration_energy_J": sol.predicted_final_vibration_energy_J}), flush=True)
 
 
 if __name__ == "__main__":

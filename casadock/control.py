@@ -15,17 +15,18 @@ E_ref is the constant-rate profile's E_vib(T): the objective's first term is the
 
 Transcription: direct collocation of the implicit equations of motion, Gauss-Legendre (default:
 one point, the implicit midpoint rule: symplectic, so it neither damps nor excites the modes it
-cannot resolve) or Radau IIA, on every interval, in Runge-Kutta form: the variables are the
-interval's start state and the accelerations q''_r at the collocation points, of which the
-points' velocities and positions are linear functions (q'_j = q'_s + h sum_m A_jm q''_m,
-q_j = q_s + h sum_m A_jm q'_m), and the r-rows M q'' - F - tau e = 0 at the points are the
-constraints. No linear system is solved symbolically, and every nonlinear constraint involves
-one point. Each interval has its own variables, its start state included (tied to the previous
-end, a linear function too, by linear constraints), so the constraint Jacobian and the
-Lagrangian's Hessian are block diagonal; IPOPT gets them as the N blocks of one SX function per
-kind, mapped (exact second derivatives). Start: the simulated constant-rate profile at the
-collocation points. If that solve fails, a continuation solves on a four times coarser grid
-first and starts from its solution.
+cannot resolve) or Radau IIA, on every interval, in Runge-Kutta form. The variables are the
+states at the nodes, the controls and the accelerations q''_r at the first d - 1 collocation
+points of each interval; the last point's is the one that takes q'_r to the next node. The
+points' velocities and positions are linear in these (q'_j = q'_s + h sum_m A_jm q''_m,
+q_j = q_s + h sum_m A_jm q'_m), so the constraints are the r-rows M q'' - F - tau e = 0 at
+the points and the linear continuity of q, l' and l''. No linear system is solved
+symbolically, and every nonlinear constraint involves one point. Interval k's functions take
+the contiguous slice (u_(k-1), x_k, its accelerations, u_k, x_(k+1)) of the variables: IPOPT
+gets the Jacobian and the Lagrangian's Hessian as the N blocks of one SX function per kind,
+mapped (exact second derivatives) and summed where neighbours overlap. Start: the simulated
+constant-rate profile at the collocation points. If that solve fails, a continuation solves
+on a four times coarser grid first and starts from its solution.
 
 The grid (h = 0.3 s at the defaults) resolves the first two elastic modes, not the high link
 modes (above ~10 rad/s); the optimum's vibration is therefore always re-measured by simulating
@@ -154,8 +155,8 @@ def interval_constants(p: np.ndarray, h: float, weights: tuple[float, float, flo
 
 def _interval_functions(model: RetractionModel, degree: int, scheme: str, with_torque: bool,
                         compiled: bool = True, log=None) -> dict:
-    """SX functions of one interval's variables v = (x_start, q''_r at the d collocation
-    points, controls, the previous interval's controls) and the constants c
+    """SX functions of one interval's variables v = (the previous interval's controls, x_start,
+    q''_r at the first d - 1 collocation points, the controls, x_end) and the constants c
     (:func:`interval_constants`): its objective share f_k and constraints g_k, with their
     gradient, Jacobian and the upper triangle of the Hessian of sigma f_k + lambda' g_k; the
     terminal term is switched on by the input ``last``. The numbers being inputs, the four are
@@ -176,62 +177,77 @@ def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, 
     c = ca.SX.sym("c", len(model.chain.parameter_names) + 4 + nr)
     p, h, row_scale = c[:-(4 + nr)], c[-(4 + nr)], c[-nr:]
     w_int, w_jerk, w_end = c[-(3 + nr)], c[-(2 + nr)], c[-(1 + nr)]
+    u_before = ca.SX.sym("u_before", nu)  # the previous interval's controls
     xs = ca.SX.sym("xs", nx)
-    Z = ca.SX.sym("Z", nr, d)
+    Zf = ca.SX.sym("Z", nr, d - 1)  # q''_r at the first d - 1 points
     u = ca.SX.sym("u", nu)
-    u_before = ca.SX.sym("u_before", nu)  # the previous interval's controls (a copy, tied linearly)
+    xe = ca.SX.sym("xe", nx)  # the next interval's start
     last = ca.SX.sym("last")
-    v = ca.vertcat(xs, ca.vec(Z), u, u_before)
+    v = ca.vertcat(u_before, xs, ca.vec(Zf), u, xe)
     jerk = u[0]
     torque = u[1] if with_torque else 0
     q_s, qd_s, acc_s = xs[:nq], xs[nq:2 * nq], xs[2 * nq]
-    # the collocation states in Runge-Kutta form, linear in the start and the stage
-    # accelerations: q''_l = l'' = l''_s + h tau_j j, q'_j = q'_s + h sum_m A_jm q''_m,
-    # q_j = q_s + h sum_m A_jm q'_m. Only the equations of motion remain as constraints.
-    QDD = ca.SX.zeros(nq, d)
-    QDD[r, :] = Z
-    for j in range(d):
-        QDD[il, j] = acc_s + h * tau[j] * jerk
-    QD = ca.repmat(qd_s, 1, d) + h * ca.mtimes(QDD, ca.DM(A.T))
-    Q = ca.repmat(q_s, 1, d) + h * ca.mtimes(QD, ca.DM(A.T))
-    x_end = ca.vertcat(q_s + h * ca.mtimes(QD, ca.DM(B)), qd_s + h * ca.mtimes(QDD, ca.DM(B)), acc_s + h * jerk)
-    motion = ca.vertcat(*[model.residual(Q[:, j], QD[:, j], QDD[:, j], p, torque) * row_scale for j in range(d)])
+
+    def points(Z):
+        """The collocation states in Runge-Kutta form, linear in the start and the points'
+        accelerations: q''_l = l'' = l''_s + h tau_j j, q'_j = q'_s + h sum_m A_jm q''_m,
+        q_j = q_s + h sum_m A_jm q'_m; and the end state, x_s + h sum_m B_m x'_m."""
+        QDD = ca.SX.zeros(nq, d)
+        QDD[r, :] = Z
+        for j in range(d):
+            QDD[il, j] = acc_s + h * tau[j] * jerk
+        QD = ca.repmat(qd_s, 1, d) + h * ca.mtimes(QDD, ca.DM(A.T))
+        Q = ca.repmat(q_s, 1, d) + h * ca.mtimes(QD, ca.DM(A.T))
+        end = ca.vertcat(q_s + h * ca.mtimes(QD, ca.DM(B)), qd_s + h * ca.mtimes(QDD, ca.DM(B)), acc_s + h * jerk)
+        motion = ca.vertcat(*[model.residual(Q[:, j], QD[:, j], QDD[:, j], p, torque) * row_scale for j in range(d)])
+        return Q, QD, QDD, end, motion
+
+    # one interval of the discretised motion for given start and controls (all d points'
+    # accelerations unknown): the warm start
+    Z_all = ca.SX.sym("Z_all", nr, d)
+    _, _, _, end_all, motion_all = points(Z_all)
+    given = ca.vertcat(xs, u, c)
+    # (abstol 1e-11 was below the round-off of the stiff, damped link modes' rows: Newton
+    # failed in 140 of the latched start's 200 intervals and the start diverged)
+    step = ca.rootfinder("collocation_step", "newton", ca.Function("motion", [ca.vec(Z_all), given], [motion_all]),
+                         {"abstol": 1e-10, "max_iter": 50})
+    # In the NLP the last point's q''_r is the one that makes the interval end at the next
+    # start's velocities (q'_e = q'_s + h sum_m B_m q''_m): the r-rows of the velocity's
+    # continuity hold by construction; those of q, l' and l'' remain as rows
+    Zd = ((xe[nq:2 * nq][r] - qd_s[r]) / h - ca.mtimes(Zf, ca.DM(B[:d - 1]))) / B[d - 1]
+    Q, QD, QDD, end, motion = points(ca.horzcat(Zf, Zd))
+    continuity = [k for k in range(nx) if not (nq <= k < 2 * nq and k - nq != il)]
     a_mid = [model.mid_acceleration(Q[:, j], QD[:, j], QDD[:, j], p) for j in range(d)]
     E_int = sum(h * B[j] * model.vibration_energy(Q[:, j], QD[:, j], p) for j in range(d))
-    # one interval of the discretised motion for given start and controls: the warm start
-    given = ca.vertcat(xs, u, c)
-    step = ca.rootfinder("collocation_step", "newton", ca.Function("motion", [ca.vec(Z), given], [motion]),
-                         {"abstol": 1e-11, "max_iter": 30})
-    f = w_int * E_int + w_jerk * h * jerk**2 + last * w_end * model.vibration_energy(x_end[:nq], x_end[nq:2 * nq], p)
-    # the equations of motion (equalities), then the mid-probe accelerations and the drive's
-    # rate at the points, the controls' steps (bounded) and the drive at the interval's end
-    # (fixed at the last one); between intervals x_start = x_end, linear (the map "end_map")
-    g = ca.vertcat(motion, *a_mid, QD[il, :].T, u - u_before, x_end[il], x_end[nq + il], x_end[2 * nq])
+    f = w_int * E_int + w_jerk * h * jerk**2 + last * w_end * model.vibration_energy(xe[:nq], xe[nq:2 * nq], p)
+    # the equations of motion and the continuity (equalities), then the mid-probe
+    # accelerations and the drive's rate at the points and the controls' steps (bounded)
+    g = ca.vertcat(motion, (xe - end)[continuity], *a_mid, QD[il, :].T, u - u_before)
     sigma = ca.SX.sym("sigma")
     lam = ca.SX.sym("lam", g.numel())
     # The Hessian of sigma f + lam' g in v. Its curvature lies in the states and accelerations
-    # at the points, w_j = (q_j, q'_j, q''_j), and the end state x_e, all linear in v: it is
-    # sum_j T_j' H_j T_j + T_e' H_e T_e + the jerk's, T the Jacobians of those maps, H the
-    # Hessians of a point's and the end's terms in w and x_e (the torque enters the residual
-    # linearly). Built so, its graph has 45 % of the operations of CasADi's Hessian of the
-    # composed expression (tests/test_compiled.py checks that the two agree).
+    # at the points, w_j = (q_j, q'_j, q''_j), all linear in v, and in the end state's energy:
+    # it is sum_j T_j' H_j T_j + the end's + the jerk's, T_j the Jacobians of those maps, H_j
+    # the Hessians of a point's terms in w_j (the torque enters the residual linearly). Built
+    # so, its graph has 58 % of the operations of CasADi's Hessian of the composed expression
+    # at n = 10 (benchmarks/bench_control.py; tests/test_compiled.py checks that the two agree)
     q, qd, qdd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq), ca.SX.sym("qdd", nq)
     l_motion, l_mid, weight = ca.SX.sym("l_motion", nr), ca.SX.sym("l_mid"), ca.SX.sym("weight")
     w = ca.vertcat(q, qd, qdd)
     point = (weight * model.vibration_energy(q, qd, p) + ca.dot(l_motion, model.residual(q, qd, qdd, p, 0) * row_scale)
              + l_mid * model.mid_acceleration(q, qd, qdd, p))
     H_point = ca.Function("H_point", [w, l_motion, l_mid, weight, c], [ca.hessian(point, w)[0]])
-    H_end = ca.Function("H_end", [ca.vertcat(q, qd), weight, c],
-                        [ca.hessian(weight * model.vibration_energy(q, qd, p), ca.vertcat(q, qd))[0]])
     H = ca.SX(v.numel(), v.numel())
+    n_eq = nr * d + len(continuity)
     for j in range(d):
         w_j = ca.vertcat(Q[:, j], QD[:, j], QDD[:, j])
         T = ca.jacobian(w_j, v)
-        H_j = H_point(w_j, lam[j * nr:(j + 1) * nr], lam[nr * d + j], sigma * w_int * h * B[j], c)
+        H_j = H_point(w_j, lam[j * nr:(j + 1) * nr], lam[n_eq + j], sigma * w_int * h * B[j], c)
         H += ca.mtimes([T.T, H_j, T])
-    T = ca.jacobian(x_end[:2 * nq], v)
-    H += ca.mtimes([T.T, H_end(x_end[:2 * nq], sigma * last * w_end, c), T])
-    iu = nx + nr * d  # the jerk
+    ie = v.numel() - nx  # the end state
+    H[ie:ie + 2 * nq, ie:ie + 2 * nq] += ca.hessian(sigma * last * w_end * model.vibration_energy(
+        xe[:nq], xe[nq:2 * nq], p), ca.vertcat(xe[:nq], xe[nq:2 * nq]))[0]
+    iu = nu + nx + nr * (d - 1)  # the jerk
     H[iu, iu] += 2 * sigma * w_jerk * h
     H = ca.triu(H)
     blocks = [ca.Function("interval_fg", [v, last, c], [f, g]),
@@ -249,15 +265,12 @@ def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, 
         except RuntimeError as exc:
             if log:
                 log(f"{exc}: the OCP's interval functions are interpreted, about twice as slow")
-    n_motion = nr * d
-    rows = {"mid": slice(n_motion, n_motion + d), "rate": slice(n_motion + d, n_motion + 2 * d),
-            "steps": slice(n_motion + 2 * d, n_motion + 2 * d + nu), "end": slice(g.numel() - 3, g.numel())}
+    rows = {"mid": slice(n_eq, n_eq + d), "rate": slice(n_eq + d, n_eq + 2 * d),
+            "steps": slice(n_eq + 2 * d, n_eq + 2 * d + nu)}
     return {
         **dict(zip(("fg", "grad", "jac", "hess"), blocks)),
         "step": step,
-        "end_of": ca.Function("end_of", [xs, ca.vec(Z), u, c], [x_end]),
-        # x_end = E v: E depends on h only (a Function of c alone, so CasADi checks it is linear)
-        "end_map": ca.Function("end_map", [c], [ca.jacobian(x_end, v)]),
+        "end_of": ca.Function("end_of", [xs, ca.vec(Z_all), u, c], [end_all]),
         "rows": rows,
         "sizes": (v.numel(), g.numel(), nu, degree),
     }
@@ -303,25 +316,25 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
                     stages=stages, evaluation_s=evaluation, size=attempt["size"])
 
 
-def _discretised(fn: dict, V0: np.ndarray, x0: np.ndarray, nx: int, iu: int, nu: int, c: np.ndarray) -> None:
-    """Replace the simulated start (start states and stage accelerations, in place) by the
-    discretised motion under the same controls, interval by interval (Newton on each interval's
-    equations of motion from the simulated values): IPOPT then starts feasible but for the
-    end conditions, instead of at the simulation's distance from the discrete equations (large
-    for the high link modes the grid cannot resolve). Intervals whose Newton fails keep the
-    simulated values."""
-    xs = np.asarray(x0, float)
-    inner = slice(nx, iu)
-    for k in range(V0.shape[1]):
-        V0[:nx, k] = xs
+def _discretised(fn: dict, Z: np.ndarray, U: np.ndarray, x0: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The discretised motion under the controls U (nu, N), interval by interval: Newton on
+    each interval's equations of motion from the simulated accelerations Z (nr d, N). IPOPT
+    then starts feasible but for the end conditions, instead of at the simulation's distance
+    from the discrete equations (large for the high link modes the grid cannot resolve).
+    Intervals whose Newton fails keep the simulated values. Returns the states at the N + 1
+    nodes and the accelerations."""
+    N = Z.shape[1]
+    X, Z = np.zeros((len(x0), N + 1)), np.array(Z, float)
+    X[:, 0] = x0
+    for k in range(N):
         try:
-            w = np.asarray(fn["step"](V0[inner, k], np.r_[xs, V0[iu:iu + nu, k], c])).ravel()
+            w = np.asarray(fn["step"](Z[:, k], np.r_[X[:, k], U[:, k], c])).ravel()
         except RuntimeError:
             w = None
-        if w is None or not np.all(np.isfinite(w)):
-            w = V0[inner, k]
-        V0[inner, k] = w
-        xs = np.asarray(fn["end_of"](xs, w, V0[iu:iu + nu, k], c)).ravel()
+        if w is not None and np.all(np.isfinite(w)):
+            Z[:, k] = w
+        X[:, k + 1] = np.asarray(fn["end_of"](X[:, k], Z[:, k], U[:, k], c)).ravel()
+    return X, Z
 
 
 def _coarsen(profile: Profile, k: int) -> Profile:
@@ -365,15 +378,17 @@ def _warm_start(model: RetractionModel, p, x0, profile: Profile, options: Contro
 
 def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: ControlOptions, start: dict, E_ref: float,
            log=None) -> dict:
-    """One IPOPT solve. Every interval has its own variables (its start state too, tied to the
-    previous interval's end by linear continuity constraints), so the constraint Jacobian and
-    the Lagrangian's Hessian are block diagonal: they are given to IPOPT as the N blocks of one
-    small SX function, mapped, rather than left to CasADi's AD of the whole problem (measured:
-    that took 0.35 s per Hessian at N = 20 against a few ms)."""
+    """One IPOPT solve. The variables are W = (u_(-1), then per interval x_k, q''_r at its first
+    d - 1 points, u_k, then x_N); interval k's functions take the contiguous slice
+    (u_(k-1), x_k, Z_k, u_k, x_(k+1)) of W, v_k = P_k W. The constraint Jacobian is
+    diag(J_k) P and the Lagrangian's Hessian P' diag(H_k) P: the N blocks of one small SX
+    function, mapped, rather than CasADi's AD of the whole problem (measured: that took 0.35 s
+    per Hessian at N = 20 against a few ms)."""
     t0 = time.perf_counter()
     N, d, h = manoeuvre.intervals, options.degree, manoeuvre.dt
     nx, nq, il = model.nx, model.nq, model.length_index
     r = [k for k in range(nq) if k != il]
+    nr = len(r)
     b = manoeuvre.bounds
     # rows of M q'' = F in units of the diagonal of M at the start: O(1) accelerations
     row_scale = 1.0 / np.abs(np.diag(np.asarray(model.chain["mass_matrix"](x0[:nq], p))))[r]
@@ -382,93 +397,74 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     fn = _interval_functions(model, d, options.scheme, options.torque, options.compiled, log)
     cv = ca.DM(interval_constants(p, h, weights, row_scale))
     nv, ng, nu, _ = fn["sizes"]
-    last = np.zeros(N)
-    last[-1] = 1.0
-    V = ca.MX.sym("V", nv * N)
-    Vb = ca.reshape(V, nv, N)
-    f_k, g_k = fn["fg"].map(N)(Vb, last.reshape(1, N), cv)
-    # continuity: x_start of interval k+1 = x_end of interval k = E v_k
-    E = ca.DM(fn["end_map"](cv))
-    e_rows, e_cols = E.sparsity().get_triplet()
-    e_vals = np.asarray(E.nonzeros())
-    rows, cols, vals = [], [], []
-    for k in range(N - 1):
-        rows += [k * nx + i for i in range(nx)] + [k * nx + i for i in e_rows]
-        cols += [(k + 1) * nv + i for i in range(nx)] + [k * nv + j for j in e_cols]
-        vals += [1.0] * nx + list(-e_vals)
-    # the copies of the controls: u_before of interval k+1 = u of interval k
-    n_cont = (nx + nu) * (N - 1)
-    iu = nv - 2 * nu  # the controls; then their copies from the previous interval
-    for k in range(N - 1):
-        for c in range(nu):
-            rows += [nx * (N - 1) + nu * k + c] * 2
-            cols += [(k + 1) * nv + iu + nu + c, k * nv + iu + c]
-            vals += [1.0, -1.0]
-    Cmat = ca.DM.triplet(rows, cols, vals, n_cont, nv * N)
-    f = ca.sum2(f_k)
-    # the end-state rows count at the last interval only: the others are left out of the NLP
-    keep = np.ones((ng, N), bool)
-    keep[fn["rows"]["end"], :-1] = False
-    keep = np.flatnonzero(keep.ravel(order="F"))
-    S = ca.DM.triplet(list(range(len(keep))), list(keep), [1.0] * len(keep), len(keep), ng * N)
-    n_kept = len(keep)
-    g = ca.vertcat(ca.vec(g_k)[keep], ca.mtimes(Cmat, V))
-    P = ca.MX.sym("P", 0)
-    grad = ca.vec(fn["grad"].map(N)(Vb, last.reshape(1, N), cv))
-    jac = ca.vertcat(ca.diagcat(*ca.horzsplit(fn["jac"].map(N, "thread", THREADS)(Vb, cv), nv))[keep, :], Cmat)
+    nz = nr * (d - 1)
+    s = nx + nz + nu  # an interval's own variables
+    n_w = nu + N * s + nx
+    ix = nu + s * np.arange(N + 1)  # where x_k starts in W
+    iu = ix[:N] + nx + nz  # and u_k
+    last = np.zeros((1, N))
+    last[0, -1] = 1.0
+    W = ca.MX.sym("W", n_w)
+    P = ca.DM.triplet(list(range(nv * N)), [k * s + i for k in range(N) for i in range(nv)], [1.0] * (nv * N),
+                      nv * N, n_w)
+    Vb = ca.reshape(ca.mtimes(P, W), nv, N)
+    f_k, g_k = fn["fg"].map(N)(Vb, last, cv)
+    f, g = ca.sum2(f_k), ca.vec(g_k)
+    P0 = ca.MX.sym("P", 0)
+    grad = ca.mtimes(P.T, ca.vec(fn["grad"].map(N)(Vb, last, cv)))
+    jac = ca.mtimes(ca.diagcat(*ca.horzsplit(fn["jac"].map(N, "thread", THREADS)(Vb, cv), nv)), P)
     sigma = ca.MX.sym("sigma")
-    lam = ca.MX.sym("lam", n_kept + n_cont)
-    lam_all = ca.reshape(ca.mtimes(S.T, lam[:n_kept]), ng, N)
-    Hb = fn["hess"].map(N, "thread", THREADS)(Vb, last.reshape(1, N), sigma, lam_all, cv)
-    hess = ca.diagcat(*ca.horzsplit(Hb, nv))
+    lam = ca.MX.sym("lam", ng * N)
+    Hb = fn["hess"].map(N, "thread", THREADS)(Vb, last, sigma, ca.reshape(lam, ng, N), cv)
+    # P_k keeps the order of v_k, so the blocks' upper triangles sum to W's
+    hess = ca.mtimes([P.T, ca.diagcat(*ca.horzsplit(Hb, nv)), P])
     custom = {
-        "grad_f": ca.Function("grad_f", [V, P], [f, grad]),
-        "jac_g": ca.Function("jac_g", [V, P], [g, jac]),
-        "hess_lag": ca.Function("hess_lag", [V, P, sigma, lam], [hess]),
+        "grad_f": ca.Function("grad_f", [W, P0], [f, grad]),
+        "jac_g": ca.Function("jac_g", [W, P0], [g, jac]),
+        "hess_lag": ca.Function("hess_lag", [W, P0, sigma, lam], [hess]),
     }
-    # bounds of each interval's variables
-    lbv, ubv = np.full((nv, N), -np.inf), np.full((nv, N), np.inf)
-    # the start states (l'' is linear in time, so its bound holds throughout; the rate's is
-    # also imposed at the collocation points, in g)
+    # bounds: the states at the nodes (l'' is linear in time, so its bound holds throughout;
+    # the rate's is also imposed at the collocation points, in g), the controls
+    lbw, ubw = np.full(n_w, -np.inf), np.full(n_w, np.inf)
     rate_bounds = (-b.rate, b.rate if options.extension else 0.0)
-    lbv[nq + il], ubv[nq + il] = rate_bounds
-    lbv[2 * nq], ubv[2 * nq] = -b.acceleration, b.acceleration
-    lbv[il] = 1e-3
-    ubv[il] = float(p[model.chain.parameter_names.index("probe.length")]) if options.extension \
+    lbw[ix + nq + il], ubw[ix + nq + il] = rate_bounds
+    lbw[ix + 2 * nq], ubw[ix + 2 * nq] = -b.acceleration, b.acceleration
+    lbw[ix + il] = 1e-3
+    ubw[ix + il] = float(p[model.chain.parameter_names.index("probe.length")]) if options.extension \
         else max(manoeuvre.initial_length, manoeuvre.final_length)
-    lbv[:nx, 0] = ubv[:nx, 0] = x0
-    lbv[iu + nu:, 0] = ubv[iu + nu:, 0] = 0.0  # the drive starts from rest: no jerk, no torque before t = 0
-    lbv[iu], ubv[iu] = -b.jerk, b.jerk
+    lbw[:nx + nu] = ubw[:nx + nu] = np.r_[np.zeros(nu), x0]  # from rest: no jerk, no torque before t = 0
+    end = ix[N] + np.array([il, nq + il, 2 * nq])
+    lbw[end] = ubw[end] = (manoeuvre.final_length, 0.0, 0.0)
+    lbw[iu], ubw[iu] = -b.jerk, b.jerk
     if options.torque:
-        lbv[iu + 1], ubv[iu + 1] = -b.torque, b.torque
+        lbw[iu + 1], ubw[iu + 1] = -b.torque, b.torque
         # and ends within one step of switching off
-        lbv[iu + 1, -1], ubv[iu + 1, -1] = -b.torque_rate * h, b.torque_rate * h
-    # the start: the simulated baseline's accelerations at the collocation points (the start
-    # states follow from them: _discretised)
-    V0 = np.zeros((nv, N))
-    V0[nx:iu] = np.stack([start["Z"][:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
-    V0[iu] = start["jerk"]
-    V0[iu + nu] = np.r_[0.0, start["jerk"][:-1]]
-    if options.torque:
-        V0[iu + 1] = start["torque"]
-        V0[iu + nu + 1] = np.r_[0.0, start["torque"][:-1]]
-    _discretised(fn, V0, x0, nx, iu, nu, np.asarray(cv).ravel())
-    lbw, ubw = lbv.ravel(order="F"), ubv.ravel(order="F")
-    w0 = np.clip(V0.ravel(order="F"), lbw, ubw)
+        lbw[iu[-1] + 1], ubw[iu[-1] + 1] = -b.torque_rate * h, b.torque_rate * h
+    # the start: the discretised motion under the simulated baseline's controls, from its
+    # accelerations at the collocation points
+    U = np.vstack([start["jerk"], start["torque"]])[:nu]
+    Z0 = np.stack([start["Z"][:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
+    X, Z = _discretised(fn, Z0, U, x0, np.asarray(cv).ravel())
+    w0 = np.zeros(n_w)
+    for k in range(N):
+        w0[ix[k]:ix[k] + nx] = X[:, k]
+        w0[ix[k] + nx:iu[k]] = Z[:nz, k]
+        w0[iu[k]:iu[k] + nu] = U[:, k]
+    w0[ix[N]:] = X[:, N]
+    w0 = np.clip(w0, lbw, ubw)
     ipopt = {"print_level": options.print_level, "max_iter": options.max_iter, "tol": options.tol,
              "sb": "yes", "mu_strategy": "adaptive", "linear_solver": "mumps",
              # MUMPS' own (permuting) scaling cost 3x the factorisation here (measured at
-             # N = 100: 9.4 s -> 2.2 s for three iterations). The approximate-minimum-fill
-             # ordering: METIS' takes 1.6x as long per iteration on these banded KKT systems,
-             # and AMD's pivots took T = 120 s through 533 iterations against AMF's 230
-             # (python benchmarks/bench_control.py [--duration 120 --intervals 400] --orderings)
-             "mumps_permuting_scaling": 0, "mumps_scaling": 0, "mumps_pivot_order": 2}
+             # N = 100: 9.4 s -> 2.2 s for three iterations). The approximate-minimum-degree
+             # ordering: METIS' takes about twice as long per iteration on these banded KKT
+             # systems (python benchmarks/bench_control.py --orderings)
+             "mumps_permuting_scaling": 0, "mumps_scaling": 0, "mumps_pivot_order": 0}
     if options.hessian == "limited-memory":
         ipopt["hessian_approximation"] = "limited-memory"
         custom.pop("hess_lag")
     ipopt.update(options.ipopt)
     try:
-        solver = ca.nlpsol("retraction_ocp", "ipopt", {"x": V, "f": f, "g": g},
+        solver = ca.nlpsol("retraction_ocp", "ipopt", {"x": W, "f": f, "g": g},
                            {"ipopt": ipopt, "print_time": False, **custom})
     except RuntimeError as exc:
         if not options.ipopt:
@@ -477,38 +473,37 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
         raise ParameterError(f"ipopt = {options.ipopt!r} is not accepted by IPOPT: {reason}") from None
     build_s = time.perf_counter() - t0
     t1 = time.perf_counter()
-    # per interval: the equations of motion, |a_mid| <= the constant-rate profile's peak and
-    # the rate's bounds at the points, the controls' steps, and the end state's (l, l', l''),
-    # free but at the last interval: (l_final, 0, 0)
+    # per interval: the equations of motion and the continuity, |a_mid| <= the constant-rate
+    # profile's peak and the rate's bounds at the points, the controls' steps
     lbg, ubg = np.zeros((ng, N)), np.zeros((ng, N))
     at = fn["rows"]
-    mid, steps, end = at["mid"], at["steps"].start, at["end"]
+    mid, steps = at["mid"], at["steps"].start
     lbg[mid], ubg[mid] = -start["peak_mid"], start["peak_mid"]
     lbg[at["rate"]], ubg[at["rate"]] = rate_bounds
     step = start["jerk_step"] if options.limit_jerk_steps else np.inf
     lbg[steps], ubg[steps] = -step, step
     if options.torque:
         lbg[steps + 1], ubg[steps + 1] = -b.torque_rate * h, b.torque_rate * h
-    lbg[end], ubg[end] = -np.inf, np.inf
-    lbg[end, -1] = ubg[end, -1] = (manoeuvre.final_length, 0.0, 0.0)
-    lbg = np.concatenate([lbg.ravel(order="F")[keep], np.zeros(n_cont)])
-    ubg = np.concatenate([ubg.ravel(order="F")[keep], np.zeros(n_cont)])
-    sol = solver(x0=w0, lbx=lbw, ubx=ubw, lbg=lbg, ubg=ubg)
+    sol = solver(x0=w0, lbx=lbw, ubx=ubw, lbg=lbg.ravel(order="F"), ubg=ubg.ravel(order="F"))
     solve_s = time.perf_counter() - t1
     stats = solver.stats()
-    Vopt = np.asarray(sol["x"]).reshape(nv, N, order="F")
-    xe = np.asarray(fn["end_of"](Vopt[:nx, -1], Vopt[nx:iu, -1], Vopt[iu:iu + nu, -1], cv)).ravel()
-    G = np.asarray(fn["fg"].map(N)(Vopt, last.reshape(1, N), cv)[1])
-    profile = Profile(manoeuvre.duration, Vopt[iu].copy(), Vopt[iu + 1].copy() if options.torque else np.zeros(N))
+    w = np.asarray(sol["x"]).ravel()
+    G = np.asarray(fn["fg"].map(N)(np.asarray(ca.mtimes(P, w)).reshape(nv, N, order="F"), last, cv)[1])
+    profile = Profile(manoeuvre.duration, w[iu].copy(), w[iu + 1].copy() if options.torque else np.zeros(N))
+    xe = w[ix[N]:]
     return {"status": stats["return_status"], "success": bool(stats["success"]), "iterations": int(stats["iter_count"]),
             "build_s": build_s, "solve_s": solve_s, "profile": profile, "objective": float(sol["f"]),
             "E_final": float(model.vibration_energy(xe[:nq], xe[nq:2 * nq], p)), "stats": stats,
             "peak_mid": float(np.abs(G[mid]).max()),
-            "size": (nv * N, n_kept + n_cont)}
+            "size": (n_w, ng * N)}
 
 
 # --------------------------------------------------------------------------- the study
 STRATEGIES = ("constant", "optimal")
+#: CVODES' tolerance for the study's simulations. From the first-mode start the peak mid-probe
+#: acceleration is set by the top link modes, whose amplitude at 1e-8 is integration noise
+#: (docs/retraction.md: the constant rate's peak is 0.156 m/s^2 at 1e-8, 0.120 at 1e-12)
+TOLERANCE = 1e-12
 
 
 @dataclass(frozen=True)
@@ -567,13 +562,15 @@ class RetractionStudy:
 
 def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optimal", start: str = "latched",
             options: ControlOptions = ControlOptions(), mode_energy: float = 1.0, log=None,
-            samples: int = 10) -> RetractionStudy:
+            samples: int = 10, tolerance: float = TOLERANCE) -> RetractionStudy:
     """Retract by ``strategy`` (constant or optimal) from the ``start`` state (latched or mode),
     for ``scenario.probe.links`` links; ``log(message)`` reports progress. A failed IPOPT solve
     gives a study whose ``optimal`` is None and whose status is IPOPT's. The simulations output
     ``samples`` equal points per control interval (and the collocation points): the peak
     mid-probe accelerations are the largest at those points, and as the link modes above the
-    grid's reach set them, they grow with ``samples`` (docs/retraction.md)."""
+    grid's reach set them, they grow with ``samples`` (docs/retraction.md). ``tolerance`` is
+    CVODES' relative and absolute one: the mid-probe acceleration of the top link modes is
+    at the noise level of 1e-8 from the first-mode start (docs/retraction.md)."""
     from .params import validate
     from .retraction import (check_manoeuvre, check_start, constant_rate_profile, frequencies_along, initial_state,
                              retraction_model, slow_part)
@@ -582,6 +579,9 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
         raise ParameterError(f"strategy must be one of {', '.join(STRATEGIES)}, not {strategy!r}")
     if not (isinstance(samples, int) and 1 <= samples <= 1000):
         raise ParameterError(f"samples = {samples!r} is out of range: must be an integer in [1, 1000]")
+    if not (isinstance(tolerance, float) and 1e-14 <= tolerance <= 1e-4):
+        raise ParameterError(f"tolerance = {tolerance!r} is out of range: must be in [1e-14, 1e-4]")
+    tol = {"reltol": tolerance, "abstol": tolerance}
     validate(scenario)
     check_manoeuvre(scenario, manoeuvre, allow_extension=options.extension)
     check_start(scenario, manoeuvre, start, mode_energy)
@@ -593,7 +593,7 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     x0 = initial_state(scenario, model, manoeuvre, start, mode_energy)
     say("simulating the constant-rate retraction")
     fractions = output_fractions(options.degree, options.scheme, samples)
-    baseline = simulate(model, p, x0, base, fractions=fractions)
+    baseline = simulate(model, p, x0, base, fractions=fractions, **tol)
     solution = optimal = None
     if strategy == "optimal":
         x0_ocp, p_ocp, run = x0, p, baseline
@@ -604,11 +604,11 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
             p_ocp[iD] = max(p[iD], options.model_damping * scenario.probe.bending_stiffness)
             say(f"simulating the constant-rate retraction of the latched state's first {options.resolved_modes} "
                 f"modes with D/EJ = {options.model_damping:g} s (the optimisation's model and start)")
-            run = simulate(model, p_ocp, x0_ocp, base, fractions=fractions)
+            run = simulate(model, p_ocp, x0_ocp, base, fractions=fractions, **tol)
         say(f"solving the optimal control problem ({manoeuvre.intervals} intervals, {options.hessian} Hessian)")
         solution = optimise(model, p_ocp, x0_ocp, manoeuvre, base, options, log=say, baseline_run=run)
         if solution.success:
             say("simulating the optimal retraction")
-            optimal = simulate(model, p, x0, solution.profile, fractions=fractions)
+            optimal = simulate(model, p, x0, solution.profile, fractions=fractions, **tol)
     freqs = frequencies_along(scenario, manoeuvre)
     return RetractionStudy(strategy, start, manoeuvre, baseline, base, solution, optimal, freqs)

@@ -64,7 +64,7 @@ def test_optimal_profile_meets_bounds_and_end_conditions(study):
     assert steps.max() <= np.abs(np.diff(np.r_[0.0, study.baseline_profile.jerk, 0.0])).max() + tol
     r = study.optimal
     assert abs(r.length[-1] - 5.0) < 1e-6
-    # at the default 1e-8 tolerances (tests/test_retraction.py checks the balance at 1e-12)
+    # the study simulates at control.TOLERANCE; tests/test_retraction.py checks the balance itself
     assert r.summary["energy_balance_error_J"] < 1e-5 * (r.energy[0] + abs(r.work).max())
 
 
@@ -95,6 +95,17 @@ def test_two_points_per_interval_predict_their_simulation():
     assert s["status"] == "Solve_Succeeded", s
     assert s["ratio_to_constant_rate"] < 0.9, s
     assert abs(s["predicted_final_vibration_energy_J"] / s["final_vibration_energy_J"] - 1) < 0.02, s
+
+
+def test_study_tolerance_resolves_the_peak_mid_probe_acceleration():
+    """From the first-mode start the peak mid-probe acceleration is the top link modes', of
+    tiny amplitude: at the study's CVODES tolerance it has converged (to 1 % against a ten
+    times tighter one)."""
+    sc = presets.paper_long().with_values({"probe.links": 3})
+    man = R.Manoeuvre(duration=40.0, intervals=100)
+    peak = {tol: C.retract(sc, man, "constant", "mode", tolerance=tol).summary()["peak_mid_acceleration_m_s2"]
+            for tol in (C.TOLERANCE, C.TOLERANCE / 10)}
+    assert abs(peak[C.TOLERANCE] / peak[C.TOLERANCE / 10] - 1) < 0.01, peak
 
 
 def test_unknown_ipopt_option_is_a_parameter_error():

@@ -5,7 +5,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from ..control import HESSIANS, STRATEGIES, ControlOptions, retract
+from ..control import HESSIANS, STRATEGIES, TOLERANCE, ControlOptions, retract
 from ..params import ParameterError
 from ..retraction import STARTS, Bounds, Manoeuvre, write_history
 from .common import add_scenario_options, emit_json, output_dir, scenario_from
@@ -39,6 +39,8 @@ def register(sub) -> None:
                     help="the torque's slew-rate bound [N m/s] [%(default)s]")
     ap.add_argument("--samples", type=int, default=10, metavar="K",
                     help="output points per control interval, where the peaks are sampled [%(default)s]")
+    ap.add_argument("--tolerance", type=float, default=TOLERANCE, metavar="TOL",
+                    help="CVODES' relative and absolute tolerance of the simulations [%(default)s]")
     ap.add_argument("--hessian", default="exact", metavar="{exact,limited-memory}", help="IPOPT's Hessian [%(default)s]")
     add_scenario_options(ap, case=False)
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
@@ -62,7 +64,7 @@ def run(args) -> int:
     out = output_dir(args.out)
     study = retract(sc, manoeuvre, args.strategy, args.start, options, args.mode_energy,
                     log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr, flush=True),
-                    samples=args.samples)
+                    samples=args.samples, tolerance=args.tolerance)
     summary = study.summary()
     if out:
         from ..plots import retraction_figure
