@@ -186,7 +186,9 @@ The paper stops at "the oscillations of the probe should be damped" (Section 4.3
 latched probe in from {man.initial_length:g} m to {man.final_length:g} m in {man.duration:g} s
 ({sc.probe.links} links; |dl/dt| <= {man.bounds.rate:g} m/s, |d²l/dt²| <= {man.bounds.acceleration:g} m/s²,
 |d³l/dt³| <= {man.bounds.jerk:g} m/s³), at constant rate with smooth ramps and by the profile IPOPT finds
-({intervals} intervals); energies are measured by simulating each profile with CVODES:
+({intervals} intervals); energies are measured by simulating each profile with CVODES (tolerance
+{control.TOLERANCE:g}; the latched state's energies still move by several per cent with it:
+docs/retraction.md):
 
 {table}
 
