@@ -66,7 +66,7 @@ class ControlOptions:
     # the interval functions compiled to C (casadock.compiled: cached, and interpreted if no
     # compiler is found) rather than interpreted by CasADi's virtual machine
     compiled: bool = True
-    max_iter: int = 500  # the study's rows (docs/retraction.md) converge in 17-230
+    max_iter: int = 500  # the study's rows (docs/retraction.md) converge in 16-434
     tol: float = 1e-8
     print_level: int = 0  # IPOPT's
     continuation: bool = True  # retry from a coarser grid when the direct solve fails
@@ -264,7 +264,7 @@ def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, 
             blocks = compile_functions(blocks, "-O1", log, (blocks[0].forward(1), blocks[0].reverse(1)))
         except RuntimeError as exc:
             if log:
-                log(f"{exc}: the OCP's interval functions are interpreted, about twice as slow")
+                log(f"{exc}: the OCP's interval functions are interpreted, about four times as slow")
     rows = {"mid": slice(n_eq, n_eq + d), "rate": slice(n_eq + d, n_eq + 2 * d),
             "steps": slice(n_eq + 2 * d, n_eq + 2 * d + nu)}
     return {
