@@ -43,6 +43,7 @@ import numpy as np
 
 from .params import ParameterError
 from .retraction import Manoeuvre, Profile, RetractionModel, RetractionResult, simulate
+from .sensitivity import Ensemble, check_ensemble, simulate_ensemble
 
 HESSIANS = ("exact", "limited-memory")
 #: the NLP functions whose evaluation time IPOPT's interface reports
@@ -59,14 +60,17 @@ class ControlOptions:
     scheme: str = "legendre"  # collocation points: Gauss-Legendre or Radau IIA
     degree: int = 1  # points per interval (Gauss-Legendre 1: the implicit midpoint rule)
     integral_weight: float = 0.1  # w_int: weight of the time-averaged E_vib, relative to E_vib(T)
-    jerk_weight: float = 1e-3  # w_jerk: weight of the mean squared jerk / J^2
+    # w_jerk: weight of the mean squared jerk / J^2. 1e-2 against 1e-3: the same E_vib(T) to
+    # 0.1 %, fewer iterations (T = 120 s: 281 against 434) and a simulated peak mid-probe
+    # acceleration nearer the constant rate's (docs/retraction.md)
+    jerk_weight: float = 1e-2
     extension: bool = False  # allow l' > 0 (extending the probe back out)
     torque: bool = False  # the tug's attitude torque as a second control
     hessian: str = "exact"  # or "limited-memory"
     # the interval functions compiled to C (casadock.compiled: cached, and interpreted if no
     # compiler is found) rather than interpreted by CasADi's virtual machine
     compiled: bool = True
-    max_iter: int = 500  # the study's rows (docs/retraction.md) converge in 16-434
+    max_iter: int = 500  # the study's rows (docs/retraction.md) converge in 15-281 (434 at w_jerk 1e-3)
     tol: float = 1e-8
     print_level: int = 0  # IPOPT's
     continuation: bool = True  # retry from a coarser grid when the direct solve fails
@@ -522,6 +526,8 @@ class RetractionStudy:
     solution: Solution | None
     optimal: RetractionResult | None
     frequencies: tuple[np.ndarray, np.ndarray]  # lengths [m], first elastic omegas [rad/s] (modes API)
+    # E_vib(T) of the constant-rate (row 0) and the optimal (row 1) profile from nearby starts
+    ensemble: Ensemble | None = None
 
     @property
     def result(self) -> RetractionResult | None:
@@ -545,6 +551,9 @@ class RetractionStudy:
             "ipopt_iterations": self.solution.iterations if self.solution else 0,
             "constant_rate_final_vibration_energy_J": self.baseline.summary["final_vibration_energy_J"],
             "constant_rate_peak_mid_acceleration_m_s2": self.baseline.summary["peak_mid_acceleration_m_s2"],
+            # |T + V - (T + V)(0) - actuator work| at the end: the simulation's energy balance
+            "energy_balance_error_J": res.summary["energy_balance_error_J"] if res else None,
+            "constant_rate_energy_balance_error_J": self.baseline.summary["energy_balance_error_J"],
             # where the peaks were sampled (retract's samples, with the collocation points)
             "output_points_per_interval": (len(self.baseline.t) - 1) // self.manoeuvre.intervals,
         }
@@ -557,12 +566,16 @@ class RetractionStudy:
             # damped), at constant rate: the reference of the prediction
             out["model_constant_rate_final_vibration_energy_J"] = self.solution.reference_final_vibration_energy_J
             out["ipopt_stages"] = [list(s) for s in self.solution.stages]
+        if self.ensemble is not None:
+            rows = self.ensemble.final_vibration_energy.shape[0]
+            out["ensemble"] = self.ensemble.summary(("constant_rate", "optimal")[:rows])
         return out
 
 
 def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optimal", start: str = "latched",
             options: ControlOptions = ControlOptions(), mode_energy: float = 1.0, log=None,
-            samples: int = 10, tolerance: float = TOLERANCE) -> RetractionStudy:
+            samples: int = 10, tolerance: float = TOLERANCE, ensemble: int = 0, spread: float = 1e-9,
+            workers: int = 1) -> RetractionStudy:
     """Retract by ``strategy`` (constant or optimal) from the ``start`` state (latched or mode),
     for ``scenario.probe.links`` links; ``log(message)`` reports progress. A failed IPOPT solve
     gives a study whose ``optimal`` is None and whose status is IPOPT's. The simulations output
@@ -570,7 +583,12 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     mid-probe accelerations are the largest at those points, and as the link modes above the
     grid's reach set them, they grow with ``samples`` (docs/retraction.md). ``tolerance`` is
     CVODES' relative and absolute one: the mid-probe acceleration of the top link modes is
-    at the noise level of 1e-8 from the first-mode start (docs/retraction.md)."""
+    at the noise level of 1e-8 from the first-mode start (docs/retraction.md).
+
+    ``ensemble`` >= 2 also simulates the profiles from that many starts near x0 (speeds
+    perturbed by the relative ``spread``, :func:`casadock.sensitivity.nearby_states`) in
+    ``workers`` processes: from the latched start, whose motion is chaotic, E_vib(T) is a
+    distribution, and the ensemble's means and their ratio are the figures that converge."""
     from .params import validate
     from .retraction import (check_manoeuvre, check_start, constant_rate_profile, frequencies_along, initial_state,
                              retraction_model, slow_part)
@@ -581,6 +599,8 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
         raise ParameterError(f"samples = {samples!r} is out of range: must be an integer in [1, 1000]")
     if not (isinstance(tolerance, float) and 1e-14 <= tolerance <= 1e-4):
         raise ParameterError(f"tolerance = {tolerance!r} is out of range: must be in [1e-14, 1e-4]")
+    if ensemble:
+        check_ensemble(ensemble, spread, workers)
     tol = {"reltol": tolerance, "abstol": tolerance}
     validate(scenario)
     check_manoeuvre(scenario, manoeuvre, allow_extension=options.extension)
@@ -610,5 +630,16 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
         if solution.success:
             say("simulating the optimal retraction")
             optimal = simulate(model, p, x0, solution.profile, fractions=fractions, **tol)
+    nearby = None
+    if ensemble:
+        from .progress import Progress
+
+        profiles = [base] + ([solution.profile] if optimal is not None else [])
+        say(f"simulating {len(profiles)} profile(s) from {ensemble} nearby starts (spread {spread:g}, "
+            f"{workers} worker(s))")
+        bar = Progress("ensemble")
+        nearby = simulate_ensemble(scenario, x0, profiles, ensemble, spread, fractions=fractions,
+                                   tolerance=tolerance, workers=workers, progress=bar)
+        bar.close()
     freqs = frequencies_along(scenario, manoeuvre)
-    return RetractionStudy(strategy, start, manoeuvre, baseline, base, solution, optimal, freqs)
+    return RetractionStudy(strategy, start, manoeuvre, baseline, base, solution, optimal, freqs, nearby)

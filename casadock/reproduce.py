@@ -187,8 +187,9 @@ latched probe in from {man.initial_length:g} m to {man.final_length:g} m in {man
 ({sc.probe.links} links; |dl/dt| <= {man.bounds.rate:g} m/s, |d²l/dt²| <= {man.bounds.acceleration:g} m/s²,
 |d³l/dt³| <= {man.bounds.jerk:g} m/s³), at constant rate with smooth ramps and by the profile IPOPT finds
 ({intervals} intervals); energies are measured by simulating each profile with CVODES (tolerance
-{control.TOLERANCE:g}; the latched state's energies still move by several per cent with it:
-docs/retraction.md):
+{control.TOLERANCE:g}). From the latched state the motion is chaotic: its row is one draw from a
+distribution several per cent wide, whatever the tolerance (docs/retraction.md gives the means
+over nearby latched states, `casadock retract --ensemble K`):
 
 {table}
 

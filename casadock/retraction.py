@@ -58,8 +58,8 @@ class Bounds:
     torque: float = 50.0  # N m, |tau| when the tug's attitude torque is a control
     # N m/s: the torque's slew rate, |tau_k - tau_(k-1)| <= torque_rate h between intervals.
     # Steps ring the link modes the control grid cannot see: unlimited, the optimum from the
-    # first-mode start ends with 0.31 J in simulation against 3e-8 J on the grid (n = 10); at
-    # 1 N m/s with 0.012 J, against 0.005 J on the grid (docs/retraction.md)
+    # first-mode start ends with 0.32 J in simulation against 3e-8 J on the grid (n = 10); at
+    # 1 N m/s with 0.013 J, against 0.005 J on the grid (docs/retraction.md)
     torque_rate: float = 1.0
 
     def __post_init__(self):

@@ -144,6 +144,8 @@ def test_cli_json(capsys, tmp_path):
                 "peak_mid_acceleration_m_s2", "solve_s", "ipopt_iterations"):
         assert key in obj
     assert obj["strategy"] == "constant" and obj["ipopt_iterations"] == 0
+    # the simulation's energy balance, against the work done on the probe
+    assert obj["energy_balance_error_J"] == obj["constant_rate_energy_balance_error_J"] < 1e-6
     assert sorted(p.name for p in tmp_path.iterdir()) == ["retraction.png", "retraction_constant.csv"]
     lines = (tmp_path / "retraction_constant.csv").read_text().splitlines()
     header = lines[0].split(",")
@@ -161,6 +163,7 @@ def test_cli_json(capsys, tmp_path):
     (["--torque", "-5"], "--torque"),
     (["--torque", "50", "--torque-rate", "0"], "bounds.torque_rate = 0.0 N m/s is out of range"),
     (["--samples", "0"], "samples = 0 is out of range"),
+    (["--jerk-weight", "-1"], "jerk_weight = -1.0 is out of range"),
     (["--start", "latched", "--from", "9"], "latched start"),
 ])
 def test_cli_rejects_bad_requests_before_any_solve(capsys, argv, word):

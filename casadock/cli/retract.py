@@ -41,6 +41,15 @@ def register(sub) -> None:
                     help="output points per control interval, where the peaks are sampled [%(default)s]")
     ap.add_argument("--tolerance", type=float, default=TOLERANCE, metavar="TOL",
                     help="CVODES' relative and absolute tolerance of the simulations [%(default)s]")
+    ap.add_argument("--ensemble", type=int, default=0, metavar="K",
+                    help="also simulate the profiles from K starts near the start state, to report E_vib(T)'s "
+                    "mean and spread: from the latched start the motion is chaotic (docs/retraction.md) [off]")
+    ap.add_argument("--spread", type=float, default=1e-9, metavar="EPS",
+                    help="relative perturbation of the ensemble's start speeds [%(default)s]")
+    ap.add_argument("--workers", type=int, default=1, metavar="W",
+                    help="processes for the ensemble's simulations [%(default)s]")
+    ap.add_argument("--jerk-weight", type=float, default=ControlOptions.jerk_weight, metavar="W",
+                    help="weight of the mean squared jerk / J^2 in the objective [%(default)s]")
     ap.add_argument("--hessian", default="exact", metavar="{exact,limited-memory}", help="IPOPT's Hessian [%(default)s]")
     add_scenario_options(ap, case=False)
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
@@ -60,11 +69,13 @@ def run(args) -> int:
     bounds = Bounds(rate=args.max_rate, acceleration=args.max_acceleration, jerk=args.max_jerk,
                     torque=args.torque if args.torque is not None else Bounds.torque, torque_rate=args.torque_rate)
     manoeuvre = Manoeuvre(args.initial, args.final, args.duration, args.intervals, bounds=bounds)
-    options = ControlOptions(extension=args.extension, torque=args.torque is not None, hessian=args.hessian)
+    options = ControlOptions(extension=args.extension, torque=args.torque is not None, hessian=args.hessian,
+                             jerk_weight=args.jerk_weight)
     out = output_dir(args.out)
     study = retract(sc, manoeuvre, args.strategy, args.start, options, args.mode_energy,
                     log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr, flush=True),
-                    samples=args.samples, tolerance=args.tolerance)
+                    samples=args.samples, tolerance=args.tolerance, ensemble=args.ensemble, spread=args.spread,
+                    workers=args.workers)
     summary = study.summary()
     if out:
         from ..plots import retraction_figure
@@ -81,6 +92,20 @@ def run(args) -> int:
 
 
 def _print(s: dict) -> None:
+    _print_single(s)
+    e = s.get("ensemble")
+    if e:
+        print(f"  ensemble of {e['count']} starts within a relative {e['spread']:g} (E_vib at the end, mean +- std):")
+        for name, label in (("constant_rate", "constant rate"), ("optimal", "optimal")):
+            if f"{name}_final_vibration_energy_J_mean" in e:
+                print(f"    {label + ':':<15} {e[f'{name}_final_vibration_energy_J_mean']:.4g} +- "
+                      f"{e[f'{name}_final_vibration_energy_J_std']:.2g} J (standard error "
+                      f"{e[f'{name}_final_vibration_energy_J_sem']:.2g} J)")
+        if "ratio_of_means" in e:
+            print(f"    ratio of the means: {e['ratio_of_means']:.3f} +- {e['ratio_of_means_se']:.3f} (standard error)")
+
+
+def _print_single(s: dict) -> None:
     print(f"Retraction {s['from_m']:g} -> {s['to_m']:g} m in {s['duration_s']:g} s, {s['strategy']} "
           f"({s['start']} start): {s['status']}")
     print(f"  vibration energy: {s['initial_vibration_energy_J']:.4g} J at the start")
