@@ -10,8 +10,8 @@ measure that and to report the distribution instead:
 * :func:`nearby_states`: starts whose speeds differ from x0's by a relative ``spread``;
 * :func:`separation`: the distance of two trajectories in the kinetic-energy metric,
   d = sqrt(dq'^T M(q) dq') [sqrt(J)], and :func:`growth_rate`, the exponent it grows with;
-* :func:`simulate_ensemble`: E_vib(T) of one or more profiles from the same nearby starts (in a
-  process pool), summarised by :class:`Ensemble` with the paired ratio of the means.
+* :func:`simulate_ensemble`: E_vib(T) of one or more profiles from the same nearby starts
+  (in a process pool), summarised by :class:`Ensemble` with the paired ratio of the means.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
-from multiprocessing import get_context
+from multiprocessing import get_all_start_methods, get_context
 
 import numpy as np
 
@@ -143,9 +143,9 @@ def _run(links: int, p: np.ndarray, x: np.ndarray, profile: Profile, fractions, 
     return res.summary["final_vibration_energy_J"], res.summary["peak_mid_acceleration_m_s2"]
 
 
-def simulate_ensemble(scenario: Scenario, x0: np.ndarray, profiles: list[Profile], count: int, spread: float = 1e-9,
-             seed: int = 0, fractions=None, tolerance: float = 1e-8, workers: int = 1,
-             progress=None) -> Ensemble:
+def simulate_ensemble(scenario: Scenario, x0: np.ndarray, profiles: list[Profile], count: int,
+                      spread: float = 1e-9, seed: int = 0, fractions=None, tolerance: float = 1e-8,
+                      workers: int = 1, progress=None) -> Ensemble:
     """Simulate every profile from each of ``count`` :func:`nearby_states` of ``x0``, in
     ``workers`` processes; ``progress(done, total)`` after each run."""
     check_ensemble(count, spread, workers)
@@ -162,8 +162,10 @@ def simulate_ensemble(scenario: Scenario, x0: np.ndarray, profiles: list[Profile
             E[k, i], peak[k, i] = _run(links, p, starts[i], profiles[k], fractions, tolerance)
             tell(n + 1, len(tasks))
     else:
-        # spawn: CasADi's state does not survive a fork safely
-        with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
+        # fork where there is one, as casadock.montecarlo does: the model built above is
+        # inherited, and user scripts need no __main__ guard
+        context = get_context("fork" if "fork" in get_all_start_methods() else "spawn")
+        with ProcessPoolExecutor(workers, mp_context=context) as pool:
             futures = {pool.submit(_run, links, p, starts[i], profiles[k], fractions, tolerance): (k, i)
                        for k, i in tasks}
             for n, fut in enumerate(futures):
