@@ -36,10 +36,14 @@ def check_ensemble(count: int, spread: float, workers: int = 1) -> None:
     ``workers`` processes can be run and summarised (a standard deviation needs two)."""
     if not (isinstance(count, int) and 2 <= count <= 10000):
         raise ParameterError(f"ensemble = {count!r} is out of range: must be an integer in [2, 10000]")
-    if not (isinstance(spread, float) and math.isfinite(spread) and 0 < spread <= 1e-2):
-        raise ParameterError(f"spread = {spread!r} is out of range: must be in (0, 1e-2] (relative)")
+    _check_spread(spread)
     if not (isinstance(workers, int) and 1 <= workers <= 256):
         raise ParameterError(f"workers = {workers!r} is out of range: must be an integer in [1, 256]")
+
+
+def _check_spread(spread: float) -> None:
+    if not (isinstance(spread, float) and math.isfinite(spread) and 0 < spread <= 1e-2):
+        raise ParameterError(f"spread = {spread!r} is out of range: must be in (0, 1e-2] (relative)")
 
 
 def nearby_states(model: RetractionModel, x0: np.ndarray, count: int, spread: float = 1e-9,
@@ -49,8 +53,7 @@ def nearby_states(model: RetractionModel, x0: np.ndarray, count: int, spread: fl
     positions, l' and l'' as in x0. Start i depends only on (seed, i). Shape (count, nx)."""
     if not (isinstance(count, int) and count >= 1):
         raise ParameterError(f"count = {count!r} is out of range: must be an integer >= 1")
-    if not (isinstance(spread, float) and math.isfinite(spread) and 0 <= spread <= 1e-2):
-        raise ParameterError(f"spread = {spread!r} is out of range: must be in [0, 1e-2] (relative)")
+    _check_spread(spread)
     nq, il = model.nq, model.length_index
     x0 = np.asarray(x0, float)
     speeds = x0[nq:2 * nq]

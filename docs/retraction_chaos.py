@@ -54,10 +54,13 @@ def main() -> None:
             d = S.separation(m, p, a, b)
             lam, t_c = S.growth_rate(a.t, d, CEILING)
             at = lambda s: d[min(np.searchsorted(a.t, s), len(d) - 1)]  # noqa: E731
-            horizon = math.log(CEILING / (1e-16 * math.sqrt(2 * E0))) / lam if lam > 0.1 else math.inf
-            reached = f"{t_c:.2f}" if d.max() >= CEILING else "never"
+            # a growth rate only where the separation did grow to the ceiling; below it, the
+            # fitted slope is the integrator's noise on a separation that stays put
+            grew = d.max() >= CEILING
+            horizon = f"{math.log(CEILING / (1e-16 * math.sqrt(2 * E0))) / lam:.1f}" if grew else "never"
+            reached = f"{t_c:.2f}" if grew else "never"
             print(f"| {start} | {name} | {E0:.4g} | {d[0]:.2e} | {at(1.0):.2e} | {at(2.0):.2e} | {d[-1]:.2e} "
-                  f"| {lam:.2f} | {reached} | {horizon:.1f} |", flush=True)
+                  f"| {lam:.2f} | {reached} | {horizon} |", flush=True)
 
 
 if __name__ == "__main__":
