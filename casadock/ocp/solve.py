@@ -43,7 +43,7 @@ import numpy as np
 
 from ..model import RetractionModel
 from ..model import compiled as compiled_code
-from ..params import ParameterError
+from ..params import ParameterError, check, param
 from ..simulate import Manoeuvre, Profile, RetractionResult, simulate_retraction
 from .collocation import SCHEMES, collocation, output_fractions
 from .transcription import interval_constants, interval_functions
@@ -59,50 +59,42 @@ THREADS = 2
 class ControlOptions:
     """Settings of the retraction OCP."""
 
-    scheme: str = "legendre"  # collocation points: Gauss-Legendre or Radau IIA
-    degree: int = 1  # points per interval (Gauss-Legendre 1: the implicit midpoint rule)
-    integral_weight: float = 0.1  # w_int: weight of the time-averaged E_vib, relative to E_vib(T)
+    scheme: str = param("legendre", choices=SCHEMES)  # collocation points: Gauss-Legendre or Radau IIA
+    degree: int = param(1, "1", 1, 9, integer=True)  # points per interval (Gauss-Legendre 1: the implicit midpoint rule)
+    integral_weight: float = param(0.1, "1", 0)  # w_int: weight of the time-averaged E_vib, relative to E_vib(T)
     # w_jerk: weight of the mean squared jerk / J^2. 1e-2 against 1e-3: the same E_vib(T) to
     # 0.1 %, fewer iterations (T = 120 s: 281 against 434) and a simulated peak mid-probe
     # acceleration nearer the constant rate's (docs/retraction.md)
-    jerk_weight: float = 1e-2
-    extension: bool = False  # allow l' > 0 (extending the probe back out)
-    torque: bool = False  # the tug's attitude torque as a second control
-    hessian: str = "exact"  # or "limited-memory"
+    jerk_weight: float = param(1e-2, "1", 0)
+    extension: bool = param(False, flag=True)  # allow l' > 0 (extending the probe back out)
+    torque: bool = param(False, flag=True)  # the tug's attitude torque as a second control
+    hessian: str = param("exact", choices=HESSIANS)  # or "limited-memory"
     # the interval functions compiled to C (casadock.compiled: cached, and interpreted if no
     # compiler is found) rather than interpreted by CasADi's virtual machine
-    compiled: bool = True
-    max_iter: int = 500  # the study's rows (docs/retraction.md) converge in 15-281 (434 at w_jerk 1e-3)
-    tol: float = 1e-8
-    print_level: int = 0  # IPOPT's
-    continuation: bool = True  # retry from a coarser grid when the direct solve fails
+    compiled: bool = param(True, flag=True)
+    # the study's rows (docs/retraction.md) converge in 15-281 (434 at w_jerk 1e-3)
+    max_iter: int = param(500, "1", 1, integer=True)
+    tol: float = param(1e-8, "1", 0, low_open=True)
+    print_level: int = param(0, "1", 0, 12, integer=True)  # IPOPT's
+    continuation: bool = param(True, flag=True)  # retry from a coarser grid when the direct solve fails
     # elastic modes of the latched state the OCP starts from (retraction.slow_part): the grid
     # resolves the first two; the link modes above carry the docking impact's energy at
     # 10-1100 rad/s, which no profile on it can act on (docs/retraction.md)
-    resolved_modes: int = 2
+    resolved_modes: int = param(2, "1", 0, integer=True)
     # Kelvin-Voigt damping D/EJ [s] added to the optimisation's model of the latched start, so
     # that the link modes the grid cannot follow decay there instead of ringing (first-mode
     # damping ratio omega1 D / (2 EJ) < 0.001); the profile is then simulated undamped
-    model_damping: float = 1e-3
+    model_damping: float = param(1e-3, "s", 0)
     # bound every jump of the jerk by the constant-rate profile's largest (False: free jumps)
-    limit_jerk_steps: bool = True
+    limit_jerk_steps: bool = param(True, flag=True)
     # further IPOPT options, over casadock's (e.g. {"linear_solver": "ma57"} where HSL is
     # installed, or another "mumps_pivot_order")
     ipopt: dict = field(default_factory=dict)
 
     def __post_init__(self):
-        if self.hessian not in HESSIANS:
-            raise ParameterError(f"hessian must be one of {', '.join(HESSIANS)}, not {self.hessian!r}")
-        if self.scheme not in SCHEMES:
-            raise ParameterError(f"scheme must be one of {', '.join(SCHEMES)}, not {self.scheme!r}")
-        if not (isinstance(self.degree, int) and 1 <= self.degree <= 9):
-            raise ParameterError(f"degree = {self.degree!r} is out of range: must be an integer in [1, 9]")
+        check(self)
         if not isinstance(self.ipopt, dict) or not all(isinstance(k, str) for k in self.ipopt):
             raise ParameterError(f"ipopt must be a dict of IPOPT option names and values, not {self.ipopt!r}")
-        for name in ("integral_weight", "jerk_weight", "model_damping"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and v >= 0):
-                raise ParameterError(f"{name} = {v!r} is out of range: must be >= 0")
 
 
 @dataclass(frozen=True)

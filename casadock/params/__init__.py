@@ -1,11 +1,12 @@
 """The ground floor: the scenario's vocabulary (frozen dataclasses with units and ranges), its
-validation, TOML scenario files, and the paper's presets."""
+validation, TOML scenario files, the paper's presets, and the declared fields (casadock.params.fields)
+with which every settings dataclass states its ranges."""
 
 from . import presets
-from .scenario import (SECTIONS, Contact, Debris, Initial, Nozzle, ParameterError, Probe, Scenario, Tug,
-                       iter_parameters, load_scenario, max_offset, parse_assignment, range_text, read_scenario_file,
-                       spec, validate, wall_radius)
+from .fields import ParameterError, check, check_value, in_range, param, range_text
+from .scenario import (SECTIONS, Contact, Debris, Initial, Nozzle, Probe, Scenario, Tug, iter_parameters,
+                       load_scenario, max_offset, parse_assignment, read_scenario_file, spec, validate, wall_radius)
 
 __all__ = ["presets", "SECTIONS", "Contact", "Debris", "Initial", "Nozzle", "ParameterError", "Probe", "Scenario",
-           "Tug", "iter_parameters", "load_scenario", "max_offset", "parse_assignment", "range_text",
-           "read_scenario_file", "spec", "validate", "wall_radius"]
+           "Tug", "check", "check_value", "in_range", "iter_parameters", "load_scenario", "max_offset", "param",
+           "parse_assignment", "range_text", "read_scenario_file", "spec", "validate", "wall_radius"]

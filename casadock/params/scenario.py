@@ -15,92 +15,81 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
-
-class ParameterError(ValueError):
-    """A parameter value is unknown or outside its valid range."""
-
-
-def _p(default, unit: str, low=None, high=None, *, low_open=False, high_open=False,
-       integer=False, source: str = "", doc: str = ""):
-    """A field with its unit, valid range and source; a default of None means "the stage's
-    default" (the parameter may stay unset)."""
-    return field(default=default, metadata=dict(
-        unit=unit, low=low, high=high, low_open=low_open, high_open=high_open,
-        integer=integer, source=source, doc=doc, optional=default is None))
+from .fields import ParameterError, check, param, unit_bracket
 
 
 @dataclass(frozen=True)
 class Tug:
     """The space tug: a rigid body carrying the probe root on its axis."""
 
-    mass: float = _p(150.0, "kg", 0, low_open=True, source="Table 1", doc="tug mass m1")
-    inertia: float = _p(100.0, "kg m^2", 0, low_open=True, source="Table 1", doc="tug moment of inertia J1")
-    probe_offset: float = _p(0.0, "m", 0, source="chosen (tip-mass model: probe retracts into the tug)",
-                             doc="probe root ahead of the tug's centre of mass, a")
+    mass: float = param(150.0, "kg", 0, low_open=True, source="Table 1", doc="tug mass m1")
+    inertia: float = param(100.0, "kg m^2", 0, low_open=True, source="Table 1", doc="tug moment of inertia J1")
+    probe_offset: float = param(0.0, "m", 0, source="chosen (tip-mass model: probe retracts into the tug)",
+                                doc="probe root ahead of the tug's centre of mass, a")
 
 
 @dataclass(frozen=True)
 class Probe:
     """The deployable elastic probe, modelled as ``links`` rigid links with joint springs EJ/h."""
 
-    length: float = _p(10.0, "m", 0, low_open=True, source="Section 4.1", doc="deployed length l")
-    bending_stiffness: float = _p(1900.0, "N m^2", 0, low_open=True, source="Section 4.1", doc="EJ")
-    mass_per_length: float = _p(1.0, "kg/m", 0, low_open=True,
-                                source="chosen (consistent with Table 2's first row)", doc="mu")
-    links: int = _p(10, "1", 1, 200, integer=True, source="chosen (study 5-40)", doc="number of rigid links n")
-    joint_damping: float = _p(0.0, "N m^2 s", 0, source="paper neglects losses",
-                              doc="Kelvin-Voigt bending damping D; each joint gets D/h")
-    damping_ratio: float | None = _p(None, "1", 0, 1, high_open=True,
-                                     source="unset: docking 0 (the paper), retraction 0.01 (booms: 0.5-2 %)",
-                                     doc="structural damping, the ratio of critical of every elastic mode")
+    length: float = param(10.0, "m", 0, low_open=True, source="Section 4.1", doc="deployed length l")
+    bending_stiffness: float = param(1900.0, "N m^2", 0, low_open=True, source="Section 4.1", doc="EJ")
+    mass_per_length: float = param(1.0, "kg/m", 0, low_open=True,
+                                   source="chosen (consistent with Table 2's first row)", doc="mu")
+    links: int = param(10, "1", 1, 200, integer=True, source="chosen (study 5-40)", doc="number of rigid links n")
+    joint_damping: float = param(0.0, "N m^2 s", 0, source="paper neglects losses",
+                                 doc="Kelvin-Voigt bending damping D; each joint gets D/h")
+    damping_ratio: float | None = param(None, "1", 0, 1, high_open=True,
+                                        source="unset: docking 0 (the paper), retraction 0.01 (booms: 0.5-2 %)",
+                                        doc="structural damping, the ratio of critical of every elastic mode")
 
 
 @dataclass(frozen=True)
 class Debris:
     """The spent upper stage: a rigid body with a conical nozzle on its axis."""
 
-    mass: float = _p(1500.0, "kg", 0, low_open=True, source="Table 1", doc="debris mass m2")
-    inertia: float = _p(3000.0, "kg m^2", 0, low_open=True, source="Table 1", doc="debris moment of inertia J2")
-    angular_velocity_deg_s: float = _p(10.0, "deg/s", -360, 360, source="Table 1",
-                                       doc="initial tumbling rate omega0 (counter-clockwise positive)")
+    mass: float = param(1500.0, "kg", 0, low_open=True, source="Table 1", doc="debris mass m2")
+    inertia: float = param(3000.0, "kg m^2", 0, low_open=True, source="Table 1", doc="debris moment of inertia J2")
+    angular_velocity_deg_s: float = param(10.0, "deg/s", -360, 360, source="Table 1",
+                                          doc="initial tumbling rate omega0 (counter-clockwise positive)")
 
 
 @dataclass(frozen=True)
 class Nozzle:
     """The cone between the throat plane and the exit plane, distances from the debris centre."""
 
-    exit_radius: float = _p(1.25, "m", 0, low_open=True, source="chosen (R_e > y0)", doc="R_e")
-    throat_radius: float = _p(0.2, "m", 0, low_open=True, source="chosen", doc="R_t")
-    exit_distance: float = _p(2.5, "m", 0, low_open=True, source="chosen", doc="exit plane from debris centre")
-    throat_distance: float = _p(1.0, "m", 0, source="chosen", doc="throat plane from debris centre")
+    exit_radius: float = param(1.25, "m", 0, low_open=True, source="chosen (R_e > y0)", doc="R_e")
+    throat_radius: float = param(0.2, "m", 0, low_open=True, source="chosen", doc="R_t")
+    exit_distance: float = param(2.5, "m", 0, low_open=True, source="chosen", doc="exit plane from debris centre")
+    throat_distance: float = param(1.0, "m", 0, source="chosen", doc="throat plane from debris centre")
 
 
 @dataclass(frozen=True)
 class Contact:
     """Penalty contact of the probe tip on the nozzle wall (paper eqs. 2-3)."""
 
-    stiffness: float = _p(1e8, "N/m", 0, low_open=True, source="Table 1", doc="c_N")
-    damping: float = _p(0.0, "N s/m", 0, source="paper neglects losses", doc="k_N")
-    friction: float = _p(0.0, "1", 0, 2, source="paper: frictionless", doc="Coulomb coefficient (0: off)")
-    friction_velocity: float = _p(0.01, "m/s", 0, low_open=True, source="chosen",
-                                  doc="slip speed of the tanh regularisation of friction")
-    tip_radius: float = _p(0.0, "m", 0, source="paper: point tip", doc="radius of the spherical tip")
+    stiffness: float = param(1e8, "N/m", 0, low_open=True, source="Table 1", doc="c_N")
+    damping: float = param(0.0, "N s/m", 0, source="paper neglects losses", doc="k_N")
+    friction: float = param(0.0, "1", 0, 2, source="paper: frictionless", doc="Coulomb coefficient (0: off)")
+    friction_velocity: float = param(0.01, "m/s", 0, low_open=True, source="chosen",
+                                     doc="slip speed of the tanh regularisation of friction")
+    tip_radius: float = param(0.0, "m", 0, source="paper: point tip", doc="radius of the spherical tip")
 
 
 @dataclass(frozen=True)
 class Initial:
     """Initial relative state (Section 4.2, Fig. 6)."""
 
-    offset: float = _p(1.0, "m", source="Section 4.2",
-                       doc="lateral offset y0 of the probe tip from the nozzle axis, on the exit plane")
-    speed: float = _p(2.0, "m/s", 0, low_open=True, source="Section 4.2",
-                      doc="approach speed V0 of tug and probe along the line of approach (+x)")
-    lateral_speed: float = _p(0.0, "m/s", -10, 10, source="paper: 0",
-                              doc="tug and probe velocity across the line of approach (+y)")
-    tug_attitude_deg: float = _p(0.0, "deg", -60, 60, source="paper: 0 (axes parallel)",
-                                 doc="misalignment of the tug (and straight probe) axis from the line of approach")
-    debris_attitude_deg: float = _p(0.0, "deg", -60, 60, source="paper: 0 (nozzle facing the tug)",
-                                    doc="initial rotation of the nozzle axis from the line of approach")
+    offset: float = param(1.0, "m", source="Section 4.2",
+                          doc="lateral offset y0 of the probe tip from the nozzle axis, on the exit plane")
+    speed: float = param(2.0, "m/s", 0, low_open=True, source="Section 4.2",
+                         doc="approach speed V0 of tug and probe along the line of approach (+x)")
+    lateral_speed: float = param(0.0, "m/s", -10, 10, source="paper: 0",
+                                 doc="tug and probe velocity across the line of approach (+y)")
+    tug_attitude_deg: float = param(0.0, "deg", -60, 60, source="paper: 0 (axes parallel)",
+                                    doc="misalignment of the tug (and straight probe) axis from the line of approach")
+    debris_attitude_deg: float = param(0.0, "deg", -60, 60, source="paper: 0 (nozzle facing the tug)",
+                                       doc="initial rotation of the nozzle axis from the line of approach")
 
 
 @dataclass(frozen=True)
@@ -150,16 +139,11 @@ def spec(name: str) -> dict:
     return next(f for f in fields(cls) if f.name == key).metadata
 
 
-def unit_text(unit: str) -> str:
-    """`` unit`` for a message, or nothing for a dimensionless ("1") quantity."""
-    return "" if unit in ("1", "") else f" {unit}"
-
-
 def _coerce(name: str, value: Any):
     meta = spec(name)
     kind = "an integer" if meta["integer"] else "a number"
     if isinstance(value, bool):  # a TOML boolean is not a number (True would be 1)
-        raise ParameterError(f"{name} must be {kind}{_bracket(meta['unit'])}, not the boolean {str(value).lower()}")
+        raise ParameterError(f"{name} must be {kind}{unit_bracket(meta['unit'])}, not the boolean {str(value).lower()}")
     try:
         if meta["integer"]:
             if isinstance(value, float) and not value.is_integer():
@@ -167,23 +151,7 @@ def _coerce(name: str, value: Any):
             return int(value)
         return float(value)
     except (TypeError, ValueError, OverflowError):
-        raise ParameterError(f"{name} must be {kind}{_bracket(meta['unit'])}, not {value!r}") from None
-
-
-def _bracket(unit: str) -> str:
-    return "" if unit in ("1", "") else f" [{unit}]"
-
-
-def range_text(meta: dict) -> str:
-    lo, hi = meta["low"], meta["high"]
-    if lo is None and hi is None:
-        return "any finite value"
-    parts = []
-    if lo is not None:
-        parts.append(f"{'>' if meta['low_open'] else '>='} {lo:g}")
-    if hi is not None:
-        parts.append(f"{'<' if meta['high_open'] else '<='} {hi:g}")
-    return " and ".join(parts)
+        raise ParameterError(f"{name} must be {kind}{unit_bracket(meta['unit'])}, not {value!r}") from None
 
 
 def iter_parameters(scenario: Scenario):
@@ -196,19 +164,8 @@ def iter_parameters(scenario: Scenario):
 
 def validate(scenario: Scenario) -> Scenario:
     """Check every range and the cross-parameter conditions; return the scenario."""
-    for name, val, meta in iter_parameters(scenario):
-        if val is None and meta["optional"]:
-            continue
-        unit = meta["unit"]
-        bad = not isinstance(val, (int, float)) or not math.isfinite(val)
-        lo, hi = meta["low"], meta["high"]
-        if not bad and lo is not None:
-            bad = val <= lo if meta["low_open"] else val < lo
-        if not bad and hi is not None:
-            bad = val >= hi if meta["high_open"] else val > hi
-        if bad:
-            raise ParameterError(f"{name} = {val!r}{unit_text(unit)} is out of range: must be "
-                                 f"{range_text(meta)}{unit_text(unit)}")
+    for section in SECTIONS:
+        check(getattr(scenario, section), f"{section}.")
     nz, c = scenario.nozzle, scenario.contact
     if nz.exit_radius <= nz.throat_radius:
         raise ParameterError(

@@ -55,7 +55,7 @@ import numpy as np
 from ..errors import NumericalError
 from ..model import ChainModel, chain_model
 from ..model.damping import damping_ratio
-from ..params import ParameterError, Scenario, validate, wall_radius
+from ..params import ParameterError, Scenario, check, param, validate, wall_radius
 from .integrators import METHODS, integrator
 from .signals import low_pass_derivative
 
@@ -72,42 +72,32 @@ WALL_TOLERANCE = 0.01
 class SimulationOptions:
     """Numerical settings of a docking simulation."""
 
-    integrator: str = "erk"  # one of INTEGRATORS; erk (RK45, adaptive) measured fastest
-    time_limit: float = 4.0  # s
-    output_step: float = 1e-5  # s, the grid on which outputs and accelerations are given
-    chunk: float = 0.02  # s, integrated per call before the outcome is checked
-    reltol: float = 1e-10
-    abstol: float = 1e-10
-    # s, bound on the integrator's step (0: none). Unbounded, erk stepped over whole grazing
-    # contacts at the throat's lip (4 of 966 Monte Carlo samples); 0.1 ms, about the shortest
-    # contact at n = 10, costs nothing measurable (docs/docking.md).
-    max_step: float = 1e-4
-    compiled: bool = False  # the model's ODE and output functions compiled to C (erk only; ~2x)
-    filter_hz: float = 20.0  # Hz, cut-off of the low-pass filtered peak (see docs/docking.md)
-    first_phase: float = 0.2  # s after the first contact: the window of the first-phase peak
+    integrator: str = param("erk", choices=INTEGRATORS)  # erk (RK45, adaptive) measured fastest
+    time_limit: float = param(4.0, "s", 0, 1e4, low_open=True)
+    # the grid on which outputs and accelerations are given
+    output_step: float = param(1e-5, "s", 0, 1e-2, low_open=True)
+    chunk: float = param(0.02, "s", 0, 10, low_open=True)  # integrated per call before the outcome is checked
+    reltol: float = param(1e-10, "1", 0, 1e-2, low_open=True)
+    abstol: float = param(1e-10, "1", 0, 1, low_open=True)
+    # bound on the integrator's step (0: none; at most chunk). Unbounded, erk stepped over whole
+    # grazing contacts at the throat's lip (4 of 966 Monte Carlo samples); 0.1 ms, about the
+    # shortest contact at n = 10, costs nothing measurable (docs/docking.md).
+    max_step: float = param(1e-4, "s", 0)
+    compiled: bool = param(False, flag=True)  # the model's ODE and output functions compiled to C (erk only; ~2x)
+    filter_hz: float = param(20.0, "Hz", 0, 1e5, low_open=True)  # cut-off of the low-pass filtered peak (docs/docking.md)
+    first_phase: float = param(0.2, "s", 0, 1e4, low_open=True)  # after the first contact: the first-phase peak's window
     # bound on the integrator's work per chunk (its max_num_steps, spread over the chunk's output
     # intervals, at least 1000 each): beyond it the run fails (NumericalError) instead of hanging
-    max_steps_per_chunk: int = 2_000_000
+    max_steps_per_chunk: int = param(2_000_000, "1", 1000, integer=True)
 
     def __post_init__(self):
-        if self.integrator not in INTEGRATORS:
-            raise ParameterError(f"integrator must be one of {', '.join(INTEGRATORS)}, not {self.integrator!r}")
-        for name, lo, hi, unit in (("time_limit", 0, 1e4, "s"), ("output_step", 0, 1e-2, "s"),
-                                   ("chunk", 0, 10, "s"), ("reltol", 0, 1e-2, "1"), ("abstol", 0, 1, "1"),
-                                   ("filter_hz", 0, 1e5, "Hz"), ("first_phase", 0, 1e4, "s")):
-            v = getattr(self, name)
-            if not (lo < v <= hi):
-                u = "" if unit == "1" else f" {unit}"
-                raise ParameterError(f"{name} = {v!r}{u} is out of range: must be > {lo:g} and <= {hi:g}{u}")
-        if not 0 <= self.max_step <= self.chunk:
+        check(self)
+        if self.max_step > self.chunk:
             raise ParameterError(f"max_step = {self.max_step!r} s is out of range: must be >= 0 and <= chunk "
                                  f"({self.chunk:g}) s")
         if self.compiled and self.integrator != "erk":
             raise ParameterError(f"compiled = True needs integrator = 'erk', not {self.integrator!r}: compiled "
                                  "functions carry no derivatives, which cvodes and rosenbrock need")
-        if not (isinstance(self.max_steps_per_chunk, int) and self.max_steps_per_chunk >= 1000):
-            raise ParameterError(f"max_steps_per_chunk = {self.max_steps_per_chunk!r} is out of range: must be an "
-                                 "integer >= 1000")
         if self.chunk < self.output_step:
             raise ParameterError(f"chunk = {self.chunk:g} s must be >= output_step = {self.output_step:g} s")
 

@@ -13,34 +13,26 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..params import ParameterError, Scenario
-
-
-def _require_positive(obj, fields, prefix: str = "") -> None:
-    """ParameterError naming the first of ``fields`` ((name, unit) pairs) not finite and > 0."""
-    for name, unit in fields:
-        v = getattr(obj, name)
-        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-            raise ParameterError(f"{prefix}{name} = {v!r} {unit} is out of range: must be > 0 {unit}")
+from ..params import ParameterError, Scenario, check, param
 
 
 @dataclass(frozen=True)
 class Bounds:
     """Bounds of the retraction drive and the attitude torque."""
 
-    rate: float = 0.2  # m/s, |l'|
-    acceleration: float = 0.05  # m/s^2, |l''|
-    jerk: float = 0.1  # m/s^3, |l'''|: a continuous l'' spares the probe's high link modes
-    torque: float = 50.0  # N m, |tau| when the tug's attitude torque is a control
-    # N m/s: the torque's slew rate, |tau_k - tau_(k-1)| <= torque_rate h between intervals.
+    rate: float = param(0.2, "m/s", 0, low_open=True)  # |l'|
+    acceleration: float = param(0.05, "m/s^2", 0, low_open=True)  # |l''|
+    # |l'''|: a continuous l'' spares the probe's high link modes
+    jerk: float = param(0.1, "m/s^3", 0, low_open=True)
+    torque: float = param(50.0, "N m", 0, low_open=True)  # |tau| when the tug's attitude torque is a control
+    # the torque's slew rate, |tau_k - tau_(k-1)| <= torque_rate h between intervals.
     # Steps ring the link modes the control grid cannot see: unlimited, the optimum from the
     # first-mode start ends with 0.32 J in simulation against 3e-8 J on the grid (n = 10); at
     # 1 N m/s with 0.013 J, against 0.005 J on the grid (docs/retraction.md)
-    torque_rate: float = 5.0
+    torque_rate: float = param(5.0, "N m/s", 0, low_open=True)
 
     def __post_init__(self):
-        _require_positive(self, (("rate", "m/s"), ("acceleration", "m/s^2"), ("jerk", "m/s^3"), ("torque", "N m"),
-                                 ("torque_rate", "N m/s")), "bounds.")
+        check(self, "bounds.")
 
 
 @dataclass(frozen=True)
@@ -48,20 +40,18 @@ class Manoeuvre:
     """Reel the probe in from ``initial_length`` to ``final_length`` in ``duration``, the drive
     piecewise constant in jerk on ``intervals`` equal intervals."""
 
-    initial_length: float = 10.0  # m
-    final_length: float = 5.0  # m
-    duration: float = 60.0  # s
-    intervals: int = 200
-    ramp: float = 5.0  # s, preferred ramp of the constant-rate profile
+    initial_length: float = param(10.0, "m", 0, low_open=True)
+    final_length: float = param(5.0, "m", 0, low_open=True)
+    duration: float = param(60.0, "s", 0, low_open=True)
+    intervals: int = param(200, "1", 10, 20000, integer=True)
+    ramp: float = param(5.0, "s", 0, low_open=True)  # preferred ramp of the constant-rate profile
     bounds: Bounds = field(default_factory=Bounds)
 
     def __post_init__(self):
-        _require_positive(self, (("initial_length", "m"), ("final_length", "m"), ("duration", "s"), ("ramp", "s")))
+        check(self)
         if self.initial_length == self.final_length:
             raise ParameterError(f"final_length = {self.final_length:g} m equals initial_length = "
                                  f"{self.initial_length:g} m: there is nothing to retract (the lengths must differ)")
-        if not (isinstance(self.intervals, int) and 10 <= self.intervals <= 20000):
-            raise ParameterError(f"intervals = {self.intervals!r} is out of range: must be an integer in [10, 20000]")
 
     @property
     def dt(self) -> float:

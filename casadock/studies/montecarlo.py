@@ -54,7 +54,7 @@ import numpy as np
 
 from ..model import chain_model
 from ..parallel import run_tasks
-from ..params import ParameterError, Scenario, max_offset, range_text, spec, wall_radius
+from ..params import ParameterError, Scenario, in_range, max_offset, range_text, spec, wall_radius
 from ..simulate import WALL_TOLERANCE, SimulationOptions, simulate_docking
 
 OUTCOMES = ("docked", "exited", "missed", "timeout", "failed")
@@ -178,9 +178,7 @@ class Uncertainty:
             if name == "offset":  # an offset outside the nozzle is a "missed" sample, not an error
                 continue
             meta = spec(param)
-            lo, hi = dist.support()
-            if (meta["low"] is not None and (lo < meta["low"] or (meta["low_open"] and lo == meta["low"]))) or \
-               (meta["high"] is not None and (hi > meta["high"] or (meta["high_open"] and hi == meta["high"]))):
+            if not all(in_range(meta, end) for end in dist.support()):
                 if isinstance(dist, Normal) and dist.sd > 0:
                     continue  # unbounded: checked draw by draw in draw_samples
                 raise ParameterError(f"montecarlo.{name} = {dist} {unit} reaches outside {param}'s valid range "
@@ -309,11 +307,7 @@ def draw_samples(uncertainty: Uncertainty, samples: int, seed: int) -> np.ndarra
     for j, (name, param, unit) in enumerate(QUANTITIES[1:], start=1):
         meta = spec(param)
         col = out[:, j]
-        bad = np.zeros(samples, dtype=bool)
-        if meta["low"] is not None:
-            bad |= (col <= meta["low"]) if meta["low_open"] else (col < meta["low"])
-        if meta["high"] is not None:
-            bad |= (col >= meta["high"]) if meta["high_open"] else (col > meta["high"])
+        bad = ~in_range(meta, col)
         if bad.any():
             i = int(np.flatnonzero(bad)[0])
             raise ParameterError(f"sample {i}: montecarlo.{name} = {getattr(uncertainty, name)} drew {col[i]:g} {unit}, "

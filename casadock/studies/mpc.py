@@ -30,7 +30,7 @@ import numpy as np
 from ..model import retraction_model, retraction_parameters
 from ..ocp import WARM_START, ControlOptions, Solution, output_fractions, replan
 from ..parallel import run_tasks
-from ..params import ParameterError, Scenario
+from ..params import ParameterError, Scenario, check, param
 from ..simulate import Manoeuvre, Profile, constant_rate_profile, simulate_retraction
 from .latched import damped_from, initial_state, optimal_plan, optimisation_start
 
@@ -43,15 +43,12 @@ class PlantUncertainty:
     """How the plants differ from the controller's model (relative half-widths, uniform; the
     docking's initial offset normal)."""
 
-    bending_stiffness: float = 0.10  # EJ within +-10 %
-    debris_inertia: float = 0.20  # J2 within +-20 %
-    offset_sd: float = 0.05  # m, standard deviation of initial.offset about the nominal
+    bending_stiffness: float = param(0.10, "1", 0, 0.5)  # EJ within +-10 %
+    debris_inertia: float = param(0.20, "1", 0, 0.9)  # J2 within +-20 %
+    offset_sd: float = param(0.05, "m", 0, 0.5)  # standard deviation of initial.offset about the nominal
 
     def __post_init__(self):
-        for name, hi in (("bending_stiffness", 0.5), ("debris_inertia", 0.9), ("offset_sd", 0.5)):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and 0 <= v <= hi):
-                raise ParameterError(f"uncertainty.{name} = {v!r} is out of range: must be in [0, {hi:g}]")
+        check(self, "uncertainty.")
 
 
 @dataclass(frozen=True)

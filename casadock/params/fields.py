@@ -1,0 +1,124 @@
+"""Declared fields: every settings dataclass states each field's unit, valid range or choices
+in one place, and one validator checks them.
+
+:func:`param` makes a dataclass field whose metadata is its declaration (the keys below);
+:func:`check` runs from a ``__post_init__`` (or, for the scenario, from
+:func:`casadock.params.validate`) and raises :class:`ParameterError` for the first field that
+is not of its kind or not within its range, in the project's one style::
+
+    tug.mass = 0.0 kg is out of range: must be > 0 kg
+    probe.links must be an integer, not 2.5
+    integrator must be one of erk, cvodes, rosenbrock, not 'rk4'
+
+Cross-field conditions (``max_step <= chunk``) stay as code beside the call.
+
+Metadata keys: ``unit`` ("1" for a dimensionless quantity), ``low``/``high`` (None: no bound)
+with ``low_open``/``high_open``, ``kind`` ("number", "integer", "flag", "choice" or None for a
+field that is not checked here), ``choices``, ``optional`` (None allowed), ``source``, ``doc``;
+``integer`` is ``kind == "integer"``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import MISSING, field, fields
+from numbers import Integral, Real
+
+import numpy as np
+
+
+class ParameterError(ValueError):
+    """A parameter value is unknown or outside its valid range."""
+
+
+KINDS = ("number", "integer", "flag", "choice")
+
+
+def param(default=MISSING, unit: str = "1", low=None, high=None, *, low_open: bool = False,
+          high_open: bool = False, integer: bool = False, choices: tuple | None = None, flag: bool = False,
+          optional: bool | None = None, default_factory=MISSING, source: str = "", doc: str = ""):
+    """A dataclass field with its declaration: a number (an integer with ``integer``) in
+    ``low``..``high`` [unit], one of ``choices``, or a ``flag`` (True or False). ``optional``
+    (default: a default of None) lets the field be None, meaning "the stage's default"."""
+    kind = "choice" if choices is not None else "flag" if flag else "integer" if integer else "number"
+    meta = dict(unit=unit, low=low, high=high, low_open=low_open, high_open=high_open, integer=kind == "integer",
+                kind=kind, choices=choices, optional=default is None if optional is None else optional,
+                source=source, doc=doc)
+    if default_factory is not MISSING:
+        return field(default_factory=default_factory, metadata=meta)
+    return field(default=default, metadata=meta)
+
+
+def unit_text(unit: str) -> str:
+    """`` unit`` for a message, or nothing for a dimensionless ("1") quantity."""
+    return "" if unit in ("1", "") else f" {unit}"
+
+
+def unit_bracket(unit: str) -> str:
+    """`` [unit]`` for a message, or nothing for a dimensionless ("1") quantity."""
+    return "" if unit in ("1", "") else f" [{unit}]"
+
+
+def range_text(meta: dict) -> str:
+    """The valid range of a declared number: ``"> 0"``, ``">= 1 and <= 200"``."""
+    lo, hi = meta["low"], meta["high"]
+    if lo is None and hi is None:
+        return "any finite value"
+    parts = []
+    if lo is not None:
+        parts.append(f"{'>' if meta['low_open'] else '>='} {lo:g}")
+    if hi is not None:
+        parts.append(f"{'<' if meta['high_open'] else '<='} {hi:g}")
+    return " and ".join(parts)
+
+
+def in_range(meta: dict, value):
+    """Whether ``value`` (a number, or elementwise an array) is finite and within the range
+    ``meta`` declares."""
+    v = np.asarray(value, dtype=float)
+    ok = np.isfinite(v)
+    lo, hi = meta["low"], meta["high"]
+    if lo is not None:
+        ok &= (v > lo) if meta["low_open"] else (v >= lo)
+    if hi is not None:
+        ok &= (v < hi) if meta["high_open"] else (v <= hi)
+    return ok if v.ndim else bool(ok)
+
+
+def check_value(name: str, value, meta: dict) -> None:
+    """ParameterError unless ``value`` is what ``meta`` declares (module docstring)."""
+    kind = meta.get("kind", "integer" if meta.get("integer") else "number")
+    if kind is None or (value is None and meta.get("optional")):
+        return
+    if kind == "choice":
+        if value not in meta["choices"]:
+            raise ParameterError(f"{name} must be one of {', '.join(meta['choices'])}, not {value!r}")
+        return
+    if kind == "flag":
+        if not isinstance(value, bool):
+            raise ParameterError(f"{name} must be True or False, not {value!r}")
+        return
+    unit = unit_text(meta["unit"])
+    if isinstance(value, bool) or not isinstance(value, Integral if kind == "integer" else Real):
+        what = "an integer" if kind == "integer" else "a number"
+        raise ParameterError(f"{name} must be {what}{unit_bracket(meta['unit'])}, not {value!r}")
+    if not in_range(meta, value):
+        # an infinity "within" a one-sided range is out of it too: say so
+        one_sided = (meta["low"] is None) != (meta["high"] is None)
+        finite = "finite and " if one_sided and not math.isfinite(value) else ""
+        raise ParameterError(f"{name} = {value!r}{unit} is out of range: must be {finite}{range_text(meta)}{unit}")
+
+
+def declared(obj):
+    """(field name, value, metadata) of every declared field of the dataclass ``obj``."""
+    for f in fields(obj):
+        if "kind" in f.metadata:
+            yield f.name, getattr(obj, f.name), f.metadata
+
+
+def check(obj, prefix: str = ""):
+    """Check every declared field of the dataclass ``obj`` (named ``prefix + name`` in the
+    message); return ``obj``."""
+    for name, value, meta in declared(obj):
+        check_value(prefix + name, value, meta)
+    return obj
