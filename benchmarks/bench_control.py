@@ -56,7 +56,7 @@ def main() -> None:
     fr = output_fractions(ControlOptions().degree, ControlOptions().scheme)
     run = simulate_retraction(model, p, x0, base, fractions=fr)
     print(f"n = {args.links}, {args.intervals} intervals, {args.start} start; warm start simulated in "
-          f"{time.perf_counter() - t0:.1f} s; constant rate ends with {run.summary['final_vibration_energy_J']:.4g} J")
+          f"{time.perf_counter() - t0:.1f} s; constant rate ends with {run.summary.final_vibration_energy_J:.4g} J")
     t0 = time.perf_counter()
     interval_functions(model, 1, "legendre", False, True, print)  # compiled now, or found in the cache
     print(f"interval functions built and compiled (or loaded from the cache) in {time.perf_counter() - t0:.1f} s")
@@ -86,7 +86,7 @@ def main() -> None:
         opts = ControlOptions(hessian=hessian, compiled=compiled, max_iter=max_iter, continuation=False,
                                 print_level=args.print_level)
         sol = optimise(model, p, x0, man, base, opts, baseline_run=run)
-        E = simulate_retraction(model, p, x0, sol.profile, fractions=fr).summary["final_vibration_energy_J"] \
+        E = simulate_retraction(model, p, x0, sol.profile, fractions=fr).summary.final_vibration_energy_J \
             if sol.success else float("nan")
         ev = sum(sol.evaluation_s.values())
         rows.append({"hessian": hessian, "compiled": compiled, "status": sol.status, "iterations": sol.iterations,
@@ -99,7 +99,7 @@ def main() -> None:
                          round((ev - sol.evaluation_s.get("hess_l", 0.0)) / max(sol.iterations, 1), 3),
                      "ipopt_per_iteration_s": round((sol.solve_s - ev) / max(sol.iterations, 1), 3),
                      "final_vibration_energy_J": E,
-                     "ratio_to_constant_rate": E / run.summary["final_vibration_energy_J"]})
+                     "ratio_to_constant_rate": E / run.summary.final_vibration_energy_J})
         if len(rows) == 1:
             print(f"NLP: {sol.size[0]} variables, {sol.size[1]} constraints", flush=True)
         print(json.dumps(rows[-1]), flush=True)

@@ -36,9 +36,9 @@ def main(argv=None):
     print(f"{'integrator':>10} {'tol':>6} {'wall [s]':>9} {'/default':>8} {'outcome':>8} {'t_dock [s]':>10} "
           f"{'peak [deg/s2]':>13} {'momentum':>9} {'energy':>9}")
     for integrator, tol, wall, s in rows:
-        print(f"{integrator:>10} {tol:6.0e} {wall:9.2f} {wall / base:8.2f} {s['outcome']:>8} "
-              f"{s['t_dock_s'] or float('nan'):10.5f} {s['peak_tug_angular_acceleration_deg_s2']:13.2f} "
-              f"{s['momentum_drift_rel']:9.1e} {s['energy_drift_rel']:9.1e}")
+        print(f"{integrator:>10} {tol:6.0e} {wall:9.2f} {wall / base:8.2f} {s.outcome:>8} "
+              f"{s.t_dock_s or float('nan'):10.5f} {s.peak_tug_angular_acceleration_deg_s2:13.2f} "
+              f"{s.momentum_drift_rel:9.1e} {s.energy_drift_rel:9.1e}")
 
 
 if __name__ == "__main__":

@@ -67,8 +67,8 @@ def main() -> None:
     for k in args.workers:
         r = run_montecarlo(scenario, args.samples, args.seed, workers=k)
         s = r.summary()
-        print(f"workers {k}: {s['runs_per_second']:.2f} runs/s ({s['simulated_runs_per_second']:.2f} simulated/s; "
-              f"{s['simulated_runs']} of {s['samples']} simulated, {r.wall_s:.1f} s wall); outcomes {s['outcomes']}")
+        print(f"workers {k}: {s.runs_per_second:.2f} runs/s ({s.simulated_runs_per_second:.2f} simulated/s; "
+              f"{s.simulated_runs} of {s.samples} simulated, {r.wall_s:.1f} s wall); outcomes {s.outcomes}")
         if reference is None:
             reference = r.runs
         elif r.runs != reference:

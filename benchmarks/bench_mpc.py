@@ -38,7 +38,7 @@ def main() -> None:
               f"{med / args.replan_every:.2f} of the budget {args.replan_every:g} s), max {top:.2f} s; "
               f"over budget {p.kept_plans}; E_vib(T) / constant rate {p.mpc_ratio:.3f} (blind {p.blind_ratio:.3f})")
     s = st.summary()
-    print(f"real-time factor {s['real_time_factor']:.2f}")
+    print(f"real-time factor {s.real_time_factor:.2f}")
 
 
 if __name__ == "__main__":

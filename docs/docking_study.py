@@ -43,7 +43,7 @@ def table(title, rows, keys):
     print("|" + "---|" * len(head))
     for case, values, s in rows:
         cells = [case] + [f"{values[k]:g}" for k in keys[1:]]
-        cells += [("-" if s[key] is None else fmt.format(s[key])) for key, _, fmt in COLUMNS]
+        cells += [("-" if getattr(s, key) is None else fmt.format(getattr(s, key))) for key, _, fmt in COLUMNS]
         print("| " + " | ".join(cells) + " |")
     sys.stdout.flush()
 

@@ -62,10 +62,10 @@ def main() -> None:
         t0 = time.perf_counter()
         runs[tol] = r = simulate_retraction(m, p, x0, constant_rate_profile(man), reltol=tol, abstol=tol)
         s = r.summary
-        print(f"  CVODES {tol:g}: E_vib(0) {s['initial_vibration_energy_J']:.4f} J, E_vib(T) "
-              f"{s['final_vibration_energy_J']:.7g} J, dissipated {s['dissipated_energy_J']:.5g} J, energy balance "
-              f"{s['energy_balance_error_J']:.2g} J, wall {time.perf_counter() - t0:.1f} s")
-    rel = abs(runs[1e-8].summary["final_vibration_energy_J"] / runs[1e-12].summary["final_vibration_energy_J"] - 1)
+        print(f"  CVODES {tol:g}: E_vib(0) {s.initial_vibration_energy_J:.4f} J, E_vib(T) "
+              f"{s.final_vibration_energy_J:.7g} J, dissipated {s.dissipated_energy_J:.5g} J, energy balance "
+              f"{s.energy_balance_error_J:.2g} J, wall {time.perf_counter() - t0:.1f} s")
+    rel = abs(runs[1e-8].summary.final_vibration_energy_J / runs[1e-12].summary.final_vibration_energy_J - 1)
     print(f"  E_vib(T) at 1e-8 against 1e-12: {rel:.2g} relative")
     r = runs[1e-8]
     a = np.abs(r.mid_acceleration)

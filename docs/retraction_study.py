@@ -62,7 +62,7 @@ def main() -> None:
             man = Manoeuvre(duration=T, intervals=round(T / 0.3), bounds=Bounds(**bounds))
             study = retract(sc.with_values(values) if values else sc, man, "optimal", start,
                               ControlOptions(**opts))
-            s = study.summary()
+            s = study.summary().to_json()
             s.update(label=label, wall_s=time.perf_counter() - t0)
             rows.append(s)
             print(json.dumps(s), file=sys.stderr, flush=True)

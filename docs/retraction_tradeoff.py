@@ -36,7 +36,7 @@ SLEW_RATES = (1.0, 5.0, 20.0)  # N m/s, with |tau| <= 50 N m
 def _row(sc, T: float, bounds: Bounds, options: ControlOptions, label: str) -> dict:
     t0 = time.perf_counter()
     study = retract(sc, Manoeuvre(duration=T, intervals=round(T / 0.3), bounds=bounds), "optimal", "latched", options)
-    s = study.summary()
+    s = study.summary().to_json()
     s.update(label=label, wall_s=time.perf_counter() - t0)
     print(json.dumps(s), file=sys.stderr, flush=True)
     return s

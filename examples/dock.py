@@ -39,9 +39,9 @@ def main(argv=None) -> int:
     print(f"probe: l = {scenario.probe.length:g} m, EJ = {scenario.probe.bending_stiffness:g} N m^2, "
           f"n = {scenario.probe.links} links")
     print(f"outcome: {result.outcome} at t = {result.t_event:.3f} s")
-    print(f"peak tug angular acceleration: {s['peak_tug_angular_acceleration_deg_s2']:.1f} deg/s^2 "
-          f"(20 Hz low-pass: {s['peak_tug_angular_acceleration_filtered_deg_s2']:.1f} deg/s^2)")
-    print(f"peak contact force: {s['peak_contact_force_N']:.0f} N")
+    print(f"peak tug angular acceleration: {s.peak_tug_angular_acceleration_deg_s2:.1f} deg/s^2 "
+          f"(20 Hz low-pass: {s.peak_tug_angular_acceleration_filtered_deg_s2:.1f} deg/s^2)")
+    print(f"peak contact force: {s.peak_contact_force_N:.0f} N")
     return 0
 
 

@@ -41,10 +41,10 @@ def main(argv=None) -> int:
 
     result = run_montecarlo(scenario, samples, args.seed, options=options, workers=args.workers)
     s = result.summary()
-    lo, hi = s["ci95"]
-    print(f"{s['samples']} samples, seed {s['seed']}, n = {s['links']} links: "
-          f"success {s['success_probability']:.0%} (95 % interval {lo:.0%} to {hi:.0%})")
-    print("outcomes: " + ", ".join(f"{k} {v}" for k, v in s["outcomes"].items()))
+    lo, hi = s.ci95
+    print(f"{s.samples} samples, seed {s.seed}, n = {s.links} links: "
+          f"success {s.success_probability:.0%} (95 % interval {lo:.0%} to {hi:.0%})")
+    print("outcomes: " + ", ".join(f"{k} {v}" for k, v in s.outcomes.items()))
     for run in result.runs:
         print(f"  sample {run.index}: {run.outcome}")
     return 0

@@ -41,15 +41,15 @@ def main(argv=None) -> int:
     study = retract(scenario, manoeuvre, strategy="optimal", start="mode", options=options, **extra)
     s = study.summary()
     print(f"n = {scenario.probe.links} links, {manoeuvre.initial_length:g} -> {manoeuvre.final_length:g} m "
-          f"in {manoeuvre.duration:g} s, {manoeuvre.intervals} intervals; IPOPT: {s['status']}, "
-          f"{s['ipopt_iterations']} iterations")
-    print(f"vibration energy at the start: {s['initial_vibration_energy_J']:.4f} J")
-    print(f"at the end, constant rate:     {s['constant_rate_final_vibration_energy_J']:.4f} J")
-    if s["final_vibration_energy_J"] is None:
+          f"in {manoeuvre.duration:g} s, {manoeuvre.intervals} intervals; IPOPT: {s.status}, "
+          f"{s.ipopt_iterations} iterations")
+    print(f"vibration energy at the start: {s.initial_vibration_energy_J:.4f} J")
+    print(f"at the end, constant rate:     {s.constant_rate_final_vibration_energy_J:.4f} J")
+    if s.final_vibration_energy_J is None:
         print("no optimal profile (IPOPT did not succeed)")
         return 1
-    print(f"at the end, optimal profile:   {s['final_vibration_energy_J']:.4f} J "
-          f"(ratio {s['ratio_to_constant_rate']:.3f})")
+    print(f"at the end, optimal profile:   {s.final_vibration_energy_J:.4f} J "
+          f"(ratio {s.optimisation.ratio_to_constant_rate:.3f})")
     return 0
 
 

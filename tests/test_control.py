@@ -44,12 +44,12 @@ def study():
 
 def test_optimum_beats_constant_rate_in_simulation(study):
     s = study.summary()
-    assert s["status"] == "Solve_Succeeded" and study.optimal is not None
+    assert s.status == "Solve_Succeeded" and study.optimal is not None
     # constant rate grows the first mode's energy like its frequency; the optimum does less
-    assert s["constant_rate_final_vibration_energy_J"] > 1.6 * s["initial_vibration_energy_J"]
-    assert s["ratio_to_constant_rate"] < 0.8, s
+    assert s.constant_rate_final_vibration_energy_J > 1.6 * s.initial_vibration_energy_J
+    assert s.optimisation.ratio_to_constant_rate < 0.8, s
     # the collocation grid's prediction agrees with the CVODES simulation of the same profile
-    assert abs(s["predicted_final_vibration_energy_J"] / s["final_vibration_energy_J"] - 1) < 0.02, s
+    assert abs(s.optimisation.predicted_final_vibration_energy_J / s.final_vibration_energy_J - 1) < 0.02, s
 
 
 def test_optimal_profile_meets_bounds_and_end_conditions(study):
@@ -62,13 +62,13 @@ def test_optimal_profile_meets_bounds_and_end_conditions(study):
     assert abs(l[-1] - 5.0) < 1e-6 and abs(v[-1]) < 1e-6 and abs(a[-1]) < 1e-6
     # the mid-probe bound at the collocation points: within the constant-rate profile's peak
     assert study.solution.predicted_peak_mid_acceleration_m_s2 <= \
-        study.baseline.summary["peak_mid_acceleration_m_s2"] * (1 + 1e-6)
+        study.baseline.summary.peak_mid_acceleration_m_s2 * (1 + 1e-6)
     steps = np.abs(np.diff(np.r_[0.0, study.solution.profile.jerk]))
     assert steps.max() <= np.abs(np.diff(np.r_[0.0, study.baseline_profile.jerk, 0.0])).max() + tol
     r = study.optimal
     assert abs(r.length[-1] - 5.0) < 1e-6
     # the study simulates at control.TOLERANCE; tests/test_retraction.py checks the balance itself
-    assert r.summary["energy_balance_error_J"] < 1e-5 * (r.energy[0] + abs(r.work).max())
+    assert r.summary.energy_balance_error_J < 1e-5 * (r.energy[0] + abs(r.work).max())
 
 
 def test_tug_torque_damps_the_first_mode_within_its_slew_rate():
@@ -80,8 +80,8 @@ def test_tug_torque_damps_the_first_mode_within_its_slew_rate():
     man = Manoeuvre(duration=60.0, intervals=150, bounds=Bounds(torque_rate=1.0))
     st = retract(sc, man, "optimal", "mode", ControlOptions(torque=True))
     s = st.summary()
-    assert s["status"] == "Solve_Succeeded", s
-    assert s["ratio_to_constant_rate"] < 0.1, s
+    assert s.status == "Solve_Succeeded", s
+    assert s.optimisation.ratio_to_constant_rate < 0.1, s
     tau = st.solution.profile.torque
     step = man.bounds.torque_rate * man.dt * (1 + 1e-6)
     assert np.abs(np.diff(np.r_[0.0, tau, 0.0])).max() <= step
@@ -96,9 +96,9 @@ def test_two_points_per_interval_predict_their_simulation():
     man = Manoeuvre(duration=40.0, intervals=50)
     st = retract(sc, man, "optimal", "mode", ControlOptions(degree=2))
     s = st.summary()
-    assert s["status"] == "Solve_Succeeded", s
-    assert s["ratio_to_constant_rate"] < 0.9, s
-    assert abs(s["predicted_final_vibration_energy_J"] / s["final_vibration_energy_J"] - 1) < 0.02, s
+    assert s.status == "Solve_Succeeded", s
+    assert s.optimisation.ratio_to_constant_rate < 0.9, s
+    assert abs(s.optimisation.predicted_final_vibration_energy_J / s.final_vibration_energy_J - 1) < 0.02, s
 
 
 def test_study_tolerance_resolves_the_peak_mid_probe_acceleration():
@@ -107,7 +107,7 @@ def test_study_tolerance_resolves_the_peak_mid_probe_acceleration():
     times tighter one)."""
     sc = presets.paper_long().with_values({"probe.links": 3})
     man = Manoeuvre(duration=40.0, intervals=100)
-    peak = {tol: retract(sc, man, "constant", "mode", tolerance=tol).summary()["peak_mid_acceleration_m_s2"]
+    peak = {tol: retract(sc, man, "constant", "mode", tolerance=tol).summary().peak_mid_acceleration_m_s2
             for tol in (TOLERANCE, TOLERANCE / 10)}
     assert abs(peak[TOLERANCE] / peak[TOLERANCE / 10] - 1) < 0.01, peak
 
@@ -127,7 +127,7 @@ def test_failed_solve_is_reported_not_returned():
     st = retract(sc, man, "optimal", "mode", ControlOptions(max_iter=2, continuation=False))
     assert st.solution.success is False and st.solution.profile is None and st.optimal is None
     s = st.summary()
-    assert s["status"] == "Maximum_Iterations_Exceeded" and s["final_vibration_energy_J"] is None
+    assert s.status == "Maximum_Iterations_Exceeded" and s.final_vibration_energy_J is None
 
 
 def test_continuation_runs_the_coarse_grid_first_when_the_solve_fails():
@@ -189,4 +189,4 @@ def test_latched_optimum_is_measured_on_the_true_model():
     assert opt.optimal.x[0].tolist() == const.baseline.x[0].tolist()  # the true latched state
     # undamped: the simulated optimum balances its energy with the actuator's work alone
     r = opt.optimal
-    assert r.summary["energy_balance_error_J"] < 1e-5 * (r.energy[0] + np.abs(r.work).max())
+    assert r.summary.energy_balance_error_J < 1e-5 * (r.energy[0] + np.abs(r.work).max())

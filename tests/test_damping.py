@@ -49,14 +49,14 @@ def test_modes_decay_at_the_prescribed_ratio(default_chain, length):
         slope = np.polyfit(run.t, np.log(run.vibration_energy), 1)[0]
         measured = -slope / (2 * omega[k - 1])
         assert measured == pytest.approx(RETRACTION_DAMPING_RATIO, rel=0.05), (length, k, measured)
-        assert run.summary["energy_balance_error_J"] < 1e-6 * run.summary["dissipated_energy_J"]
+        assert run.summary.energy_balance_error_J < 1e-6 * run.summary.dissipated_energy_J
 
 
 def test_rigid_spin_is_not_damped(default_chain):
     sc, m, p = default_chain
     x0 = straight_state(m, 8.0, spin=0.3)
     run = simulate_retraction(m, p, x0, _hold(10.0, 20), substeps=2, reltol=1e-10, abstol=1e-10)
-    assert run.summary["dissipated_energy_J"] < 1e-12 * run.energy[0]  # measured 1e-20 of it
+    assert run.summary.dissipated_energy_J < 1e-12 * run.energy[0]  # measured 1e-20 of it
     # what T + V still moves by is CVODES' error at 1e-10 (measured 5e-8 of it over 10 s)
     assert np.abs(run.energy / run.energy[0] - 1).max() < 1e-6
     assert np.abs(run.vibration_energy).max() < 1e-6 * run.energy[0]
@@ -76,7 +76,7 @@ def test_damped_retraction_keeps_momenta_and_balances_energy(configuration):
     P = run.momentum
     assert np.abs(P[:, :2] - P[0, :2]).max() < 1e-9 * (1650 + np.abs(P[0, :2]).max())
     assert np.abs(P[:, 2] - P[0, 2]).max() < 1e-9 * abs(P[0, 2])
-    dissipated = run.summary["dissipated_energy_J"]
+    dissipated = run.summary.dissipated_energy_J
     assert dissipated > 0.1 * 5.0  # most of the vibration is gone after several periods
     balance = np.abs(run.energy - run.energy[0] - run.work + run.dissipated).max()
     assert balance < 1e-7 * (run.energy[0] + np.abs(run.work).max())
@@ -86,11 +86,11 @@ def test_damped_docking_conserves_momenta_and_reports_what_it_dissipated():
     sc = presets.paper_long().with_values({"probe.links": 3, "probe.damping_ratio": 0.05})
     run = simulate_docking(sc, SimulationOptions(time_limit=0.6))
     s = run.summary
-    assert s["contacts"] >= 1 and s["dissipated_energy_J"] > 0
-    assert s["momentum_drift_rel"] < 1e-8 and s["angular_momentum_drift_rel"] < 1e-8
-    assert s["energy_drift_rel"] < 1e-6  # with the dissipated energy added back
+    assert s.contacts >= 1 and s.dissipated_energy_J > 0
+    assert s.momentum_drift_rel < 1e-8 and s.angular_momentum_drift_rel < 1e-8
+    assert s.energy_drift_rel < 1e-6  # with the dissipated energy added back
     undamped = simulate_docking(sc.with_values({"probe.damping_ratio": 0.0}), SimulationOptions(time_limit=0.6))
-    assert undamped.summary["dissipated_energy_J"] == 0.0
+    assert undamped.summary.dissipated_energy_J == 0.0
 
 
 def test_the_damped_latched_start_is_regular_and_the_undamped_one_chaotic():

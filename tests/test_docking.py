@@ -33,8 +33,8 @@ def lossless_run():
 
 
 def test_window_contains_contacts(lossless_run, lossy_run):
-    assert lossless_run.summary["contacts"] >= 1
-    assert lossy_run.summary["contacts"] >= 1
+    assert lossless_run.summary.contacts >= 1
+    assert lossy_run.summary.contacts >= 1
     # The first contact's duration, against the contact force history on the output grid: the
     # summary's comes from the integrator (re-integrated to 1e-8 s), so the sampled one is
     # within an output step of it.
@@ -42,22 +42,22 @@ def test_window_contains_contacts(lossless_run, lossy_run):
     touching = np.flatnonzero(r.contact_force.max(axis=1) > 0)
     first = touching[0]
     end = first + np.flatnonzero(r.contact_force[first:].max(axis=1) <= 0)[0]
-    assert r.summary["first_contact_duration_s"] == pytest.approx(r.t[end] - r.t[first],
+    assert r.summary.first_contact_duration_s == pytest.approx(r.t[end] - r.t[first],
                                                                   abs=1.01 * r.options.output_step)
-    assert 1e-5 < r.summary["first_contact_duration_s"] < 5e-3
+    assert 1e-5 < r.summary.first_contact_duration_s < 5e-3
 
 
 @pytest.mark.parametrize("run", ["lossless_run", "lossy_run"])
 def test_momentum_and_angular_momentum_conserved_through_contact(run, request):
     s = request.getfixturevalue(run).summary
-    assert s["momentum_drift_rel"] < 1e-9
-    assert s["angular_momentum_drift_rel"] < 1e-9
+    assert s.momentum_drift_rel < 1e-9
+    assert s.angular_momentum_drift_rel < 1e-9
 
 
 def test_energy_conserved_without_damping(lossless_run):
-    assert lossless_run.summary["energy_drift_rel"] < 1e-8
+    assert lossless_run.summary.energy_drift_rel < 1e-8
     # The check is not vacuous: contact energy was exchanged during the window.
-    assert lossless_run.summary["peak_contact_force_N"] > 100
+    assert lossless_run.summary.peak_contact_force_N > 100
 
 
 def test_energy_only_decreases_with_damping(lossy_run):
@@ -82,7 +82,7 @@ def test_tug_angular_acceleration_is_the_root_moment_over_inertia(lossy_run):
     # so the reported root bending moment is J1 theta'' (the tug's own equation)
     np.testing.assert_allclose(r.root_bending_moment, -r.scenario.tug.inertia * r.tug_angular_acceleration,
                                rtol=0, atol=1e-9 * r.scenario.tug.inertia * scale)
-    assert r.summary["peak_root_bending_moment_N_m"] == pytest.approx(np.abs(r.root_bending_moment).max())
+    assert r.summary.peak_root_bending_moment_N_m == pytest.approx(np.abs(r.root_bending_moment).max())
 
 
 def test_integrators_agree():
@@ -91,7 +91,7 @@ def test_integrators_agree():
     opts = dict(time_limit=0.2, reltol=1e-10, abstol=1e-10)
     a = simulate_docking(sc, SimulationOptions(integrator="erk", **opts))
     b = simulate_docking(sc, SimulationOptions(integrator="cvodes", **opts))
-    assert a.summary["contacts"] >= 1
+    assert a.summary.contacts >= 1
     assert a.x.shape == b.x.shape
     np.testing.assert_allclose(a.x, b.x, rtol=0, atol=1e-6)
 
@@ -122,7 +122,7 @@ def test_exit_outcome_when_the_wall_throws_the_tip_back():
     r = simulate_docking(sc, SimulationOptions(time_limit=3.0))
     assert r.outcome == "exited"
     assert r.tip[-1, 0] >= sc.nozzle.exit_distance - 1e-3
-    assert r.summary["contacts"] >= 1
+    assert r.summary.contacts >= 1
 
 
 def test_docked_outcome_and_event_time():
@@ -132,7 +132,7 @@ def test_docked_outcome_and_event_time():
     # The last grid point is the first one past the throat plane; the event time is
     # interpolated between it and the point before.
     assert r.tip[-1, 0] < sc.nozzle.throat_distance <= r.tip[-2, 0]
-    assert r.t[-2] <= r.summary["t_dock_s"] <= r.t[-1]
+    assert r.t[-2] <= r.summary.t_dock_s <= r.t[-1]
 
 
 def test_long_probe_loads_the_tug_several_times_less_than_the_short_one():
@@ -140,8 +140,8 @@ def test_long_probe_loads_the_tug_several_times_less_than_the_short_one():
     long_ = simulate_docking(presets.paper_long())
     short = simulate_docking(presets.paper_short())
     assert long_.docked and short.docked
-    ratio = (short.summary["peak_tug_angular_acceleration_deg_s2"]
-             / long_.summary["peak_tug_angular_acceleration_deg_s2"])
+    ratio = (short.summary.peak_tug_angular_acceleration_deg_s2
+             / long_.summary.peak_tug_angular_acceleration_deg_s2)
     assert ratio > 4
     assert math.isfinite(ratio)
 
@@ -152,7 +152,7 @@ def test_default_steps_do_not_step_over_contacts():
     sc = _scenario()
     default = simulate_docking(sc, WINDOW)
     fine = simulate_docking(sc, SimulationOptions(time_limit=WINDOW.time_limit, max_step=2e-5))
-    assert default.summary["contacts"] == fine.summary["contacts"] >= 1
+    assert default.summary.contacts == fine.summary.contacts >= 1
     np.testing.assert_allclose(default.x, fine.x, rtol=0, atol=1e-7)
 
 
@@ -166,7 +166,7 @@ def test_default_steps_catch_a_grazing_contact_at_the_throat():
     sc = sample_scenario(presets.paper_long(), row)
     r = simulate_docking(sc)
     assert r.docked
-    assert r.summary["peak_contact_force_N"] < 1e5
+    assert r.summary.peak_contact_force_N < 1e5
     assert abs(r.tip[-1, 1]) < sc.nozzle.throat_radius
     # Unbounded, the same run goes through the wall, and the classifier says so.
     unbounded = simulate_docking(sc, SimulationOptions(max_step=0.0))
@@ -201,11 +201,11 @@ def test_compiled_model_gives_the_same_run():
     opts = dict(time_limit=WINDOW.time_limit)
     interpreted = simulate_docking(sc, SimulationOptions(**opts))
     compiled = simulate_docking(sc, SimulationOptions(compiled=True, **opts))
-    assert interpreted.summary["contacts"] == compiled.summary["contacts"] >= 1
+    assert interpreted.summary.contacts == compiled.summary.contacts >= 1
     np.testing.assert_allclose(compiled.x, interpreted.x, rtol=0, atol=1e-7)
     np.testing.assert_allclose(compiled.tug_angular_acceleration, interpreted.tug_angular_acceleration,
                                rtol=0, atol=1e-6 * np.abs(interpreted.tug_angular_acceleration).max())
-    assert compiled.summary["momentum_drift_rel"] < 1e-9
+    assert compiled.summary.momentum_drift_rel < 1e-9
 
 
 def test_compiled_needs_erk():

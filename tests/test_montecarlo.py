@@ -144,9 +144,9 @@ def test_serial_batch(serial):
     assert sum(counts.values()) == N
     assert counts["missed"] >= 1 and counts["docked"] >= 1  # seed 11 draws both kinds
     s = serial.summary()
-    assert s["samples"] == N and s["success_probability"] == counts["docked"] / N
-    assert s["ci95"] == list(wilson_interval(counts["docked"], N))
-    assert s["runs_per_second"] > 0
+    assert s.samples == N and s.success_probability == counts["docked"] / N
+    assert s.ci95 == wilson_interval(counts["docked"], N)
+    assert s.runs_per_second > 0
 
 
 def test_process_pool_gives_identical_results(serial):

@@ -74,13 +74,13 @@ def small_study():
 def test_the_nominal_plant_flown_blind_is_the_open_loop_optimum(small_study):
     s = small_study.summary()
     # every 4 of the 60 intervals, while at least 10 remain: after 4, 8, ..., 48
-    assert s["plants"] == 2 and s["replans"] == 2 * len(range(4, 60 - 10 + 1, 4))
+    assert s.plants == 2 and s.replans == 2 * len(range(4, 60 - 10 + 1, 4))
     # both plants are the nominal scenario: the same numbers, and blind = the open-loop optimum
     a, b = small_study.plants
     assert a.blind_final_vibration_energy_J == b.blind_final_vibration_energy_J
     assert a.mpc_final_vibration_energy_J == pytest.approx(b.mpc_final_vibration_energy_J, rel=1e-9)
-    assert s["blind_ratio_mean"] < 1 and s["mpc_ratio_mean"] < 1
-    assert 0 < s["solve_s_median"] <= s["solve_s_max"] and s["real_time_factor"] > 0
+    assert s.blind_ratio_mean < 1 and s.mpc_ratio_mean < 1
+    assert 0 < s.solve_s_median <= s.solve_s_max and s.real_time_factor > 0
 
 
 def test_cli_mpc_json(capsys):

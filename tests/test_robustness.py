@@ -273,11 +273,13 @@ def test_modes_absurd_length_and_jerk_weight(monkeypatch):  # item 20
 
 
 def test_failed_ocp_predicts_nothing():  # item 20
+    from casadock.simulate import RetractionSummary
     from casadock.studies.retraction import RetractionStudy
 
-    summary = {"final_vibration_energy_J": 1.0, "peak_mid_acceleration_m_s2": 0.1, "peak_actuator_force_N": 1.0,
-               "peak_torque_N_m": 0.0, "energy_balance_error_J": 0.0, "initial_vibration_energy_J": 1.0,
-               "dissipated_energy_J": 0.0}
+    summary = RetractionSummary(initial_vibration_energy_J=1.0, final_vibration_energy_J=1.0, peak_vibration_energy_J=1.0,
+                                peak_mid_acceleration_m_s2=0.1, peak_actuator_force_N=1.0, peak_torque_N_m=0.0,
+                                final_length_m=5.0, actuator_work_J=0.0, dissipated_energy_J=0.0,
+                                energy_balance_error_J=0.0)
     baseline = types.SimpleNamespace(summary=summary, t=np.zeros(11))
     solution = types.SimpleNamespace(status="Maximum_Iterations_Exceeded", success=False, solve_s=1.0, iterations=3000,
                                      predicted_final_vibration_energy_J=0.5, predicted_peak_mid_acceleration_m_s2=0.2,
@@ -287,8 +289,10 @@ def test_failed_ocp_predicts_nothing():  # item 20
                                   manoeuvre=types.SimpleNamespace(duration=60.0, initial_length=10.0,
                                                                   final_length=5.0, intervals=10))
     out = RetractionStudy.summary(study)
-    assert out["predicted_final_vibration_energy_J"] is None
-    assert out["predicted_peak_mid_acceleration_m_s2"] is None
+    assert out.final_vibration_energy_J is None and out.optimisation.ratio_to_constant_rate is None
+    assert out.optimisation.predicted_final_vibration_energy_J is None
+    assert out.optimisation.predicted_peak_mid_acceleration_m_s2 is None
+    assert out.to_json()["predicted_final_vibration_energy_J"] is None  # a null key, not a missing one
 
 
 # ---------------------------------------------------------------- 13: contacts from the integrator
@@ -298,11 +302,11 @@ def test_contacts_do_not_depend_on_the_output_step(stiffness):  # item 13
     sc = presets.paper_long().with_values({"probe.links": 2, "contact.stiffness": stiffness})
     fine, coarse = (simulate_docking(sc, SimulationOptions(time_limit=0.3, output_step=dt)).summary
                     for dt in (1e-5, 2e-4))
-    assert fine["contacts"] == coarse["contacts"] >= 1
-    assert fine["peak_contact_force_N"] == pytest.approx(coarse["peak_contact_force_N"], rel=1e-4)
-    assert fine["first_contact_duration_s"] == pytest.approx(coarse["first_contact_duration_s"], abs=2e-8)
+    assert fine.contacts == coarse.contacts >= 1
+    assert fine.peak_contact_force_N == pytest.approx(coarse.peak_contact_force_N, rel=1e-4)
+    assert fine.first_contact_duration_s == pytest.approx(coarse.first_contact_duration_s, abs=2e-8)
     if stiffness == 1e14:  # the contact lasts less than one 10 us output step
-        assert fine["first_contact_duration_s"] < 1e-5
+        assert fine.first_contact_duration_s < 1e-5
 
 
 # ---------------------------------------------------------------- 19: atomic outputs

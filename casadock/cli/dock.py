@@ -62,24 +62,24 @@ def run(args) -> int:
                 with progress.stage(f"dock: animation, {c} probe"):
                     sketch.docking_animation(r, out / f"docking{f'_{c}' if args.compare else ''}.gif")
     progress.summary(write=True, extra="; ".join(
-        f"{c}: {r.summary['outcome']}, peak {r.summary['peak_tug_angular_acceleration_deg_s2']:.0f} deg/s^2"
+        f"{c}: {r.summary.outcome}, peak {r.summary.peak_tug_angular_acceleration_deg_s2:.0f} deg/s^2"
         for c, r in results.items()))
     if args.json:
         if args.compare:
-            obj = {c: r.summary for c, r in results.items()}
-            peak = {c: r.summary["peak_tug_angular_acceleration_deg_s2"] for c, r in results.items()}
+            obj = {c: r.summary.to_json() for c, r in results.items()}
+            peak = {c: r.summary.peak_tug_angular_acceleration_deg_s2 for c, r in results.items()}
             obj["peak_ratio_short_to_long"] = peak["short"] / peak["long"] if peak["long"] > 0 else None
             emit_json(obj)
         else:
-            emit_json(results[args.case].summary)
+            emit_json(results[args.case].summary.to_json())
         return 0
     for c, r in results.items():
         s = r.summary
-        print(f"{c:5s} probe: {s['outcome']}"
-              + (f" at t = {s['t_dock_s']:.4f} s" if s["docked"] else "")
-              + f"; peak tug angular acceleration {s['peak_tug_angular_acceleration_deg_s2']:.1f} deg/s^2; "
-              f"peak contact force {s['peak_contact_force_N']:.0f} N over {s['contacts']} contacts "
-              f"({s['wall_s']:.1f} s wall)")
+        print(f"{c:5s} probe: {s.outcome}"
+              + (f" at t = {s.t_dock_s:.4f} s" if s.docked else "")
+              + f"; peak tug angular acceleration {s.peak_tug_angular_acceleration_deg_s2:.1f} deg/s^2; "
+              f"peak contact force {s.peak_contact_force_N:.0f} N over {s.contacts} contacts "
+              f"({s.wall_s:.1f} s wall)")
     if out:
         print(f"wrote {out}/")
     return 0

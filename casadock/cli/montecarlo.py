@@ -91,17 +91,17 @@ def run(args) -> int:
     summaries = {c: r.summary() for c, r in results.items()}
     if args.json:
         if args.compare:
-            obj = dict(summaries)
+            obj = {c: s.to_json() for c, s in summaries.items()}
             obj["paired_long_vs_short"] = paired(results["long"], results["short"])
             emit_json(obj)
         else:
-            emit_json(summaries[args.case])
+            emit_json(summaries[args.case].to_json())
         return 0
     for c, s in summaries.items():
-        lo, hi = s["ci95"]
-        counts = ", ".join(f"{k} {v}" for k, v in s["outcomes"].items())
-        print(f"{c:5s} probe: P(docked) = {s['success_probability']:.3f} (95 % CI {lo:.3f}-{hi:.3f}) over "
-              f"{s['samples']} samples [{counts}]; {s['runs_per_second']:.2f} runs/s")
+        lo, hi = s.ci95
+        counts = ", ".join(f"{k} {v}" for k, v in s.outcomes.items())
+        print(f"{c:5s} probe: P(docked) = {s.success_probability:.3f} (95 % CI {lo:.3f}-{hi:.3f}) over "
+              f"{s.samples} samples [{counts}]; {s.runs_per_second:.2f} runs/s")
     if args.compare:
         pr = paired(results["long"], results["short"])
         print(f"paired: only long docked {pr['first_only']}, only short docked {pr['second_only']} "

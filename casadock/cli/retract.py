@@ -12,7 +12,7 @@ from ..params import ParameterError
 from ..report.histories import write_retraction_history
 from ..simulate import Bounds, Manoeuvre
 from ..progress import Progress
-from ..studies import STARTS, STRATEGIES, TOLERANCE, retract
+from ..studies import STARTS, STRATEGIES, TOLERANCE, RetractionStudySummary, retract
 from ..studies.mpc import study_mpc
 from .common import path_arg, add_scenario_options, check_workers, emit_json, output_dir, scenario_from
 
@@ -124,7 +124,7 @@ def run(args) -> int:
             write_retraction_history(study.optimal, out / "retraction_optimal.csv", study.frequencies)
         retraction_figure(study, out / "retraction.png")
     if args.json:
-        emit_json(summary)
+        emit_json(summary.to_json())
     else:
         _print(summary)
     return 0 if study.result is not None else 1
@@ -138,22 +138,22 @@ def _mpc(args, sc, manoeuvre, options) -> int:
     bar.close()
     summary = study.summary()
     if args.json:
-        emit_json(summary)
+        emit_json(summary.to_json())
         return 0
-    print(f"Retraction {summary['from_m']:g} -> {summary['to_m']:g} m in {summary['duration_s']:g} s, receding-horizon "
-          f"control on {summary['plants']} plants (seed {summary['seed']}), re-planning every "
-          f"{summary['replan_every_s']:g} s")
-    print(f"  E_vib(T) / constant rate: open-loop optimum applied blind {summary['blind_ratio_mean']:.3f} +- "
-          f"{summary['blind_ratio_std']:.3f}; closed loop {summary['mpc_ratio_mean']:.3f} +- {summary['mpc_ratio_std']:.3f}")
-    print(f"  re-plans: {summary['replans']}, solve median {summary['solve_s_median']:.2f} s, max "
-          f"{summary['solve_s_max']:.2f} s (budget {summary['replan_every_s']:g} s), real-time factor "
-          f"{summary['real_time_factor']:.2f}; previous plan kept {summary['kept_plans']} times")
+    print(f"Retraction {summary.from_m:g} -> {summary.to_m:g} m in {summary.duration_s:g} s, receding-horizon "
+          f"control on {summary.plants} plants (seed {summary.seed}), re-planning every "
+          f"{summary.replan_every_s:g} s")
+    print(f"  E_vib(T) / constant rate: open-loop optimum applied blind {summary.blind_ratio_mean:.3f} +- "
+          f"{summary.blind_ratio_std:.3f}; closed loop {summary.mpc_ratio_mean:.3f} +- {summary.mpc_ratio_std:.3f}")
+    print(f"  re-plans: {summary.replans}, solve median {summary.solve_s_median:.2f} s, max "
+          f"{summary.solve_s_max:.2f} s (budget {summary.replan_every_s:g} s), real-time factor "
+          f"{summary.real_time_factor:.2f}; previous plan kept {summary.kept_plans} times")
     return 0
 
 
-def _print(s: dict) -> None:
+def _print(s: RetractionStudySummary) -> None:
     _print_single(s)
-    e = s.get("ensemble")
+    e = s.ensemble
     if e:
         print(f"  ensemble of {e['count']} starts within a relative {e['spread']:g} (E_vib at the end, mean +- std):")
         for name, label in (("constant_rate", "constant rate"), ("optimal", "optimal")):
@@ -165,17 +165,17 @@ def _print(s: dict) -> None:
             print(f"    ratio of the means: {e['ratio_of_means']:.3f} +- {e['ratio_of_means_se']:.3f} (standard error)")
 
 
-def _print_single(s: dict) -> None:
-    print(f"Retraction {s['from_m']:g} -> {s['to_m']:g} m in {s['duration_s']:g} s, {s['strategy']} "
-          f"({s['start']} start): {s['status']}")
-    print(f"  vibration energy: {s['initial_vibration_energy_J']:.4g} J at the start")
-    print(f"  constant rate:    {s['constant_rate_final_vibration_energy_J']:.4g} J at the end, peak mid-probe "
-          f"acceleration {s['constant_rate_peak_mid_acceleration_m_s2']:.4g} m/s^2")
-    if s["strategy"] == "optimal":
-        if s["final_vibration_energy_J"] is None:
-            print(f"  optimal:          IPOPT failed ({s['status']}); no profile")
+def _print_single(s: RetractionStudySummary) -> None:
+    print(f"Retraction {s.from_m:g} -> {s.to_m:g} m in {s.duration_s:g} s, {s.strategy} "
+          f"({s.start} start): {s.status}")
+    print(f"  vibration energy: {s.initial_vibration_energy_J:.4g} J at the start")
+    print(f"  constant rate:    {s.constant_rate_final_vibration_energy_J:.4g} J at the end, peak mid-probe "
+          f"acceleration {s.constant_rate_peak_mid_acceleration_m_s2:.4g} m/s^2")
+    if s.strategy == "optimal":
+        if s.final_vibration_energy_J is None:
+            print(f"  optimal:          IPOPT failed ({s.status}); no profile")
             return
-        print(f"  optimal:          {s['final_vibration_energy_J']:.4g} J at the end "
-              f"({s['ratio_to_constant_rate']:.3f} x constant rate), peak mid-probe acceleration "
-              f"{s['peak_mid_acceleration_m_s2']:.4g} m/s^2; IPOPT {s['ipopt_iterations']} iterations, "
-              f"{s['solve_s']:.1f} s")
+        print(f"  optimal:          {s.final_vibration_energy_J:.4g} J at the end "
+              f"({s.optimisation.ratio_to_constant_rate:.3f} x constant rate), peak mid-probe acceleration "
+              f"{s.peak_mid_acceleration_m_s2:.4g} m/s^2; IPOPT {s.ipopt_iterations} iterations, "
+              f"{s.solve_s:.1f} s")

@@ -49,10 +49,10 @@ def tug_angular_acceleration(results: dict, path: Path) -> Path:
         style = _STYLE.get(name, {})
         colour = style.get("color", "k")
         ax.plot(r.t, np.degrees(r.tug_angular_acceleration), lw=0.6, alpha=0.55, color=colour,
-                label=f"casadock, raw: peak {s['peak_tug_angular_acceleration_deg_s2']:.0f} deg/s$^2$")
+                label=f"casadock, raw: peak {s.peak_tug_angular_acceleration_deg_s2:.0f} deg/s$^2$")
         ax.plot(r.t, np.degrees(r.tug_angular_acceleration_filtered), lw=1.8, color=colour,
-                label=f"casadock, {s['filter_hz']:g} Hz low-pass: peak "
-                      f"{s['peak_tug_angular_acceleration_filtered_deg_s2']:.0f} deg/s$^2$")
+                label=f"casadock, {s.filter_hz:g} Hz low-pass: peak "
+                      f"{s.peak_tug_angular_acceleration_filtered_deg_s2:.0f} deg/s$^2$")
         kind, value = PAPER_FIG7_DEG_S2.get(name, (None, None))
         if kind == "below":
             ax.axhspan(-value, value, color="tab:green", alpha=0.12, lw=0,
@@ -64,7 +64,7 @@ def tug_angular_acceleration(results: dict, path: Path) -> Path:
                 ax.axhline(v, color="k", lw=1.0, ls="--", label=f"paper Fig. 7: {value:g} deg/s$^2$" if k else None)
         ax.set_ylabel("α$_{tug}$ [deg/s$^2$]")
         _title(ax, f"{name} probe: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$, "
-                   f"n = {sc.probe.links}; {s['outcome']}" + (f" at {s['t_dock_s']:.3f} s" if s["docked"] else ""),
+                   f"n = {sc.probe.links}; {s.outcome}" + (f" at {s.t_dock_s:.3f} s" if s.docked else ""),
                fontsize=10)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="best", framealpha=0.85)
@@ -122,9 +122,9 @@ def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (
                            label=f"largest start offset clear of the wall ±{clear:.3g} m" if sign > 0 else None)
         ax.set_xlim(x_edges[0], x_edges[-1])
         ax.set_ylim(y_edges[0], y_edges[-1])
-        lo, hi = s["ci95"]
+        lo, hi = s.ci95
         ax.set_title(f"{name}: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$\n"
-                     f"P(docked) = {s['success_probability']:.3f} [{lo:.3f}, {hi:.3f}], n = {s['samples']}",
+                     f"P(docked) = {s.success_probability:.3f} [{lo:.3f}, {hi:.3f}], n = {s.samples}",
                      fontsize=9)
         ax.set_xlabel("initial offset of the tip from the nozzle axis [m]")
         ax.set_ylabel("debris angular velocity [deg/s]")

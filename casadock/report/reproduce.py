@@ -58,15 +58,16 @@ def docking_section(out: Path, options: SimulationOptions = SimulationOptions(),
         sketch.system_sketch(presets.paper_long(), out / "system_sketch.png")
         for case, r in results.items():
             sketch.docking_snapshots(r, out / f"docking_snapshots_{case}.png")
-    write_text(out / "docking_summary.json", json.dumps({c: r.summary for c, r in results.items()}, indent=2))
+    write_text(out / "docking_summary.json",
+               json.dumps({c: r.summary.to_json() for c, r in results.items()}, indent=2))
     s = {c: r.summary for c, r in results.items()}
-    ratio = s["short"]["peak_tug_angular_acceleration_deg_s2"] / s["long"]["peak_tug_angular_acceleration_deg_s2"]
-    ratio_first = s["short"]["peak_first_phase_filtered_deg_s2"] / s["long"]["peak_first_phase_filtered_deg_s2"]
+    ratio = s["short"].peak_tug_angular_acceleration_deg_s2 / s["long"].peak_tug_angular_acceleration_deg_s2
+    ratio_first = s["short"].peak_first_phase_filtered_deg_s2 / s["long"].peak_first_phase_filtered_deg_s2
     rows = "\n".join(
         f"| {c} (l = {results[c].scenario.probe.length:g} m, EJ = {results[c].scenario.probe.bending_stiffness:g} N m²) "
-        f"| {PAPER_FIG7[c]} | {s[c]['peak_tug_angular_acceleration_deg_s2']:.0f} "
-        f"| {s[c]['peak_first_phase_filtered_deg_s2']:.0f} | {s[c]['outcome']} at {s[c]['t_dock_s']:.3f} s "
-        f"| {s[c]['peak_contact_force_N']:.0f} | {s[c]['contacts']} | {s[c]['peak_root_bending_moment_N_m']:.0f} |"
+        f"| {PAPER_FIG7[c]} | {s[c].peak_tug_angular_acceleration_deg_s2:.0f} "
+        f"| {s[c].peak_first_phase_filtered_deg_s2:.0f} | {s[c].outcome} at {s[c].t_dock_s:.3f} s "
+        f"| {s[c].peak_contact_force_N:.0f} | {s[c].contacts} | {s[c].peak_root_bending_moment_N_m:.0f} |"
         for c in presets.CASES)
     return f"""## Docking stage (Section 4.2, Fig. 7)
 
@@ -243,25 +244,26 @@ def retraction_section(out: Path, full: bool = False, log=None, links: int | Non
         bar.close()
     plots.mpc_figure(mpc, out / "retraction_mpc.png")
     m = mpc.summary()
-    write_text(out / "retraction_summary.json", json.dumps({"open_loop": dict(rows), "mpc": m}, indent=2))
+    write_text(out / "retraction_summary.json", json.dumps({"open_loop": {label: r.to_json() for label, r in rows}, "mpc": m.to_json()},
+                                                            indent=2))
     base = rows[-1][1]
     lines = ["| strategy | E_vib(T) [J] | / constant rate | peak mid-probe acceleration [m/s²] | dissipated [J] |",
              "|---|---|---|---|---|",
-             f"| constant rate | {base['constant_rate_final_vibration_energy_J']:.3g} | 1 | "
-             f"{base['constant_rate_peak_mid_acceleration_m_s2']:.3g} | {base['constant_rate_dissipated_energy_J']:.3g} |"]
+             f"| constant rate | {base.constant_rate_final_vibration_energy_J:.3g} | 1 | "
+             f"{base.constant_rate_peak_mid_acceleration_m_s2:.3g} | {base.constant_rate_dissipated_energy_J:.3g} |"]
     for label, r in rows:
-        if r["final_vibration_energy_J"] is None:
-            lines.append(f"| optimal ({label}) | IPOPT: {r['status']} | - | - | - |")
+        if r.final_vibration_energy_J is None:
+            lines.append(f"| optimal ({label}) | IPOPT: {r.status} | - | - | - |")
             continue
-        lines.append(f"| optimal ({label}), open loop | {r['final_vibration_energy_J']:.3g} | "
-                     f"{r['ratio_to_constant_rate']:.3f} | {r['peak_mid_acceleration_m_s2']:.3g} | "
-                     f"{r['dissipated_energy_J']:.3g} |")
-    lines.append(f"| receding horizon, {m['plants']} perturbed plants | {m['final_vibration_energy_J']:.3g} (mean) | "
-                 f"{m['mpc_ratio_mean']:.3f} ± {m['mpc_ratio_std']:.3f} | {m['peak_mid_acceleration_m_s2']:.3g} (constant rate on "
-                 f"the same plants: {m['constant_rate_peak_mid_acceleration_m_s2']:.3g}) | "
-                 f"{m['dissipated_energy_J']:.3g} |")
-    lines.append(f"| the open-loop optimum flown blind on the same plants | | {m['blind_ratio_mean']:.3f} ± "
-                 f"{m['blind_ratio_std']:.3f} | | |")
+        lines.append(f"| optimal ({label}), open loop | {r.final_vibration_energy_J:.3g} | "
+                     f"{r.optimisation.ratio_to_constant_rate:.3f} | {r.peak_mid_acceleration_m_s2:.3g} | "
+                     f"{r.dissipated_energy_J:.3g} |")
+    lines.append(f"| receding horizon, {m.plants} perturbed plants | {m.final_vibration_energy_J:.3g} (mean) | "
+                 f"{m.mpc_ratio_mean:.3f} ± {m.mpc_ratio_std:.3f} | {m.peak_mid_acceleration_m_s2:.3g} (constant rate on "
+                 f"the same plants: {m.constant_rate_peak_mid_acceleration_m_s2:.3g}) | "
+                 f"{m.dissipated_energy_J:.3g} |")
+    lines.append(f"| the open-loop optimum flown blind on the same plants | | {m.blind_ratio_mean:.3f} ± "
+                 f"{m.blind_ratio_std:.3f} | | |")
     table = "\n".join(lines)
     scope = ("" if full else " This is the main job's quick version (5 links, 2 plants); `casadock reproduce "
              "--full` runs 10 links, the rate-only optimum and 20 plants.")
@@ -277,11 +279,11 @@ measured by simulating the profile (CVODES, tolerance {TOLERANCE:g}).{scope}
 
 {table}
 
-The receding-horizon controller re-plans every {m['replan_every_s']:g} s from the plant's state on
+The receding-horizon controller re-plans every {m.replan_every_s:g} s from the plant's state on
 the nominal model; each plant has its own EJ (±10 %), debris inertia (±20 %) and docking (initial
-offset σ = 5 cm). Re-plans: median {m['solve_s_median']:.2f} s, longest {m['solve_s_max']:.2f} s against the
-{m['replan_every_s']:g} s budget (real-time factor {m['real_time_factor']:.2f}; a re-plan over budget keeps
-the previous plan: {m['kept_plans']} of {m['replans']}).
+offset σ = 5 cm). Re-plans: median {m.solve_s_median:.2f} s, longest {m.solve_s_max:.2f} s against the
+{m.replan_every_s:g} s budget (real-time factor {m.real_time_factor:.2f}; a re-plan over budget keeps
+the previous plan: {m.kept_plans} of {m.replans}).
 
 Each run's peak mid-probe acceleration is the first instant after its latch: the docking
 impact leaves the probe's link modes (10²–10³ rad/s) ringing, and no slow profile reaches

@@ -46,7 +46,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable
 
 import casadi as ca
@@ -56,6 +56,7 @@ from ..errors import NumericalError
 from ..model import ChainModel, chain_model
 from ..model.damping import damping_ratio
 from ..params import ParameterError, Scenario, check, param, validate, wall_radius
+from ..records import Record
 from .integrators import METHODS, integrator
 from .signals import low_pass_derivative
 
@@ -131,11 +132,41 @@ def initial_state(model: ChainModel, scenario: Scenario) -> np.ndarray:
 
 
 @dataclass(frozen=True)
+class DockingSummary(Record):
+    """The figures of one docking simulation (degrees where the name says so, else SI). The
+    contact figures are None when there was no contact; ``t_dock_s`` unless docked."""
+
+    case_length_m: float
+    links: int
+    docked: bool
+    outcome: str  # one of OUTCOMES
+    t_first_contact_s: float | None
+    first_contact_duration_s: float | None
+    shortest_contact_s: float | None
+    t_dock_s: float | None
+    peak_tug_angular_acceleration_deg_s2: float
+    peak_tug_angular_acceleration_filtered_deg_s2: float
+    peak_first_phase_filtered_deg_s2: float
+    filter_hz: float
+    first_phase_s: float
+    peak_contact_force_N: float
+    # the probe's root: what sizes its section (stress = moment / section modulus)
+    peak_root_bending_moment_N_m: float
+    contacts: int
+    momentum_drift_rel: float
+    angular_momentum_drift_rel: float
+    # |T + V + V_c + dissipated - the start's|, relative: the integration error alone
+    energy_drift_rel: float
+    dissipated_energy_J: float
+    wall_s: float
+
+
+@dataclass(frozen=True)
 class DockingResult:
     """Time histories on the output grid and the summary of one docking simulation.
 
     Arrays are indexed by grid point; angles in rad, accelerations in rad/s^2 (SI inside);
-    the summary has degrees where its key says so.
+    the summary has degrees where its field's name says so.
     """
 
     scenario: Scenario
@@ -153,7 +184,7 @@ class DockingResult:
     momentum: np.ndarray  # (K, 3) px, py [kg m/s], H about the initial centre of mass [kg m^2/s]
     t_event: float  # s, time of docking/exit, or the time limit
     wall_s: float
-    summary: dict = field(default_factory=dict)
+    summary: DockingSummary
     #: (start, end, peak force) of every contact [s, s, N], from the integrator (module docstring)
     contact_episodes: tuple[tuple[float, float, float], ...] = ()
     #: (N,) N m, the bending moment at the probe's root (the joint between tug and link 1) that
@@ -506,4 +537,5 @@ def _result(scenario, options, model: ChainModel, p, c, outcome, t, dt, X, tip, 
                              f"({summary[bad[0]]}) by t = {t[-1]:.6f} s: the state overflowed; likely an extreme "
                              "parameter (speed, stiffness, mass); try values nearer the presets (casadock params)")
     return DockingResult(scenario, options, outcome, t, X, model.coordinates, alpha, filtered, normal, tip,
-                         t[pick], energy, momentum, float(t_event), wall, summary, tuple(episodes), root)
+                         t[pick], energy, momentum, float(t_event), wall, DockingSummary(**summary), tuple(episodes),
+                         root)

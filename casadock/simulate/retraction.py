@@ -4,14 +4,32 @@ dissipation as quadratures."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
 
 from ..model import RetractionModel
+from ..records import Record
 from .drive import Profile
 from .integrators import integrator
+
+
+@dataclass(frozen=True)
+class RetractionSummary(Record):
+    """The figures of one simulated retraction (SI)."""
+
+    initial_vibration_energy_J: float
+    final_vibration_energy_J: float
+    peak_vibration_energy_J: float
+    peak_mid_acceleration_m_s2: float
+    peak_actuator_force_N: float
+    peak_torque_N_m: float
+    final_length_m: float
+    actuator_work_J: float
+    dissipated_energy_J: float
+    # |T + V - (T + V)(0) - work + dissipated| at the end: the simulation's error alone
+    energy_balance_error_J: float
 
 
 @dataclass(frozen=True)
@@ -31,7 +49,7 @@ class RetractionResult:
     momentum: np.ndarray  # (K, 3): px, py [kg m/s], H about the origin [kg m^2/s]
     mid_acceleration: np.ndarray  # m/s^2, transverse, at the probe's middle
     actuator_force: np.ndarray  # N, positive pushes the probe out
-    summary: dict = field(default_factory=dict)
+    summary: RetractionSummary
 
 
 def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, profile: Profile, substeps: int = 10,
@@ -91,22 +109,20 @@ def _result(model: RetractionModel, p, t, X, U, W) -> RetractionResult:
     lin, H = (np.asarray(v) for v in model.chain["momentum"].map(K)(q, qd, pg))
     E_vib = np.asarray(model.vibration_energy.map(K)(q, qd, p)).ravel()
     a_mid = np.asarray(model.mid_acceleration.map(K)(q, qd, qdd, p)).ravel()
-    res = RetractionResult(t=t, x=X, length=X[:, il], rate=X[:, nq + il], acceleration=X[:, -1], torque=U[1],
-                           vibration_energy=E_vib, energy=T + V, work=W[0], dissipated=W[1],
-                           momentum=np.vstack([lin, H]).T,
-                           mid_acceleration=a_mid, actuator_force=force.ravel())
-    summary = {
-        "initial_vibration_energy_J": float(E_vib[0]),
-        "final_vibration_energy_J": float(E_vib[-1]),
-        "peak_vibration_energy_J": float(E_vib.max()),
-        "peak_mid_acceleration_m_s2": float(np.abs(a_mid).max()),
-        "peak_actuator_force_N": float(np.abs(force).max()),
-        "peak_torque_N_m": float(np.abs(U[1]).max()),
-        "final_length_m": float(X[-1, il]),
-        "actuator_work_J": float(W[0, -1]),
-        "dissipated_energy_J": float(W[1, -1]),
-        # |T + V - (T + V)(0) - work + dissipated| at the end: the simulation's error alone
-        "energy_balance_error_J": float(abs(T[-1] + V[-1] - T[0] - V[0] - W[0, -1] + W[1, -1])),
-    }
-    return replace(res, summary=summary)
+    summary = RetractionSummary(
+        initial_vibration_energy_J=float(E_vib[0]),
+        final_vibration_energy_J=float(E_vib[-1]),
+        peak_vibration_energy_J=float(E_vib.max()),
+        peak_mid_acceleration_m_s2=float(np.abs(a_mid).max()),
+        peak_actuator_force_N=float(np.abs(force).max()),
+        peak_torque_N_m=float(np.abs(U[1]).max()),
+        final_length_m=float(X[-1, il]),
+        actuator_work_J=float(W[0, -1]),
+        dissipated_energy_J=float(W[1, -1]),
+        energy_balance_error_J=float(abs(T[-1] + V[-1] - T[0] - V[0] - W[0, -1] + W[1, -1])),
+    )
+    return RetractionResult(t=t, x=X, length=X[:, il], rate=X[:, nq + il], acceleration=X[:, -1], torque=U[1],
+                            vibration_energy=E_vib, energy=T + V, work=W[0], dissipated=W[1],
+                            momentum=np.vstack([lin, H]).T, mid_acceleration=a_mid, actuator_force=force.ravel(),
+                            summary=summary)
 

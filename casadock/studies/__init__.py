@@ -2,6 +2,6 @@
 Carlo). No study imports a sibling study; the latched start is the one shared composition."""
 
 from .latched import STARTS, initial_state
-from .retraction import STRATEGIES, TOLERANCE, RetractionStudy, retract
+from .retraction import STRATEGIES, TOLERANCE, RetractionStudy, RetractionStudySummary, retract
 
-__all__ = ["STARTS", "initial_state", "STRATEGIES", "TOLERANCE", "RetractionStudy", "retract"]
+__all__ = ["STARTS", "initial_state", "STRATEGIES", "TOLERANCE", "RetractionStudy", "RetractionStudySummary", "retract"]

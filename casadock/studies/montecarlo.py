@@ -54,6 +54,7 @@ import numpy as np
 
 from ..model import chain_model
 from ..parallel import run_tasks
+from ..records import Record
 from ..params import ParameterError, Scenario, in_range, max_offset, range_text, spec, wall_radius
 from ..simulate import WALL_TOLERANCE, SimulationOptions, simulate_docking
 
@@ -384,10 +385,10 @@ def run_sample(scenario: Scenario, options: SimulationOptions, index: int, row: 
     s = r.summary
     tip_s, tip_zeta = (float(v) for v in r.tip[-1])
     return SampleResult(
-        index, row, classify(sc, r.outcome, s["contacts"], tip_s, tip_zeta), r.outcome,
-        None if r.outcome == "timeout" else float(r.t_event), int(s["contacts"]),
-        s["peak_tug_angular_acceleration_deg_s2"], s["peak_tug_angular_acceleration_filtered_deg_s2"],
-        s["peak_first_phase_filtered_deg_s2"], s["peak_contact_force_N"], tip_s, tip_zeta,
+        index, row, classify(sc, r.outcome, s.contacts, tip_s, tip_zeta), r.outcome,
+        None if r.outcome == "timeout" else float(r.t_event), int(s.contacts),
+        s.peak_tug_angular_acceleration_deg_s2, s.peak_tug_angular_acceleration_filtered_deg_s2,
+        s.peak_first_phase_filtered_deg_s2, s.peak_contact_force_N, tip_s, tip_zeta,
         time.perf_counter() - wall0)
 
 
@@ -397,6 +398,61 @@ def _sample(scenario: Scenario, options: SimulationOptions, task: tuple[int, tup
 
 # ----------------------------------------------------------------------------------------
 # The batch
+
+
+@dataclass(frozen=True)
+class PeakStats(Record):
+    """Median, 95th percentile and largest of one peak load over a set of runs."""
+
+    median: float
+    p95: float
+    max: float
+
+
+@dataclass(frozen=True)
+class Peaks(Record):
+    """:class:`PeakStats` of each peak load (None over no runs)."""
+
+    peak_tug_angular_acceleration_deg_s2: PeakStats | None
+    peak_tug_angular_acceleration_filtered_deg_s2: PeakStats | None
+    peak_first_phase_filtered_deg_s2: PeakStats | None
+    peak_contact_force_N: PeakStats | None
+
+
+@dataclass(frozen=True)
+class BatchSettings(Record):
+    """The numerical settings of a batch's simulations."""
+
+    integrator: str
+    output_step_s: float
+    reltol: float
+    abstol: float
+    max_step_s: float
+    time_limit_s: float
+
+
+@dataclass(frozen=True)
+class MonteCarloSummary(Record):
+    """A batch's figures (:meth:`MonteCarloResult.summary`)."""
+
+    probe_length_m: float
+    probe_bending_stiffness_N_m2: float
+    links: int
+    samples: int
+    seed: int
+    success_probability: float
+    ci95: tuple[float, float]  # Wilson 95 % interval of the success probability
+    outcomes: dict[str, int]  # samples by outcome, in OUTCOMES order
+    peaks_docked: Peaks
+    peaks_simulated: Peaks
+    simulated_runs: int
+    runs_per_second: float | None  # None when no wall time was measured
+    simulated_runs_per_second: float | None
+    wall_s: float
+    backend: str
+    workers: int
+    distributions: dict[str, str]  # Uncertainty.describe()
+    options: BatchSettings
 
 
 @dataclass(frozen=True)
@@ -419,48 +475,46 @@ class MonteCarloResult:
     def counts(self) -> dict[str, int]:
         return {o: sum(r.outcome == o for r in self.runs) for o in OUTCOMES}
 
-    def summary(self) -> dict:
-        """JSON-ready: success probability with its Wilson 95 % interval, outcome counts,
-        peak loads (docked runs and all simulated runs), speed, settings."""
+    def summary(self) -> MonteCarloSummary:
+        """Success probability with its Wilson 95 % interval, outcome counts, peak loads
+        (docked runs and all simulated runs), speed, settings."""
         counts = self.counts()
         n, k = self.samples, counts["docked"]
         simulated = [r for r in self.runs if r.simulated_outcome is not None]
         docked = [r for r in self.runs if r.outcome == "docked"]
-        return {
-            "probe_length_m": self.scenario.probe.length,
-            "probe_bending_stiffness_N_m2": self.scenario.probe.bending_stiffness,
-            "links": self.scenario.probe.links,
-            "samples": n,
-            "seed": self.seed,
-            "success_probability": k / n,
-            "ci95": list(wilson_interval(k, n)),
-            "outcomes": counts,
-            "peaks_docked": _peak_stats(docked),
-            "peaks_simulated": _peak_stats(simulated),
-            "simulated_runs": len(simulated),
-            "runs_per_second": n / self.wall_s if self.wall_s > 0 else None,
-            "simulated_runs_per_second": len(simulated) / self.wall_s if self.wall_s > 0 else None,
-            "wall_s": self.wall_s,
-            "backend": self.backend,
-            "workers": self.workers,
-            "distributions": self.uncertainty.describe(),
-            "options": {"integrator": self.options.integrator, "output_step_s": self.options.output_step,
-                        "reltol": self.options.reltol, "abstol": self.options.abstol,
-                        "max_step_s": self.options.max_step, "time_limit_s": self.options.time_limit},
-        }
+        o = self.options
+        return MonteCarloSummary(
+            probe_length_m=self.scenario.probe.length,
+            probe_bending_stiffness_N_m2=self.scenario.probe.bending_stiffness,
+            links=self.scenario.probe.links,
+            samples=n,
+            seed=self.seed,
+            success_probability=k / n,
+            ci95=wilson_interval(k, n),
+            outcomes=counts,
+            peaks_docked=_peak_stats(docked),
+            peaks_simulated=_peak_stats(simulated),
+            simulated_runs=len(simulated),
+            runs_per_second=n / self.wall_s if self.wall_s > 0 else None,
+            simulated_runs_per_second=len(simulated) / self.wall_s if self.wall_s > 0 else None,
+            wall_s=self.wall_s,
+            backend=self.backend,
+            workers=self.workers,
+            distributions=self.uncertainty.describe(),
+            options=BatchSettings(o.integrator, o.output_step, o.reltol, o.abstol, o.max_step, o.time_limit),
+        )
 
 
-_PEAKS = ("peak_tug_angular_acceleration_deg_s2", "peak_tug_angular_acceleration_filtered_deg_s2",
-          "peak_first_phase_filtered_deg_s2", "peak_contact_force_N")
+_PEAKS = tuple(f.name for f in fields(Peaks))
 
 
-def _peak_stats(runs) -> dict:
+def _peak_stats(runs) -> Peaks:
     out = {}
     for key in _PEAKS:
         v = np.array([getattr(r, key) for r in runs], dtype=float)
         out[key] = (None if not v.size else
-                    {"median": float(np.median(v)), "p95": float(np.percentile(v, 95)), "max": float(v.max())})
-    return out
+                    PeakStats(float(np.median(v)), float(np.percentile(v, 95)), float(v.max())))
+    return Peaks(**out)
 
 
 def wilson_interval(successes: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:

@@ -30,6 +30,7 @@ import numpy as np
 from ..model import retraction_model, retraction_parameters
 from ..ocp import WARM_START, ControlOptions, Solution, output_fractions, replan
 from ..parallel import run_tasks
+from ..records import Record
 from ..params import ParameterError, Scenario, check, param
 from ..simulate import Manoeuvre, Profile, constant_rate_profile, simulate_retraction
 from .latched import damped_from, initial_state, optimal_plan, optimisation_start
@@ -79,6 +80,65 @@ class Plant:
 
 
 @dataclass(frozen=True)
+class UncertaintySummary(Record):
+    """The plants' :class:`PlantUncertainty`, units in the names."""
+
+    bending_stiffness_rel: float
+    debris_inertia_rel: float
+    offset_sd_m: float
+
+
+@dataclass(frozen=True)
+class PlantSummary(Record):
+    """One plant's numbers and E_vib(T) ratios to its constant rate."""
+
+    index: int
+    bending_stiffness_N_m2: float
+    debris_inertia_kg_m2: float
+    offset_m: float
+    constant_rate_final_vibration_energy_J: float
+    blind_ratio: float
+    mpc_ratio: float
+    solve_s_max: float
+    kept_plans: int
+
+
+@dataclass(frozen=True)
+class MPCSummary(Record):
+    """The ensemble's figures (:meth:`MPCStudy.summary`); energies the plants' means, peaks
+    their largest."""
+
+    strategy: str
+    start: str
+    status: str  # IPOPT's, of the nominal open-loop plan
+    duration_s: float
+    from_m: float
+    to_m: float
+    replan_every_s: float
+    plants: int
+    seed: int
+    uncertainty: UncertaintySummary
+    blind_ratio_mean: float
+    blind_ratio_std: float
+    mpc_ratio_mean: float
+    mpc_ratio_std: float
+    final_vibration_energy_J: float
+    constant_rate_final_vibration_energy_J: float
+    peak_mid_acceleration_m_s2: float
+    constant_rate_peak_mid_acceleration_m_s2: float
+    dissipated_energy_J: float
+    solve_s_median: float
+    solve_s_max: float
+    real_time_factor: float
+    replans: int
+    kept_plans: int
+    nominal_solve_s: float
+    nominal_ipopt_iterations: int
+    wall_s: float
+    per_plant: tuple[PlantSummary, ...]
+
+
+@dataclass(frozen=True)
 class MPCStudy:
     """The nominal open-loop plan and the plants' closed-loop runs."""
 
@@ -91,54 +151,50 @@ class MPCStudy:
     plants: tuple[Plant, ...]
     wall_s: float
 
-    def summary(self) -> dict:
-        """JSON-ready: the ensemble's mean and std of E_vib(T) / constant rate, blind and closed
-        loop, the re-plans' solve times against ``replan_every``, and the real-time factor
-        (all re-plans' solve time over the time they covered)."""
+    def summary(self) -> MPCSummary:
+        """The ensemble's mean and std of E_vib(T) / constant rate, blind and closed loop, the
+        re-plans' solve times against ``replan_every``, and the real-time factor (all re-plans'
+        solve time over the time they covered)."""
         blind = [p.blind_ratio for p in self.plants]
         mpc = [p.mpc_ratio for p in self.plants]
         solves = [s for p in self.plants for s in p.solve_s]
         covered = sum(p.replans for p in self.plants) * self.replan_every
         sd = (lambda v: statistics.stdev(v) if len(v) > 1 else 0.0)  # noqa: E731
-        return {
-            "strategy": "mpc",
-            "start": "latched",
-            "status": self.nominal.status,
-            "duration_s": self.manoeuvre.duration,
-            "from_m": self.manoeuvre.initial_length,
-            "to_m": self.manoeuvre.final_length,
-            "replan_every_s": self.replan_every,
-            "plants": len(self.plants),
-            "seed": self.seed,
-            "uncertainty": {"bending_stiffness_rel": self.uncertainty.bending_stiffness,
-                            "debris_inertia_rel": self.uncertainty.debris_inertia,
-                            "offset_sd_m": self.uncertainty.offset_sd},
-            "blind_ratio_mean": statistics.fmean(blind),
-            "blind_ratio_std": sd(blind),
-            "mpc_ratio_mean": statistics.fmean(mpc),
-            "mpc_ratio_std": sd(mpc),
-            "final_vibration_energy_J": statistics.fmean(p.mpc_final_vibration_energy_J for p in self.plants),
-            "constant_rate_final_vibration_energy_J": statistics.fmean(
+        return MPCSummary(
+            strategy="mpc",
+            start="latched",
+            status=self.nominal.status,
+            duration_s=self.manoeuvre.duration,
+            from_m=self.manoeuvre.initial_length,
+            to_m=self.manoeuvre.final_length,
+            replan_every_s=self.replan_every,
+            plants=len(self.plants),
+            seed=self.seed,
+            uncertainty=UncertaintySummary(self.uncertainty.bending_stiffness, self.uncertainty.debris_inertia,
+                                           self.uncertainty.offset_sd),
+            blind_ratio_mean=statistics.fmean(blind),
+            blind_ratio_std=sd(blind),
+            mpc_ratio_mean=statistics.fmean(mpc),
+            mpc_ratio_std=sd(mpc),
+            final_vibration_energy_J=statistics.fmean(p.mpc_final_vibration_energy_J for p in self.plants),
+            constant_rate_final_vibration_energy_J=statistics.fmean(
                 p.constant_rate_final_vibration_energy_J for p in self.plants),
-            "peak_mid_acceleration_m_s2": max(p.mpc_peak_mid_acceleration_m_s2 for p in self.plants),
-            "constant_rate_peak_mid_acceleration_m_s2": max(p.constant_rate_peak_mid_acceleration_m_s2
-                                                            for p in self.plants),
-            "dissipated_energy_J": statistics.fmean(p.mpc_dissipated_energy_J for p in self.plants),
-            "solve_s_median": statistics.median(solves) if solves else 0.0,
-            "solve_s_max": max(solves) if solves else 0.0,
-            "real_time_factor": sum(solves) / covered if covered else 0.0,
-            "replans": sum(p.replans for p in self.plants),
-            "kept_plans": sum(p.kept_plans for p in self.plants),
-            "nominal_solve_s": self.nominal.solve_s,
-            "nominal_ipopt_iterations": self.nominal.iterations,
-            "wall_s": self.wall_s,
-            "per_plant": [{"index": p.index, "bending_stiffness_N_m2": p.bending_stiffness,
-                           "debris_inertia_kg_m2": p.debris_inertia, "offset_m": p.offset,
-                           "constant_rate_final_vibration_energy_J": p.constant_rate_final_vibration_energy_J,
-                           "blind_ratio": p.blind_ratio, "mpc_ratio": p.mpc_ratio,
-                           "solve_s_max": max(p.solve_s) if p.solve_s else 0.0, "kept_plans": p.kept_plans}
-                          for p in self.plants],
-        }
+            peak_mid_acceleration_m_s2=max(p.mpc_peak_mid_acceleration_m_s2 for p in self.plants),
+            constant_rate_peak_mid_acceleration_m_s2=max(p.constant_rate_peak_mid_acceleration_m_s2
+                                                         for p in self.plants),
+            dissipated_energy_J=statistics.fmean(p.mpc_dissipated_energy_J for p in self.plants),
+            solve_s_median=statistics.median(solves) if solves else 0.0,
+            solve_s_max=max(solves) if solves else 0.0,
+            real_time_factor=sum(solves) / covered if covered else 0.0,
+            replans=sum(p.replans for p in self.plants),
+            kept_plans=sum(p.kept_plans for p in self.plants),
+            nominal_solve_s=self.nominal.solve_s,
+            nominal_ipopt_iterations=self.nominal.iterations,
+            wall_s=self.wall_s,
+            per_plant=tuple(PlantSummary(p.index, p.bending_stiffness, p.debris_inertia, p.offset,
+                                         p.constant_rate_final_vibration_energy_J, p.blind_ratio, p.mpc_ratio,
+                                         max(p.solve_s) if p.solve_s else 0.0, p.kept_plans) for p in self.plants),
+        )
 
 
 def draw_plants(scenario: Scenario, uncertainty: PlantUncertainty, count: int, seed: int) -> list[tuple]:
@@ -181,8 +237,8 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
         step = min(m, N - done)
         seg = simulate_retraction(model, p_plant, x, _profile_part(plan.profile, used, step, h), substeps=4, **tol)
         x = seg.x[-1]
-        peak = max(peak, seg.summary["peak_mid_acceleration_m_s2"])
-        dissipated += seg.summary["dissipated_energy_J"]
+        peak = max(peak, seg.summary.peak_mid_acceleration_m_s2)
+        dissipated += seg.summary.dissipated_energy_J
         used, done = used + step, done + step
         if N - done >= SHORTEST_REPLAN:
             remaining = Manoeuvre(float(x[model.length_index]), manoeuvre.final_length, (N - done) * h,
@@ -209,9 +265,9 @@ def _plant(scenario: Scenario, manoeuvre: Manoeuvre, options: ControlOptions, no
     constant = simulate_retraction(model, p, x0, constant_rate_profile(manoeuvre), **tol)
     blind = simulate_retraction(model, p, x0, nominal.profile, **tol)
     run = fly(scenario, plant, x0, manoeuvre, options, nominal, replan_every, tolerance)
-    return Plant(index, EJ, J2, offset, constant.summary["final_vibration_energy_J"],
-                 blind.summary["final_vibration_energy_J"], run["final"], run["peak"],
-                 constant.summary["peak_mid_acceleration_m_s2"], run["dissipated"], run["solves"],
+    return Plant(index, EJ, J2, offset, constant.summary.final_vibration_energy_J,
+                 blind.summary.final_vibration_energy_J, run["final"], run["peak"],
+                 constant.summary.peak_mid_acceleration_m_s2, run["dissipated"], run["solves"],
                  len(run["solves"]), run["kept"])
 
 
@@ -249,4 +305,4 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), options: C
     runs = run_tasks(_plant, draw_plants(scenario, uncertainty, plants, seed), workers, progress=progress,
                      shared=(scenario, manoeuvre, options, nominal, replan_every, tolerance))
     return MPCStudy(manoeuvre, replan_every, uncertainty, seed, nominal,
-                    baseline.summary["final_vibration_energy_J"], tuple(runs), time.perf_counter() - t0)
+                    baseline.summary.final_vibration_energy_J, tuple(runs), time.perf_counter() - t0)

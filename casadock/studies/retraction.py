@@ -13,6 +13,7 @@ from ..ocp import ControlOptions, Solution, output_fractions
 from ..params import ParameterError, Scenario, validate
 from ..parallel import run_tasks
 from ..progress import Progress
+from ..records import Record, merged, omitted
 from ..simulate import (Manoeuvre, Profile, RetractionResult, check_manoeuvre, constant_rate_profile,
                         simulate_retraction)
 from .latched import check_start, damped_from, initial_state, optimal_plan
@@ -24,6 +25,52 @@ STRATEGIES = ("constant", "optimal")
 #: docs/retraction.md); the undamped idealisation (probe.damping_ratio = 0) needs 1e-12, where
 #: the top link modes' amplitude at 1e-8 is integration noise.
 TOLERANCE = 1e-8
+
+
+@dataclass(frozen=True)
+class OptimisationSummary(Record):
+    """The figures only the optimal strategy has; the predictions None when IPOPT failed (an
+    unconverged iterate predicts nothing), the ratio None when there is no profile."""
+
+    ratio_to_constant_rate: float | None
+    predicted_final_vibration_energy_J: float | None
+    predicted_peak_mid_acceleration_m_s2: float | None
+    # the optimisation's own model and start (for the latched start: its first modes, damped),
+    # at constant rate: the reference of the prediction
+    model_constant_rate_final_vibration_energy_J: float
+    ipopt_stages: tuple[tuple[int, str, int], ...]  # (intervals, status, iterations) per solve
+
+
+@dataclass(frozen=True)
+class RetractionStudySummary(Record):
+    """A retraction study's figures: the strategy's retraction (None where it has no profile)
+    beside the constant-rate baseline (SI)."""
+
+    strategy: str
+    start: str
+    status: str  # "simulated" (constant) or IPOPT's return status
+    duration_s: float
+    from_m: float
+    to_m: float
+    initial_vibration_energy_J: float
+    final_vibration_energy_J: float | None
+    peak_mid_acceleration_m_s2: float | None
+    peak_actuator_force_N: float | None
+    peak_torque_N_m: float | None
+    solve_s: float
+    ipopt_iterations: int
+    constant_rate_final_vibration_energy_J: float
+    constant_rate_peak_mid_acceleration_m_s2: float
+    # |T + V - (T + V)(0) - actuator work + dissipated| at the end: the simulation's energy balance
+    energy_balance_error_J: float | None
+    constant_rate_energy_balance_error_J: float
+    # what the structural damping took out of the vibration over the retraction
+    dissipated_energy_J: float | None
+    constant_rate_dissipated_energy_J: float
+    # where the peaks were sampled (retract's samples, with the collocation points)
+    output_points_per_interval: int
+    optimisation: OptimisationSummary | None = merged()  # the optimal strategy only
+    ensemble: dict | None = omitted()  # Ensemble.summary: E_vib(T) from nearby starts
 
 
 @dataclass(frozen=True)
@@ -49,49 +96,46 @@ class RetractionStudy:
     def result(self) -> RetractionResult | None:
         return self.baseline if self.strategy == "constant" else self.optimal
 
-    def summary(self) -> dict:
-        res = self.result
-        out = {
-            "strategy": self.strategy,
-            "start": self.start,
-            "status": "simulated" if self.strategy == "constant" else self.solution.status,
-            "duration_s": self.manoeuvre.duration,
-            "from_m": self.manoeuvre.initial_length,
-            "to_m": self.manoeuvre.final_length,
-            "initial_vibration_energy_J": self.baseline.summary["initial_vibration_energy_J"],
-            "final_vibration_energy_J": res.summary["final_vibration_energy_J"] if res else None,
-            "peak_mid_acceleration_m_s2": res.summary["peak_mid_acceleration_m_s2"] if res else None,
-            "peak_actuator_force_N": res.summary["peak_actuator_force_N"] if res else None,
-            "peak_torque_N_m": res.summary["peak_torque_N_m"] if res else None,
-            "solve_s": self.solution.solve_s if self.solution else 0.0,
-            "ipopt_iterations": self.solution.iterations if self.solution else 0,
-            "constant_rate_final_vibration_energy_J": self.baseline.summary["final_vibration_energy_J"],
-            "constant_rate_peak_mid_acceleration_m_s2": self.baseline.summary["peak_mid_acceleration_m_s2"],
-            # |T + V - (T + V)(0) - actuator work| at the end: the simulation's energy balance
-            "energy_balance_error_J": res.summary["energy_balance_error_J"] if res else None,
-            "constant_rate_energy_balance_error_J": self.baseline.summary["energy_balance_error_J"],
-            # what the structural damping took out of the vibration over the retraction
-            "dissipated_energy_J": res.summary["dissipated_energy_J"] if res else None,
-            "constant_rate_dissipated_energy_J": self.baseline.summary["dissipated_energy_J"],
-            # where the peaks were sampled (retract's samples, with the collocation points)
-            "output_points_per_interval": (len(self.baseline.t) - 1) // self.manoeuvre.intervals,
-        }
+    def summary(self) -> RetractionStudySummary:
+        res, base = self.result, self.baseline.summary
+        s = res.summary if res else None
+        optimisation = None
         if self.strategy == "optimal":
-            out["ratio_to_constant_rate"] = (res.summary["final_vibration_energy_J"]
-                                             / self.baseline.summary["final_vibration_energy_J"]) if res else None
-            # an unconverged iterate predicts nothing: null when IPOPT failed
-            ok = self.solution.success
-            out["predicted_final_vibration_energy_J"] = self.solution.predicted_final_vibration_energy_J if ok else None
-            out["predicted_peak_mid_acceleration_m_s2"] = (self.solution.predicted_peak_mid_acceleration_m_s2
-                                                           if ok else None)
-            # the optimisation's own model and start (for the latched start: its first modes,
-            # damped), at constant rate: the reference of the prediction
-            out["model_constant_rate_final_vibration_energy_J"] = self.solution.reference_final_vibration_energy_J
-            out["ipopt_stages"] = [list(s) for s in self.solution.stages]
+            sol = self.solution
+            ok = sol.success
+            optimisation = OptimisationSummary(
+                s.final_vibration_energy_J / base.final_vibration_energy_J if s else None,
+                sol.predicted_final_vibration_energy_J if ok else None,
+                sol.predicted_peak_mid_acceleration_m_s2 if ok else None,
+                sol.reference_final_vibration_energy_J, tuple(tuple(stage) for stage in sol.stages))
+        ensemble = None
         if self.ensemble is not None:
             rows = self.ensemble.final_vibration_energy.shape[0]
-            out["ensemble"] = self.ensemble.summary(("constant_rate", "optimal")[:rows])
-        return out
+            ensemble = self.ensemble.summary(("constant_rate", "optimal")[:rows])
+        return RetractionStudySummary(
+            strategy=self.strategy,
+            start=self.start,
+            status="simulated" if self.strategy == "constant" else self.solution.status,
+            duration_s=self.manoeuvre.duration,
+            from_m=self.manoeuvre.initial_length,
+            to_m=self.manoeuvre.final_length,
+            initial_vibration_energy_J=base.initial_vibration_energy_J,
+            final_vibration_energy_J=s.final_vibration_energy_J if s else None,
+            peak_mid_acceleration_m_s2=s.peak_mid_acceleration_m_s2 if s else None,
+            peak_actuator_force_N=s.peak_actuator_force_N if s else None,
+            peak_torque_N_m=s.peak_torque_N_m if s else None,
+            solve_s=self.solution.solve_s if self.solution else 0.0,
+            ipopt_iterations=self.solution.iterations if self.solution else 0,
+            constant_rate_final_vibration_energy_J=base.final_vibration_energy_J,
+            constant_rate_peak_mid_acceleration_m_s2=base.peak_mid_acceleration_m_s2,
+            energy_balance_error_J=s.energy_balance_error_J if s else None,
+            constant_rate_energy_balance_error_J=base.energy_balance_error_J,
+            dissipated_energy_J=s.dissipated_energy_J if s else None,
+            constant_rate_dissipated_energy_J=base.dissipated_energy_J,
+            output_points_per_interval=(len(self.baseline.t) - 1) // self.manoeuvre.intervals,
+            optimisation=optimisation,
+            ensemble=ensemble,
+        )
 
 
 def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optimal", start: str = "latched",
@@ -155,7 +199,7 @@ def _final_energy_and_peak(links: int, p: np.ndarray, fractions, tolerance: floa
     x, profile = task
     res = simulate_retraction(retraction_model(links), p, x, profile, fractions=fractions, reltol=tolerance,
                               abstol=tolerance)
-    return res.summary["final_vibration_energy_J"], res.summary["peak_mid_acceleration_m_s2"]
+    return res.summary.final_vibration_energy_J, res.summary.peak_mid_acceleration_m_s2
 
 
 def simulate_ensemble(scenario: Scenario, x0: np.ndarray, profiles: list[Profile], count: int,
