@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..model import RetractionModel
-from ..params import ParameterError
+from ..params import ParameterError, require
 
 #: speeds below this [m/s or rad/s] are perturbed as if they were this large (a resting
 #: coordinate is perturbed too)
@@ -32,16 +32,13 @@ SPEED_FLOOR = 1e-3
 def check_ensemble(count: int, spread: float, workers: int = 1) -> None:
     """ParameterError unless an ensemble of ``count`` starts, relative ``spread``, on
     ``workers`` processes can be run and summarised (a standard deviation needs two)."""
-    if not (isinstance(count, int) and 2 <= count <= 10000):
-        raise ParameterError(f"ensemble = {count!r} is out of range: must be an integer in [2, 10000]")
+    require("ensemble", count, "1", 2, 10000, integer=True)
     _check_spread(spread)
-    if not (isinstance(workers, int) and 1 <= workers <= 256):
-        raise ParameterError(f"workers = {workers!r} is out of range: must be an integer in [1, 256]")
+    require("workers", workers, "1", 1, 256, integer=True)
 
 
 def _check_spread(spread: float) -> None:
-    if not (isinstance(spread, float) and math.isfinite(spread) and 0 < spread <= 1e-2):
-        raise ParameterError(f"spread = {spread!r} is out of range: must be in (0, 1e-2] (relative)")
+    require("spread", spread, "1", 0, 1e-2, low_open=True)  # relative
 
 
 def nearby_states(model: RetractionModel, x0: np.ndarray, count: int, spread: float = 1e-9,
@@ -49,8 +46,7 @@ def nearby_states(model: RetractionModel, x0: np.ndarray, count: int, spread: fl
     """``count`` starts near ``x0``: each speed q'_k except the length's multiplied by
     (1 + spread z_k), z_k standard normal (a speed below SPEED_FLOOR counts as SPEED_FLOOR);
     positions, l' and l'' as in x0. Start i depends only on (seed, i). Shape (count, nx)."""
-    if not (isinstance(count, int) and count >= 1):
-        raise ParameterError(f"count = {count!r} is out of range: must be an integer >= 1")
+    require("count", count, "1", 1, integer=True)
     _check_spread(spread)
     nq, il = model.nq, model.length_index
     x0 = np.asarray(x0, float)

@@ -109,6 +109,12 @@ def check_value(name: str, value, meta: dict) -> None:
         raise ParameterError(f"{name} = {value!r}{unit} is out of range: must be {finite}{range_text(meta)}{unit}")
 
 
+def require(name: str, value, unit: str = "1", low=None, high=None, **declaration) -> None:
+    """:func:`check_value` for a function's argument, declared where it is checked (the
+    keywords of :func:`param`)."""
+    check_value(name, value, param(None, unit, low, high, optional=False, **declaration).metadata)
+
+
 def declared(obj):
     """(field name, value, metadata) of every declared field of the dataclass ``obj``."""
     for f in fields(obj):

@@ -4,13 +4,12 @@ the frozen chain; what the optimisation sees of a state; and the open-loop optim
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
 from ..model import RetractionModel, latched_state, mode_state, slow_part
 from ..ocp import ControlOptions, Solution, optimise
-from ..params import ParameterError, Scenario
+from ..params import ParameterError, Scenario, require
 from ..simulate import Manoeuvre, Profile, RetractionResult, SimulationOptions, simulate_docking, simulate_retraction
 
 STARTS = ("latched", "mode")
@@ -35,10 +34,9 @@ def initial_state(scenario: Scenario, model: RetractionModel, manoeuvre: Manoeuv
 
 def check_start(scenario: Scenario, manoeuvre: Manoeuvre, start: str, mode_energy: float = 1.0) -> None:
     """ParameterError unless ``start`` can begin ``manoeuvre``."""
-    if start not in STARTS:
-        raise ParameterError(f"start must be one of {', '.join(STARTS)}, not {start!r}")
-    if start == "mode" and not (math.isfinite(mode_energy) and mode_energy > 0):
-        raise ParameterError(f"mode_energy = {mode_energy!r} J is out of range: must be > 0 J")
+    require("start", start, choices=STARTS)
+    if start == "mode":
+        require("mode_energy", mode_energy, "J", 0, low_open=True)
     if start == "latched" and abs(manoeuvre.initial_length - scenario.probe.length) > 1e-9:
         raise ParameterError(f"initial_length = {manoeuvre.initial_length:g} m: the latched start begins with the "
                              f"whole probe deployed, probe.length = {scenario.probe.length:g} m (or use start = mode)")

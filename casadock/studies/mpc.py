@@ -31,7 +31,7 @@ from ..model import retraction_model, retraction_parameters
 from ..ocp import WARM_START, ControlOptions, Solution, output_fractions, replan
 from ..parallel import run_tasks
 from ..records import Record
-from ..params import ParameterError, Scenario, check, param
+from ..params import ParameterError, Scenario, check, param, require
 from ..simulate import Manoeuvre, Profile, constant_rate_profile, simulate_retraction
 from .latched import damped_from, initial_state, optimal_plan, optimisation_start
 
@@ -281,8 +281,7 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), options: C
     intervals. ``nominal``: that open-loop optimum if already solved (a successful
     casadock.retract's ``solution`` for the same scenario, manoeuvre and options)."""
     options = options or ControlOptions(torque=True)
-    if not (isinstance(plants, int) and 1 <= plants <= 10000):
-        raise ParameterError(f"plants = {plants!r} is out of range: must be an integer in [1, 10000]")
+    require("plants", plants, "1", 1, 10000, integer=True)
     m = replan_every / manoeuvre.dt
     if not (math.isfinite(m) and m >= 1 and abs(m - round(m)) < 1e-9):
         raise ParameterError(f"replan_every = {replan_every!r} s must be a whole number (>= 1) of the control "

@@ -10,7 +10,7 @@ import numpy as np
 from ..analyse import Ensemble, check_ensemble, frequencies_along, nearby_states
 from ..model import retraction_model, retraction_parameters
 from ..ocp import ControlOptions, Solution, output_fractions
-from ..params import ParameterError, Scenario, validate
+from ..params import Scenario, require, validate
 from ..parallel import run_tasks
 from ..progress import Progress
 from ..records import Record, merged, omitted
@@ -155,12 +155,9 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     perturbed by the relative ``spread``, :func:`casadock.analyse.nearby_states`) in
     ``workers`` processes: from the latched start, whose motion is chaotic, E_vib(T) is a
     distribution, and the ensemble's means and their ratio are the figures that converge."""
-    if strategy not in STRATEGIES:
-        raise ParameterError(f"strategy must be one of {', '.join(STRATEGIES)}, not {strategy!r}")
-    if not (isinstance(samples, int) and 1 <= samples <= 1000):
-        raise ParameterError(f"samples = {samples!r} is out of range: must be an integer in [1, 1000]")
-    if not (isinstance(tolerance, float) and 1e-14 <= tolerance <= 1e-4):
-        raise ParameterError(f"tolerance = {tolerance!r} is out of range: must be in [1e-14, 1e-4]")
+    require("strategy", strategy, choices=STRATEGIES)
+    require("samples", samples, "1", 1, 1000, integer=True)
+    require("tolerance", tolerance, "1", 1e-14, 1e-4)
     if ensemble:
         check_ensemble(ensemble, spread, workers)
     tol = {"reltol": tolerance, "abstol": tolerance}
