@@ -1,9 +1,16 @@
 """Parameters: presets, validation messages, overrides, TOML files."""
 
+import math
+from dataclasses import dataclass
+
 import pytest
 
 from casadock import presets
+from casadock.ocp import ControlOptions
 from casadock.params import ParameterError, Scenario, iter_parameters, load_scenario
+from casadock.records import Record, merged, omitted
+from casadock.simulate import Bounds, Manoeuvre, SimulationOptions
+from casadock.studies.mpc import PlantUncertainty
 
 
 def test_presets_are_the_paper_values_and_fresh():
@@ -73,3 +80,34 @@ def test_the_derivation_and_the_vocabulary_agree_on_names_and_units():
     runtime_only = {name for name, _, _ in iter_parameters(Scenario())} - {par.name for par in PARAMETERS}
     assert all(name.startswith("initial.") or name in ("debris.angular_velocity_deg_s", "probe.links",
                                                        "probe.damping_ratio") for name in runtime_only), runtime_only
+
+
+@pytest.mark.parametrize("make,message", [
+    (lambda: SimulationOptions(time_limit=0.0), "time_limit = 0.0 s is out of range: must be > 0 and <= 10000 s"),
+    (lambda: SimulationOptions(integrator="rk4"), "integrator must be one of"),
+    (lambda: SimulationOptions(compiled="yes"), "compiled must be True or False, not 'yes'"),
+    (lambda: Manoeuvre(intervals=50.0), "intervals must be an integer, not 50.0"),
+    (lambda: Bounds(rate=float("nan")), "bounds.rate = nan m/s is out of range: must be finite and > 0 m/s"),
+    (lambda: ControlOptions(jerk_weight=math.inf), "jerk_weight = inf is out of range: must be finite and >= 0"),
+    (lambda: PlantUncertainty(offset_sd=1.0), "uncertainty.offset_sd = 1.0 m is out of range: must be >= 0 and <= 0.5 m"),
+])
+def test_settings_dataclasses_declare_their_ranges(make, message):
+    """Every settings dataclass is checked by the one validator of its declared fields."""
+    with pytest.raises(ParameterError) as exc:
+        make()
+    assert str(exc.value).startswith(message), exc.value
+
+
+def test_summaries_are_typed_and_json_at_the_edge():
+    @dataclass(frozen=True)
+    class Inner(Record):
+        a: float
+
+    @dataclass(frozen=True)
+    class Outer(Record):
+        pair: tuple
+        inner: Inner | None = merged()
+        extra: dict | None = omitted()
+
+    assert Outer((1, 2)).to_json() == {"pair": [1, 2]}
+    assert Outer((1, 2), Inner(None), {"k": 1}).to_json() == {"pair": [1, 2], "a": None, "extra": {"k": 1}}
