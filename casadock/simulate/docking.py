@@ -54,6 +54,7 @@ import numpy as np
 
 from ..errors import NumericalError
 from ..model import ChainModel, chain_model
+from ..model.compiled import compiler
 from ..model.damping import damping_ratio
 from ..params import ParameterError, Scenario, validate, wall_radius
 from .integrators import METHODS, integrator
@@ -82,7 +83,11 @@ class SimulationOptions:
     # contacts at the throat's lip (4 of 966 Monte Carlo samples); 0.1 ms, about the shortest
     # contact at n = 10, costs nothing measurable (docs/docking.md).
     max_step: float = 1e-4
-    compiled: bool = False  # the model's ODE and output functions compiled to C (erk only; ~2x)
+    # the model's ODE and output functions compiled to C (casadock.model.compiled; erk only): None
+    # (the default) where a C compiler exists and the integrator is erk, True insists (a warning
+    # and the interpreted functions if compilation fails), False never. The compiled functions give
+    # the same numbers to the bit (the same operations in the same order), about twice as fast.
+    compiled: bool | None = None
     filter_hz: float = 20.0  # Hz, cut-off of the low-pass filtered peak (see docs/docking.md)
     first_phase: float = 0.2  # s after the first contact: the window of the first-phase peak
     # bound on the integrator's work per chunk (its max_num_steps, spread over the chunk's output
@@ -102,7 +107,7 @@ class SimulationOptions:
         if not 0 <= self.max_step <= self.chunk:
             raise ParameterError(f"max_step = {self.max_step!r} s is out of range: must be >= 0 and <= chunk "
                                  f"({self.chunk:g}) s")
-        if self.compiled and self.integrator != "erk":
+        if self.compiled is True and self.integrator != "erk":
             raise ParameterError(f"compiled = True needs integrator = 'erk', not {self.integrator!r}: compiled "
                                  "functions carry no derivatives, which cvodes and rosenbrock need")
         if not (isinstance(self.max_steps_per_chunk, int) and self.max_steps_per_chunk >= 1000):
@@ -189,6 +194,53 @@ PEAK_EPISODES = 3
 PEAK_SPACING = 1e-5
 
 
+#: The outputs at each output point, evaluated with the integration (one call per chunk, see
+#: _stepper): columns of the rows that _Evaluation returns after the state's 2 nq.
+TIP, GAP, GAP_RATE, FORCE, ALPHA, ROOT = slice(0, 2), slice(2, 4), slice(4, 6), slice(6, 8), 8, 9
+OUTPUT_ROWS = 10
+
+
+def _point_outputs(model: ChainModel) -> ca.Function:
+    """(x, p, c) -> the OUTPUT_ROWS at one point: the tip (s, zeta) in the debris frame, the
+    contact's gap, gap rate and normal force at the upper and lower wall, the tug's angular
+    acceleration (from M^-1 F, model.accelerations) and the root joint's moment (joint_moments)."""
+    nq = model.nq
+    x = ca.MX.sym("x", 2 * nq)
+    p = ca.MX.sym("p", len(model.parameter_names))
+    c = ca.MX.sym("c", model.damping.size1_in(1))
+    q, qd = x[:nq], x[nq:]
+    alpha = model.accelerations(x, p, c)[model.index("theta_tug")]
+    root = model["joint_moments"](q, qd, p)[0]
+    return ca.Function("docking_outputs", [x, p, c],
+                       [ca.vertcat(model["tip"](q, qd, p)[0], *model["contact"](q, qd, p), alpha, root)])
+
+
+class _Evaluation:
+    """A CasADi function of numpy vectors with one dense output, evaluated in place
+    (Function.buffer: no DM in between); the output comes back as a (columns, rows) array, i.e.
+    one row per output point. A failed evaluation is repeated as an ordinary call, which raises
+    CasADi's RuntimeError with its message."""
+
+    def __init__(self, f: ca.Function):
+        self.f = f
+        self._buffer, self._trigger = f.buffer()
+        self._args = [np.zeros(f.nnz_in(i)) for i in range(f.n_in())]
+        for i, a in enumerate(self._args):
+            self._buffer.set_arg(i, memoryview(a))
+        self._shape = (f.size2_out(0), f.size1_out(0))
+
+    def __call__(self, *args) -> np.ndarray:
+        for a, v in zip(self._args, args):
+            a[:] = v
+        out = np.empty(self._shape)  # CasADi's column-major (rows, columns) is this C-ordered array
+        self._buffer.set_res(0, memoryview(out))
+        self._trigger()
+        if self._buffer.ret():
+            self.f(*args)
+            raise RuntimeError(f"evaluation of {self.f.name()} failed")
+        return out
+
+
 class _ContactLog:
     """Contact samples from re-integrating the intervals where the contact state changes or
     could change (module docstring): with the output grid's samples they give contacts,
@@ -199,13 +251,7 @@ class _ContactLog:
         self.t: list[np.ndarray] = []
         self.x: list[np.ndarray] = []
         self.f: list[np.ndarray] = []
-        self.grid_f: list[np.ndarray] = []  # the contact forces on the output grid, chunk by chunk
-        self._integrator: ca.Function | None = None
-
-    def contact(self, X: np.ndarray):
-        nq = self.model.nq
-        g, gd, f = (v.full().T for v in self.model["contact"](X[:, :nq].T, X[:, nq:].T, self.p))
-        return g, gd, f
+        self._integrator: _Evaluation | None = None
 
     @staticmethod
     def suspects(g, gd, f, h: float) -> np.ndarray:
@@ -216,51 +262,63 @@ class _ContactLog:
         free = ~touching[:-1] & ~touching[1:]
         return (touching[:-1] != touching[1:]) | (free & (near[:-1] | near[1:]))
 
-    def _integrate(self, x0: np.ndarray, h: float) -> np.ndarray | None:
-        """The state at REFINE_POINTS equal steps over [0, h] from x0: one integrator for every
-        h, in scaled time tau = t / h (steps at most h / REFINE_POINTS, within max_step)."""
+    def _integrate(self, x0: np.ndarray, h: float):
+        """The state at REFINE_POINTS equal steps over [0, h] from x0 and the contact's gap, gap
+        rate and force there, (X, g, gd, f), or None: one integrator for every h, in scaled time
+        tau = t / h (steps at most h / REFINE_POINTS, within max_step), and the contact function
+        on its points, in one call."""
         if self._integrator is None:
             model, options = self.model, self.options
-            x = ca.MX.sym("x", 2 * model.nq)
+            n = 2 * model.nq
+            x = ca.MX.sym("x", n)
             p = ca.MX.sym("p", len(model.parameter_names))
             c = ca.MX.sym("c", len(self.c))
             h_sym = ca.MX.sym("h")
             dae = {"x": x, "p": ca.vertcat(p, c, h_sym), "ode": h_sym * model.ode(x, p, c)}
             grid = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
-            self._integrator = integrator("docking_refine", options.integrator, dae, grid, options.reltol,
-                                          options.abstol, steps_per_interval(options), 1.0 / REFINE_POINTS)
+            F = integrator("docking_refine", options.integrator, dae, grid, options.reltol,
+                           options.abstol, steps_per_interval(options), 1.0 / REFINE_POINTS)
+            x0_sym, pch = ca.MX.sym("x0", n), ca.MX.sym("pch", len(self.p) + len(self.c) + 1)
+            X = F(x0=x0_sym, p=pch)["xf"]
+            contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], pch[:len(self.p)])
+            self._integrator = _Evaluation(ca.Function("docking_refine_contact", [x0_sym, pch],
+                                                       [ca.vertcat(X, *contact)]))
+            self._pch = np.r_[self.p, self.c, 0.0]
+        self._pch[-1] = h
         try:
-            X = self._integrator(x0=x0, p=np.r_[self.p, self.c, h])["xf"].full().T
+            out = self._integrator(x0, self._pch)
         except RuntimeError:
             return None  # the output grid's samples stand for this interval
-        return X if np.all(np.isfinite(X)) else None
+        if not np.all(np.isfinite(out)):
+            return None
+        n = 2 * self.model.nq
+        return out[:, :n], out[:, n:n + 2], out[:, n + 2:n + 4], out[:, n + 4:n + 6]
 
-    def refine(self, t0: float, x0: np.ndarray, h: float, start=None) -> None:
-        """Re-integrate [t0, t0 + h] from x0 and recurse into its suspect sub-intervals."""
-        X = self._integrate(x0, h)
-        if X is None:
+    def refine(self, t0: float, x0: np.ndarray, h: float, start) -> None:
+        """Re-integrate [t0, t0 + h] from x0 (whose contact (g, gd, f) rows are ``start``) and
+        recurse into its suspect sub-intervals."""
+        sampled = self._integrate(x0, h)
+        if sampled is None:
             return
+        X, g, gd, f = sampled
         T = t0 + np.linspace(0.0, h, REFINE_POINTS + 1)[1:]
-        g, gd, f = self.contact(X)
         self.t.append(T)
         self.x.append(X)
         self.f.append(f)
         sub = h / REFINE_POINTS
         if sub <= CONTACT_RESOLUTION:
             return
-        g0, gd0, f0 = start if start is not None else self.contact(x0[None, :])
+        g0, gd0, f0 = start
         G, GD, F = np.vstack([g0, g]), np.vstack([gd0, gd]), np.vstack([f0, f])
         Xs, Ts = np.vstack([x0[None, :], X]), np.concatenate(([t0], T))
         for i in np.flatnonzero(self.suspects(G, GD, F, sub)):
             self.refine(Ts[i], Xs[i], sub, (G[i:i + 1], GD[i:i + 1], F[i:i + 1]))
 
-    def chunk(self, t0: float, x0: np.ndarray, T: np.ndarray, X: np.ndarray, h: float) -> None:
-        """Look into the suspect output intervals of one chunk (x0 at t0, then X at T)."""
+    def chunk(self, t0: float, x0: np.ndarray, T: np.ndarray, X: np.ndarray, h: float, Y: np.ndarray) -> None:
+        """Look into the suspect output intervals of one chunk (x0 at t0, then X at T; Y the
+        point outputs, OUTPUT_ROWS, at x0 and X)."""
         Xs, Ts = np.vstack([x0[None, :], X]), np.concatenate(([t0], T))
-        g, gd, f = self.contact(Xs)
-        if not self.grid_f:
-            self.grid_f.append(f[:1])
-        self.grid_f.append(f[1:])
+        g, gd, f = Y[:, GAP], Y[:, GAP_RATE], Y[:, FORCE]
         for i in np.flatnonzero(self.suspects(g, gd, f, h)):
             self.refine(Ts[i], Xs[i], Ts[i + 1] - Ts[i], (g[i:i + 1], gd[i:i + 1], f[i:i + 1]))
 
@@ -296,12 +354,13 @@ class _ContactLog:
 
     def refine_only(self, t0: float, x0: np.ndarray, h: float) -> np.ndarray | None:
         """Samples of [t0, t0 + h] from x0, without recursion; the state at t0 + h (or None)."""
-        X = self._integrate(x0, h)
-        if X is None:
+        sampled = self._integrate(x0, h)
+        if sampled is None:
             return None
+        X, _, _, f = sampled
         self.t.append(t0 + np.linspace(0.0, h, REFINE_POINTS + 1)[1:])
         self.x.append(X)
-        self.f.append(self.contact(X)[2])
+        self.f.append(f)
         return X[-1]
 
     def _merged(self, t, X, force):
@@ -340,36 +399,40 @@ def simulate_docking(
     """
     validate(scenario)
     wall0 = time.perf_counter()
-    model = chain_model("docking", scenario.probe.links, options.compiled)
+    compiled = options.compiled
+    if compiled is None:
+        compiled = options.integrator == "erk" and compiler() is not None
+    model = chain_model("docking", scenario.probe.links, compiled)
     p = model.parameter_vector(scenario)
     nq = model.nq
     x = initial_state(model, scenario)
     c = model.damping_input(p, x[:nq], damping_ratio(scenario, "docking"))
+    pc = np.r_[p, c]
     steps = max(1, round(options.chunk / options.output_step))
     dt = options.chunk / steps
     grid = np.linspace(0.0, options.chunk, steps + 1)[1:]
-    integrator = _integrator(model, options, grid)
+    step = _Evaluation(_stepper(model, options, grid))
     log = _ContactLog(model, options, p, c)
     d_t, d_e = scenario.nozzle.throat_distance, scenario.nozzle.exit_distance
 
     s_last = d_e
-    ts, xs = [np.zeros(1)], [x[None, :]]
-    tips = [model["tip"](x[:nq], x[nq:], p)[0].full().T]
+    y = _point_outputs(model)(x, p, c).full().T  # (1, OUTPUT_ROWS) at t = 0
+    ts, xs, ys = [np.zeros(1)], [x[None, :]], [y]
     t0, outcome, t_event = 0.0, "timeout", options.time_limit
     while t0 < options.time_limit - 1e-12:
         try:
-            out = integrator(x0=x, p=np.r_[p, c])
+            out = step(x, pc)  # (steps, 2 nq + OUTPUT_ROWS)
         except RuntimeError as exc:
             raise _failure(options, scenario, t0, dt, exc) from None
-        X = out["xf"].full().T  # (steps, 2 nq)
         T = t0 + grid
         keep = T <= options.time_limit + 1e-12  # the last chunk stops at the time limit
-        X, T = X[keep], T[keep]
+        out, T = out[keep], T[keep]
+        X, Y = out[:, :2 * nq], out[:, 2 * nq:]
         if not np.all(np.isfinite(X)):
             raise NumericalError(f"the {options.integrator} integrator's state became non-finite between t = "
                                  f"{t0:.6f} s and {t0 + options.chunk:.6f} s: likely an extreme parameter "
                                  "(speed, stiffness, mass); try values nearer the presets (casadock params)")
-        tip = model["tip"](X[:, :nq].T, X[:, nq:].T, p)[0].full().T  # (steps, 2): s, zeta
+        tip = Y[:, TIP]  # (steps, 2): s, zeta
         s = tip[:, 0]
         s_prev = np.concatenate(([s_last], s[:-1]))
         # The first grid point past the throat plane (docked) or the exit plane (exited).
@@ -382,20 +445,18 @@ def simulate_docking(
                 outcome = "missed"
             frac = (s_prev[first] - bound) / (s_prev[first] - s[first])
             t_event = T[first] - dt + frac * dt
-            ts.append(T[: first + 1])
-            xs.append(X[: first + 1])
-            tips.append(tip[: first + 1])
-            log.chunk(t0, x, T[: first + 1], X[: first + 1], dt)
-            break
+            T, X, Y = T[: first + 1], X[: first + 1], Y[: first + 1]
         ts.append(T)
         xs.append(X)
-        tips.append(tip)
-        log.chunk(t0, x, T, X, dt)
-        x, t0, s_last = X[-1], T[-1], s[-1]
+        log.chunk(t0, x, T, X, dt, np.vstack([y[-1:], Y]))
+        ys.append(Y)
+        if past.size:
+            break
+        x, t0, s_last, y = X[-1], T[-1], s[-1], Y
         if progress:
             progress(t0, options.time_limit)
-    t, X, tip = np.concatenate(ts), np.concatenate(xs), np.concatenate(tips)
-    return _result(scenario, options, model, p, c, outcome, t, dt, X, tip, min(t_event, t[-1]), wall0, log)
+    t, X, Y = np.concatenate(ts), np.concatenate(xs), np.concatenate(ys)
+    return _result(scenario, options, model, p, c, outcome, t, dt, X, Y, min(t_event, t[-1]), wall0, log)
 
 
 def steps_per_interval(options: SimulationOptions) -> int:
@@ -421,6 +482,17 @@ def _failure(options: SimulationOptions, scenario: Scenario, t0: float, dt: floa
         "presets (casadock params) or --integrator cvodes")
 
 
+def _stepper(model: ChainModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
+    """(x0, (p, c)) -> one chunk in one call: the state at each point of ``grid`` and, there,
+    the point outputs (_point_outputs), rows (2 nq + OUTPUT_ROWS) by points."""
+    n_p = len(model.parameter_names)
+    x0 = ca.MX.sym("x0", 2 * model.nq)
+    pc = ca.MX.sym("pc", n_p + model.damping.size1_in(1))
+    X = _integrator(model, options, grid)(x0=x0, p=pc)["xf"]
+    Y = _point_outputs(model).map(len(grid))(X, pc[:n_p], pc[n_p:])
+    return ca.Function("docking_chunk", [x0, pc], [ca.vertcat(X, Y)])
+
+
 def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray, name: str = "docking") -> ca.Function:
     x = ca.MX.sym("x", 2 * model.nq)
     # the parameters and the damping input c, as one vector
@@ -437,12 +509,11 @@ def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray,
 DIAGNOSTIC_STRIDE = 10
 
 
-def _result(scenario, options, model: ChainModel, p, c, outcome, t, dt, X, tip, t_event, wall0,
+def _result(scenario, options, model: ChainModel, p, c, outcome, t, dt, X, Y, t_event, wall0,
             log: _ContactLog) -> DockingResult:
     nq = model.nq
     Q, QD = X[:, :nq].T, X[:, nq:].T
-    alpha = model.accelerations(X.T, p, c).full()[model.index("theta_tug")]
-    normal = np.concatenate(log.grid_f) if log.grid_f else model["contact"](Q, QD, p)[2].full().T
+    alpha, normal, tip = (np.ascontiguousarray(Y[:, k]) for k in (ALPHA, FORCE, TIP))
 
     pick = np.zeros(t.size, dtype=bool)
     pick[::DIAGNOSTIC_STRIDE] = True
@@ -463,7 +534,7 @@ def _result(scenario, options, model: ChainModel, p, c, outcome, t, dt, X, tip, 
         dissipated[1:] = np.cumsum((P_d[1:] + P_d[:-1]) / 2 * np.diff(t))
     energy = kin + el + con
     momentum = np.column_stack([lin, H])
-    root = np.asarray(model["joint_moments"](Q, QD, p)).reshape(model.links, -1)[0]
+    root = np.ascontiguousarray(Y[:, ROOT])
     if np.any(c):  # the structural damping's share: -(C_j B q')_1
         n = model.links
         C = np.zeros((n, n))
