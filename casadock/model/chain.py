@@ -20,9 +20,17 @@ class ChainModel:
     """The CasADi functions of one configuration and link count, plus the ODE assembled from them.
 
     State ``x = (q, qd)``; the ODE is ``x' = (qd, M(q, p)^-1 (F(q, qd, p) + Q_d(qd, c)))``, the
-    linear system solved numerically by CasADi (LDL), never inverted symbolically; Q_d is the
-    structural damping of joint damping matrix C_j, ``c`` its upper triangle
+    linear system solved by LDL factorisation at each evaluation (CasADi's ``ldl``/``ldl_solve``
+    unrolled into the SX function: the operations of its numerical LDL, in the same order, and
+    common subexpressions of M, F and the factorisation shared), never inverted symbolically; Q_d
+    is the structural damping of joint damping matrix C_j, ``c`` its upper triangle
     (casadock.model.damping). ``joints`` is B, the joint angles psi = B q.
+
+    ``outputs`` (the docking configuration; else None) is (x, p, c) -> the per-point outputs of a
+    docking simulation, :data:`OUTPUT_ROWS` rows: the tip (s, zeta) in the debris frame, the
+    contact's gap, gap rate and normal force at the upper and lower wall, the tug's angular
+    acceleration and the moment of the root joint (``joint_moments``' first row), one SX
+    function so that the four share their subexpressions.
     """
 
     configuration: str
@@ -34,6 +42,7 @@ class ChainModel:
     accelerations: ca.Function  # (x, p, c) -> qdd
     joints: np.ndarray  # B (links x nq)
     damping: ca.Function  # (qd, c) -> (Q_d, P_d)
+    outputs: ca.Function | None = None  # (x, p, c) -> OUTPUT_ROWS (class docstring)
 
     @property
     def nq(self) -> int:
@@ -70,9 +79,14 @@ class ChainModel:
         return upper(joint_damping(M, K, self.joints, ratio))
 
 
-#: Besides the ODE and the accelerations, the functions evaluated at every output point,
-#: which ``compiled`` models turn into machine code.
+#: Besides the ODE, the accelerations and the outputs, the functions evaluated at many output
+#: points, which ``compiled`` models turn into machine code.
 HOT_FUNCTIONS = ("tip", "contact", "energy", "momentum")
+
+#: The rows of ChainModel.outputs: tip (s, zeta), gap, gap rate, normal force (upper and lower
+#: wall each), the tug's angular acceleration, the root joint's moment.
+TIP, GAP, GAP_RATE, FORCE, ALPHA, ROOT = slice(0, 2), slice(2, 4), slice(4, 6), slice(6, 8), 8, 9
+OUTPUT_ROWS = 10
 
 
 @lru_cache(maxsize=None)
@@ -88,20 +102,30 @@ def chain_model(configuration: str, links: int, compiled: bool = False) -> Chain
     coordinates = tuple(c for c, _ in module.COORDINATES)
     B = _joint_map(functions["joint_moments"], coordinates, len(module.PARAMETERS))
     damping = damping_function(B)
-    x = ca.MX.sym("x", 2 * nq)
-    p = ca.MX.sym("p", len(module.PARAMETERS))
-    c = ca.MX.sym("c", B.shape[0] * (B.shape[0] + 1) // 2)
+    x = ca.SX.sym("x", 2 * nq)
+    p = ca.SX.sym("p", len(module.PARAMETERS))
+    c = ca.SX.sym("c", B.shape[0] * (B.shape[0] + 1) // 2)
     q, qd = x[:nq], x[nq:]
     M = functions["mass_matrix"](q, p)
     F = functions["forces"](q, qd, p) + damping(qd, c)[0]
-    qdd = ca.solve(M, F, "ldl")
-    ode = ca.Function("ode", [x, p, c], [ca.vertcat(qd, qdd)], ["x", "p", "c"], ["xdot"])
-    acc = ca.Function("accelerations", [x, p, c], [qdd], ["x", "p", "c"], ["qdd"])
+    D, LT, perm = ca.ldl(M)
+    qdd = ca.ldl_solve(F, D, LT, perm)
+    ode = ca.Function("ode", [x, p, c], [ca.cse(ca.vertcat(qd, qdd))], ["x", "p", "c"], ["xdot"])
+    acc = ca.Function("accelerations", [x, p, c], [ca.cse(qdd)], ["x", "p", "c"], ["qdd"])
+    outputs = None
+    if "contact" in functions and "tip" in functions:
+        rows = ca.vertcat(functions["tip"](q, qd, p)[0], *functions["contact"](q, qd, p),
+                          qdd[coordinates.index("theta_tug")], functions["joint_moments"](q, qd, p)[0])
+        outputs = ca.Function("outputs", [x, p, c], [ca.cse(rows)], ["x", "p", "c"], ["rows"])
+        assert outputs.size1_out(0) == OUTPUT_ROWS
     if compiled:
         hot = [name for name in HOT_FUNCTIONS if name in functions]
+        extra = [outputs] if outputs is not None else []
         try:
             # -O2 ran the accelerations twice as fast as -O1 for a second more of compilation
-            ode, acc, *fast = compile_functions([ode, acc, *(functions[name] for name in hot)], "-O2")
+            ode, acc, *fast = compile_functions([ode, acc, *extra, *(functions[name] for name in hot)], "-O2")
+            if extra:
+                outputs, *fast = fast
             functions.update(zip(hot, fast))
         except RuntimeError as exc:
             warnings.warn(f"{exc}; using the interpreted functions", RuntimeWarning, stacklevel=2)
@@ -115,6 +139,7 @@ def chain_model(configuration: str, links: int, compiled: bool = False) -> Chain
         accelerations=acc,
         joints=B,
         damping=damping,
+        outputs=outputs,
     )
 
 

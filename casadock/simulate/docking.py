@@ -54,6 +54,7 @@ import numpy as np
 
 from ..errors import NumericalError
 from ..model import ChainModel, chain_model
+from ..model.chain import ALPHA, FORCE, GAP, GAP_RATE, ROOT, TIP
 from ..model.compiled import compiler
 from ..model.damping import damping_ratio
 from ..params import ParameterError, Scenario, validate, wall_radius
@@ -192,27 +193,6 @@ PEAK_EPISODES = 3
 #: coarser) before its peak force is zoomed in on: the force oscillates within a contact, with
 #: the chain's modes, and a zoom can only find the peak of the hump it starts on.
 PEAK_SPACING = 1e-5
-
-
-#: The outputs at each output point, evaluated with the integration (one call per chunk, see
-#: _stepper): columns of the rows that _Evaluation returns after the state's 2 nq.
-TIP, GAP, GAP_RATE, FORCE, ALPHA, ROOT = slice(0, 2), slice(2, 4), slice(4, 6), slice(6, 8), 8, 9
-OUTPUT_ROWS = 10
-
-
-def _point_outputs(model: ChainModel) -> ca.Function:
-    """(x, p, c) -> the OUTPUT_ROWS at one point: the tip (s, zeta) in the debris frame, the
-    contact's gap, gap rate and normal force at the upper and lower wall, the tug's angular
-    acceleration (from M^-1 F, model.accelerations) and the root joint's moment (joint_moments)."""
-    nq = model.nq
-    x = ca.MX.sym("x", 2 * nq)
-    p = ca.MX.sym("p", len(model.parameter_names))
-    c = ca.MX.sym("c", model.damping.size1_in(1))
-    q, qd = x[:nq], x[nq:]
-    alpha = model.accelerations(x, p, c)[model.index("theta_tug")]
-    root = model["joint_moments"](q, qd, p)[0]
-    return ca.Function("docking_outputs", [x, p, c],
-                       [ca.vertcat(model["tip"](q, qd, p)[0], *model["contact"](q, qd, p), alpha, root)])
 
 
 class _Evaluation:
@@ -399,10 +379,7 @@ def simulate_docking(
     """
     validate(scenario)
     wall0 = time.perf_counter()
-    compiled = options.compiled
-    if compiled is None:
-        compiled = options.integrator == "erk" and compiler() is not None
-    model = chain_model("docking", scenario.probe.links, compiled)
+    model = docking_model(scenario.probe.links, options)
     p = model.parameter_vector(scenario)
     nq = model.nq
     x = initial_state(model, scenario)
@@ -416,7 +393,7 @@ def simulate_docking(
     d_t, d_e = scenario.nozzle.throat_distance, scenario.nozzle.exit_distance
 
     s_last = d_e
-    y = _point_outputs(model)(x, p, c).full().T  # (1, OUTPUT_ROWS) at t = 0
+    y = model.outputs(x, p, c).full().T  # (1, OUTPUT_ROWS) at t = 0
     ts, xs, ys = [np.zeros(1)], [x[None, :]], [y]
     t0, outcome, t_event = 0.0, "timeout", options.time_limit
     while t0 < options.time_limit - 1e-12:
@@ -459,6 +436,15 @@ def simulate_docking(
     return _result(scenario, options, model, p, c, outcome, t, dt, X, Y, min(t_event, t[-1]), wall0, log)
 
 
+def docking_model(links: int, options: SimulationOptions) -> ChainModel:
+    """The docking model of ``links`` links that ``options`` simulate: compiled to C if
+    ``options.compiled``, or, where that is None, if the integrator is erk and a C compiler exists."""
+    compiled = options.compiled
+    if compiled is None:
+        compiled = options.integrator == "erk" and compiler() is not None
+    return chain_model("docking", links, compiled)
+
+
 def steps_per_interval(options: SimulationOptions) -> int:
     """The integrator's max_num_steps (per output interval) that bounds a chunk's work."""
     intervals = max(1, round(options.chunk / options.output_step))
@@ -484,12 +470,12 @@ def _failure(options: SimulationOptions, scenario: Scenario, t0: float, dt: floa
 
 def _stepper(model: ChainModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
     """(x0, (p, c)) -> one chunk in one call: the state at each point of ``grid`` and, there,
-    the point outputs (_point_outputs), rows (2 nq + OUTPUT_ROWS) by points."""
+    the model's outputs (ChainModel.outputs), rows (2 nq + OUTPUT_ROWS) by points."""
     n_p = len(model.parameter_names)
     x0 = ca.MX.sym("x0", 2 * model.nq)
     pc = ca.MX.sym("pc", n_p + model.damping.size1_in(1))
     X = _integrator(model, options, grid)(x0=x0, p=pc)["xf"]
-    Y = _point_outputs(model).map(len(grid))(X, pc[:n_p], pc[n_p:])
+    Y = model.outputs.map(len(grid))(X, pc[:n_p], pc[n_p:])
     return ca.Function("docking_chunk", [x0, pc], [ca.vertcat(X, Y)])
 
 

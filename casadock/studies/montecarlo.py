@@ -52,10 +52,10 @@ from typing import Any, Callable
 
 import numpy as np
 
-from ..model import chain_model
 from ..parallel import run_tasks
 from ..params import ParameterError, Scenario, max_offset, range_text, spec, wall_radius
 from ..simulate import WALL_TOLERANCE, SimulationOptions, simulate_docking
+from ..simulate.docking import docking_model
 
 OUTCOMES = ("docked", "exited", "missed", "timeout", "failed")
 
@@ -506,7 +506,7 @@ def run_montecarlo(
     tasks = [(i, tuple(float(v) for v in row)) for i, row in enumerate(rows)]
     wall0 = time.perf_counter()
     if workers > 1 and backend == "local":
-        chain_model("docking", scenario.probe.links, options.compiled)  # built (compiled) once, before the fork
+        docking_model(scenario.probe.links, options)  # built (compiled) once, before the fork
     results = run_tasks(_sample, tasks, workers, backend, scheduler, progress, shared=(scenario, options))
     return MonteCarloResult(scenario, uncertainty, options, seed, backend, workers, tuple(results),
                             time.perf_counter() - wall0)
