@@ -193,6 +193,12 @@ PEAK_EPISODES = 3
 #: coarser) before its peak force is zoomed in on: the force oscillates within a contact, with
 #: the chain's modes, and a zoom can only find the peak of the hump it starts on.
 PEAK_SPACING = 1e-5
+#: Intervals this short [s] or shorter are sampled from the cubic Hermite interpolant of the
+#: states and their derivatives (the ODE) at both ends instead of being re-integrated: its error,
+#: h^4 / 384 max |x^(4)|, is ~1e-15 m at h = 1e-6 s even for the 1e4 rad/s of the contact's
+#: penalty spring (c_N = 1e8 N/m), far below the integrator's own, and it costs two ODE
+#: evaluations where the re-integration costs about a hundred.
+INTERPOLATE_BELOW = 1e-6
 
 
 class _Evaluation:
@@ -232,6 +238,7 @@ class _ContactLog:
         self.x: list[np.ndarray] = []
         self.f: list[np.ndarray] = []
         self._integrator: _Evaluation | None = None
+        self._interpolant: _Evaluation | None = None
 
     @staticmethod
     def suspects(g, gd, f, h: float) -> np.ndarray:
@@ -242,11 +249,14 @@ class _ContactLog:
         free = ~touching[:-1] & ~touching[1:]
         return (touching[:-1] != touching[1:]) | (free & (near[:-1] | near[1:]))
 
-    def _integrate(self, x0: np.ndarray, h: float):
+    def _integrate(self, x0: np.ndarray, h: float, x1: np.ndarray | None = None):
         """The state at REFINE_POINTS equal steps over [0, h] from x0 and the contact's gap, gap
         rate and force there, (X, g, gd, f), or None: one integrator for every h, in scaled time
         tau = t / h (steps at most h / REFINE_POINTS, within max_step), and the contact function
-        on its points, in one call."""
+        on its points, in one call. Where h <= INTERPOLATE_BELOW and the state x1 at h is known,
+        the points come from the Hermite interpolant instead (_interpolate)."""
+        if x1 is not None and h <= INTERPOLATE_BELOW:
+            return self._interpolate(x0, x1, h)
         if self._integrator is None:
             model, options = self.model, self.options
             n = 2 * model.nq
@@ -263,21 +273,44 @@ class _ContactLog:
             contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], pch[:len(self.p)])
             self._integrator = _Evaluation(ca.Function("docking_refine_contact", [x0_sym, pch],
                                                        [ca.vertcat(X, *contact)]))
-            self._pch = np.r_[self.p, self.c, 0.0]
-        self._pch[-1] = h
+        pch = np.r_[self.p, self.c, h]
         try:
-            out = self._integrator(x0, self._pch)
+            out = self._integrator(x0, pch)
         except RuntimeError:
             return None  # the output grid's samples stand for this interval
         if not np.all(np.isfinite(out)):
             return None
+        return self._split(out)
+
+    def _split(self, out: np.ndarray):
         n = 2 * self.model.nq
         return out[:, :n], out[:, n:n + 2], out[:, n + 2:n + 4], out[:, n + 4:n + 6]
 
-    def refine(self, t0: float, x0: np.ndarray, h: float, start) -> None:
-        """Re-integrate [t0, t0 + h] from x0 (whose contact (g, gd, f) rows are ``start``) and
-        recurse into its suspect sub-intervals."""
-        sampled = self._integrate(x0, h)
+    def _interpolate(self, x0: np.ndarray, x1: np.ndarray, h: float):
+        """As _integrate, from the cubic Hermite interpolant between (x0, x0') and (x1, x1') over
+        [0, h] (x' from the ODE): one call of two ODE evaluations and the contact function."""
+        if self._interpolant is None:
+            model = self.model
+            n, n_p = 2 * model.nq, len(self.p)
+            a, b = ca.MX.sym("x0", n), ca.MX.sym("x1", n)
+            pch = ca.MX.sym("pch", n_p + len(self.c) + 1)
+            p, c, h_sym = pch[:n_p], pch[n_p:-1], pch[-1]
+            tau = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
+            basis = [ca.DM(v[None, :]) for v in (2 * tau**3 - 3 * tau**2 + 1, tau**3 - 2 * tau**2 + tau,
+                                                 -2 * tau**3 + 3 * tau**2, tau**3 - tau**2)]
+            X = (ca.mtimes(a, basis[0]) + ca.mtimes(h_sym * model.ode(a, p, c), basis[1])
+                 + ca.mtimes(b, basis[2]) + ca.mtimes(h_sym * model.ode(b, p, c), basis[3]))
+            contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], p)
+            self._interpolant = _Evaluation(ca.Function("docking_interpolate_contact", [a, b, pch],
+                                                        [ca.vertcat(X, *contact)]))
+        pch = np.r_[self.p, self.c, h]
+        out = self._interpolant(x0, x1, pch)
+        return self._split(out) if np.all(np.isfinite(out)) else None
+
+    def refine(self, t0: float, x0: np.ndarray, h: float, start, x1: np.ndarray) -> None:
+        """Re-integrate [t0, t0 + h] from x0 (whose contact (g, gd, f) rows are ``start``; x1 the
+        state at t0 + h) and recurse into its suspect sub-intervals."""
+        sampled = self._integrate(x0, h, x1)
         if sampled is None:
             return
         X, g, gd, f = sampled
@@ -292,7 +325,7 @@ class _ContactLog:
         G, GD, F = np.vstack([g0, g]), np.vstack([gd0, gd]), np.vstack([f0, f])
         Xs, Ts = np.vstack([x0[None, :], X]), np.concatenate(([t0], T))
         for i in np.flatnonzero(self.suspects(G, GD, F, sub)):
-            self.refine(Ts[i], Xs[i], sub, (G[i:i + 1], GD[i:i + 1], F[i:i + 1]))
+            self.refine(Ts[i], Xs[i], sub, (G[i:i + 1], GD[i:i + 1], F[i:i + 1]), Xs[i + 1])
 
     def chunk(self, t0: float, x0: np.ndarray, T: np.ndarray, X: np.ndarray, h: float, Y: np.ndarray) -> None:
         """Look into the suspect output intervals of one chunk (x0 at t0, then X at T; Y the
@@ -300,7 +333,7 @@ class _ContactLog:
         Xs, Ts = np.vstack([x0[None, :], X]), np.concatenate(([t0], T))
         g, gd, f = Y[:, GAP], Y[:, GAP_RATE], Y[:, FORCE]
         for i in np.flatnonzero(self.suspects(g, gd, f, h)):
-            self.refine(Ts[i], Xs[i], Ts[i + 1] - Ts[i], (g[i:i + 1], gd[i:i + 1], f[i:i + 1]))
+            self.refine(Ts[i], Xs[i], Ts[i + 1] - Ts[i], (g[i:i + 1], gd[i:i + 1], f[i:i + 1]), Xs[i + 1])
 
     def episodes(self, t: np.ndarray, X: np.ndarray, force: np.ndarray) -> list[tuple[float, float, float]]:
         """(start, end, peak) of each contact on the merged timeline (output grid + refined
@@ -325,16 +358,17 @@ class _ContactLog:
                 lo, hi = max(i - 1, 0), min(i + 1, T.size - 1)
                 if T[hi] - T[lo] > CONTACT_RESOLUTION and hi > lo:
                     before = len(self.t)
-                    self.refine_only(T[lo], XX[lo], T[hi] - T[lo])
+                    self.refine_only(T[lo], XX[lo], T[hi] - T[lo], XX[hi])
                     grew |= len(self.t) > before
             if not grew:
                 break
         T, _, F = self._merged(t, X, force)
         return [(a, b, peak) for a, b, peak, *_ in _episodes(T, F)]
 
-    def refine_only(self, t0: float, x0: np.ndarray, h: float) -> np.ndarray | None:
-        """Samples of [t0, t0 + h] from x0, without recursion; the state at t0 + h (or None)."""
-        sampled = self._integrate(x0, h)
+    def refine_only(self, t0: float, x0: np.ndarray, h: float, x1: np.ndarray | None = None) -> np.ndarray | None:
+        """Samples of [t0, t0 + h] from x0 (x1 at t0 + h, if known), without recursion; the state
+        at t0 + h (or None)."""
+        sampled = self._integrate(x0, h, x1)
         if sampled is None:
             return None
         X, _, _, f = sampled
