@@ -165,6 +165,29 @@ def test_dask_local_cluster_gives_identical_results(serial):
     assert csv_text(result) == csv_text(serial)
 
 
+def test_fixed_seed_outcomes_match_independent_integrations(serial):
+    """Every sample of a fixed seed through two other paths: the interpreted model functions
+    (the batch runs compiled C; the same operations, so every figure must agree exactly), and a
+    different integrator, CVODES Adams at 1e-10 (the batch: erk at 1e-8), which must reach the
+    same outcome, contact count and, to its tolerance, the same event time and peaks. A speed-up
+    of the batch path that changed what happens to a sample fails here."""
+    from dataclasses import replace
+
+    interpreted = replace(MC_OPTIONS, compiled=False)
+    other = replace(MC_OPTIONS, integrator="cvodes", compiled=False, reltol=1e-10, abstol=1e-10)
+    assert {r.outcome for r in serial.runs} >= {"docked", "missed"}
+    for r in serial.runs:
+        assert run_sample(SMALL, interpreted, r.index, r.values) == r  # every field but the wall time
+        b = run_sample(SMALL, other, r.index, r.values)
+        assert (b.outcome, b.simulated_outcome, b.contacts) == (r.outcome, r.simulated_outcome, r.contacts)
+        if r.simulated_outcome is None:
+            continue
+        assert b.t_event_s == pytest.approx(r.t_event_s, abs=1e-5)
+        for key in ("peak_tug_angular_acceleration_deg_s2", "peak_tug_angular_acceleration_filtered_deg_s2",
+                    "peak_first_phase_filtered_deg_s2", "peak_contact_force_N"):
+            assert getattr(b, key) == pytest.approx(getattr(r, key), rel=1e-4, abs=1e-6), key
+
+
 def test_paired_comparison(serial):
     same = paired(serial, serial)
     assert same["first_only"] == same["second_only"] == 0 and same["mcnemar_p"] == 1.0

@@ -339,9 +339,9 @@ class _ContactLog:
         """(start, end, peak) of each contact on the merged timeline (output grid + refined
         samples), the largest peaks zoomed in on first."""
         if self.options.output_step > PEAK_SPACING * (1 + 1e-9):
-            T, XX, F = self._merged(t, X, force)
+            T, state, F = self._merged(t, X, force)
             for *_, a, b in _episodes(T, F):
-                t0, x0, end = T[max(a - 1, 0)], XX[max(a - 1, 0)], T[min(b, T.size - 1)]
+                t0, x0, end = T[max(a - 1, 0)], state(max(a - 1, 0)), T[min(b, T.size - 1)]
                 while t0 < end - 1e-15:
                     h = min(REFINE_POINTS * PEAK_SPACING, end - t0)
                     x0 = self.refine_only(t0, x0, h)
@@ -349,7 +349,7 @@ class _ContactLog:
                         break
                     t0 += h
         for _ in range(PEAK_ZOOMS):
-            T, XX, F = self._merged(t, X, force)
+            T, state, F = self._merged(t, X, force)
             eps = _episodes(T, F)
             if not eps:
                 return []
@@ -358,7 +358,7 @@ class _ContactLog:
                 lo, hi = max(i - 1, 0), min(i + 1, T.size - 1)
                 if T[hi] - T[lo] > CONTACT_RESOLUTION and hi > lo:
                     before = len(self.t)
-                    self.refine_only(T[lo], XX[lo], T[hi] - T[lo], XX[hi])
+                    self.refine_only(T[lo], state(lo), T[hi] - T[lo], state(hi))
                     grew |= len(self.t) > before
             if not grew:
                 break
@@ -378,11 +378,19 @@ class _ContactLog:
         return X[-1]
 
     def _merged(self, t, X, force):
+        """The merged timeline, sorted: times, a function giving the state at a position of it,
+        and forces (the states are looked up, not concatenated: they are wanted at a few points)."""
         T = np.concatenate([t, *self.t])
-        XX = np.concatenate([X, *self.x]) if self.x else X
         F = np.concatenate([force, *self.f]) if self.f else force
         order = np.argsort(T, kind="stable")
-        return T[order], XX[order], F[order]
+        sources = [X, *self.x]
+        offsets = np.cumsum([0] + [len(a) for a in sources])
+
+        def state(i: int) -> np.ndarray:
+            k = int(order[i])
+            j = int(np.searchsorted(offsets, k, side="right")) - 1
+            return sources[j][k - offsets[j]]
+        return T[order], state, F[order]
 
 
 def _episodes(T: np.ndarray, F: np.ndarray) -> list[tuple[float, float, float, int, int, int]]:
