@@ -22,8 +22,8 @@ def register(sub) -> None:
     ap.add_argument("--time-limit", type=float, default=SimulationOptions.time_limit, metavar="S",
                     help="give up after this many seconds of simulated time [%(default)s]")
     ap.add_argument("--compiled", action="store_true",
-                    help="compile the model to C first (needs gcc, erk only; a few seconds once, "
-                    "then about twice as fast)")
+                    help="insist on the model compiled to C (erk only; the default wherever a C compiler "
+                    "exists: a few seconds once per machine, then about twice as fast, the same numbers)")
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
     ap.add_argument("--out", type=path_arg, metavar="DIR",
                     help="write the time histories (CSV), Fig. 7, the system sketch and the probe-shape "
@@ -39,7 +39,7 @@ def run(args) -> int:
         raise ParameterError("--animate writes a GIF into --out DIR: give --out")
     cases = CASES if args.compare else (args.case,)
     scenarios = {c: scenario_from(args, c) for c in cases}
-    options = SimulationOptions(integrator=args.integrator, time_limit=args.time_limit, compiled=args.compiled)
+    options = SimulationOptions(integrator=args.integrator, time_limit=args.time_limit, compiled=True if args.compiled else None)
     out = output_dir(args.out)
     results = {}
     for c, sc in scenarios.items():
