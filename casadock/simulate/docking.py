@@ -193,12 +193,15 @@ PEAK_EPISODES = 3
 #: coarser) before its peak force is zoomed in on: the force oscillates within a contact, with
 #: the chain's modes, and a zoom can only find the peak of the hump it starts on.
 PEAK_SPACING = 1e-5
-#: Intervals this short [s] or shorter are sampled from the cubic Hermite interpolant of the
-#: states and their derivatives (the ODE) at both ends instead of being re-integrated: its error,
-#: h^4 / 384 max |x^(4)|, is ~1e-15 m at h = 1e-6 s even for the 1e4 rad/s of the contact's
-#: penalty spring (c_N = 1e8 N/m), far below the integrator's own, and it costs two ODE
-#: evaluations where the re-integration costs about a hundred.
+#: Intervals this short [s] or shorter, at the contact stiffness INTERPOLATE_STIFFNESS [N/m],
+#: are sampled from the cubic Hermite interpolant of the states and their derivatives (the ODE)
+#: at both ends instead of being re-integrated. Its error, h^4 / 384 max |x^(4)|, goes with
+#: (h omega)^4, omega the penalty spring's frequency ~ sqrt(c_N): at c_N = 1e8 N/m and h = 1 us
+#: it is ~1e-15 m, far below the integrator's own, so the bound is scaled by
+#: sqrt(INTERPOLATE_STIFFNESS / c_N) to keep h omega (at c_N = 1e14 N/m no interval is
+#: interpolated). Two ODE evaluations replace about a hundred.
 INTERPOLATE_BELOW = 1e-6
+INTERPOLATE_STIFFNESS = 1e8
 
 
 class _Evaluation:
@@ -232,8 +235,9 @@ class _ContactLog:
     could change (module docstring): with the output grid's samples they give contacts,
     durations and peaks independent of the output step."""
 
-    def __init__(self, model: ChainModel, options: SimulationOptions, p, c):
+    def __init__(self, model: ChainModel, options: SimulationOptions, p, c, stiffness: float):
         self.model, self.options, self.p, self.c = model, options, p, c
+        self.interpolate_below = INTERPOLATE_BELOW * math.sqrt(INTERPOLATE_STIFFNESS / stiffness)
         self.t: list[np.ndarray] = []
         self.x: list[np.ndarray] = []
         self.f: list[np.ndarray] = []
@@ -254,8 +258,9 @@ class _ContactLog:
         rate and force there, (X, g, gd, f), or None: one integrator for every h, in scaled time
         tau = t / h (steps at most h / REFINE_POINTS, within max_step), and the contact function
         on its points, in one call. Where h <= INTERPOLATE_BELOW and the state x1 at h is known,
-        the points come from the Hermite interpolant instead (_interpolate)."""
-        if x1 is not None and h <= INTERPOLATE_BELOW:
+        the points come from the Hermite interpolant instead (_interpolate; the bound scaled
+        with the contact stiffness)."""
+        if x1 is not None and h <= self.interpolate_below:
             return self._interpolate(x0, x1, h)
         if self._integrator is None:
             model, options = self.model, self.options
@@ -431,7 +436,7 @@ def simulate_docking(
     dt = options.chunk / steps
     grid = np.linspace(0.0, options.chunk, steps + 1)[1:]
     step = _Evaluation(_stepper(model, options, grid))
-    log = _ContactLog(model, options, p, c)
+    log = _ContactLog(model, options, p, c, scenario.contact.stiffness)
     d_t, d_e = scenario.nozzle.throat_distance, scenario.nozzle.exit_distance
 
     s_last = d_e
