@@ -23,8 +23,9 @@ from casadock.params import max_offset
 
 
 def where_time_goes(scenario, samples: int, seed: int, options=MC_OPTIONS) -> dict:
-    """Serial: total per run, and the part spent in docking._result (accelerations at every
-    output point, contact forces, energy/momentum diagnostics)."""
+    """Serial: total per run, and the part spent in docking._result (energy/momentum
+    diagnostics, the filter, the peak zooms; the accelerations, contact forces and tip at every
+    output point come with the integration, one call per chunk)."""
     rows = [r for r in draw_samples(Uncertainty(), samples * 3, seed) if abs(r[0]) < max_offset(scenario)][:samples]
     docking.simulate_docking(sample_scenario(scenario, rows[0]), options)  # warm the model cache
     post, total = [], []
