@@ -96,7 +96,8 @@ def check_value(name: str, value, meta: dict) -> None:
         return
     if kind == "flag":
         if not isinstance(value, bool):
-            raise ParameterError(f"{name} must be True or False, not {value!r}")
+            none = ", None (the default)" if meta.get("optional") else ""
+            raise ParameterError(f"{name} must be True or False{none}, not {value!r}")
         return
     unit = unit_text(meta["unit"])
     if isinstance(value, bool) or not isinstance(value, Integral if kind == "integer" else Real):

@@ -54,6 +54,8 @@ import numpy as np
 
 from ..errors import NumericalError
 from ..model import ChainModel, chain_model
+from ..model.chain import ALPHA, FORCE, GAP, GAP_RATE, ROOT, TIP
+from ..model.compiled import compiler
 from ..model.damping import damping_ratio
 from ..params import ParameterError, Scenario, check, param, validate, wall_radius
 from ..records import Record
@@ -84,7 +86,11 @@ class SimulationOptions:
     # grazing contacts at the throat's lip (4 of 966 Monte Carlo samples); 0.1 ms, about the
     # shortest contact at n = 10, costs nothing measurable (docs/docking.md).
     max_step: float = param(1e-4, "s", 0)
-    compiled: bool = param(False, flag=True)  # the model's ODE and output functions compiled to C (erk only; ~2x)
+    # the model's ODE and output functions compiled to C (casadock.model.compiled; erk only): None
+    # (the default) where a C compiler exists and the integrator is erk, True insists (a warning
+    # and the interpreted functions if compilation fails), False never. The compiled functions give
+    # the same numbers to the bit (the same operations in the same order), about twice as fast.
+    compiled: bool | None = param(None, flag=True)
     filter_hz: float = param(20.0, "Hz", 0, 1e5, low_open=True)  # cut-off of the low-pass filtered peak (docs/docking.md)
     first_phase: float = param(0.2, "s", 0, 1e4, low_open=True)  # after the first contact: the first-phase peak's window
     # bound on the integrator's work per chunk (its max_num_steps, spread over the chunk's output
@@ -96,7 +102,7 @@ class SimulationOptions:
         if self.max_step > self.chunk:
             raise ParameterError(f"max_step = {self.max_step!r} s is out of range: must be >= 0 and <= chunk "
                                  f"({self.chunk:g}) s")
-        if self.compiled and self.integrator != "erk":
+        if self.compiled is True and self.integrator != "erk":
             raise ParameterError(f"compiled = True needs integrator = 'erk', not {self.integrator!r}: compiled "
                                  "functions carry no derivatives, which cvodes and rosenbrock need")
         if self.chunk < self.output_step:
@@ -208,6 +214,41 @@ PEAK_EPISODES = 3
 #: coarser) before its peak force is zoomed in on: the force oscillates within a contact, with
 #: the chain's modes, and a zoom can only find the peak of the hump it starts on.
 PEAK_SPACING = 1e-5
+#: Intervals this short [s] or shorter, at the contact stiffness INTERPOLATE_STIFFNESS [N/m],
+#: are sampled from the cubic Hermite interpolant of the states and their derivatives (the ODE)
+#: at both ends instead of being re-integrated. Its error, h^4 / 384 max |x^(4)|, goes with
+#: (h omega)^4, omega the penalty spring's frequency ~ sqrt(c_N): at c_N = 1e8 N/m and h = 1 us
+#: it is ~1e-15 m, far below the integrator's own, so the bound is scaled by
+#: sqrt(INTERPOLATE_STIFFNESS / c_N) to keep h omega (at c_N = 1e14 N/m no interval is
+#: interpolated). Two ODE evaluations replace about a hundred.
+INTERPOLATE_BELOW = 1e-6
+INTERPOLATE_STIFFNESS = 1e8
+
+
+class _Evaluation:
+    """A CasADi function of numpy vectors with one dense output, evaluated in place
+    (Function.buffer: no DM in between); the output comes back as a (columns, rows) array, i.e.
+    one row per output point. A failed evaluation is repeated as an ordinary call, which raises
+    CasADi's RuntimeError with its message."""
+
+    def __init__(self, f: ca.Function):
+        self.f = f
+        self._buffer, self._trigger = f.buffer()
+        self._args = [np.zeros(f.nnz_in(i)) for i in range(f.n_in())]
+        for i, a in enumerate(self._args):
+            self._buffer.set_arg(i, memoryview(a))
+        self._shape = (f.size2_out(0), f.size1_out(0))
+
+    def __call__(self, *args) -> np.ndarray:
+        for a, v in zip(self._args, args):
+            a[:] = v
+        out = np.empty(self._shape)  # CasADi's column-major (rows, columns) is this C-ordered array
+        self._buffer.set_res(0, memoryview(out))
+        self._trigger()
+        if self._buffer.ret():
+            self.f(*args)
+            raise RuntimeError(f"evaluation of {self.f.name()} failed")
+        return out
 
 
 class _ContactLog:
@@ -215,18 +256,14 @@ class _ContactLog:
     could change (module docstring): with the output grid's samples they give contacts,
     durations and peaks independent of the output step."""
 
-    def __init__(self, model: ChainModel, options: SimulationOptions, p, c):
+    def __init__(self, model: ChainModel, options: SimulationOptions, p, c, stiffness: float):
         self.model, self.options, self.p, self.c = model, options, p, c
+        self.interpolate_below = INTERPOLATE_BELOW * math.sqrt(INTERPOLATE_STIFFNESS / stiffness)
         self.t: list[np.ndarray] = []
         self.x: list[np.ndarray] = []
         self.f: list[np.ndarray] = []
-        self.grid_f: list[np.ndarray] = []  # the contact forces on the output grid, chunk by chunk
-        self._integrator: ca.Function | None = None
-
-    def contact(self, X: np.ndarray):
-        nq = self.model.nq
-        g, gd, f = (v.full().T for v in self.model["contact"](X[:, :nq].T, X[:, nq:].T, self.p))
-        return g, gd, f
+        self._integrator: _Evaluation | None = None
+        self._interpolant: _Evaluation | None = None
 
     @staticmethod
     def suspects(g, gd, f, h: float) -> np.ndarray:
@@ -237,61 +274,100 @@ class _ContactLog:
         free = ~touching[:-1] & ~touching[1:]
         return (touching[:-1] != touching[1:]) | (free & (near[:-1] | near[1:]))
 
-    def _integrate(self, x0: np.ndarray, h: float) -> np.ndarray | None:
-        """The state at REFINE_POINTS equal steps over [0, h] from x0: one integrator for every
-        h, in scaled time tau = t / h (steps at most h / REFINE_POINTS, within max_step)."""
+    def _integrate(self, x0: np.ndarray, h: float, x1: np.ndarray | None = None):
+        """The state at REFINE_POINTS equal steps over [0, h] from x0 and the contact's gap, gap
+        rate and force there, (X, g, gd, f), or None: one integrator for every h, in scaled time
+        tau = t / h (steps at most h / REFINE_POINTS, within max_step), and the contact function
+        on its points, in one call. Where h <= INTERPOLATE_BELOW and the state x1 at h is known,
+        the points come from the Hermite interpolant instead (_interpolate; the bound scaled
+        with the contact stiffness)."""
+        if x1 is not None and h <= self.interpolate_below:
+            return self._interpolate(x0, x1, h)
         if self._integrator is None:
             model, options = self.model, self.options
-            x = ca.MX.sym("x", 2 * model.nq)
+            n = 2 * model.nq
+            x = ca.MX.sym("x", n)
             p = ca.MX.sym("p", len(model.parameter_names))
             c = ca.MX.sym("c", len(self.c))
             h_sym = ca.MX.sym("h")
             dae = {"x": x, "p": ca.vertcat(p, c, h_sym), "ode": h_sym * model.ode(x, p, c)}
             grid = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
-            self._integrator = integrator("docking_refine", options.integrator, dae, grid, options.reltol,
-                                          options.abstol, steps_per_interval(options), 1.0 / REFINE_POINTS)
+            F = integrator("docking_refine", options.integrator, dae, grid, options.reltol,
+                           options.abstol, steps_per_interval(options), 1.0 / REFINE_POINTS)
+            x0_sym, pch = ca.MX.sym("x0", n), ca.MX.sym("pch", len(self.p) + len(self.c) + 1)
+            X = F(x0=x0_sym, p=pch)["xf"]
+            contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], pch[:len(self.p)])
+            self._integrator = _Evaluation(ca.Function("docking_refine_contact", [x0_sym, pch],
+                                                       [ca.vertcat(X, *contact)]))
+        pch = np.r_[self.p, self.c, h]
         try:
-            X = self._integrator(x0=x0, p=np.r_[self.p, self.c, h])["xf"].full().T
+            out = self._integrator(x0, pch)
         except RuntimeError:
             return None  # the output grid's samples stand for this interval
-        return X if np.all(np.isfinite(X)) else None
+        if not np.all(np.isfinite(out)):
+            return None
+        return self._split(out)
 
-    def refine(self, t0: float, x0: np.ndarray, h: float, start=None) -> None:
-        """Re-integrate [t0, t0 + h] from x0 and recurse into its suspect sub-intervals."""
-        X = self._integrate(x0, h)
-        if X is None:
+    def _split(self, out: np.ndarray):
+        n = 2 * self.model.nq
+        return out[:, :n], out[:, n:n + 2], out[:, n + 2:n + 4], out[:, n + 4:n + 6]
+
+    def _interpolate(self, x0: np.ndarray, x1: np.ndarray, h: float):
+        """As _integrate, from the cubic Hermite interpolant between (x0, x0') and (x1, x1') over
+        [0, h] (x' from the ODE): one call of two ODE evaluations and the contact function."""
+        if self._interpolant is None:
+            model = self.model
+            n, n_p = 2 * model.nq, len(self.p)
+            a, b = ca.MX.sym("x0", n), ca.MX.sym("x1", n)
+            pch = ca.MX.sym("pch", n_p + len(self.c) + 1)
+            p, c, h_sym = pch[:n_p], pch[n_p:-1], pch[-1]
+            tau = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
+            basis = [ca.DM(v[None, :]) for v in (2 * tau**3 - 3 * tau**2 + 1, tau**3 - 2 * tau**2 + tau,
+                                                 -2 * tau**3 + 3 * tau**2, tau**3 - tau**2)]
+            X = (ca.mtimes(a, basis[0]) + ca.mtimes(h_sym * model.ode(a, p, c), basis[1])
+                 + ca.mtimes(b, basis[2]) + ca.mtimes(h_sym * model.ode(b, p, c), basis[3]))
+            contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], p)
+            self._interpolant = _Evaluation(ca.Function("docking_interpolate_contact", [a, b, pch],
+                                                        [ca.vertcat(X, *contact)]))
+        pch = np.r_[self.p, self.c, h]
+        out = self._interpolant(x0, x1, pch)
+        return self._split(out) if np.all(np.isfinite(out)) else None
+
+    def refine(self, t0: float, x0: np.ndarray, h: float, start, x1: np.ndarray) -> None:
+        """Re-integrate [t0, t0 + h] from x0 (whose contact (g, gd, f) rows are ``start``; x1 the
+        state at t0 + h) and recurse into its suspect sub-intervals."""
+        sampled = self._integrate(x0, h, x1)
+        if sampled is None:
             return
+        X, g, gd, f = sampled
         T = t0 + np.linspace(0.0, h, REFINE_POINTS + 1)[1:]
-        g, gd, f = self.contact(X)
         self.t.append(T)
         self.x.append(X)
         self.f.append(f)
         sub = h / REFINE_POINTS
         if sub <= CONTACT_RESOLUTION:
             return
-        g0, gd0, f0 = start if start is not None else self.contact(x0[None, :])
+        g0, gd0, f0 = start
         G, GD, F = np.vstack([g0, g]), np.vstack([gd0, gd]), np.vstack([f0, f])
         Xs, Ts = np.vstack([x0[None, :], X]), np.concatenate(([t0], T))
         for i in np.flatnonzero(self.suspects(G, GD, F, sub)):
-            self.refine(Ts[i], Xs[i], sub, (G[i:i + 1], GD[i:i + 1], F[i:i + 1]))
+            self.refine(Ts[i], Xs[i], sub, (G[i:i + 1], GD[i:i + 1], F[i:i + 1]), Xs[i + 1])
 
-    def chunk(self, t0: float, x0: np.ndarray, T: np.ndarray, X: np.ndarray, h: float) -> None:
-        """Look into the suspect output intervals of one chunk (x0 at t0, then X at T)."""
+    def chunk(self, t0: float, x0: np.ndarray, T: np.ndarray, X: np.ndarray, h: float, Y: np.ndarray) -> None:
+        """Look into the suspect output intervals of one chunk (x0 at t0, then X at T; Y the
+        point outputs, OUTPUT_ROWS, at x0 and X)."""
         Xs, Ts = np.vstack([x0[None, :], X]), np.concatenate(([t0], T))
-        g, gd, f = self.contact(Xs)
-        if not self.grid_f:
-            self.grid_f.append(f[:1])
-        self.grid_f.append(f[1:])
+        g, gd, f = Y[:, GAP], Y[:, GAP_RATE], Y[:, FORCE]
         for i in np.flatnonzero(self.suspects(g, gd, f, h)):
-            self.refine(Ts[i], Xs[i], Ts[i + 1] - Ts[i], (g[i:i + 1], gd[i:i + 1], f[i:i + 1]))
+            self.refine(Ts[i], Xs[i], Ts[i + 1] - Ts[i], (g[i:i + 1], gd[i:i + 1], f[i:i + 1]), Xs[i + 1])
 
     def episodes(self, t: np.ndarray, X: np.ndarray, force: np.ndarray) -> list[tuple[float, float, float]]:
         """(start, end, peak) of each contact on the merged timeline (output grid + refined
         samples), the largest peaks zoomed in on first."""
         if self.options.output_step > PEAK_SPACING * (1 + 1e-9):
-            T, XX, F = self._merged(t, X, force)
+            T, state, F = self._merged(t, X, force)
             for *_, a, b in _episodes(T, F):
-                t0, x0, end = T[max(a - 1, 0)], XX[max(a - 1, 0)], T[min(b, T.size - 1)]
+                t0, x0, end = T[max(a - 1, 0)], state(max(a - 1, 0)), T[min(b, T.size - 1)]
                 while t0 < end - 1e-15:
                     h = min(REFINE_POINTS * PEAK_SPACING, end - t0)
                     x0 = self.refine_only(t0, x0, h)
@@ -299,7 +375,7 @@ class _ContactLog:
                         break
                     t0 += h
         for _ in range(PEAK_ZOOMS):
-            T, XX, F = self._merged(t, X, force)
+            T, state, F = self._merged(t, X, force)
             eps = _episodes(T, F)
             if not eps:
                 return []
@@ -308,29 +384,39 @@ class _ContactLog:
                 lo, hi = max(i - 1, 0), min(i + 1, T.size - 1)
                 if T[hi] - T[lo] > CONTACT_RESOLUTION and hi > lo:
                     before = len(self.t)
-                    self.refine_only(T[lo], XX[lo], T[hi] - T[lo])
+                    self.refine_only(T[lo], state(lo), T[hi] - T[lo], state(hi))
                     grew |= len(self.t) > before
             if not grew:
                 break
         T, _, F = self._merged(t, X, force)
         return [(a, b, peak) for a, b, peak, *_ in _episodes(T, F)]
 
-    def refine_only(self, t0: float, x0: np.ndarray, h: float) -> np.ndarray | None:
-        """Samples of [t0, t0 + h] from x0, without recursion; the state at t0 + h (or None)."""
-        X = self._integrate(x0, h)
-        if X is None:
+    def refine_only(self, t0: float, x0: np.ndarray, h: float, x1: np.ndarray | None = None) -> np.ndarray | None:
+        """Samples of [t0, t0 + h] from x0 (x1 at t0 + h, if known), without recursion; the state
+        at t0 + h (or None)."""
+        sampled = self._integrate(x0, h, x1)
+        if sampled is None:
             return None
+        X, _, _, f = sampled
         self.t.append(t0 + np.linspace(0.0, h, REFINE_POINTS + 1)[1:])
         self.x.append(X)
-        self.f.append(self.contact(X)[2])
+        self.f.append(f)
         return X[-1]
 
     def _merged(self, t, X, force):
+        """The merged timeline, sorted: times, a function giving the state at a position of it,
+        and forces (the states are looked up, not concatenated: they are wanted at a few points)."""
         T = np.concatenate([t, *self.t])
-        XX = np.concatenate([X, *self.x]) if self.x else X
         F = np.concatenate([force, *self.f]) if self.f else force
         order = np.argsort(T, kind="stable")
-        return T[order], XX[order], F[order]
+        sources = [X, *self.x]
+        offsets = np.cumsum([0] + [len(a) for a in sources])
+
+        def state(i: int) -> np.ndarray:
+            k = int(order[i])
+            j = int(np.searchsorted(offsets, k, side="right")) - 1
+            return sources[j][k - offsets[j]]
+        return T[order], state, F[order]
 
 
 def _episodes(T: np.ndarray, F: np.ndarray) -> list[tuple[float, float, float, int, int, int]]:
@@ -361,36 +447,37 @@ def simulate_docking(
     """
     validate(scenario)
     wall0 = time.perf_counter()
-    model = chain_model("docking", scenario.probe.links, options.compiled)
+    model = docking_model(scenario.probe.links, options)
     p = model.parameter_vector(scenario)
     nq = model.nq
     x = initial_state(model, scenario)
     c = model.damping_input(p, x[:nq], damping_ratio(scenario, "docking"))
+    pc = np.r_[p, c]
     steps = max(1, round(options.chunk / options.output_step))
     dt = options.chunk / steps
     grid = np.linspace(0.0, options.chunk, steps + 1)[1:]
-    integrator = _integrator(model, options, grid)
-    log = _ContactLog(model, options, p, c)
+    step = _Evaluation(_stepper(model, options, grid))
+    log = _ContactLog(model, options, p, c, scenario.contact.stiffness)
     d_t, d_e = scenario.nozzle.throat_distance, scenario.nozzle.exit_distance
 
     s_last = d_e
-    ts, xs = [np.zeros(1)], [x[None, :]]
-    tips = [model["tip"](x[:nq], x[nq:], p)[0].full().T]
+    y = model.outputs(x, p, c).full().T  # (1, OUTPUT_ROWS) at t = 0
+    ts, xs, ys = [np.zeros(1)], [x[None, :]], [y]
     t0, outcome, t_event = 0.0, "timeout", options.time_limit
     while t0 < options.time_limit - 1e-12:
         try:
-            out = integrator(x0=x, p=np.r_[p, c])
+            out = step(x, pc)  # (steps, 2 nq + OUTPUT_ROWS)
         except RuntimeError as exc:
             raise _failure(options, scenario, t0, dt, exc) from None
-        X = out["xf"].full().T  # (steps, 2 nq)
         T = t0 + grid
         keep = T <= options.time_limit + 1e-12  # the last chunk stops at the time limit
-        X, T = X[keep], T[keep]
+        out, T = out[keep], T[keep]
+        X, Y = out[:, :2 * nq], out[:, 2 * nq:]
         if not np.all(np.isfinite(X)):
             raise NumericalError(f"the {options.integrator} integrator's state became non-finite between t = "
                                  f"{t0:.6f} s and {t0 + options.chunk:.6f} s: likely an extreme parameter "
                                  "(speed, stiffness, mass); try values nearer the presets (casadock params)")
-        tip = model["tip"](X[:, :nq].T, X[:, nq:].T, p)[0].full().T  # (steps, 2): s, zeta
+        tip = Y[:, TIP]  # (steps, 2): s, zeta
         s = tip[:, 0]
         s_prev = np.concatenate(([s_last], s[:-1]))
         # The first grid point past the throat plane (docked) or the exit plane (exited).
@@ -403,20 +490,27 @@ def simulate_docking(
                 outcome = "missed"
             frac = (s_prev[first] - bound) / (s_prev[first] - s[first])
             t_event = T[first] - dt + frac * dt
-            ts.append(T[: first + 1])
-            xs.append(X[: first + 1])
-            tips.append(tip[: first + 1])
-            log.chunk(t0, x, T[: first + 1], X[: first + 1], dt)
-            break
+            T, X, Y = T[: first + 1], X[: first + 1], Y[: first + 1]
         ts.append(T)
         xs.append(X)
-        tips.append(tip)
-        log.chunk(t0, x, T, X, dt)
-        x, t0, s_last = X[-1], T[-1], s[-1]
+        log.chunk(t0, x, T, X, dt, np.vstack([y[-1:], Y]))
+        ys.append(Y)
+        if past.size:
+            break
+        x, t0, s_last, y = X[-1], T[-1], s[-1], Y
         if progress:
             progress(t0, options.time_limit)
-    t, X, tip = np.concatenate(ts), np.concatenate(xs), np.concatenate(tips)
-    return _result(scenario, options, model, p, c, outcome, t, dt, X, tip, min(t_event, t[-1]), wall0, log)
+    t, X, Y = np.concatenate(ts), np.concatenate(xs), np.concatenate(ys)
+    return _result(scenario, options, model, p, c, outcome, t, dt, X, Y, min(t_event, t[-1]), wall0, log)
+
+
+def docking_model(links: int, options: SimulationOptions) -> ChainModel:
+    """The docking model of ``links`` links that ``options`` simulate: compiled to C if
+    ``options.compiled``, or, where that is None, if the integrator is erk and a C compiler exists."""
+    compiled = options.compiled
+    if compiled is None:
+        compiled = options.integrator == "erk" and compiler() is not None
+    return chain_model("docking", links, compiled)
 
 
 def steps_per_interval(options: SimulationOptions) -> int:
@@ -442,6 +536,17 @@ def _failure(options: SimulationOptions, scenario: Scenario, t0: float, dt: floa
         "presets (casadock params) or --integrator cvodes")
 
 
+def _stepper(model: ChainModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
+    """(x0, (p, c)) -> one chunk in one call: the state at each point of ``grid`` and, there,
+    the model's outputs (ChainModel.outputs), rows (2 nq + OUTPUT_ROWS) by points."""
+    n_p = len(model.parameter_names)
+    x0 = ca.MX.sym("x0", 2 * model.nq)
+    pc = ca.MX.sym("pc", n_p + model.damping.size1_in(1))
+    X = _integrator(model, options, grid)(x0=x0, p=pc)["xf"]
+    Y = model.outputs.map(len(grid))(X, pc[:n_p], pc[n_p:])
+    return ca.Function("docking_chunk", [x0, pc], [ca.vertcat(X, Y)])
+
+
 def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray, name: str = "docking") -> ca.Function:
     x = ca.MX.sym("x", 2 * model.nq)
     # the parameters and the damping input c, as one vector
@@ -458,12 +563,11 @@ def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray,
 DIAGNOSTIC_STRIDE = 10
 
 
-def _result(scenario, options, model: ChainModel, p, c, outcome, t, dt, X, tip, t_event, wall0,
+def _result(scenario, options, model: ChainModel, p, c, outcome, t, dt, X, Y, t_event, wall0,
             log: _ContactLog) -> DockingResult:
     nq = model.nq
     Q, QD = X[:, :nq].T, X[:, nq:].T
-    alpha = model.accelerations(X.T, p, c).full()[model.index("theta_tug")]
-    normal = np.concatenate(log.grid_f) if log.grid_f else model["contact"](Q, QD, p)[2].full().T
+    alpha, normal, tip = (np.ascontiguousarray(Y[:, k]) for k in (ALPHA, FORCE, TIP))
 
     pick = np.zeros(t.size, dtype=bool)
     pick[::DIAGNOSTIC_STRIDE] = True
@@ -484,7 +588,7 @@ def _result(scenario, options, model: ChainModel, p, c, outcome, t, dt, X, tip, 
         dissipated[1:] = np.cumsum((P_d[1:] + P_d[:-1]) / 2 * np.diff(t))
     energy = kin + el + con
     momentum = np.column_stack([lin, H])
-    root = np.asarray(model["joint_moments"](Q, QD, p)).reshape(model.links, -1)[0]
+    root = np.ascontiguousarray(Y[:, ROOT])
     if np.any(c):  # the structural damping's share: -(C_j B q')_1
         n = model.links
         C = np.zeros((n, n))
