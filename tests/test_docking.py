@@ -199,7 +199,7 @@ def test_compiled_model_gives_the_same_run():
     the same trajectory (round-off differs, so compare as two integrators are compared)."""
     sc = _scenario()
     opts = dict(time_limit=WINDOW.time_limit)
-    interpreted = simulate_docking(sc, SimulationOptions(**opts))
+    interpreted = simulate_docking(sc, SimulationOptions(compiled=False, **opts))
     compiled = simulate_docking(sc, SimulationOptions(compiled=True, **opts))
     assert interpreted.summary.contacts == compiled.summary.contacts >= 1
     np.testing.assert_allclose(compiled.x, interpreted.x, rtol=0, atol=1e-7)
