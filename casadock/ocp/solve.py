@@ -178,33 +178,64 @@ FEASIBLE = 1e-6
 
 
 def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Manoeuvre, previous: Solution,
-           shift: int, options: ControlOptions = ControlOptions(), log=None) -> Solution:
-    """Re-solve from the state ``x0`` reached ``shift`` intervals into ``previous``'s plan, over
-    the ``manoeuvre`` that remains (the same interval h, ``previous``'s intervals less
-    ``shift``), warm-started from ``previous`` shifted by ``shift`` intervals; the controls
-    held before are the last ones applied, and the objective keeps ``previous``'s scale and
-    bounds, so every re-plan of a receding-horizon controller solves the same problem's tail.
-    ``previous``'s multipliers, shifted too, start IPOPT's duals: with ``options.ipopt`` of
-    :data:`WARM_START` IPOPT then starts near the optimum instead of at the central path.
-    ``profile`` is None unless IPOPT succeeded, or stopped at its wall-time limit
-    (``max_wall_time``) on an iterate feasible to :data:`FEASIBLE`: a real-time re-plan."""
+           shift: int, options: ControlOptions = ControlOptions(), log=None, reference: Solution | None = None,
+           at: int = 0) -> Solution:
+    """Re-solve from the state ``x0`` reached ``shift`` intervals into ``previous``'s plan over
+    the window ``manoeuvre`` (the same interval h; its ``intervals`` the window's length),
+    warm-started from ``previous`` shifted by ``shift`` intervals; the controls held before
+    are the last ones applied, and the objective keeps ``previous``'s scale and bounds, so
+    every re-plan of a receding-horizon controller solves a part of the same problem.
+
+    Without ``reference`` the window is what remains of ``previous`` and ends at the
+    manoeuvre's end: l = final_length, l' = l'' = 0. With it (the open-loop plan of the whole
+    manoeuvre, the window starting ``at`` intervals into it) a window that ends before the
+    reference does ends on the reference's drive state there (l, l', l''), so that the
+    reference's rest stays a feasible continuation, and the terminal term weighs E_vib at the
+    window's end; where ``previous`` ends before the window does, the reference's blocks fill
+    the warm start. ``previous``'s multipliers, shifted too, start IPOPT's duals: with
+    ``options.ipopt`` of :data:`WARM_START` IPOPT then starts near the optimum instead of at
+    the central path. ``profile`` is None unless IPOPT succeeded, or stopped at its wall-time
+    limit (``max_wall_time``) on an iterate feasible to :data:`FEASIBLE`: a real-time re-plan."""
     if previous.w is None:
         raise ValueError("the previous plan has no solution to start from")
     nu, nz, s = _layout(model, options)
+    nx, N = model.nx, manoeuvre.intervals
+    n_prev = previous.profile.intervals - shift
+    ref_intervals = reference.profile.intervals if reference is not None else at + N
+    if reference is not None and (reference.w is None or at + N > ref_intervals):
+        raise ValueError("the reference plan must cover the window")
+    if n_prev < 1 or (reference is None and n_prev < N):
+        raise ValueError(f"the previous plan covers {n_prev} intervals after the shift, the window {N}")
 
-    def shifted(v):  # u_(shift-1), then the blocks from interval `shift` on and the end state
-        if shift == 0:
-            return np.array(v, float)
-        last_u = nu + (shift - 1) * s + model.nx + nz
-        return np.r_[v[last_u:last_u + nu], v[nu + shift * s:]]
+    def window(v, ref_v):
+        """u_(shift-1), ``previous``'s blocks from interval ``shift`` on (then the reference's,
+        from interval ``at + n_prev``) up to the window's N, and the state at its end."""
+        v = np.asarray(v, float)
+        last_u = nu + (shift - 1) * s + nx + nz
+        u_before = v[last_u:last_u + nu] if shift else v[:nu]
+        blocks = v[nu + shift * s:nu + (shift + min(N, n_prev)) * s]
+        if N > n_prev:
+            blocks = np.r_[blocks, ref_v[nu + (at + n_prev) * s:nu + (at + N) * s]]
+        end = (ref_v if N > n_prev else v)[nu + ((at + N) if N > n_prev else (shift + N)) * s:][:nx]
+        return np.r_[u_before, blocks, end]
 
-    w = shifted(previous.w)
+    ref_w = reference.w if reference is not None else None
+    w = window(previous.w, ref_w)
     start = {**previous.limits, "w": w}
-    if previous.multipliers is not None:
+    if previous.multipliers is not None and (N <= n_prev or (reference is not None and reference.multipliers)):
         lam_x, lam_g = previous.multipliers
-        start["multipliers"] = (shifted(lam_x), lam_g[shift * len(lam_g) // previous.profile.intervals:])
+        ng = len(lam_g) // previous.profile.intervals
+        lam_g = lam_g[shift * ng:(shift + min(N, n_prev)) * ng]
+        if N > n_prev:
+            lam_g = np.r_[lam_g, reference.multipliers[1][(at + n_prev) * ng:(at + N) * ng]]
+        start["multipliers"] = (window(lam_x, reference.multipliers[0] if reference is not None else None), lam_g)
+    end_drive = None
+    if reference is not None and at + N < ref_intervals:
+        il = model.length_index
+        xe = reference.w[nu + (at + N) * s:][:nx]
+        end_drive = (float(xe[il]), float(xe[model.nq + il]), float(xe[2 * model.nq]))
     out = _solve(model, p, x0, manoeuvre, options, start, previous.scale[1], log, u_before=w[:nu],
-                 scale=previous.scale, row_scale=previous.row_scale)
+                 scale=previous.scale, row_scale=previous.row_scale, end_drive=end_drive)
     # a re-plan cut short by its time limit is used if its iterate is feasible: a feasible plan
     # that is not yet optimal is better than the previous plan, which was made for another state
     usable = out["success"] or (out["status"] == "Maximum_WallTime_Exceeded" and out["infeasibility"] <= FEASIBLE)
@@ -353,7 +384,8 @@ _TRANSCRIPTIONS: dict = {}
 
 
 def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: ControlOptions, start: dict, E_ref: float,
-           log=None, u_before=None, scale: tuple[float, float] | None = None, row_scale=None) -> dict:
+           log=None, u_before=None, scale: tuple[float, float] | None = None, row_scale=None,
+           end_drive: tuple[float, float, float] | None = None) -> dict:
     """One IPOPT solve of the OCP on ``manoeuvre``'s grid from ``x0``. ``start`` holds the
     constant-rate profile's bounds (``peak_mid``, ``jerk_step``) and either the full start
     ``w`` (a previous solution, shifted) or the simulated accelerations ``Z`` and controls to
@@ -361,7 +393,8 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     ``scale``: (duration [s], E_ref [J]) the objective's weights are normalised by (default:
     this manoeuvre's, ``E_ref``) and ``row_scale`` the equations' row scales (default: from
     x0's mass matrix), so that the re-plans of a controller share one scaled problem (and its
-    multipliers stay meaningful from one re-plan to the next)."""
+    multipliers stay meaningful from one re-plan to the next). ``end_drive``: the drive's
+    (l [m], l' [m/s], l'' [m/s^2]) at the window's end (default: final_length, at rest)."""
     t0 = time.perf_counter()
     N, d, h = manoeuvre.intervals, options.degree, manoeuvre.dt
     nx, nq, il = model.nx, model.nq, model.length_index
@@ -388,7 +421,7 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     before = np.zeros(nu) if u_before is None else np.asarray(u_before, float)[:nu]
     lbw[:nx + nu] = ubw[:nx + nu] = np.r_[before, x0]
     end = ix[N] + np.array([il, nq + il, 2 * nq])
-    lbw[end] = ubw[end] = (manoeuvre.final_length, 0.0, 0.0)
+    lbw[end] = ubw[end] = end_drive if end_drive is not None else (manoeuvre.final_length, 0.0, 0.0)
     lbw[iu], ubw[iu] = -b.jerk, b.jerk
     if options.torque:
         lbw[iu + 1], ubw[iu + 1] = -b.torque, b.torque

@@ -210,24 +210,32 @@ def draw_plants(scenario: Scenario, uncertainty: PlantUncertainty, count: int, s
     return out
 
 
-def _profile_part(profile: Profile, start: int, count: int, h: float) -> Profile:
-    return Profile(count * h, profile.jerk[start:start + count], profile.torque[start:start + count])
+def _flown(plan: Solution, used: int, nominal: Solution, done: int, count: int, h: float) -> Profile:
+    """The next ``count`` intervals' controls: ``plan``'s from its interval ``used``, then,
+    where a window's plan ends (it ends on the nominal plan's drive state), the nominal's."""
+    own = min(count, plan.profile.intervals - used)
+    rest = slice(done + own, done + count)
+    return Profile(count * h, np.r_[plan.profile.jerk[used:used + own], nominal.profile.jerk[rest]],
+                   np.r_[plan.profile.torque[used:used + own], nominal.profile.torque[rest]])
 
 
 def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: Manoeuvre, options: ControlOptions,
-        nominal: Solution, replan_every: float, tolerance: float = 1e-8) -> dict:
+        nominal: Solution, replan_every: float, tolerance: float = 1e-8, horizon: float | None = None) -> dict:
     """The controller on one plant (module docstring) from its state ``x``: E_vib(T), the peak
-    mid-probe acceleration, the dissipated energy, and each re-plan's solve time."""
+    mid-probe acceleration, the dissipated energy, and each re-plan's solve time.
+    ``horizon`` [s]: the re-plans' window (None: to the manoeuvre's end)."""
     links = scenario.probe.links
     model = retraction_model(links)
     h, N = manoeuvre.dt, manoeuvre.intervals
     m = round(replan_every / h)
+    H = N if horizon is None else max(SHORTEST_REPLAN, min(N, round(horizon / h)))
     tol = {"reltol": tolerance, "abstol": tolerance}
     p_model = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
     p_plant = retraction_parameters(model, plant_scenario, damped_from(plant_scenario, manoeuvre))
     # the first plan, from the plant's own latched state, before the retraction starts
     x_ocp, p_ocp = optimisation_start(model, p_model, x, options, "latched")
-    plan = replan(model, p_ocp, x_ocp, manoeuvre, nominal, 0, options)
+    plan = replan(model, p_ocp, x_ocp, replace(manoeuvre, duration=H * h, intervals=H), nominal, 0, options,
+                  reference=nominal)
     if plan.profile is None:
         plan = nominal
     timed = replace(options, ipopt={**options.ipopt, **WARM_START, "max_wall_time": float(replan_every)})
@@ -235,16 +243,18 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
     solves, kept, peak, dissipated = [], 0, 0.0, 0.0
     while done < N:
         step = min(m, N - done)
-        seg = simulate_retraction(model, p_plant, x, _profile_part(plan.profile, used, step, h), substeps=4, **tol)
+        seg = simulate_retraction(model, p_plant, x, _flown(plan, used, nominal, done, step, h), substeps=4, **tol)
         x = seg.x[-1]
         peak = max(peak, seg.summary.peak_mid_acceleration_m_s2)
         dissipated += seg.summary.dissipated_energy_J
         used, done = used + step, done + step
         if N - done >= SHORTEST_REPLAN:
-            remaining = Manoeuvre(float(x[model.length_index]), manoeuvre.final_length, (N - done) * h,
-                                  intervals=N - done, ramp=manoeuvre.ramp, bounds=manoeuvre.bounds)
+            n = min(H, N - done)
+            window = Manoeuvre(float(x[model.length_index]), manoeuvre.final_length, n * h,
+                               intervals=n, ramp=manoeuvre.ramp, bounds=manoeuvre.bounds)
             x_ocp, p_ocp = optimisation_start(model, p_model, x, options, "latched")
-            new = replan(model, p_ocp, x_ocp, remaining, plan, used, timed)
+            prev, shift = (plan, used) if used < plan.profile.intervals else (nominal, done)
+            new = replan(model, p_ocp, x_ocp, window, prev, shift, timed, reference=nominal, at=done)
             solves.append(new.solve_s)
             if new.profile is not None:
                 plan, used = new, 0
@@ -255,7 +265,7 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
 
 
 def _plant(scenario: Scenario, manoeuvre: Manoeuvre, options: ControlOptions, nominal: Solution,
-           replan_every: float, tolerance: float, task: tuple) -> Plant:
+           replan_every: float, tolerance: float, horizon: float | None, task: tuple) -> Plant:
     index, EJ, J2, offset = task
     plant = scenario.with_values({"probe.bending_stiffness": EJ, "debris.inertia": J2, "initial.offset": offset})
     model = retraction_model(scenario.probe.links)
@@ -264,7 +274,7 @@ def _plant(scenario: Scenario, manoeuvre: Manoeuvre, options: ControlOptions, no
     tol = {"reltol": tolerance, "abstol": tolerance}
     constant = simulate_retraction(model, p, x0, constant_rate_profile(manoeuvre), **tol)
     blind = simulate_retraction(model, p, x0, nominal.profile, **tol)
-    run = fly(scenario, plant, x0, manoeuvre, options, nominal, replan_every, tolerance)
+    run = fly(scenario, plant, x0, manoeuvre, options, nominal, replan_every, tolerance, horizon)
     return Plant(index, EJ, J2, offset, constant.summary.final_vibration_energy_J,
                  blind.summary.final_vibration_energy_J, run["final"], run["peak"],
                  constant.summary.peak_mid_acceleration_m_s2, run["dissipated"], run["solves"],
@@ -274,7 +284,7 @@ def _plant(scenario: Scenario, manoeuvre: Manoeuvre, options: ControlOptions, no
 def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), options: ControlOptions | None = None,
               replan_every: float = 3.0, plants: int = 20, seed: int = 0,
               uncertainty: PlantUncertainty = PlantUncertainty(), workers: int = 1, tolerance: float = 1e-8,
-              log=None, progress=None, nominal: Solution | None = None) -> MPCStudy:
+              log=None, progress=None, nominal: Solution | None = None, horizon: float | None = None) -> MPCStudy:
     """The nominal open-loop optimum (rate and torque, from the nominal latched start), then
     ``plants`` drawn plants each flown blind and by the controller (module docstring), in
     ``workers`` processes. ``replan_every`` [s] must be a whole number of the manoeuvre's
@@ -302,6 +312,6 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), options: C
                            "to start from")
     say(f"flying {plants} plant(s), re-planning every {replan_every:g} s ({workers} worker(s))")
     runs = run_tasks(_plant, draw_plants(scenario, uncertainty, plants, seed), workers, progress=progress,
-                     shared=(scenario, manoeuvre, options, nominal, replan_every, tolerance))
+                     shared=(scenario, manoeuvre, options, nominal, replan_every, tolerance, horizon))
     return MPCStudy(manoeuvre, replan_every, uncertainty, seed, nominal,
                     baseline.summary.final_vibration_energy_J, tuple(runs), time.perf_counter() - t0)
