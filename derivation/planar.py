@@ -37,6 +37,7 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 import sympy as sp
+from sympy.core.basic import ordering_of_classes
 from sympy.external.gmpy import MPQ  # gmpy2's mpq when installed, else SymPy's pure-Python one
 
 
@@ -114,22 +115,21 @@ class TrigSum:
 
     def add_product(self, coef: sp.Expr, a: sp.Symbol | None, b: sp.Symbol | None, k: int) -> None:
         """Add ``coef * cos(a - b + k pi/2)``."""
-        placed = _place(a, b, k)
+        placed = _placed(a, b, k)
         if placed:
             key, sign = placed
             self.parts[key].append(coef if sign == 1 else -coef)
 
-    def add_monomial(self, r: MPQ, monomial: sp.Expr, a: sp.Symbol | None, b: sp.Symbol | None, k: int) -> None:
-        """Add ``r * monomial * cos(a - b + k pi/2)``."""
-        placed = _place(a, b, k)
-        if placed:
-            key, sign = placed
-            self.monomials[key][monomial] += r if sign == 1 else -r
-
     def coefficient(self, key: tuple) -> sp.Expr:
-        """The sum of the coefficients filed under ``key``."""
-        terms = [_scaled(r, m) for m, r in self.monomials.get(key, {}).items() if r]
-        return sp.Add(*terms, *self.parts.get(key, ()))
+        """The sum of the coefficients filed under ``key`` (memoised by content: the bodies
+        of a chain share most of their sums)."""
+        content = (tuple((m, r) for m, r in self.monomials.get(key, {}).items() if r),
+                   tuple(self.parts.get(key, ())))
+        try:
+            return _SUMS[content]
+        except KeyError:
+            out = _SUMS[content] = _add([_scaled(r, m) for m, r in content[0]] + list(content[1]))
+            return out
 
     def expr(self) -> sp.Expr:
         out = []
@@ -138,8 +138,102 @@ class TrigSum:
             if c == 0:
                 continue
             func, a, b = key
-            out.append(c if func == "1" else c * _trig(func, a, b))
-        return sp.Add(*out)
+            out.append(c if func == "1" else _times_trig(c, func, a, b))
+        return _add(out)
+
+
+#: content of a coefficient -> its SymPy sum (see :meth:`TrigSum.coefficient`)
+_SUMS: dict[tuple, sp.Expr] = {}
+
+
+@lru_cache(maxsize=None)
+def _times_trig(c: sp.Expr, func: str, a: sp.Symbol | None, b: sp.Symbol | None) -> sp.Expr:
+    """``c * cos(a - b)`` or ``c * sin(a - b)`` as ``sympy.Mul`` builds it, memoised like the sums.
+
+    When ``c`` is a number, a symbol power, a sum, or a product of a number and those, the
+    product has no powers to combine (the trigonometric factor is a base of its own) and
+    nothing to distribute, so it is the number (times -1 for -sin) followed by the factors in
+    canonical order; otherwise ``sympy.Mul`` builds it.
+    """
+    trig = _trig(func, a, b)
+    sign, f = (-1, trig.args[1]) if trig.is_Mul else (1, trig)
+    coeff, rest = (c.args[0], c.args[1:]) if c.is_Mul and c.args[0].is_Rational else (sp.S.One, c.args) if c.is_Mul else \
+        (c, ()) if c.is_Rational else (sp.S.One, (c,))
+    if not all(x.is_Symbol or x.is_Add or (x.is_Pow and x.base.is_Symbol) for x in rest):
+        return c * trig
+    coeff = -coeff if sign == -1 else coeff
+    args = sorted([*rest, f], key=_sort_key)
+    if coeff is sp.S.One and len(args) == 1:
+        return args[0]
+    return sp.Mul._from_args(args if coeff is sp.S.One else [coeff, *args], is_commutative=True)
+
+
+_CLASS_RANK = {name: i for i, name in enumerate(ordering_of_classes)}
+_SORT_KEYS: dict[sp.Basic, tuple] = {}
+
+
+def _sort_key(e: sp.Basic) -> tuple:
+    """A key whose order is that of ``Basic.compare``, SymPy's canonical order of the
+    arguments of a sum or product: class (by ``ordering_of_classes``, unknown classes after
+    the known ones by name), then the length of the hashable content, then its items in
+    turn. Memoised, and compared as plain tuples, where ``compare`` recurses in Python on
+    every comparison of a sort."""
+    try:
+        return _SORT_KEYS[e]
+    except KeyError:
+        pass
+    name = type(e).__name__
+    rank = _CLASS_RANK.get(name)
+    content = e._hashable_content()
+    items = []
+    for x in content:
+        if isinstance(x, sp.Basic):
+            items.append(_sort_key(x))
+        elif isinstance(x, frozenset):  # compare() makes a Basic of it; none occur here
+            raise TypeError(f"no sort key for a frozenset in {name}")
+        else:  # names, integers, assumption pairs: compared as Python values, as compare() does
+            items.append(x)
+    key = _SORT_KEYS[e] = ((rank, "") if rank is not None else (len(ordering_of_classes) + 1, name),
+                           len(content), tuple(items))
+    return key
+
+
+def _add(terms: list[sp.Expr]) -> sp.Expr:
+    """``sympy.Add(*terms)``, built directly when the terms need no collecting.
+
+    Add's flattening splits each term into a number and the rest, sums the numbers and the
+    terms with the same rest, and sorts the result in canonical order with the numbers'
+    sum first. When the terms (with the terms of any sum among them spliced in) are
+    rationals and terms with distinct rests, that is: the terms in canonical order (
+    :func:`_sort_key`) after the sum of the rationals. Anything else goes to ``sympy.Add``.
+    """
+    flat = []
+    for t in terms:
+        if t.is_Add:
+            flat.extend(t.args)
+        else:
+            flat.append(t)
+    number, rest, seen = sp.S.Zero, [], set()
+    for t in flat:
+        if t.is_Rational:
+            number += t
+            continue
+        if not (t.is_Symbol or t.is_Mul or t.is_Pow or t.is_Function) or not t.is_commutative:
+            return sp.Add(*terms)
+        part = t.as_coeff_Mul()[1]
+        if part in seen or (t.is_Pow and not t.base.is_Symbol):
+            return sp.Add(*terms)
+        seen.add(part)
+        rest.append(t)
+    if not rest:
+        return number
+    try:
+        rest.sort(key=_sort_key)
+    except TypeError:
+        return sp.Add(*terms)
+    if number is not sp.S.Zero:
+        rest.insert(0, number)
+    return rest[0] if len(rest) == 1 else sp.Add._from_args(rest, is_commutative=True)
 
 
 def _scaled(r: MPQ, monomial: sp.Expr) -> sp.Expr:
@@ -215,22 +309,62 @@ def _times(*factors: sp.Expr | None) -> sp.Expr:
     return sp.Mul(*[f for f in factors if f is not None])
 
 
+@lru_cache(maxsize=None)
+def _packed_term(t: Term) -> tuple[MPQ, sp.Expr] | None:
+    """(rational, monomial) of ``t.coef * t.factor``, or None when ``t.coef`` is not a
+    monomial (see :func:`_as_monomial`)."""
+    m = _as_monomial(t.coef)
+    return None if m is None else (m[0], _times(m[1], t.factor))
+
+
+#: (a, b, k) -> what :func:`_place` gives: every pair of angles of a chain recurs for every
+#: body and every column
+_PLACED: dict[tuple, tuple[tuple, int] | None] = {}
+
+
+def _placed(a: sp.Symbol | None, b: sp.Symbol | None, k: int) -> tuple[tuple, int] | None:
+    key = (a, b, k % 4)
+    try:
+        return _PLACED[key]
+    except KeyError:
+        out = _PLACED[key] = _place(a, b, k)
+        return out
+
+
 def accumulate(acc: TrigSum, u: Vec, v: Vec, weight=sp.S.One) -> None:
     """acc += weight * (u . v).
 
     A square ``u . u`` (speeds squared, polar moments) visits each unordered pair of terms
     once, the cross pairs counted twice: half the products, the same sums.
+
+    Terms whose coefficient is a monomial (nearly all) go through exact rational arithmetic
+    only: per pair one rational product and one sum, the monomial product and the
+    trigonometric key read from memo tables. The others are multiplied out in SymPy.
     """
     w = _as_monomial(sp.sympify(weight))
     square = u is v
+    vt = v.terms
+    packed_v = [_packed_term(t) for t in vt]
+    monomials = acc.monomials
     for i, s in enumerate(u.terms):
-        sm = _as_monomial(s.coef)
-        for j, t in enumerate(v.terms[i:] if square else v.terms):
-            times = 2 if square and j else 1
-            tm = _as_monomial(t.coef)
-            if w and sm and tm:
-                acc.add_monomial(times * w[0] * sm[0] * tm[0], _times(w[1], sm[1], tm[1], s.factor, t.factor),
-                                 s.angle, t.angle, s.quarter - t.quarter)
+        ps = _packed_term(s)
+        start = i if square else 0
+        if w and ps:
+            r_ws = w[0] * ps[0]
+            m_ws = _times(w[1], ps[1])
+            scaled = {(1, 1): r_ws, (1, -1): -r_ws, (2, 1): 2 * r_ws, (2, -1): -2 * r_ws}
+        for j in range(start, len(vt)):
+            t = vt[j]
+            times = 2 if square and j > i else 1
+            pt = packed_v[j]
+            if w and ps and pt:
+                placed = _placed(s.angle, t.angle, s.quarter - t.quarter)
+                if placed is None:
+                    continue
+                key, sign = placed
+                mono = _times(m_ws, pt[1])
+                sums = monomials[key]
+                sums[mono] += scaled[times, sign] * pt[0]
                 continue
             coef = weight * s.coef * t.coef
             if s.factor is not None:
