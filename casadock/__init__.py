@@ -6,16 +6,23 @@ in one import::
 
     import casadock
     result = casadock.simulate_docking(casadock.presets.paper_long())
+
+The names of the API are imported on first use (PEP 562), so that ``casadock regenerate``,
+which needs SymPy alone, does not start numpy, CasADi and the simulation floors.
 """
 
+from importlib import import_module
 from importlib.metadata import PackageNotFoundError, version
 
-from .analyse import natural_frequencies
-from .ocp import ControlOptions
 from .params import ParameterError, Scenario, presets
-from .simulate import Bounds, DockingResult, Manoeuvre, SimulationOptions, simulate_docking, simulate_retraction
-from .studies import RetractionStudy, retract
-from .studies.montecarlo import run_montecarlo
+
+#: where each lazily imported name of the API lives
+_LAZY = {
+    "natural_frequencies": "analyse", "ControlOptions": "ocp", "Bounds": "simulate", "DockingResult": "simulate",
+    "Manoeuvre": "simulate", "SimulationOptions": "simulate", "simulate_docking": "simulate",
+    "simulate_retraction": "simulate", "RetractionStudy": "studies", "retract": "studies",
+    "run_montecarlo": "studies.montecarlo",
+}
 
 try:
     __version__ = version("casadock")
@@ -25,3 +32,15 @@ except PackageNotFoundError:  # a source tree that was never installed
 __all__ = ["presets", "Scenario", "ParameterError", "simulate_docking", "SimulationOptions", "DockingResult",
            "Manoeuvre", "Bounds", "simulate_retraction", "ControlOptions", "retract", "RetractionStudy",
            "natural_frequencies", "run_montecarlo", "__version__"]
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        value = getattr(import_module(f".{_LAZY[name]}", __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))

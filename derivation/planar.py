@@ -31,6 +31,7 @@ length is a coordinate); ``m' = sum_j (dm/dq_j) q'_j``. It vanishes for constant
 
 from __future__ import annotations
 
+import math
 import re
 from collections import defaultdict
 from dataclasses import dataclass, field
@@ -102,44 +103,59 @@ class TrigSum:
     cos(b - a) meet under one key.
 
     Coefficients that are a rational times a product of symbol powers (nearly all of them)
-    are summed exactly in ``monomials`` as rationals (``MPQ``, about twice as fast as
-    ``fractions.Fraction``) per monomial, with no SymPy arithmetic;
-    any other coefficient is kept as an expression in ``parts``. :meth:`expr` adds both in
-    one ``sympy.Add``, which collects like terms the same way whichever way they arrive, so
-    the result is the expression the plain SymPy sum would give.
+    are summed exactly, with no SymPy arithmetic: as integers in ``integers[scale][code]``,
+    ``code`` an interned (key, monomial) pair (:class:`_Interned`) and ``scale`` the rational
+    that the integers multiply (see :func:`accumulate`); any other coefficient is kept as an
+    expression in ``parts``. :meth:`expr` adds both the way ``sympy.Add`` would (collecting
+    like terms the same way whichever way they arrive), so the result is the expression the
+    plain SymPy sum would give.
     """
 
     def __init__(self):
         self.parts: dict[tuple, list[sp.Expr]] = defaultdict(list)
-        self.monomials: dict[tuple, dict[sp.Expr, MPQ]] = defaultdict(lambda: defaultdict(lambda: MPQ(0)))
+        self.integers: dict[MPQ, dict[int, int]] = {}
 
     def add_product(self, coef: sp.Expr, a: sp.Symbol | None, b: sp.Symbol | None, k: int) -> None:
         """Add ``coef * cos(a - b + k pi/2)``."""
-        placed = _placed(a, b, k)
+        placed = _place(a, b, k)
         if placed:
             key, sign = placed
             self.parts[key].append(coef if sign == 1 else -coef)
 
-    def coefficient(self, key: tuple) -> sp.Expr:
-        """The sum of the coefficients filed under ``key`` (memoised by content: the bodies
-        of a chain share most of their sums)."""
-        content = (tuple((m, r) for m, r in self.monomials.get(key, {}).items() if r),
-                   tuple(self.parts.get(key, ())))
-        try:
-            return _SUMS[content]
-        except KeyError:
-            out = _SUMS[content] = _add([_scaled(r, m) for m, r in content[0]] + list(content[1]))
-            return out
+    def monomials(self) -> dict[tuple, dict[sp.Expr, MPQ]]:
+        """The exact rational coefficient of each monomial, by key."""
+        intern = _INTERNED
+        shift, mask = intern.SHIFT, (1 << intern.SHIFT) - 1
+        out: dict[tuple, dict[sp.Expr, MPQ]] = {}
+        for scale, ints in self.integers.items():
+            for code, n in ints.items():
+                if n:
+                    d = out.setdefault(intern.keys[code >> shift], {})
+                    m = intern.monomials[code & mask]
+                    d[m] = d[m] + scale * n if m in d else scale * n
+        return out
 
     def expr(self) -> sp.Expr:
+        monomials = self.monomials()
         out = []
-        for key in dict.fromkeys([*self.parts, *self.monomials]):
-            c = self.coefficient(key)
+        for key in dict.fromkeys([*self.parts, *monomials]):
+            c = _coefficient(monomials.get(key, {}), self.parts.get(key, ()))
             if c == 0:
                 continue
             func, a, b = key
             out.append(c if func == "1" else _times_trig(c, func, a, b))
         return _add(out)
+
+
+def _coefficient(monomials: dict[sp.Expr, MPQ], parts: list[sp.Expr]) -> sp.Expr:
+    """The sum of the coefficients filed under one key, memoised by content: the bodies of a
+    chain share most of their sums."""
+    content = (tuple((m, r) for m, r in monomials.items() if r), tuple(parts))
+    try:
+        return _SUMS[content]
+    except KeyError:
+        out = _SUMS[content] = _add([_scaled(r, m) for m, r in content[0]] + list(content[1]))
+        return out
 
 
 #: content of a coefficient -> its SymPy sum (see :meth:`TrigSum.coefficient`)
@@ -309,26 +325,90 @@ def _times(*factors: sp.Expr | None) -> sp.Expr:
     return sp.Mul(*[f for f in factors if f is not None])
 
 
-@lru_cache(maxsize=None)
-def _packed_term(t: Term) -> tuple[MPQ, sp.Expr] | None:
-    """(rational, monomial) of ``t.coef * t.factor``, or None when ``t.coef`` is not a
-    monomial (see :func:`_as_monomial`)."""
-    m = _as_monomial(t.coef)
-    return None if m is None else (m[0], _times(m[1], t.factor))
+class _Interned:
+    """Small integers for the monomials, trigonometric keys and angles of :func:`accumulate`,
+    and its memo tables over them: the same few products and angle pairs recur for every pair
+    of terms of every body, and integer keys hash in C."""
 
+    SHIFT = 24  # bits of a monomial or angle code in a packed table key
 
-#: (a, b, k) -> what :func:`_place` gives: every pair of angles of a chain recurs for every
-#: body and every column
-_PLACED: dict[tuple, tuple[tuple, int] | None] = {}
+    def __init__(self):
+        self.monomials: list[sp.Expr] = []
+        self.monomial_ids: dict[sp.Expr, int] = {}
+        self.keys: list[tuple] = []
+        self.key_ids: dict[tuple, int] = {}
+        self.angles: list[sp.Symbol | None] = []
+        self.angle_ids: dict[sp.Symbol | None, int] = {}
+        self.products: dict[int, int] = {}
+        self.placed: dict[int, tuple[int, int] | None] = {}
 
+    def monomial(self, m: sp.Expr) -> int:
+        i = self.monomial_ids.get(m)
+        if i is None:
+            i = self.monomial_ids[m] = len(self.monomials)
+            self.monomials.append(m)
+        return i
 
-def _placed(a: sp.Symbol | None, b: sp.Symbol | None, k: int) -> tuple[tuple, int] | None:
-    key = (a, b, k % 4)
-    try:
-        return _PLACED[key]
-    except KeyError:
-        out = _PLACED[key] = _place(a, b, k)
+    def angle_code(self, angle: sp.Symbol | None, quarter: int) -> int:
+        i = self.angle_ids.get(angle)
+        if i is None:
+            i = self.angle_ids[angle] = len(self.angles)
+            self.angles.append(angle)
+        return 4 * i + quarter % 4
+
+    def product(self, i: int, j: int) -> int:
+        """Id of monomial i times monomial j."""
+        key = (i << self.SHIFT) | j
+        out = self.products.get(key)
+        if out is None:
+            out = self.products[key] = self.monomial(_times(self.monomials[i], self.monomials[j]))
         return out
+
+    def place(self, a: int, b: int) -> tuple[int, int] | None:
+        """(key id, sign) of e(angle a) . e(angle b), angle codes from :meth:`angle_code`;
+        None when it vanishes."""
+        code = (a << self.SHIFT) | b
+        try:
+            return self.placed[code]
+        except KeyError:
+            placed = _place(self.angles[a >> 2], self.angles[b >> 2], (a & 3) - (b & 3))
+            if placed is not None:
+                key, sign = placed
+                i = self.key_ids.get(key)
+                if i is None:
+                    i = self.key_ids[key] = len(self.keys)
+                    self.keys.append(key)
+                placed = (i, sign)
+            self.placed[code] = placed
+            return placed
+
+
+_INTERNED = _Interned()
+
+
+def _packed(v: Vec) -> tuple[int, list[tuple[int, int, int, int]], list[int]]:
+    """``v`` for :func:`accumulate`: (common denominator D, [(index, numerator over D,
+    monomial id, angle code)] of its terms whose coefficient is a monomial (the coefficient
+    times the factor being numerator / D times the monomial), [indices of the other terms]).
+    """
+    try:
+        return v.__dict__["_packed"]
+    except KeyError:
+        pass
+    fast, slow = [], []
+    dens = []
+    for i, t in enumerate(v.terms):
+        m = _as_monomial(t.coef)
+        if m is None:
+            slow.append(i)
+            continue
+        r, mono = m
+        dens.append(int(r.denominator))
+        fast.append((i, r, _INTERNED.monomial(_times(mono, t.factor)), _INTERNED.angle_code(t.angle, t.quarter)))
+    d = math.lcm(*dens) if dens else 1
+    out = v.__dict__["_packed"] = (d, [(i, int(r.numerator) * (d // int(r.denominator)), m, a) for i, r, m, a in fast],
+                                   slow)
+    return out
 
 
 def accumulate(acc: TrigSum, u: Vec, v: Vec, weight=sp.S.One) -> None:
@@ -337,41 +417,56 @@ def accumulate(acc: TrigSum, u: Vec, v: Vec, weight=sp.S.One) -> None:
     A square ``u . u`` (speeds squared, polar moments) visits each unordered pair of terms
     once, the cross pairs counted twice: half the products, the same sums.
 
-    Terms whose coefficient is a monomial (nearly all) go through exact rational arithmetic
-    only: per pair one rational product and one sum, the monomial product and the
-    trigonometric key read from memo tables. The others are multiplied out in SymPy.
+    Pairs of terms whose coefficients are monomials (nearly all) cost one product and one
+    sum of integers: numerators over each vector's common denominator, gathered per
+    (trigonometric key, monomial) in ``acc.integers`` under the rational that scales them
+    (weight / both denominators: the same for most bodies of a chain, so the bodies' sums
+    meet there) and turned into rationals once, when the sum is built. The monomial
+    products and keys are read from memo tables (:class:`_Interned`). Pairs with any
+    other coefficient are multiplied out in SymPy.
     """
-    w = _as_monomial(sp.sympify(weight))
+    weight = sp.sympify(weight)
+    w = _as_monomial(weight)
     square = u is v
-    vt = v.terms
-    packed_v = [_packed_term(t) for t in vt]
-    monomials = acc.monomials
-    for i, s in enumerate(u.terms):
-        ps = _packed_term(s)
-        start = i if square else 0
-        if w and ps:
-            r_ws = w[0] * ps[0]
-            m_ws = _times(w[1], ps[1])
-            scaled = {(1, 1): r_ws, (1, -1): -r_ws, (2, 1): 2 * r_ws, (2, -1): -2 * r_ws}
-        for j in range(start, len(vt)):
-            t = vt[j]
-            times = 2 if square and j > i else 1
-            pt = packed_v[j]
-            if w and ps and pt:
-                placed = _placed(s.angle, t.angle, s.quarter - t.quarter)
-                if placed is None:
+    du, fast_u, slow_u = _packed(u)
+    dv, fast_v, slow_v = (du, fast_u, slow_u) if square else _packed(v)
+    if w is None:  # every pair the slow way
+        slow_u, slow_v, fast_u = range(len(u.terms)), range(len(v.terms)), []
+    if fast_u:
+        scale = w[0] / (du * dv)
+        gathered = acc.integers.setdefault(scale, {})
+        intern = _INTERNED
+        shift = intern.SHIFT
+        placed, place, product = intern.placed, intern.place, intern.product
+        w_id = intern.monomial(w[1])
+        for a, (i, ns, ms, cs) in enumerate(fast_u):
+            m_ws = product(w_id, ms)
+            row = fast_v[a:] if square else fast_v
+            for b, (j, nt, mt, ct) in enumerate(row):
+                code = (cs << shift) | ct
+                pl = placed[code] if code in placed else place(cs, ct)
+                if pl is None:
                     continue
-                key, sign = placed
-                mono = _times(m_ws, pt[1])
-                sums = monomials[key]
-                sums[mono] += scaled[times, sign] * pt[0]
+                k, sign = pl
+                x = (k << shift) | product(m_ws, mt)
+                n = ns * nt if sign == 1 else -ns * nt
+                gathered[x] = gathered.get(x, 0) + (2 * n if square and b else n)
+    if not (slow_u or slow_v):
+        return
+    fast_j = {j for j, *_ in fast_v} if w is not None else set()
+    fast_i = {i for i, *_ in fast_u}
+    for i in range(len(u.terms)):
+        s = u.terms[i]
+        for j in range(i if square else 0, len(v.terms)):
+            if i in fast_i and j in fast_j:
                 continue
+            t = v.terms[j]
             coef = weight * s.coef * t.coef
             if s.factor is not None:
                 coef *= s.factor
             if t.factor is not None:
                 coef *= t.factor
-            for _ in range(times):
+            for _ in range(2 if square and j > i else 1):
                 acc.add_product(coef, s.angle, t.angle, s.quarter - t.quarter)
 
 

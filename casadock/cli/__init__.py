@@ -13,14 +13,13 @@ flag the user typed (``--from``).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import os
 import re
 import signal
 import sys
 import threading
-
-import numpy as np
 
 from .. import progress
 from ..errors import CacheError, NumericalError, Terminated
@@ -87,11 +86,21 @@ def main(argv: list[str] | None = None) -> int:
     previous = signal.signal(signal.SIGTERM, _on_sigterm) if in_main_thread else None
     _signals.clear()
     try:
-        with np.errstate(all="ignore"):  # an overflow is reported once, as a failure, not as warnings
+        with _float_errors_quiet(argv):
             return _main(argv)
     finally:
         if in_main_thread:
             signal.signal(signal.SIGTERM, previous)
+
+
+def _float_errors_quiet(argv: list[str]):
+    """numpy's floating-point warnings off (an overflow is reported once, as a failure, not
+    as warnings); ``regenerate`` (SymPy only) does not import numpy."""
+    if argv[:1] == ["regenerate"]:
+        return contextlib.nullcontext()
+    import numpy as np
+
+    return np.errstate(all="ignore")
 
 
 def _main(argv: list[str]) -> int:
