@@ -164,24 +164,42 @@ _SUMS: dict[tuple, sp.Expr] = {}
 
 @lru_cache(maxsize=None)
 def _times_trig(c: sp.Expr, func: str, a: sp.Symbol | None, b: sp.Symbol | None) -> sp.Expr:
-    """``c * cos(a - b)`` or ``c * sin(a - b)`` as ``sympy.Mul`` builds it, memoised like the sums.
+    """``c * cos(a - b)`` or ``c * sin(a - b)``, memoised like the sums."""
+    return _mul([c, _trig(func, a, b)])
 
-    When ``c`` is a number, a symbol power, a sum, or a product of a number and those, the
-    product has no powers to combine (the trigonometric factor is a base of its own) and
-    nothing to distribute, so it is the number (times -1 for -sin) followed by the factors in
-    canonical order; otherwise ``sympy.Mul`` builds it.
+
+def _mul(factors: list[sp.Expr]) -> sp.Expr:
+    """``sympy.Mul(*factors)``, built directly when there is nothing to combine.
+
+    Mul's flattening splices products in, multiplies the numbers, adds the exponents of equal
+    bases, distributes a number over a lone sum, and sorts the rest in canonical order after
+    the number. When the factors (products spliced) are rationals and symbols, integer powers
+    of symbols, sums and functions, all with distinct bases, and no lone sum is left with a
+    number, that is: the rationals' product followed by the rest in canonical order
+    (:func:`_sort_key`). Anything else goes to ``sympy.Mul``.
     """
-    trig = _trig(func, a, b)
-    sign, f = (-1, trig.args[1]) if trig.is_Mul else (1, trig)
-    coeff, rest = (c.args[0], c.args[1:]) if c.is_Mul and c.args[0].is_Rational else (sp.S.One, c.args) if c.is_Mul else \
-        (c, ()) if c.is_Rational else (sp.S.One, (c,))
-    if not all(x.is_Symbol or x.is_Add or (x.is_Pow and x.base.is_Symbol) for x in rest):
-        return c * trig
-    coeff = -coeff if sign == -1 else coeff
-    args = sorted([*rest, f], key=_sort_key)
-    if coeff is sp.S.One and len(args) == 1:
-        return args[0]
-    return sp.Mul._from_args(args if coeff is sp.S.One else [coeff, *args], is_commutative=True)
+    coeff, rest, bases = sp.S.One, [], set()
+    for f in factors:
+        for g in (f.args if f.is_Mul else (f,)):
+            if g.is_Rational:
+                coeff *= g
+                continue
+            if g.is_Symbol or g.is_Add or (g.is_Function and g.func is not sp.exp):
+                base = g
+            elif g.is_Pow and g.base.is_Symbol and g.exp.is_Integer:
+                base = g.base
+            else:
+                return sp.Mul(*factors)
+            if base in bases or not g.is_commutative:
+                return sp.Mul(*factors)
+            bases.add(base)
+            rest.append(g)
+    if not rest or coeff is sp.S.Zero or (coeff is not sp.S.One and len(rest) == 1 and rest[0].is_Add):
+        return sp.Mul(*factors)
+    rest.sort(key=_sort_key)
+    if coeff is sp.S.One:
+        return rest[0] if len(rest) == 1 else sp.Mul._from_args(rest, is_commutative=True)
+    return sp.Mul._from_args([coeff, *rest], is_commutative=True)
 
 
 _CLASS_RANK = {name: i for i, name in enumerate(ordering_of_classes)}
@@ -287,11 +305,17 @@ def _trig(func: str, a: sp.Symbol | None, b: sp.Symbol | None) -> sp.Expr:
     ``cos.eval`` / ``sin.eval`` that applies is the argument's sign normalisation,
     cos(-x) = cos(x) and sin(-x) = -sin(x); applying it here skips the rest of the
     evaluation (pi multiples, assumptions), which cost most of a millisecond per pair.
+    The sign is SymPy's ``could_extract_minus_sign``: true for -b; for a - b (one positive
+    and one negative term) its tie-break, the sort keys of a - b and b - a, which for two
+    plain symbols comes down to their names: true when a's name sorts after b's.
     """
-    arg = (a if a is not None else 0) - (b if b is not None else 0)
-    flip = arg.could_extract_minus_sign()
-    if flip:
-        arg = -arg
+    if a is None:
+        arg, flip = b, True  # -b, normalised to b
+    elif b is None:
+        arg, flip = a, False
+    else:
+        flip = a.name > b.name
+        arg = b - a if flip else a - b
     if func == "cos":
         return sp.cos(arg, evaluate=False)
     return -sp.sin(arg, evaluate=False) if flip else sp.sin(arg, evaluate=False)
@@ -470,6 +494,12 @@ def accumulate(acc: TrigSum, u: Vec, v: Vec, weight=sp.S.One) -> None:
                 acc.add_product(coef, s.angle, t.angle, s.quarter - t.quarter)
 
 
+def _gradient(f: sp.Expr, q: list[sp.Symbol]) -> list[sp.Expr]:
+    """d f / d q_k for every k; zero, without ``sympy.diff``, for a coordinate f does not contain."""
+    free = f.free_symbols
+    return [sp.diff(f, qk) if qk in free else sp.S.Zero for qk in q]
+
+
 def dot(u: Vec, v: Vec) -> TrigSum:
     acc = TrigSum()
     accumulate(acc, u, v)
@@ -566,7 +596,7 @@ class System:
 
     def _variable_inertia_forces(self, body: Body, w: list[Vec], sums: list[TrigSum]) -> None:
         """The terms of b from a mass and inertia that depend on q (see the module docstring)."""
-        dm = [sp.diff(body.mass, qk) for qk in self.q]
+        dm = _gradient(body.mass, self.q)
         if any(d != 0 for d in dm):
             v = self.velocity(body.centre)
             m_rate = sp.Add(*[d * qdk for d, qdk in zip(dm, self.qd)])
@@ -576,7 +606,7 @@ class System:
                     accumulate(sums[k], w[k], v, m_rate)
                 if dm[k] != 0:
                     sums[k].parts[("1", None, None)].append(-dm[k] * speed2 / 2)
-        dJ = [sp.diff(body.inertia, qk) for qk in self.q]
+        dJ = _gradient(body.inertia, self.q)
         if any(d != 0 for d in dJ):
             j = self.q.index(body.attitude)
             omega = self.qd[j]
@@ -591,11 +621,11 @@ class System:
         terms = []
         for k in range(n):
             if M[k, k] != 0:
-                terms.append(M[k, k] * self.qd[k] ** 2 / 2)
+                terms.append(_mul([M[k, k], self.qd[k] ** 2, sp.S.Half]))
             for l in range(k + 1, n):
                 if M[k, l] != 0:
-                    terms.append(M[k, l] * self.qd[k] * self.qd[l])
-        return sp.Add(*terms)
+                    terms.append(_mul([M[k, l], self.qd[k], self.qd[l]]))
+        return _add(terms)
 
     def momentum(self) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
         """Linear momentum (px, py) and angular momentum about the origin."""

@@ -2,7 +2,7 @@
 # Derivation: derivation/chain.py
 # Regenerate: casadock regenerate --links 1 --configuration docking
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 8d2a069ea7b68704ee00aaab64f4952b52e38a102194a2ecafa70bb1821bb23b
+# Derivation inputs sha256: 73da63db44efae9a46b804c2739f6fb5af85de128c4e9618337c9911b8dc5fa4
 """
 Tug + 1-link probe + debris, docking configuration (see derivation/chain.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'docking'
 LINKS = 1
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('x_debris', 'm'), ('y_debris', 'm'), ('theta_debris', 'rad'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = '8d2a069ea7b68704ee00aaab64f4952b52e38a102194a2ecafa70bb1821bb23b'
+INPUTS_SHA256 = '73da63db44efae9a46b804c2739f6fb5af85de128c4e9618337c9911b8dc5fa4'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point', 'contact')
 
 

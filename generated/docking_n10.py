@@ -2,7 +2,7 @@
 # Derivation: derivation/chain.py
 # Regenerate: casadock regenerate --links 10 --configuration docking
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 049d4e833d729982e6b099bc87834e6da67e5660e368953e55dbf2063ac60448
+# Derivation inputs sha256: d680e7d96b751c007dd835ae4b86d6090e0059a26f9bbec5dd335b1d7ee5525c
 """
 Tug + 10-link probe + debris, docking configuration (see derivation/chain.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'docking'
 LINKS = 10
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('phi_3', 'rad'), ('phi_4', 'rad'), ('phi_5', 'rad'), ('phi_6', 'rad'), ('phi_7', 'rad'), ('phi_8', 'rad'), ('phi_9', 'rad'), ('phi_10', 'rad'), ('x_debris', 'm'), ('y_debris', 'm'), ('theta_debris', 'rad'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = '049d4e833d729982e6b099bc87834e6da67e5660e368953e55dbf2063ac60448'
+INPUTS_SHA256 = 'd680e7d96b751c007dd835ae4b86d6090e0059a26f9bbec5dd335b1d7ee5525c'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point', 'contact')
 
 

@@ -2,7 +2,7 @@
 # Derivation: derivation/chain.py
 # Regenerate: casadock regenerate --links 2 --configuration docking
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: e712e22a68cdda41766f2cb5296b614cecb2ed53e2042c269adaa0e59c93b6ca
+# Derivation inputs sha256: ec8a108e29ceaf3163515ee2fc8a959a2360d401f35e69c211308c3374c2bc2c
 """
 Tug + 2-link probe + debris, docking configuration (see derivation/chain.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'docking'
 LINKS = 2
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('x_debris', 'm'), ('y_debris', 'm'), ('theta_debris', 'rad'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = 'e712e22a68cdda41766f2cb5296b614cecb2ed53e2042c269adaa0e59c93b6ca'
+INPUTS_SHA256 = 'ec8a108e29ceaf3163515ee2fc8a959a2360d401f35e69c211308c3374c2bc2c'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point', 'contact')
 
 

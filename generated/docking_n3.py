@@ -2,7 +2,7 @@
 # Derivation: derivation/chain.py
 # Regenerate: casadock regenerate --links 3 --configuration docking
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 3db86a107978dcddb572a181f63374beba91e86fe9df3bf214ddc955f4b2a460
+# Derivation inputs sha256: 25fd263bccd7d0ab360ee99f98a9b4e9a701bd49f671e76040a1fee03cf5227e
 """
 Tug + 3-link probe + debris, docking configuration (see derivation/chain.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'docking'
 LINKS = 3
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('phi_3', 'rad'), ('x_debris', 'm'), ('y_debris', 'm'), ('theta_debris', 'rad'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = '3db86a107978dcddb572a181f63374beba91e86fe9df3bf214ddc955f4b2a460'
+INPUTS_SHA256 = '25fd263bccd7d0ab360ee99f98a9b4e9a701bd49f671e76040a1fee03cf5227e'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point', 'contact')
 
 
