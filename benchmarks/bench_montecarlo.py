@@ -19,7 +19,7 @@ import numpy as np
 from casadock import presets
 from casadock.simulate import docking
 from casadock.studies.montecarlo import MC_OPTIONS, Uncertainty, draw_samples, run_montecarlo, sample_scenario
-from casadock.params import max_offset
+from casadock.model import max_offset
 
 
 def where_time_goes(scenario, samples: int, seed: int, options=MC_OPTIONS) -> dict:

@@ -69,6 +69,11 @@ class ChainModel:
     normal_force: sp.Matrix  # (N_upper, N_lower) >= 0
     joint_moments: sp.Matrix  # elastic + damping moment of each joint on the outer body
     mid_point: sp.Matrix  # position and velocity of the probe's middle (x, y, x', y')
+    nozzle_wall: sp.Matrix  # (R(s), R(s) - r_tip / cos(alpha)) at s = S_AXIAL, see nozzle_wall()
+
+
+#: The axial position in the debris frame [m], the argument of the emitted ``nozzle_wall``.
+S_AXIAL = sp.Symbol("s_axial")
 
 
 def coordinates(configuration: str, links: int) -> tuple[list[sp.Symbol], list[str]]:
@@ -84,6 +89,23 @@ def coordinates(configuration: str, links: int) -> tuple[list[sp.Symbol], list[s
         names += ["length"]
         units += ["m"]
     return [sp.Symbol(nm) for nm in names], units
+
+
+def nozzle_wall(s) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """The nozzle's wall at axial position ``s`` [m] in the debris frame: its radius and the
+    cosine and sine of the cone's half-angle alpha,
+
+        R(s) = R_t + (s - d_t) (R_e - R_t) / (d_e - d_t)   [m],
+        cos(alpha) = (d_e - d_t) / L,  sin(alpha) = (R_e - R_t) / L,
+        L = sqrt((d_e - d_t)^2 + (R_e - R_t)^2)   the slant length [m].
+
+    The one definition of the cone in casadock: the contact law below uses it, and the docking
+    modules carry it as ``nozzle_wall(s, p)``, which the runtime reads (casadock.model.nozzle).
+    """
+    R_e, R_t = P["nozzle.exit_radius"], P["nozzle.throat_radius"]
+    d_e, d_t = P["nozzle.exit_distance"], P["nozzle.throat_distance"]
+    slant = sp.sqrt((d_e - d_t) ** 2 + (R_e - R_t) ** 2)
+    return R_t + (s - d_t) * (R_e - R_t) / (d_e - d_t), (d_e - d_t) / slant, (R_e - R_t) / slant
 
 
 def _indicator_inside(s) -> sp.Expr:
@@ -181,6 +203,7 @@ def derive(configuration: str, links: int) -> ChainModel:
     b = sys.velocity_product_forces()
     px, py, H = sys.momentum()
     mid_v = sys.velocity(mid)
+    wall_radius, wall_cos, _ = nozzle_wall(S_AXIAL)
     return ChainModel(
         configuration=configuration,
         links=n,
@@ -200,6 +223,7 @@ def derive(configuration: str, links: int) -> ChainModel:
         normal_force=normal,
         joint_moments=sp.Matrix(moments),
         mid_point=sp.Matrix([*mid.components(), *mid_v.components()]),
+        nozzle_wall=sp.Matrix([wall_radius, wall_radius - P["contact.tip_radius"] / wall_cos]),
     )
 
 
@@ -220,15 +244,10 @@ def _probe_point(a, th1, phi, tug_centre: Vec, link, fraction) -> Vec:
 
 def _nozzle_contact(sys: System, s, zeta, grad_s, grad_zeta):
     """Gaps, gap rates, normal forces, penalty energy and generalised force of the wall."""
-    R_e, R_t = P["nozzle.exit_radius"], P["nozzle.throat_radius"]
-    d_e, d_t = P["nozzle.exit_distance"], P["nozzle.throat_distance"]
     c_N, k_N = P["contact.stiffness"], P["contact.damping"]
     mu_f, v_slip, r_tip = P["contact.friction"], P["contact.friction_velocity"], P["contact.tip_radius"]
 
-    slant = sp.sqrt((d_e - d_t) ** 2 + (R_e - R_t) ** 2)
-    cos_a = (d_e - d_t) / slant
-    sin_a = (R_e - R_t) / slant
-    radius = R_t + (s - d_t) * (R_e - R_t) / (d_e - d_t)
+    radius, cos_a, sin_a = nozzle_wall(s)
     inside = _indicator_inside(s)
 
     gaps, rates, normals = [], [], []

@@ -79,7 +79,13 @@ def render(configuration: str, links: int) -> str:
             "(negative when penetrating), its rate [m/s], normal force on the tip [N].",
             (q, qd, p), (Output("gap", m.gap, "m"), Output("gap_rate", m.gap_rate, "m/s"),
                          Output("normal_force", m.normal_force, "N"))))
-    name = module_name(configuration, links)
+        fns.append(FunctionSpec(
+            "nozzle_wall", "The nozzle's wall at axial position s in the debris frame [m] (the cone extended\n"
+            "beyond its throat and exit planes): its radius R(s) = R_t + (s - d_t) (R_e - R_t) / (d_e - d_t)\n"
+            "[m], and the largest |zeta| of the tip's centre clear of it, R(s) - r_tip / cos(alpha) [m],\n"
+            "cos(alpha) = (d_e - d_t) / sqrt((d_e - d_t)^2 + (R_e - R_t)^2).",
+            (Argument("s", (chain.S_AXIAL,), "axial position in the debris frame [m]"), p),
+            (Output("radius", m.nozzle_wall[0:1, 0], "m"), Output("tip_bound", m.nozzle_wall[1:2, 0], "m"))))
     command = regenerate_command(configuration, links)
     digest = chain_hash(configuration, links)
     doc = (

@@ -2,7 +2,7 @@
 # Derivation: derivation/boundary.py
 # Regenerate: casadock regenerate
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 5176b3942e05d90c6e75d765fa3a475d779ecd4de2d706762c1508e3557679f0
+# Derivation inputs sha256: 68f5ca16797598eb0d82a81405350e3ff45d85398b5bb38dd7a9d881bbeda03a
 """
 Tip-mass boundary problem of the probe (paper Section 3.2, eqs. 4-24); see
 derivation/boundary.py. Each builder returns a casadi.Function with named inputs and outputs.
@@ -14,7 +14,7 @@ import casadi as ca
 CONVENTIONS = ('physical', 'paper')
 KRYLOV_LAMBDA_MAX = 6.0
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = '5176b3942e05d90c6e75d765fa3a475d779ecd4de2d706762c1508e3557679f0'
+INPUTS_SHA256 = '68f5ca16797598eb0d82a81405350e3ff45d85398b5bb38dd7a9d881bbeda03a'
 FUNCTIONS = ('boundary_matrix_physical', 'reduction_physical', 'krylov_physical', 'exp_matrix_physical', 'boundary_matrix_paper', 'reduction_paper', 'krylov_paper', 'exp_matrix_paper', 'tip_mass_matrix', 'tip_mass_matrix_paper', 'end_matrices_exp', 'end_matrices_krylov', 'basis_paper', 'basis_exp', 'basis_krylov', 'scales')
 
 

@@ -2,7 +2,7 @@
 # Derivation: derivation/chain.py
 # Regenerate: casadock regenerate --links 2 --configuration docking
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: ec8a108e29ceaf3163515ee2fc8a959a2360d401f35e69c211308c3374c2bc2c
+# Derivation inputs sha256: 9ef780fa3a163351fd972c4bc77a3d34fa31faab6539c01983352a6dbffefcb5
 """
 Tug + 2-link probe + debris, docking configuration (see derivation/chain.py).
 
@@ -17,8 +17,8 @@ CONFIGURATION = 'docking'
 LINKS = 2
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('x_debris', 'm'), ('y_debris', 'm'), ('theta_debris', 'rad'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = 'ec8a108e29ceaf3163515ee2fc8a959a2360d401f35e69c211308c3374c2bc2c'
-FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point', 'contact')
+INPUTS_SHA256 = '9ef780fa3a163351fd972c4bc77a3d34fa31faab6539c01983352a6dbffefcb5'
+FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point', 'contact', 'nozzle_wall')
 
 
 def mass_matrix():
@@ -470,3 +470,28 @@ def contact():
         ca.if_else((r_tip - w4*w3*w32 > 0), ca.fmax(0, -c_N*w33 - k_N*w48)*w50, 0),
     ))
     return ca.Function("contact", [q, qd, p], [out_gap, out_gap_rate, out_normal_force], ["q", "qd", "p"], ["gap", "gap_rate", "normal_force"])
+
+
+def nozzle_wall():
+    """
+    The nozzle's wall at axial position s in the debris frame [m] (the cone extended
+    beyond its throat and exit planes): its radius R(s) = R_t + (s - d_t) (R_e - R_t) / (d_e - d_t)
+    [m], and the largest |zeta| of the tip's centre clear of it, R(s) - r_tip / cos(alpha) [m],
+    cos(alpha) = (d_e - d_t) / sqrt((d_e - d_t)^2 + (R_e - R_t)^2).
+    """
+    s = ca.SX.sym("s", 1)
+    s_axial = s[0]
+    p = ca.SX.sym("p", 18)
+    m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip = ca.vertsplit(p)
+    w0 = -d_throat
+    w1 = d_exit + w0
+    w2 = 1/w1
+    w3 = R_exit - R_throat
+    w4 = w2*w3*(s_axial + w0)
+    out_radius = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
+        R_throat + w4,
+    ))
+    out_tip_bound = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
+        R_throat + w4 - r_tip*w2*(ca.sqrt(w3**2 + w1**2)),
+    ))
+    return ca.Function("nozzle_wall", [s, p], [out_radius, out_tip_bound], ["s", "p"], ["radius", "tip_bound"])

@@ -2,7 +2,7 @@
 # Derivation: derivation/chain.py
 # Regenerate: casadock regenerate --links 1 --configuration retraction
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: ef31c667f935e6bdc195fdaf64485f06d6eb359704bcfbb17caf1aa70c9cc2df
+# Derivation inputs sha256: ba42667c637fdb8fd00ba41e234650632a15bccd3e0feee6fc2d0a6ad6f6b155
 """
 Tug + 1-link probe + debris, retraction configuration (see derivation/chain.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'retraction'
 LINKS = 1
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('length', 'm'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = 'ef31c667f935e6bdc195fdaf64485f06d6eb359704bcfbb17caf1aa70c9cc2df'
+INPUTS_SHA256 = 'ba42667c637fdb8fd00ba41e234650632a15bccd3e0feee6fc2d0a6ad6f6b155'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point')
 
 

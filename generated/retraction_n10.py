@@ -2,7 +2,7 @@
 # Derivation: derivation/chain.py
 # Regenerate: casadock regenerate --links 10 --configuration retraction
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 2e7cf7907a0ac48f38a52624e49380251210597004892a180a4bfbdc6333c5db
+# Derivation inputs sha256: 2dc20d132c2bbfeb823d0695c7bdf7de883c603e64b197f8519f38d6b5251385
 """
 Tug + 10-link probe + debris, retraction configuration (see derivation/chain.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'retraction'
 LINKS = 10
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('phi_3', 'rad'), ('phi_4', 'rad'), ('phi_5', 'rad'), ('phi_6', 'rad'), ('phi_7', 'rad'), ('phi_8', 'rad'), ('phi_9', 'rad'), ('phi_10', 'rad'), ('length', 'm'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = '2e7cf7907a0ac48f38a52624e49380251210597004892a180a4bfbdc6333c5db'
+INPUTS_SHA256 = '2dc20d132c2bbfeb823d0695c7bdf7de883c603e64b197f8519f38d6b5251385'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point')
 
 

@@ -2,7 +2,7 @@
 # Derivation: derivation/chain.py
 # Regenerate: casadock regenerate --links 2 --configuration retraction
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: ef631fc937759133b7f2b0191a57ad1265e265e137d37454f8d580b5294a57a9
+# Derivation inputs sha256: b60725d19d75a561f0deda545a355216d4c1a95cc190cea5560f7cc37b338b7d
 """
 Tug + 2-link probe + debris, retraction configuration (see derivation/chain.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'retraction'
 LINKS = 2
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('length', 'm'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = 'ef631fc937759133b7f2b0191a57ad1265e265e137d37454f8d580b5294a57a9'
+INPUTS_SHA256 = 'b60725d19d75a561f0deda545a355216d4c1a95cc190cea5560f7cc37b338b7d'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point')
 
 

@@ -2,7 +2,7 @@
 # Derivation: derivation/chain.py
 # Regenerate: casadock regenerate --links 3 --configuration retraction
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 14414542e28952d6a02cf0361231f65cecc3a2d569300e432d6f5d7e9307ee95
+# Derivation inputs sha256: 2fea971de8a5a86310ed4b418ffadd06a6873cbad9496fe21abf6c0c3edfba6a
 """
 Tug + 3-link probe + debris, retraction configuration (see derivation/chain.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'retraction'
 LINKS = 3
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('phi_3', 'rad'), ('length', 'm'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'))
-INPUTS_SHA256 = '14414542e28952d6a02cf0361231f65cecc3a2d569300e432d6f5d7e9307ee95'
+INPUTS_SHA256 = '2fea971de8a5a86310ed4b418ffadd06a6873cbad9496fe21abf6c0c3edfba6a'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point')
 
 

@@ -147,7 +147,8 @@ def test_coordinates_and_parameters_match(case):
     assert [c for c, _ in module.COORDINATES] == [s.name for s in m.q]
     assert [u for _, u in module.COORDINATES] == list(m.coordinate_units)
     assert [n for n, _ in module.PARAMETERS] == NAMES
-    assert set(module.FUNCTIONS) == set(expressions(m))
+    wall = {"nozzle_wall"} if configuration == "docking" else set()  # of s, not of the state
+    assert set(module.FUNCTIONS) == set(expressions(m)) | wall
 
 
 EPS = np.finfo(float).eps
@@ -246,3 +247,22 @@ def test_every_function_equals_lambdified_derivation(case):
                     f"{configuration}_n{links}.{fname}.{oname} at q={q.tolist()}, qd={qd.tolist()}, "
                     f"p={pv.tolist()}:\n generated {got.ravel().tolist()}\n sympy     {ref.ravel().tolist()}"
                     f"\n err/tol {(err / tol).ravel().tolist()}")
+
+
+def test_the_nozzle_wall_equals_the_derivation():
+    """``nozzle_wall(s, p)`` of a docking module against the derivation's cone
+    (chain.nozzle_wall), inside the nozzle and on the cone extended beyond its planes."""
+    m = chain.derive("docking", 1)
+    module = importlib.import_module("casadock.generated.docking_n1")
+    f = module.nozzle_wall()
+    assert f.name_in() == ["s", "p"] and f.name_out() == ["radius", "tip_bound"]
+    ref_fn = sp.lambdify([[chain.S_AXIAL], parameter_vector()], m.nozzle_wall, modules="mpmath")
+    rng = np.random.default_rng(7)
+    mpmath.mp.dps = 50
+    for k in range(SAMPLES):
+        p = random_parameters(rng, k)
+        pv = np.array([p[nm] for nm in NAMES])
+        s = rng.uniform(p["nozzle.throat_distance"] - 0.5, p["nozzle.exit_distance"] + 0.5)
+        got = np.array([float(f(s, pv)[i]) for i in range(2)])
+        ref = np.array(ref_fn([mpmath.mpf(s)], [mpmath.mpf(float(v)) for v in pv]).tolist(), dtype=float).ravel()
+        np.testing.assert_allclose(got, ref, rtol=RTOL, atol=ATOL_REL * np.max(np.abs(ref)))

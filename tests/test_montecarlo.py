@@ -11,10 +11,11 @@ import pytest
 
 from casadock import presets
 from casadock.cli import main
+from casadock.model import max_offset, wall_radius
 from casadock.studies.montecarlo import (MC_OPTIONS, QUANTITIES, Fixed, Normal, Uniform, Uncertainty, classify, csv_text,
                                  draw_samples, paired, parse_distribution, run_montecarlo, run_sample,
-                                 uncertainty_from, wall_radius, wilson_interval)
-from casadock.params import ParameterError, max_offset
+                                 uncertainty_from, wilson_interval)
+from casadock.params import ParameterError
 
 # A cheap scenario for real runs: the long probe with 3 links.
 SMALL = presets.case("long").with_values({"probe.links": 3})

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from ..params.presets import CASES
 from .. import progress
+from ..model import check_start
 from ..progress import Progress
 from ..report import plots, sketch
 from ..report.histories import write_docking_history
@@ -38,7 +39,7 @@ def run(args) -> int:
     if args.animate and args.out is None:
         raise ParameterError("--animate writes a GIF into --out DIR: give --out")
     cases = CASES if args.compare else (args.case,)
-    scenarios = {c: scenario_from(args, c) for c in cases}
+    scenarios = {c: check_start(scenario_from(args, c)) for c in cases}  # before any stage line
     options = SimulationOptions(integrator=args.integrator, time_limit=args.time_limit, compiled=args.compiled)
     out = output_dir(args.out)
     results = {}

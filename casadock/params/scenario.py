@@ -220,27 +220,7 @@ def validate(scenario: Scenario) -> Scenario:
         raise ParameterError(
             f"contact.tip_radius = {c.tip_radius:g} m must be < nozzle.throat_radius = {nz.throat_radius:g} m "
             "(the tip must fit through the throat)")
-    clear = max_offset(scenario)
-    if abs(scenario.initial.offset) >= clear:
-        raise ParameterError(
-            f"initial.offset = {scenario.initial.offset:g} m puts the tip outside the nozzle at the start: "
-            f"|initial.offset| must be < {clear:g} m (nozzle.exit_radius less the tip's clearance)")
     return scenario
-
-
-def wall_radius(scenario: Scenario, s: float) -> float:
-    """Largest |zeta| [m] of the tip's centre at axial position s [m] clear of the cone's wall
-    (the cone extended beyond its exit and throat planes)."""
-    nz, r = scenario.nozzle, scenario.contact.tip_radius
-    length = nz.exit_distance - nz.throat_distance
-    slant = math.hypot(length, nz.exit_radius - nz.throat_radius)
-    radius = nz.throat_radius + (s - nz.throat_distance) * (nz.exit_radius - nz.throat_radius) / length
-    return radius - r * slant / length
-
-
-def max_offset(scenario: Scenario) -> float:
-    """Largest |initial.offset| [m] that starts the tip on the exit plane clear of the wall."""
-    return wall_radius(scenario, scenario.nozzle.exit_distance)
 
 
 def read_scenario_file(path: str | Path) -> dict[str, Any]:

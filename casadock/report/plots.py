@@ -11,7 +11,7 @@ matplotlib.use("Agg")  # files only: no display needed
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..params import max_offset  # noqa: E402
+from ..model import max_offset  # noqa: E402
 
 
 _STYLE = {"long": dict(color="tab:blue", ls="--"), "short": dict(color="tab:red", ls="-")}

@@ -53,9 +53,9 @@ import casadi as ca
 import numpy as np
 
 from ..errors import NumericalError
-from ..model import ChainModel, chain_model
+from ..model import ChainModel, chain_model, check_start, wall_radius
 from ..model.damping import damping_ratio
-from ..params import ParameterError, Scenario, validate, wall_radius
+from ..params import ParameterError, Scenario, validate
 from .integrators import METHODS, integrator
 from .signals import low_pass_derivative
 
@@ -338,7 +338,7 @@ def simulate_docking(
 
     ``progress(t, time_limit)`` is called after each chunk.
     """
-    validate(scenario)
+    check_start(validate(scenario))
     wall0 = time.perf_counter()
     model = chain_model("docking", scenario.probe.links, options.compiled)
     p = model.parameter_vector(scenario)

@@ -25,7 +25,7 @@ outcomes can be compared pair by pair.
 
 Outcome of a sample (:func:`classify`):
 
-* ``missed``: the tip starts outside the nozzle (|offset| >= :func:`params.max_offset`; not
+* ``missed``: the tip starts outside the nozzle (|offset| >= :func:`casadock.model.max_offset`; not
   simulated), or it left a plane of the nozzle outside the wall (it went through the
   penalty wall, by more than :data:`WALL_TOLERANCE`), or it left through the exit plane
   without ever touching the wall;
@@ -54,7 +54,8 @@ import numpy as np
 
 from ..model import chain_model
 from ..parallel import run_tasks
-from ..params import ParameterError, Scenario, max_offset, range_text, spec, wall_radius
+from ..model import max_offset, wall_radius
+from ..params import ParameterError, Scenario, range_text, spec
 from ..simulate import WALL_TOLERANCE, SimulationOptions, simulate_docking
 
 OUTCOMES = ("docked", "exited", "missed", "timeout", "failed")
@@ -327,13 +328,9 @@ def _check_count(name: str, value) -> None:
 
 
 def sample_scenario(scenario: Scenario, row) -> Scenario:
-    """``scenario`` with one row of :func:`draw_samples` applied, *without* the offset check:
-    the offset is applied only if the tip starts inside the nozzle (callers check that)."""
-    values = {param: float(v) for (name, param, _), v in zip(QUANTITIES, row) if name != "offset"}
-    base = scenario.with_values(values)
-    if abs(row[0]) < max_offset(base):
-        base = base.with_values({"initial.offset": float(row[0])})
-    return base
+    """``scenario`` with one row of :func:`draw_samples` applied. Whether the tip starts inside
+    the nozzle is the caller's question (:func:`casadock.model.max_offset`)."""
+    return scenario.with_values({param: float(v) for (_, param, _), v in zip(QUANTITIES, row)})
 
 
 # ----------------------------------------------------------------------------------------
