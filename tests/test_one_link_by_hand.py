@@ -312,7 +312,8 @@ def test_mass_matrix_and_forces_by_hand(hand):
 def test_other_outputs_by_hand(hand):
     """energy, momentum, mass properties, tip, joint moments, middle point, contact."""
     configuration, p_syms, fM, fF, fT, fV, module = hand
-    fns = {name: getattr(module, name)() for name in module.FUNCTIONS}
+    # the functions of the state (nozzle_wall is one of s: tests/test_nozzle.py, test_generated_vs_sympy.py)
+    fns = {name: getattr(module, name)() for name in module.FUNCTIONS if name != "nozzle_wall"}
     for q, qd, p in draws(configuration, 21 if configuration == "docking" else 22):
         pv = np.array([p[n] for n in NAMES])
         qm, qdm, pm = [_mp(v) for v in q], [_mp(v) for v in qd], {k: _mp(v) for k, v in p.items()}
