@@ -113,7 +113,7 @@ def chain_tip(q, qd, p, links):
     the docking chain with `links` equal links (absolute angles)."""
     h = p["probe.length"] / links
     a = p["tug.probe_offset"]
-    phis, phids = q[3:3 + links], qd[3:3 + links]
+    phis = q[3:3 + links]
     pos = _lin((1, (q[0], q[1])), (a, _e(q[2])), *[(h, _e(ph)) for ph in phis])
     nq = len(q)
     jac = [(0, 0)] * nq
