@@ -31,12 +31,14 @@ length is a coordinate); ``m' = sum_j (dm/dq_j) q'_j``. It vanishes for constant
 
 from __future__ import annotations
 
+import math
 import re
 from collections import defaultdict
 from dataclasses import dataclass, field
 from functools import lru_cache
 
 import sympy as sp
+from sympy.core.basic import ordering_of_classes
 from sympy.external.gmpy import MPQ  # gmpy2's mpq when installed, else SymPy's pure-Python one
 
 
@@ -101,16 +103,17 @@ class TrigSum:
     cos(b - a) meet under one key.
 
     Coefficients that are a rational times a product of symbol powers (nearly all of them)
-    are summed exactly in ``monomials`` as rationals (``MPQ``, about twice as fast as
-    ``fractions.Fraction``) per monomial, with no SymPy arithmetic;
-    any other coefficient is kept as an expression in ``parts``. :meth:`expr` adds both in
-    one ``sympy.Add``, which collects like terms the same way whichever way they arrive, so
-    the result is the expression the plain SymPy sum would give.
+    are summed exactly, with no SymPy arithmetic: as integers in ``integers[scale][code]``,
+    ``code`` an interned (key, monomial) pair (:class:`_Interned`) and ``scale`` the rational
+    that the integers multiply (see :func:`accumulate`); any other coefficient is kept as an
+    expression in ``parts``. :meth:`expr` adds both the way ``sympy.Add`` would (collecting
+    like terms the same way whichever way they arrive), so the result is the expression the
+    plain SymPy sum would give.
     """
 
     def __init__(self):
         self.parts: dict[tuple, list[sp.Expr]] = defaultdict(list)
-        self.monomials: dict[tuple, dict[sp.Expr, MPQ]] = defaultdict(lambda: defaultdict(lambda: MPQ(0)))
+        self.integers: dict[MPQ, dict[int, int]] = {}
 
     def add_product(self, coef: sp.Expr, a: sp.Symbol | None, b: sp.Symbol | None, k: int) -> None:
         """Add ``coef * cos(a - b + k pi/2)``."""
@@ -119,27 +122,152 @@ class TrigSum:
             key, sign = placed
             self.parts[key].append(coef if sign == 1 else -coef)
 
-    def add_monomial(self, r: MPQ, monomial: sp.Expr, a: sp.Symbol | None, b: sp.Symbol | None, k: int) -> None:
-        """Add ``r * monomial * cos(a - b + k pi/2)``."""
-        placed = _place(a, b, k)
-        if placed:
-            key, sign = placed
-            self.monomials[key][monomial] += r if sign == 1 else -r
-
-    def coefficient(self, key: tuple) -> sp.Expr:
-        """The sum of the coefficients filed under ``key``."""
-        terms = [_scaled(r, m) for m, r in self.monomials.get(key, {}).items() if r]
-        return sp.Add(*terms, *self.parts.get(key, ()))
+    def monomials(self) -> dict[tuple, dict[sp.Expr, MPQ]]:
+        """The exact rational coefficient of each monomial, by key."""
+        intern = _INTERNED
+        shift, mask = intern.SHIFT, (1 << intern.SHIFT) - 1
+        out: dict[tuple, dict[sp.Expr, MPQ]] = {}
+        for scale, ints in self.integers.items():
+            for code, n in ints.items():
+                if n:
+                    d = out.setdefault(intern.keys[code >> shift], {})
+                    m = intern.monomials[code & mask]
+                    d[m] = d[m] + scale * n if m in d else scale * n
+        return out
 
     def expr(self) -> sp.Expr:
+        monomials = self.monomials()
         out = []
-        for key in dict.fromkeys([*self.parts, *self.monomials]):
-            c = self.coefficient(key)
+        for key in dict.fromkeys([*self.parts, *monomials]):
+            c = _coefficient(monomials.get(key, {}), self.parts.get(key, ()))
             if c == 0:
                 continue
             func, a, b = key
-            out.append(c if func == "1" else c * _trig(func, a, b))
-        return sp.Add(*out)
+            out.append(c if func == "1" else _times_trig(c, func, a, b))
+        return _add(out)
+
+
+def _coefficient(monomials: dict[sp.Expr, MPQ], parts: list[sp.Expr]) -> sp.Expr:
+    """The sum of the coefficients filed under one key, memoised by content: the bodies of a
+    chain share most of their sums."""
+    content = (tuple((m, r) for m, r in monomials.items() if r), tuple(parts))
+    try:
+        return _SUMS[content]
+    except KeyError:
+        out = _SUMS[content] = _add([_scaled(r, m) for m, r in content[0]] + list(content[1]))
+        return out
+
+
+#: content of a coefficient -> its SymPy sum (see :meth:`TrigSum.coefficient`)
+_SUMS: dict[tuple, sp.Expr] = {}
+
+
+@lru_cache(maxsize=None)
+def _times_trig(c: sp.Expr, func: str, a: sp.Symbol | None, b: sp.Symbol | None) -> sp.Expr:
+    """``c * cos(a - b)`` or ``c * sin(a - b)``, memoised like the sums."""
+    return _mul([c, _trig(func, a, b)])
+
+
+def _mul(factors: list[sp.Expr]) -> sp.Expr:
+    """``sympy.Mul(*factors)``, built directly when there is nothing to combine.
+
+    Mul's flattening splices products in, multiplies the numbers, adds the exponents of equal
+    bases, distributes a number over a lone sum, and sorts the rest in canonical order after
+    the number. When the factors (products spliced) are rationals and symbols, integer powers
+    of symbols, sums and functions, all with distinct bases, and no lone sum is left with a
+    number, that is: the rationals' product followed by the rest in canonical order
+    (:func:`_sort_key`). Anything else goes to ``sympy.Mul``.
+    """
+    coeff, rest, bases = sp.S.One, [], set()
+    for f in factors:
+        for g in (f.args if f.is_Mul else (f,)):
+            if g.is_Rational:
+                coeff *= g
+                continue
+            if g.is_Symbol or g.is_Add or (g.is_Function and g.func is not sp.exp):
+                base = g
+            elif g.is_Pow and g.base.is_Symbol and g.exp.is_Integer:
+                base = g.base
+            else:
+                return sp.Mul(*factors)
+            if base in bases or not g.is_commutative:
+                return sp.Mul(*factors)
+            bases.add(base)
+            rest.append(g)
+    if not rest or coeff is sp.S.Zero or (coeff is not sp.S.One and len(rest) == 1 and rest[0].is_Add):
+        return sp.Mul(*factors)
+    rest.sort(key=_sort_key)
+    if coeff is sp.S.One:
+        return rest[0] if len(rest) == 1 else sp.Mul._from_args(rest, is_commutative=True)
+    return sp.Mul._from_args([coeff, *rest], is_commutative=True)
+
+
+_CLASS_RANK = {name: i for i, name in enumerate(ordering_of_classes)}
+_SORT_KEYS: dict[sp.Basic, tuple] = {}
+
+
+def _sort_key(e: sp.Basic) -> tuple:
+    """A key whose order is that of ``Basic.compare``, SymPy's canonical order of the
+    arguments of a sum or product: class (by ``ordering_of_classes``, unknown classes after
+    the known ones by name), then the length of the hashable content, then its items in
+    turn. Memoised, and compared as plain tuples, where ``compare`` recurses in Python on
+    every comparison of a sort."""
+    try:
+        return _SORT_KEYS[e]
+    except KeyError:
+        pass
+    name = type(e).__name__
+    rank = _CLASS_RANK.get(name)
+    content = e._hashable_content()
+    items = []
+    for x in content:
+        if isinstance(x, sp.Basic):
+            items.append(_sort_key(x))
+        elif isinstance(x, frozenset):  # compare() makes a Basic of it; none occur here
+            raise TypeError(f"no sort key for a frozenset in {name}")
+        else:  # names, integers, assumption pairs: compared as Python values, as compare() does
+            items.append(x)
+    key = _SORT_KEYS[e] = ((rank, "") if rank is not None else (len(ordering_of_classes) + 1, name),
+                           len(content), tuple(items))
+    return key
+
+
+def _add(terms: list[sp.Expr]) -> sp.Expr:
+    """``sympy.Add(*terms)``, built directly when the terms need no collecting.
+
+    Add's flattening splits each term into a number and the rest, sums the numbers and the
+    terms with the same rest, and sorts the result in canonical order with the numbers'
+    sum first. When the terms (with the terms of any sum among them spliced in) are
+    rationals and terms with distinct rests, that is: the terms in canonical order (
+    :func:`_sort_key`) after the sum of the rationals. Anything else goes to ``sympy.Add``.
+    """
+    flat = []
+    for t in terms:
+        if t.is_Add:
+            flat.extend(t.args)
+        else:
+            flat.append(t)
+    number, rest, seen = sp.S.Zero, [], set()
+    for t in flat:
+        if t.is_Rational:
+            number += t
+            continue
+        if not (t.is_Symbol or t.is_Mul or t.is_Pow or t.is_Function) or not t.is_commutative:
+            return sp.Add(*terms)
+        part = t.as_coeff_Mul()[1]
+        if part in seen or (t.is_Pow and not t.base.is_Symbol):
+            return sp.Add(*terms)
+        seen.add(part)
+        rest.append(t)
+    if not rest:
+        return number
+    try:
+        rest.sort(key=_sort_key)
+    except TypeError:
+        return sp.Add(*terms)
+    if number is not sp.S.Zero:
+        rest.insert(0, number)
+    return rest[0] if len(rest) == 1 else sp.Add._from_args(rest, is_commutative=True)
 
 
 def _scaled(r: MPQ, monomial: sp.Expr) -> sp.Expr:
@@ -177,11 +305,17 @@ def _trig(func: str, a: sp.Symbol | None, b: sp.Symbol | None) -> sp.Expr:
     ``cos.eval`` / ``sin.eval`` that applies is the argument's sign normalisation,
     cos(-x) = cos(x) and sin(-x) = -sin(x); applying it here skips the rest of the
     evaluation (pi multiples, assumptions), which cost most of a millisecond per pair.
+    The sign is SymPy's ``could_extract_minus_sign``: true for -b; for a - b (one positive
+    and one negative term) its tie-break, the sort keys of a - b and b - a, which for two
+    plain symbols comes down to their names: true when a's name sorts after b's.
     """
-    arg = (a if a is not None else 0) - (b if b is not None else 0)
-    flip = arg.could_extract_minus_sign()
-    if flip:
-        arg = -arg
+    if a is None:
+        arg, flip = b, True  # -b, normalised to b
+    elif b is None:
+        arg, flip = a, False
+    else:
+        flip = a.name > b.name
+        arg = b - a if flip else a - b
     if func == "cos":
         return sp.cos(arg, evaluate=False)
     return -sp.sin(arg, evaluate=False) if flip else sp.sin(arg, evaluate=False)
@@ -215,30 +349,155 @@ def _times(*factors: sp.Expr | None) -> sp.Expr:
     return sp.Mul(*[f for f in factors if f is not None])
 
 
+class _Interned:
+    """Small integers for the monomials, trigonometric keys and angles of :func:`accumulate`,
+    and its memo tables over them: the same few products and angle pairs recur for every pair
+    of terms of every body, and integer keys hash in C."""
+
+    SHIFT = 24  # bits of a monomial or angle code in a packed table key
+
+    def __init__(self):
+        self.monomials: list[sp.Expr] = []
+        self.monomial_ids: dict[sp.Expr, int] = {}
+        self.keys: list[tuple] = []
+        self.key_ids: dict[tuple, int] = {}
+        self.angles: list[sp.Symbol | None] = []
+        self.angle_ids: dict[sp.Symbol | None, int] = {}
+        self.products: dict[int, int] = {}
+        self.placed: dict[int, tuple[int, int] | None] = {}
+
+    def monomial(self, m: sp.Expr) -> int:
+        i = self.monomial_ids.get(m)
+        if i is None:
+            i = self.monomial_ids[m] = len(self.monomials)
+            self.monomials.append(m)
+        return i
+
+    def angle_code(self, angle: sp.Symbol | None, quarter: int) -> int:
+        i = self.angle_ids.get(angle)
+        if i is None:
+            i = self.angle_ids[angle] = len(self.angles)
+            self.angles.append(angle)
+        return 4 * i + quarter % 4
+
+    def product(self, i: int, j: int) -> int:
+        """Id of monomial i times monomial j."""
+        key = (i << self.SHIFT) | j
+        out = self.products.get(key)
+        if out is None:
+            out = self.products[key] = self.monomial(_times(self.monomials[i], self.monomials[j]))
+        return out
+
+    def place(self, a: int, b: int) -> tuple[int, int] | None:
+        """(key id, sign) of e(angle a) . e(angle b), angle codes from :meth:`angle_code`;
+        None when it vanishes."""
+        code = (a << self.SHIFT) | b
+        try:
+            return self.placed[code]
+        except KeyError:
+            placed = _place(self.angles[a >> 2], self.angles[b >> 2], (a & 3) - (b & 3))
+            if placed is not None:
+                key, sign = placed
+                i = self.key_ids.get(key)
+                if i is None:
+                    i = self.key_ids[key] = len(self.keys)
+                    self.keys.append(key)
+                placed = (i, sign)
+            self.placed[code] = placed
+            return placed
+
+
+_INTERNED = _Interned()
+
+
+def _packed(v: Vec) -> tuple[int, list[tuple[int, int, int, int]], list[int]]:
+    """``v`` for :func:`accumulate`: (common denominator D, [(index, numerator over D,
+    monomial id, angle code)] of its terms whose coefficient is a monomial (the coefficient
+    times the factor being numerator / D times the monomial), [indices of the other terms]).
+    """
+    try:
+        return v.__dict__["_packed"]
+    except KeyError:
+        pass
+    fast, slow = [], []
+    dens = []
+    for i, t in enumerate(v.terms):
+        m = _as_monomial(t.coef)
+        if m is None:
+            slow.append(i)
+            continue
+        r, mono = m
+        dens.append(int(r.denominator))
+        fast.append((i, r, _INTERNED.monomial(_times(mono, t.factor)), _INTERNED.angle_code(t.angle, t.quarter)))
+    d = math.lcm(*dens) if dens else 1
+    out = v.__dict__["_packed"] = (d, [(i, int(r.numerator) * (d // int(r.denominator)), m, a) for i, r, m, a in fast],
+                                   slow)
+    return out
+
+
 def accumulate(acc: TrigSum, u: Vec, v: Vec, weight=sp.S.One) -> None:
     """acc += weight * (u . v).
 
     A square ``u . u`` (speeds squared, polar moments) visits each unordered pair of terms
     once, the cross pairs counted twice: half the products, the same sums.
+
+    Pairs of terms whose coefficients are monomials (nearly all) cost one product and one
+    sum of integers: numerators over each vector's common denominator, gathered per
+    (trigonometric key, monomial) in ``acc.integers`` under the rational that scales them
+    (weight / both denominators: the same for most bodies of a chain, so the bodies' sums
+    meet there) and turned into rationals once, when the sum is built. The monomial
+    products and keys are read from memo tables (:class:`_Interned`). Pairs with any
+    other coefficient are multiplied out in SymPy.
     """
-    w = _as_monomial(sp.sympify(weight))
+    weight = sp.sympify(weight)
+    w = _as_monomial(weight)
     square = u is v
-    for i, s in enumerate(u.terms):
-        sm = _as_monomial(s.coef)
-        for j, t in enumerate(v.terms[i:] if square else v.terms):
-            times = 2 if square and j else 1
-            tm = _as_monomial(t.coef)
-            if w and sm and tm:
-                acc.add_monomial(times * w[0] * sm[0] * tm[0], _times(w[1], sm[1], tm[1], s.factor, t.factor),
-                                 s.angle, t.angle, s.quarter - t.quarter)
+    du, fast_u, slow_u = _packed(u)
+    dv, fast_v, slow_v = (du, fast_u, slow_u) if square else _packed(v)
+    if w is None:  # every pair the slow way
+        slow_u, slow_v, fast_u = range(len(u.terms)), range(len(v.terms)), []
+    if fast_u:
+        scale = w[0] / (du * dv)
+        gathered = acc.integers.setdefault(scale, {})
+        intern = _INTERNED
+        shift = intern.SHIFT
+        placed, place, product = intern.placed, intern.place, intern.product
+        w_id = intern.monomial(w[1])
+        for a, (i, ns, ms, cs) in enumerate(fast_u):
+            m_ws = product(w_id, ms)
+            row = fast_v[a:] if square else fast_v
+            for b, (j, nt, mt, ct) in enumerate(row):
+                code = (cs << shift) | ct
+                pl = placed[code] if code in placed else place(cs, ct)
+                if pl is None:
+                    continue
+                k, sign = pl
+                x = (k << shift) | product(m_ws, mt)
+                n = ns * nt if sign == 1 else -ns * nt
+                gathered[x] = gathered.get(x, 0) + (2 * n if square and b else n)
+    if not (slow_u or slow_v):
+        return
+    fast_j = {j for j, *_ in fast_v} if w is not None else set()
+    fast_i = {i for i, *_ in fast_u}
+    for i in range(len(u.terms)):
+        s = u.terms[i]
+        for j in range(i if square else 0, len(v.terms)):
+            if i in fast_i and j in fast_j:
                 continue
+            t = v.terms[j]
             coef = weight * s.coef * t.coef
             if s.factor is not None:
                 coef *= s.factor
             if t.factor is not None:
                 coef *= t.factor
-            for _ in range(times):
+            for _ in range(2 if square and j > i else 1):
                 acc.add_product(coef, s.angle, t.angle, s.quarter - t.quarter)
+
+
+def _gradient(f: sp.Expr, q: list[sp.Symbol]) -> list[sp.Expr]:
+    """d f / d q_k for every k; zero, without ``sympy.diff``, for a coordinate f does not contain."""
+    free = f.free_symbols
+    return [sp.diff(f, qk) if qk in free else sp.S.Zero for qk in q]
 
 
 def dot(u: Vec, v: Vec) -> TrigSum:
@@ -337,7 +596,7 @@ class System:
 
     def _variable_inertia_forces(self, body: Body, w: list[Vec], sums: list[TrigSum]) -> None:
         """The terms of b from a mass and inertia that depend on q (see the module docstring)."""
-        dm = [sp.diff(body.mass, qk) for qk in self.q]
+        dm = _gradient(body.mass, self.q)
         if any(d != 0 for d in dm):
             v = self.velocity(body.centre)
             m_rate = sp.Add(*[d * qdk for d, qdk in zip(dm, self.qd)])
@@ -347,7 +606,7 @@ class System:
                     accumulate(sums[k], w[k], v, m_rate)
                 if dm[k] != 0:
                     sums[k].parts[("1", None, None)].append(-dm[k] * speed2 / 2)
-        dJ = [sp.diff(body.inertia, qk) for qk in self.q]
+        dJ = _gradient(body.inertia, self.q)
         if any(d != 0 for d in dJ):
             j = self.q.index(body.attitude)
             omega = self.qd[j]
@@ -362,11 +621,11 @@ class System:
         terms = []
         for k in range(n):
             if M[k, k] != 0:
-                terms.append(M[k, k] * self.qd[k] ** 2 / 2)
+                terms.append(_mul([M[k, k], self.qd[k] ** 2, sp.S.Half]))
             for l in range(k + 1, n):
                 if M[k, l] != 0:
-                    terms.append(M[k, l] * self.qd[k] * self.qd[l])
-        return sp.Add(*terms)
+                    terms.append(_mul([M[k, l], self.qd[k], self.qd[l]]))
+        return _add(terms)
 
     def momentum(self) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
         """Linear momentum (px, py) and angular momentum about the origin."""

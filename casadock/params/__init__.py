@@ -5,8 +5,8 @@ with which every settings dataclass states its ranges."""
 from . import presets
 from .fields import ParameterError, check, check_value, in_range, param, range_text, require
 from .scenario import (SECTIONS, Contact, Debris, Initial, Nozzle, Probe, Scenario, Tug, iter_parameters,
-                       load_scenario, max_offset, parse_assignment, read_scenario_file, spec, validate, wall_radius)
+                       load_scenario, parse_assignment, read_scenario_file, spec, validate)
 
 __all__ = ["presets", "SECTIONS", "Contact", "Debris", "Initial", "Nozzle", "ParameterError", "Probe", "Scenario",
-           "Tug", "check", "check_value", "in_range", "iter_parameters", "load_scenario", "max_offset", "param",
-           "parse_assignment", "range_text", "read_scenario_file", "require", "spec", "validate", "wall_radius"]
+           "Tug", "check", "check_value", "in_range", "iter_parameters", "load_scenario", "param",
+           "parse_assignment", "range_text", "read_scenario_file", "require", "spec", "validate"]

@@ -53,11 +53,11 @@ import casadi as ca
 import numpy as np
 
 from ..errors import NumericalError
-from ..model import ChainModel, chain_model
+from ..model import ChainModel, chain_model, check_start, wall_radius
 from ..model.chain import ALPHA, FORCE, GAP, GAP_RATE, ROOT, TIP
 from ..model.compiled import compiler
 from ..model.damping import damping_ratio
-from ..params import ParameterError, Scenario, check, param, validate, wall_radius
+from ..params import ParameterError, Scenario, check, param, validate
 from ..records import Record
 from .integrators import METHODS, integrator
 from .signals import low_pass_derivative
@@ -445,7 +445,7 @@ def simulate_docking(
 
     ``progress(t, time_limit)`` is called after each chunk.
     """
-    validate(scenario)
+    check_start(validate(scenario))
     wall0 = time.perf_counter()
     model = docking_model(scenario.probe.links, options)
     p = model.parameter_vector(scenario)
