@@ -50,6 +50,56 @@ def test_a_replan_from_the_planned_state_returns_the_plans_tail():
     np.testing.assert_allclose(again.profile.torque, plan.profile.torque[shift:], atol=1e-4 * man.bounds.torque)
     assert again.predicted_final_vibration_energy_J == pytest.approx(plan.predicted_final_vibration_energy_J,
                                                                      rel=1e-6, abs=1e-9)
+    # a window that reaches the reference's end is the same tail problem
+    same = replan(m, p, x_shift, tail, plan, shift, options, reference=plan, at=shift)
+    np.testing.assert_allclose(same.profile.jerk, again.profile.jerk, atol=1e-6 * man.bounds.jerk)
+
+
+def test_a_window_ends_on_the_reference_drive_state_and_is_filled_from_it():
+    """A window shorter than what remains ends where the reference plan's drive is then; a
+    re-plan whose previous plan ends before its window does starts from the reference's blocks
+    there. The drive is checked from the profiles' jerk, integrated by the implicit midpoint
+    rule as the transcription does (a cubic per interval, which it integrates to O(h^3)),
+    not read from the NLP's states."""
+    sc = presets.paper_long().with_values({"probe.links": 2})
+    m = retraction_model(2)
+    p = retraction_parameters(m, sc)
+    man = Manoeuvre(duration=30.0, intervals=60)
+    options = ControlOptions(torque=True)
+    x0 = mode_state(m, p, 10.0, 1.0)
+    base = constant_rate_profile(man)
+    fr = output_fractions(options.degree, options.scheme)
+    reference = optimal_plan(m, p, x0, man, base, simulate_retraction(m, p, x0, base, fractions=fr), options,
+                             "mode", fr, 1e-8)
+    il, nq, W = m.length_index, m.nq, 20
+    s = m.nx + 2
+
+    def drive(plan, node):  # (l, l', l'') at a node of a plan's solution vector
+        x = plan.w[2 + node * s:2 + node * s + m.nx]
+        return np.array([x[il], x[nq + il], x[2 * nq]])
+
+    def window(x):
+        return Manoeuvre(float(x[il]), man.final_length, W * man.dt, intervals=W)
+
+    first = replan(m, p, x0, window(x0), reference, 0, options, reference=reference)
+    assert first.success and first.profile.intervals == W
+    def midpoint(jerk, start=(10.0, 0.0, 0.0)):  # (l, l', l''): l''_m = l'' + h j / 2, l'_m = l' + h l''_m / 2
+        h, (l, v, a) = man.dt, start
+        for j in jerk:
+            a_m = a + h * j / 2
+            l, v, a = l + h * (v + h * a_m / 2), v + h * a_m, a + h * j
+        return np.array([l, v, a])
+
+    np.testing.assert_allclose(midpoint(first.profile.jerk), drive(reference, W), atol=1e-9)
+    # 12 intervals on: the previous window covers 8 of the next 20, the reference the other 12
+    x12 = simulate_retraction(m, p, x0, replace(first.profile, duration=12 * man.dt, jerk=first.profile.jerk[:12],
+                                                torque=first.profile.torque[:12])).x[-1]
+    second = replan(m, p, x12, window(x12), first, 12, options, reference=reference, at=12)
+    assert second.success, second.stages
+    np.testing.assert_allclose(midpoint(second.profile.jerk, (x12[il], x12[nq + il], x12[2 * nq])),
+                               drive(reference, 12 + W), atol=1e-9)
+    with pytest.raises(ValueError, match="reference"):
+        replan(m, p, x12, window(x12), first, 12, options, reference=reference, at=50)
 
 
 def test_plants_depend_on_seed_and_index_and_stay_within_the_uncertainty():
@@ -94,7 +144,11 @@ def test_cli_mpc_json(capsys):
     assert obj["plants"] == 2
 
 
-def test_replan_period_must_be_whole_intervals():
+def test_replan_period_and_horizon_must_be_whole_intervals():
     sc = presets.paper_long().with_values({"probe.links": 2})
+    man = Manoeuvre(duration=30.0, intervals=60)
     with pytest.raises(ParameterError, match="replan_every"):
-        study_mpc(sc, Manoeuvre(duration=30.0, intervals=60), replan_every=0.7, plants=1)
+        study_mpc(sc, man, replan_every=0.7, plants=1)
+    for horizon in (10.25, 1.5, 4.0):  # not whole intervals; shorter than 10 intervals; than replan_every
+        with pytest.raises(ParameterError, match="horizon"):
+            study_mpc(sc, man, replan_every=4.5, plants=1, horizon=horizon)

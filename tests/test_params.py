@@ -85,7 +85,7 @@ def test_the_derivation_and_the_vocabulary_agree_on_names_and_units():
 @pytest.mark.parametrize("make,message", [
     (lambda: SimulationOptions(time_limit=0.0), "time_limit = 0.0 s is out of range: must be > 0 and <= 10000 s"),
     (lambda: SimulationOptions(integrator="rk4"), "integrator must be one of"),
-    (lambda: SimulationOptions(compiled="yes"), "compiled must be True or False, not 'yes'"),
+    (lambda: SimulationOptions(compiled="yes"), "compiled must be True or False, None (the default), not 'yes'"),
     (lambda: Manoeuvre(intervals=50.0), "intervals must be an integer, not 50.0"),
     (lambda: Bounds(rate=float("nan")), "bounds.rate = nan m/s is out of range: must be finite and > 0 m/s"),
     (lambda: ControlOptions(jerk_weight=math.inf), "jerk_weight = inf is out of range: must be finite and >= 0"),

@@ -13,14 +13,14 @@ from ..report.histories import write_retraction_history
 from ..simulate import Bounds, Manoeuvre
 from ..progress import Progress
 from ..studies import STARTS, STRATEGIES, TOLERANCE, RetractionStudySummary, retract
-from ..studies.mpc import study_mpc
+from ..studies.mpc import HORIZON, study_mpc
 from .common import path_arg, add_scenario_options, check_workers, emit_json, output_dir, scenario_from
 
 #: Option names of the layers below -> the flags that set them (casadock.cli.with_flags).
 FLAGS = {"initial_length": "--from", "final_length": "--to", "duration": "--duration", "intervals": "--intervals",
          "bounds.rate": "--max-rate", "bounds.acceleration": "--max-acceleration", "bounds.jerk": "--max-jerk",
          "bounds.torque_rate": "--torque-rate", "bounds.torque": "--torque", "jerk_weight": "--jerk-weight",
-         "spread": "--spread", "samples": "--samples", "plants": "--plants", "replan_every": "--replan-every", "workers": "--workers", "tolerance": "--tolerance", "mode_energy": "--mode-energy"}
+         "spread": "--spread", "samples": "--samples", "plants": "--plants", "replan_every": "--replan-every", "horizon": "--horizon", "workers": "--workers", "tolerance": "--tolerance", "mode_energy": "--mode-energy"}
 
 
 def register(sub) -> None:
@@ -66,6 +66,9 @@ def register(sub) -> None:
     ap.add_argument("--seed", type=int, default=0, metavar="S", help="mpc: the plants' seed [%(default)s]")
     ap.add_argument("--replan-every", type=float, default=3.0, metavar="S",
                     help="mpc: seconds between re-plans, a whole number of intervals [%(default)s]")
+    ap.add_argument("--horizon", type=float, default=HORIZON, metavar="S",
+                    help="mpc: each re-plan's window [s], a whole number of intervals; 0: to the end of the "
+                    "manoeuvre [%(default)s]")
     ap.add_argument("--jerk-weight", type=float, default=ControlOptions.jerk_weight, metavar="W",
                     help="weight of the mean squared jerk / J^2 in the objective [%(default)s]")
     ap.add_argument("--hessian", default="exact", metavar="{exact,limited-memory}", help="IPOPT's Hessian [%(default)s]")
@@ -133,6 +136,7 @@ def run(args) -> int:
 def _mpc(args, sc, manoeuvre, options) -> int:
     bar = Progress("retract: plants")
     study = study_mpc(sc, manoeuvre, options, args.replan_every, args.plants, args.seed, workers=args.workers,
+                      horizon=args.horizon or None,
                       tolerance=args.tolerance, log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr,
                                                                        flush=True), progress=bar)
     bar.close()
@@ -142,7 +146,7 @@ def _mpc(args, sc, manoeuvre, options) -> int:
         return 0
     print(f"Retraction {summary.from_m:g} -> {summary.to_m:g} m in {summary.duration_s:g} s, receding-horizon "
           f"control on {summary.plants} plants (seed {summary.seed}), re-planning every "
-          f"{summary.replan_every_s:g} s")
+          f"{summary.replan_every_s:g} s over a {summary.horizon_s:g} s window")
     print(f"  E_vib(T) / constant rate: open-loop optimum applied blind {summary.blind_ratio_mean:.3f} +- "
           f"{summary.blind_ratio_std:.3f}; closed loop {summary.mpc_ratio_mean:.3f} +- {summary.mpc_ratio_std:.3f}")
     print(f"  re-plans: {summary.replans}, solve median {summary.solve_s_median:.2f} s, max "

@@ -1,14 +1,21 @@
 """Closed-loop retraction: a receding-horizon controller on plants that are not its model.
 
 The controller re-plans every ``replan_every`` seconds from the plant's measured state: the
-OCP of casadock.ocp over what remains of the manoeuvre (a shrinking horizon to the fixed end
-time T, on the open-loop plan's grid), on the nominal model, from the state's slow part
-(casadock.studies.latched.optimisation_start), warm-started from its previous plan shifted by
-the intervals since (casadock.ocp.replan). It commands both the retraction jerk and the tug's
-attitude torque. A re-plan that IPOPT's wall-time limit (``replan_every``) stops on a
-feasible iterate is flown as it is; one that fails, or stops infeasible, leaves the previous
-plan in force. Once fewer than 10 intervals remain
-the last plan is flown to the end.
+OCP of casadock.ocp over a window of ``horizon`` seconds (the open-loop plan's grid), on the
+nominal model, from the state's slow part (casadock.studies.latched.optimisation_start),
+warm-started from its previous plan shifted by the intervals since (casadock.ocp.replan). A
+window that ends before the manoeuvre does ends on the nominal open-loop plan's drive state
+there (l, l', l''), with E_vib at its end as the terminal term, so the nominal plan's rest is
+always a feasible continuation; once the window reaches the end time T it shrinks with it.
+It commands both the retraction jerk and the tug's attitude torque. A re-plan that IPOPT's
+wall-time limit (``replan_every``) stops on a feasible iterate is flown as it is; one that
+fails, or stops infeasible, leaves the previous plan in force (and beyond its window, the
+nominal plan). Once fewer than 10 intervals remain the last plan is flown to the end.
+
+Why a window: over the whole remaining manoeuvre (a shrinking horizon of up to 200 intervals)
+a re-plan from a plant whose first modes hold more than the model predicted needed hundreds of
+IPOPT iterations, and with the 3 s budget most stopped infeasible, leaving stale plans in
+force (docs/retraction.md "Closed loop").
 
 Each plant is the nominal scenario with the probe's bending stiffness and the debris'
 inertia drawn uniformly within the relative ``uncertainty``, and its own latched state: its
@@ -37,6 +44,10 @@ from .latched import damped_from, initial_state, optimal_plan, optimisation_star
 
 #: the fewest intervals a re-plan solves (a Manoeuvre's minimum)
 SHORTEST_REPLAN = 10
+#: s, the re-plans' window: about a period of the first elastic mode at the full 10 m (0.476
+#: rad/s, `casadock modes --lengths 5:10:5`), two at 5 m; the choice is measured in
+#: docs/retraction.md "Closed loop"
+HORIZON = 15.0
 
 
 @dataclass(frozen=True)
@@ -115,6 +126,7 @@ class MPCSummary(Record):
     from_m: float
     to_m: float
     replan_every_s: float
+    horizon_s: float  # the re-plans' window (the manoeuvre's duration: to its end)
     plants: int
     seed: int
     uncertainty: UncertaintySummary
@@ -144,6 +156,7 @@ class MPCStudy:
 
     manoeuvre: Manoeuvre
     replan_every: float  # s
+    horizon: float | None  # s, the re-plans' window (None: to the manoeuvre's end)
     uncertainty: PlantUncertainty
     seed: int
     nominal: Solution
@@ -168,6 +181,7 @@ class MPCStudy:
             from_m=self.manoeuvre.initial_length,
             to_m=self.manoeuvre.final_length,
             replan_every_s=self.replan_every,
+            horizon_s=self.manoeuvre.duration if self.horizon is None else self.horizon,
             plants=len(self.plants),
             seed=self.seed,
             uncertainty=UncertaintySummary(self.uncertainty.bending_stiffness, self.uncertainty.debris_inertia,
@@ -284,18 +298,30 @@ def _plant(scenario: Scenario, manoeuvre: Manoeuvre, options: ControlOptions, no
 def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), options: ControlOptions | None = None,
               replan_every: float = 3.0, plants: int = 20, seed: int = 0,
               uncertainty: PlantUncertainty = PlantUncertainty(), workers: int = 1, tolerance: float = 1e-8,
-              log=None, progress=None, nominal: Solution | None = None, horizon: float | None = None) -> MPCStudy:
+              log=None, progress=None, nominal: Solution | None = None,
+              horizon: float | None = HORIZON) -> MPCStudy:
     """The nominal open-loop optimum (rate and torque, from the nominal latched start), then
     ``plants`` drawn plants each flown blind and by the controller (module docstring), in
-    ``workers`` processes. ``replan_every`` [s] must be a whole number of the manoeuvre's
-    intervals. ``nominal``: that open-loop optimum if already solved (a successful
-    casadock.retract's ``solution`` for the same scenario, manoeuvre and options)."""
+    ``workers`` processes. ``replan_every`` and ``horizon`` [s] (None: to the manoeuvre's end)
+    must be whole numbers of the manoeuvre's intervals, the horizon at least ``replan_every``
+    and :data:`SHORTEST_REPLAN` intervals. ``nominal``: that open-loop optimum if already
+    solved (a successful casadock.retract's ``solution`` for the same scenario, manoeuvre and
+    options)."""
     options = options or ControlOptions(torque=True)
     require("plants", plants, "1", 1, 10000, integer=True)
     m = replan_every / manoeuvre.dt
     if not (math.isfinite(m) and m >= 1 and abs(m - round(m)) < 1e-9):
         raise ParameterError(f"replan_every = {replan_every!r} s must be a whole number (>= 1) of the control "
                              f"interval {manoeuvre.dt:g} s (duration / intervals)")
+    if horizon is not None:
+        k = horizon / manoeuvre.dt if isinstance(horizon, (int, float)) else math.nan
+        shortest = max(SHORTEST_REPLAN * manoeuvre.dt, replan_every)
+        if not (math.isfinite(k) and abs(k - round(k)) < 1e-9 and horizon >= shortest - 1e-9):
+            raise ParameterError(f"horizon = {horizon!r} s is out of range: must be a whole number of the control "
+                                 f"interval {manoeuvre.dt:g} s and >= {shortest:g} s (replan_every, and "
+                                 f"{SHORTEST_REPLAN} intervals)")
+        if horizon >= manoeuvre.duration:
+            horizon = None
     say = log or (lambda msg: None)
     t0 = time.perf_counter()
     say("the nominal open-loop optimum (rate and torque) from the nominal latched state")
@@ -313,5 +339,5 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), options: C
     say(f"flying {plants} plant(s), re-planning every {replan_every:g} s ({workers} worker(s))")
     runs = run_tasks(_plant, draw_plants(scenario, uncertainty, plants, seed), workers, progress=progress,
                      shared=(scenario, manoeuvre, options, nominal, replan_every, tolerance, horizon))
-    return MPCStudy(manoeuvre, replan_every, uncertainty, seed, nominal,
+    return MPCStudy(manoeuvre, replan_every, horizon, uncertainty, seed, nominal,
                     baseline.summary.final_vibration_energy_J, tuple(runs), time.perf_counter() - t0)
