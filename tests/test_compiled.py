@@ -4,12 +4,16 @@ falls back to the interpreted functions."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from typing import ClassVar
+
 import casadi as ca
 import numpy as np
 import pytest
 from casadock.model import retraction_model
 from casadock.model import compiled
 from casadock.model.compiled import compile_functions, compiler
+from casadock.ocp.objective import OBJECTIVE, Term
 from casadock.ocp.transcription import interval_functions
 
 
@@ -83,3 +87,63 @@ def test_without_a_compiler_the_ocp_interprets(monkeypatch):
     messages = []
     fn = interval_functions(retraction_model(2), 1, "legendre", False, True, messages.append)
     assert fn["hess"].class_name() == "SXFunction" and "interpreted" in messages[0]
+
+
+@dataclass(frozen=True)
+class _TorqueEffort(Term):
+    """A term the objective does not have: the mean squared torque, to show that a new term is
+    one class (its value and its Hessian come from the same expression)."""
+
+    kind: ClassVar[str] = "control"
+
+    def expression(self, model, p, u):
+        return u[1] ** 2
+
+    def weight(self, options, duration, energy, bounds):
+        return 1e-3 / duration / bounds.torque**2
+
+
+@dataclass(frozen=True)
+class _MidAcceleration(Term):
+    """Another: the integral of the squared mid-probe acceleration, a point term."""
+
+    kind: ClassVar[str] = "point"
+
+    def expression(self, model, p, q, qd, qdd):
+        return model.mid_acceleration(q, qd, qdd, p) ** 2
+
+    def weight(self, options, duration, energy, bounds):
+        return 1e-4 / duration
+
+
+def test_a_new_objective_term_is_one_class():
+    """Terms added to the objective enter f_k as their weighted expressions, and the structured
+    Hessian still equals CasADi's Hessian of sigma f + lambda' g."""
+    model = retraction_model(2)
+    terms = OBJECTIVE + (_TorqueEffort(), _MidAcceleration())
+    fn = interval_functions(model, 2, "legendre", True, False, None, terms)
+    base = interval_functions(model, 2, "legendre", True, False, None)
+    nv, ng, _, _ = fn["sizes"]
+    v, last, sigma = ca.SX.sym("v", nv), ca.SX.sym("last"), ca.SX.sym("sigma")
+    lam, c = ca.SX.sym("lam", ng), ca.SX.sym("c", fn["hess"].size1_in(4))
+    f, g = fn["fg"](v, last, c)
+    reference = ca.Function("reference", [v, last, sigma, lam, c], [ca.triu(ca.hessian(sigma * f + ca.dot(lam, g), v)[0])])
+    rng = np.random.default_rng(3)
+    nc_base = base["hess"].size1_in(4)
+    for _ in range(3):
+        vv, lamv = rng.normal(size=nv), rng.normal(size=ng)
+        cc = _constants(model, rng, fn["hess"].size1_in(4))
+        a, b = np.asarray(reference(vv, 1.0, 0.7, lamv, cc)), np.asarray(fn["hess"](vv, 1.0, 0.7, lamv, cc))
+        np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-10 * np.abs(a).max())
+        # with the two new weights zero, f_k is the default objective's
+        n_p = model.n_parameters
+        zeroed = np.r_[cc[:n_p + 4], 0.0, 0.0, cc[n_p + 6:]]
+        shared = np.r_[cc[:n_p + 4], cc[n_p + 6:]]
+        assert len(shared) == nc_base
+        f_new = float(fn["fg"](vv, 1.0, zeroed)[0])
+        f_old = float(base["fg"](vv, 1.0, shared)[0])
+        assert f_new == pytest.approx(f_old, rel=1e-12)
+        # and the torque term adds weight * h * u_torque^2 (u = v[-nx - 2:-nx])
+        with_torque = np.r_[cc[:n_p + 4], 2.0, 0.0, cc[n_p + 6:]]
+        h, u_torque = cc[n_p], vv[nv - model.nx - 1]
+        assert float(fn["fg"](vv, 1.0, with_torque)[0]) - f_new == pytest.approx(2.0 * h * u_torque**2, rel=1e-9)

@@ -12,6 +12,8 @@ the constant-rate profile: the mid-probe transverse acceleration at the collocat
 within that profile's peak, and every jump of the jerk between intervals within its largest.
 The torque starts from zero and slews: |tau_k - tau_(k-1)| <= tau_rate h, and |tau_N| too.
 E_ref is the constant-rate profile's E_vib(T): the objective's first term is the ratio asked for.
+The objective is the list of terms casadock.ocp.objective.OBJECTIVE, from which the
+transcription builds both the interval's share of f and its Hessian block.
 
 Transcription: direct collocation of the implicit equations of motion, Gauss-Legendre (default:
 one point, the implicit midpoint rule: symplectic, so it neither damps nor excites the modes it
@@ -46,6 +48,8 @@ from ..model import compiled as compiled_code
 from ..params import ParameterError, check, param
 from ..simulate import Manoeuvre, Profile, RetractionResult, simulate_retraction
 from .collocation import SCHEMES, collocation, output_fractions
+from .objective import OBJECTIVE
+from .objective import weights as objective_weights
 from .transcription import interval_constants, interval_functions
 
 HESSIANS = ("exact", "limited-memory")
@@ -62,9 +66,9 @@ class ControlOptions:
     scheme: str = param("legendre", choices=SCHEMES)  # collocation points: Gauss-Legendre or Radau IIA
     degree: int = param(1, "1", 1, 9, integer=True)  # points per interval (Gauss-Legendre 1: the implicit midpoint rule)
     integral_weight: float = param(0.1, "1", 0)  # w_int: weight of the time-averaged E_vib, relative to E_vib(T)
-    # w_jerk: weight of the mean squared jerk / J^2. 1e-2 against 1e-3: the same E_vib(T) to
-    # 0.1 %, fewer iterations (T = 120 s: 281 against 434) and a simulated peak mid-probe
-    # acceleration nearer the constant rate's (docs/retraction.md)
+    # w_jerk: weight of the mean squared jerk / J^2. 1e-2 rather than 1e-3: the same E_vib(T),
+    # fewer iterations and a simulated peak mid-probe acceleration nearer the constant rate's
+    # (docs/retraction.md, the jerk weight's rows)
     jerk_weight: float = param(1e-2, "1", 0)
     extension: bool = param(False, flag=True)  # allow l' > 0 (extending the probe back out)
     torque: bool = param(False, flag=True)  # the tug's attitude torque as a second control
@@ -72,7 +76,7 @@ class ControlOptions:
     # the interval functions compiled to C (casadock.compiled: cached, and interpreted if no
     # compiler is found) rather than interpreted by CasADi's virtual machine
     compiled: bool = param(True, flag=True)
-    # the study's rows (docs/retraction.md) converge in 15-281 (434 at w_jerk 1e-3)
+    # well above what the study's rows take (docs/retraction.md)
     max_iter: int = param(500, "1", 1, integer=True)
     tol: float = param(1e-8, "1", 0, low_open=True)
     print_level: int = param(0, "1", 0, 12, integer=True)  # IPOPT's
@@ -348,10 +352,9 @@ def _transcription(model: RetractionModel, N: int, options: ControlOptions, log=
     }
     ipopt = {"print_level": options.print_level, "max_iter": options.max_iter, "tol": options.tol,
              "sb": "yes", "mu_strategy": "adaptive", "linear_solver": "mumps",
-             # MUMPS' own (permuting) scaling cost 3x the factorisation here (measured at
-             # N = 100: 9.4 s -> 2.2 s for three iterations). The approximate-minimum-degree
-             # ordering: METIS' takes about twice as long per iteration on these banded KKT
-             # systems (python benchmarks/bench_control.py --orderings)
+             # MUMPS' own (permuting) scaling costs more than the factorisation here, and the
+             # approximate-minimum-degree ordering factorises these banded KKT systems faster
+             # than METIS (docs/retraction.md; python benchmarks/bench_control.py --orderings)
              "mumps_permuting_scaling": 0, "mumps_scaling": 0, "mumps_pivot_order": 0}
     if options.hessian == "limited-memory":
         ipopt["hessian_approximation"] = "limited-memory"
@@ -404,7 +407,7 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     if row_scale is None:
         row_scale = 1.0 / np.abs(np.diag(np.asarray(model.chain["mass_matrix"](x0[:nq], model.generated(p)))))[r]
     duration, E_scale = scale or (manoeuvre.duration, E_ref)
-    weights = (options.integral_weight / duration / E_scale, options.jerk_weight / duration / b.jerk**2, 1.0 / E_scale)
+    weights = objective_weights(OBJECTIVE, options, duration, E_scale, b)
     tr = _transcription(model, N, options, log)
     fn, solver, n_w, ix, iu, nu, nz = (tr[k] for k in ("fn", "solver", "n_w", "ix", "iu", "nu", "nz"))
     nv, ng = tr["nv"], tr["ng"]

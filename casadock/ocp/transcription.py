@@ -10,45 +10,49 @@ import numpy as np
 from ..model import RetractionModel
 from ..model import compiled as compiled_code
 from .collocation import collocation
+from .objective import OBJECTIVE, check_terms, share
 
 
-#: the interval functions by (configuration, links, degree, scheme, torque, the compiler used
-#: or None): a compiled set stands only while the compiler it came from does
+#: the interval functions by (configuration, links, degree, scheme, torque, objective terms,
+#: the compiler used or None): a compiled set stands only while the compiler it came from does
 _FUNCTIONS: dict = {}
 
 
-def interval_constants(p: np.ndarray, h: float, weights: tuple[float, float, float], row_scale: np.ndarray) -> np.ndarray:
+def interval_constants(p: np.ndarray, h: float, weights: tuple[float, ...], row_scale: np.ndarray) -> np.ndarray:
     """The numbers the interval functions take as their input ``c``: the model's parameters,
-    the interval h [s], the objective's ``weights`` = (integral weight / T / E_ref, jerk
-    weight / T / J^2, terminal weight / E_ref) and the scale of each equation-of-motion row."""
+    the interval h [s], the objective terms' ``weights`` (casadock.ocp.objective.weights, in
+    the terms' order) and the scale of each equation-of-motion row."""
     return np.concatenate([np.asarray(p, float), [h], weights, row_scale])
 
 
 def interval_functions(model: RetractionModel, degree: int, scheme: str, with_torque: bool,
-                        compiled: bool = True, log=None) -> dict:
+                        compiled: bool = True, log=None, terms: tuple = OBJECTIVE) -> dict:
     """SX functions of one interval's variables v = (the previous interval's controls, x_start,
     q''_r at the first d - 1 collocation points, the controls, x_end) and the constants c
     (:func:`interval_constants`): its objective share f_k and constraints g_k, with their
     gradient, Jacobian and the upper triangle of the Hessian of sigma f_k + lambda' g_k; the
-    terminal term is switched on by the input ``last``. The numbers being inputs, the four are
-    built (and with ``compiled``, compiled to C: casadock.model.compiled) once per model and kind."""
-    key = (model.chain.configuration, model.chain.links, degree, scheme, with_torque,
+    terms of kind ``end`` are switched on by the input ``last``; f_k and the Hessian both come
+    from ``terms`` (casadock.ocp.objective). The numbers being inputs, the four are built (and
+    with ``compiled``, compiled to C: casadock.model.compiled) once per model and kind."""
+    terms = tuple(terms)
+    check_terms(terms)
+    key = (model.chain.configuration, model.chain.links, degree, scheme, with_torque, terms,
            compiled_code.compiler() if compiled else None)
     if key not in _FUNCTIONS:
-        _FUNCTIONS[key] = _build_interval_functions(model, degree, scheme, with_torque, compiled, log)
+        _FUNCTIONS[key] = _build_interval_functions(model, degree, scheme, with_torque, compiled, log, terms)
     return _FUNCTIONS[key]
 
 
 def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, with_torque: bool, compiled: bool,
-                              log) -> dict:
+                              log, terms: tuple) -> dict:
     nx, nq, il = model.nx, model.nq, model.length_index
     r = [k for k in range(nq) if k != il]
     nr, d = len(r), degree
     nu = 2 if with_torque else 1
     tau, A, B = collocation(degree, scheme)
-    c = ca.SX.sym("c", model.n_parameters + 4 + nr)
-    p, h, row_scale = c[:-(4 + nr)], c[-(4 + nr)], c[-nr:]
-    w_int, w_jerk, w_end = c[-(3 + nr)], c[-(2 + nr)], c[-(1 + nr)]
+    n_p, n_t = model.n_parameters, len(terms)
+    c = ca.SX.sym("c", n_p + 1 + n_t + nr)
+    p, h, weights, row_scale = c[:n_p], c[n_p], c[n_p + 1:n_p + 1 + n_t], c[-nr:]
     u_before = ca.SX.sym("u_before", nu)  # the previous interval's controls
     xs = ca.SX.sym("xs", nx)
     Zf = ca.SX.sym("Z", nr, d - 1)  # q''_r at the first d - 1 points
@@ -90,37 +94,44 @@ def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, 
     Q, QD, QDD, end, motion = points(ca.horzcat(Zf, Zd))
     continuity = [k for k in range(nx) if not (nq <= k < 2 * nq and k - nq != il)]
     a_mid = [model.mid_acceleration(Q[:, j], QD[:, j], QDD[:, j], p) for j in range(d)]
-    E_int = sum(h * B[j] * model.vibration_energy(Q[:, j], QD[:, j], p) for j in range(d))
-    f = w_int * E_int + w_jerk * h * jerk**2 + last * w_end * model.vibration_energy(xe[:nq], xe[nq:2 * nq], p)
+    f = share(terms, model, p, weights, h, B, [(Q[:, j], QD[:, j], QDD[:, j]) for j in range(d)], u,
+              (xe[:nq], xe[nq:2 * nq]), last)
     # the equations of motion and the continuity (equalities), then the mid-probe
     # accelerations and the drive's rate at the points and the controls' steps (bounded)
     g = ca.vertcat(motion, (xe - end)[continuity], *a_mid, QD[il, :].T, u - u_before)
     sigma = ca.SX.sym("sigma")
     lam = ca.SX.sym("lam", g.numel())
     # The Hessian of sigma f + lam' g in v. Its curvature lies in the states and accelerations
-    # at the points, w_j = (q_j, q'_j, q''_j), all linear in v, and in the end state's energy:
-    # it is sum_j T_j' H_j T_j + the end's + the jerk's, T_j the Jacobians of those maps, H_j
-    # the Hessians of a point's terms in w_j (the torque enters the residual linearly). Built
-    # so, its graph has 58 % of the operations of CasADi's Hessian of the composed expression
-    # at n = 10 (benchmarks/bench_control.py; tests/test_compiled.py checks that the two agree)
+    # at the points, w_j = (q_j, q'_j, q''_j), all linear in v, in the end state and in the
+    # controls: it is sum_j T_j' H_j T_j + the end's + the controls', T_j the Jacobians of
+    # those maps, H_j the Hessians of a point's terms in w_j (the point terms of the objective,
+    # the equations of motion, the mid-probe acceleration; the torque enters the residual
+    # linearly). Built so, its graph is smaller than CasADi's Hessian of the composed
+    # expression (benchmarks/bench_control.py; tests/test_compiled.py checks that the two agree)
+    at = {kind: [i for i, t in enumerate(terms) if t.kind == kind] for kind in ("point", "control", "end")}
     q, qd, qdd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq), ca.SX.sym("qdd", nq)
-    l_motion, l_mid, weight = ca.SX.sym("l_motion", nr), ca.SX.sym("l_mid"), ca.SX.sym("weight")
+    l_motion, l_mid = ca.SX.sym("l_motion", nr), ca.SX.sym("l_mid")
+    point_weights = ca.SX.sym("point_weights", len(at["point"]))
     w = ca.vertcat(q, qd, qdd)
-    point = (weight * model.vibration_energy(q, qd, p) + ca.dot(l_motion, model.residual(q, qd, qdd, p, 0) * row_scale)
+    point = (sum(point_weights[k] * terms[i].expression(model, p, q, qd, qdd) for k, i in enumerate(at["point"]))
+             + ca.dot(l_motion, model.residual(q, qd, qdd, p, 0) * row_scale)
              + l_mid * model.mid_acceleration(q, qd, qdd, p))
-    H_point = ca.Function("H_point", [w, l_motion, l_mid, weight, c], [ca.hessian(point, w)[0]])
+    H_point = ca.Function("H_point", [w, l_motion, l_mid, point_weights, c], [ca.hessian(point, w)[0]])
     H = ca.SX(v.numel(), v.numel())
     n_eq = nr * d + len(continuity)
+    w_point = ca.vertcat(*[weights[i] for i in at["point"]]) if at["point"] else ca.SX(0, 1)
     for j in range(d):
         w_j = ca.vertcat(Q[:, j], QD[:, j], QDD[:, j])
         T = ca.jacobian(w_j, v)
-        H_j = H_point(w_j, lam[j * nr:(j + 1) * nr], lam[n_eq + j], sigma * w_int * h * B[j], c)
+        H_j = H_point(w_j, lam[j * nr:(j + 1) * nr], lam[n_eq + j], sigma * h * B[j] * w_point, c)
         H += ca.mtimes([T.T, H_j, T])
     ie = v.numel() - nx  # the end state
-    H[ie:ie + 2 * nq, ie:ie + 2 * nq] += ca.hessian(sigma * last * w_end * model.vibration_energy(
-        xe[:nq], xe[nq:2 * nq], p), ca.vertcat(xe[:nq], xe[nq:2 * nq]))[0]
-    iu = nu + nx + nr * (d - 1)  # the jerk
-    H[iu, iu] += 2 * sigma * w_jerk * h
+    end_state = ca.vertcat(xe[:nq], xe[nq:2 * nq])
+    ends = sum(weights[i] * terms[i].expression(model, p, xe[:nq], xe[nq:2 * nq]) for i in at["end"])
+    H[ie:ie + 2 * nq, ie:ie + 2 * nq] += ca.hessian(sigma * last * ends, end_state)[0]
+    iu = nu + nx + nr * (d - 1)  # the controls
+    controls = sum(weights[i] * terms[i].expression(model, p, u) for i in at["control"])
+    H[iu:iu + nu, iu:iu + nu] += ca.hessian(sigma * h * controls, u)[0]
     H = ca.triu(H)
     blocks = [ca.Function("interval_fg", [v, last, c], [f, g]),
               ca.Function("interval_gradient", [v, last, c], [ca.gradient(f, v)]),

@@ -8,7 +8,7 @@ window that ends before the manoeuvre does ends on the nominal open-loop plan's 
 there (l, l', l''), with E_vib at its end as the terminal term, so the nominal plan's rest is
 always a feasible continuation; once the window reaches the end time T it shrinks with it.
 It commands both the retraction jerk and the tug's attitude torque. A re-plan that IPOPT's
-wall-time limit (``replan_every``) stops on a feasible iterate is flown as it is; one that
+wall-time limit (:data:`BUDGET` of ``replan_every``) stops on a feasible iterate is flown as it is; one that
 fails, or stops infeasible, leaves the previous plan in force (and beyond its window, the
 nominal plan). Once fewer than 10 intervals remain the last plan is flown to the end.
 
@@ -48,6 +48,9 @@ SHORTEST_REPLAN = 10
 #: rad/s, `casadock modes --lengths 5:10:5`), two at 5 m; the choice is measured in
 #: docs/retraction.md "Closed loop"
 HORIZON = 15.0
+#: the share of ``replan_every`` IPOPT may run (its ``max_wall_time``): it checks the limit
+#: between iterations, and the re-plan's set-up (the state's slow part, the bounds) comes on top
+BUDGET = 0.9
 
 
 @dataclass(frozen=True)
@@ -77,7 +80,7 @@ class Plant:
     mpc_peak_mid_acceleration_m_s2: float
     constant_rate_peak_mid_acceleration_m_s2: float
     mpc_dissipated_energy_J: float
-    solve_s: tuple[float, ...]  # each re-plan's IPOPT wall time
+    solve_s: tuple[float, ...]  # each re-plan's wall time, from the measured state to the plan
     replans: int
     kept_plans: int  # re-plans that failed or ran out of time: the previous plan was kept
 
@@ -252,7 +255,7 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
                   reference=nominal)
     if plan.profile is None:
         plan = nominal
-    timed = replace(options, ipopt={**options.ipopt, **WARM_START, "max_wall_time": float(replan_every)})
+    timed = replace(options, ipopt={**options.ipopt, **WARM_START, "max_wall_time": BUDGET * replan_every})
     used, done = 0, 0  # intervals of `plan` already flown; intervals of the manoeuvre flown
     solves, kept, peak, dissipated = [], 0, 0.0, 0.0
     while done < N:
@@ -263,13 +266,14 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
         dissipated += seg.summary.dissipated_energy_J
         used, done = used + step, done + step
         if N - done >= SHORTEST_REPLAN:
+            t0 = time.perf_counter()
             n = min(H, N - done)
             window = Manoeuvre(float(x[model.length_index]), manoeuvre.final_length, n * h,
                                intervals=n, ramp=manoeuvre.ramp, bounds=manoeuvre.bounds)
             x_ocp, p_ocp = optimisation_start(model, p_model, x, options, "latched")
             prev, shift = (plan, used) if used < plan.profile.intervals else (nominal, done)
             new = replan(model, p_ocp, x_ocp, window, prev, shift, timed, reference=nominal, at=done)
-            solves.append(new.solve_s)
+            solves.append(time.perf_counter() - t0)
             if new.profile is not None:
                 plan, used = new, 0
             else:
