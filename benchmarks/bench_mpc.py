@@ -37,7 +37,7 @@ def main() -> None:
         med, top = statistics.median(p.solve_s), max(p.solve_s)
         print(f"plant {p.index}: {p.replans} re-plans, median {med:.2f} s ({med / full:.2f} of the open-loop solve, "
               f"{med / args.replan_every:.2f} of the budget {args.replan_every:g} s), max {top:.2f} s; "
-              f"over budget {p.kept_plans}; E_vib(T) / constant rate {p.mpc_ratio:.3f} (blind {p.blind_ratio:.3f})")
+              f"previous plan kept {p.kept_plans} (failed or over budget); E_vib(T) / constant rate {p.mpc_ratio:.3f} (blind {p.blind_ratio:.3f})")
     s = st.summary()
     print(f"real-time factor {s.real_time_factor:.2f}")
 
