@@ -73,13 +73,13 @@ def main() -> None:
                               "predicted_final_vibration_energy_J": sol.predicted_final_vibration_energy_J}), flush=True)
         return
     fn = interval_functions(model, 1, "legendre", False, False)
-    nv, ng, _, _ = fn["sizes"]
+    nv, ng = fn.nv, fn.ng
     v, last, sigma = ca.SX.sym("v", nv), ca.SX.sym("last"), ca.SX.sym("sigma")
-    lam, c = ca.SX.sym("lam", ng), ca.SX.sym("c", fn["hess"].size1_in(4))
-    f, g = fn["fg"](v, last, c)
+    lam, c = ca.SX.sym("lam", ng), ca.SX.sym("c", fn.hess.size1_in(4))
+    f, g = fn.fg(v, last, c)
     composed = ca.Function("composed", [v, last, sigma, lam, c], [ca.triu(ca.hessian(sigma * f + ca.dot(lam, g), v)[0])])
-    print(f"interval Hessian: {fn['hess'].n_instructions()} operations; CasADi's Hessian of the composed "
-          f"Lagrangian: {composed.n_instructions()} (ratio {fn['hess'].n_instructions() / composed.n_instructions():.2f})")
+    print(f"interval Hessian: {fn.hess.n_instructions()} operations; CasADi's Hessian of the composed "
+          f"Lagrangian: {composed.n_instructions()} (ratio {fn.hess.n_instructions() / composed.n_instructions():.2f})")
     rows = []
     for hessian, compiled, max_iter in (("exact", False, 1000), ("exact", True, 1000),
                                         ("limited-memory", True, args.lbfgs_max_iter)):

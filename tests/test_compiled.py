@@ -37,17 +37,18 @@ def functions():
 @pytest.mark.skipif(compiler() is None, reason="no C compiler on this machine")
 def test_compiled_functions_agree_with_interpreted(functions):
     interpreted, compiled, model = functions
-    assert all(compiled[k].class_name() == "External" for k in ("fg", "grad", "jac", "hess"))
-    nv, ng, _, _ = interpreted["sizes"]
+    assert all(getattr(compiled, k).class_name() == "External" for k in ("fg", "grad", "jac", "hess"))
+    nv, ng = interpreted.nv, interpreted.ng
     rng = np.random.default_rng(1)
-    c = _constants(model, rng, interpreted["hess"].size1_in(4))
+    c = _constants(model, rng, interpreted.hess.size1_in(4))
     for _ in range(3):
         v, lam = rng.normal(size=nv), rng.normal(size=ng)
         pairs = [("fg", (v, 1.0, c)), ("grad", (v, 1.0, c)), ("jac", (v, c)), ("hess", (v, 1.0, 0.7, lam, c))]
         for name, args in pairs:
-            for k in range(interpreted[name].n_out()):
-                a, b = (np.asarray(fn[name].call(list(args))[k]) for fn in (interpreted, compiled))
-                assert interpreted[name].sparsity_out(k) == compiled[name].sparsity_out(k)
+            ref, comp = getattr(interpreted, name), getattr(compiled, name)
+            for k in range(ref.n_out()):
+                a, b = (np.asarray(f.call(list(args))[k]) for f in (ref, comp))
+                assert ref.sparsity_out(k) == comp.sparsity_out(k)
                 np.testing.assert_allclose(b, a, rtol=1e-12, atol=1e-12 * max(1.0, np.abs(a).max()))
 
 
@@ -57,22 +58,22 @@ def test_structured_hessian_is_casadis_hessian_of_the_lagrangian(links, degree, 
     equals CasADi's own Hessian of sigma f + lambda' g, taken on the composed expressions."""
     model = retraction_model(links)
     fn = interval_functions(model, degree, scheme, torque, False, None)
-    nv, ng, _, _ = fn["sizes"]
+    nv, ng = fn.nv, fn.ng
     v, last, sigma = ca.SX.sym("v", nv), ca.SX.sym("last"), ca.SX.sym("sigma")
-    lam, c = ca.SX.sym("lam", ng), ca.SX.sym("c", fn["hess"].size1_in(4))
-    f, g = fn["fg"](v, last, c)
+    lam, c = ca.SX.sym("lam", ng), ca.SX.sym("c", fn.hess.size1_in(4))
+    f, g = fn.fg(v, last, c)
     reference = ca.Function("reference", [v, last, sigma, lam, c], [ca.triu(ca.hessian(sigma * f + ca.dot(lam, g), v)[0])])
     rng = np.random.default_rng(2)
     for _ in range(3):
         args = [rng.normal(size=nv), 1.0, 0.7, rng.normal(size=ng), _constants(model, rng, c.numel())]
-        a, b = np.asarray(reference(*args)), np.asarray(fn["hess"](*args))
+        a, b = np.asarray(reference(*args)), np.asarray(fn.hess(*args))
         np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-10 * np.abs(a).max())
 
 
 @pytest.mark.skipif(compiler() is None, reason="no C compiler on this machine")
 def test_compiled_once_then_from_the_cache(functions):
     interpreted = functions[0]
-    blocks = [interpreted["grad"], interpreted["jac"]]
+    blocks = [interpreted.grad, interpreted.jac]
     messages = []
     compile_functions(blocks, "-O1", messages.append)  # compiled here or by an earlier test
     messages.clear()
@@ -86,7 +87,7 @@ def test_without_a_compiler_the_ocp_interprets(monkeypatch):
         compile_functions([], "-O1")
     messages = []
     fn = interval_functions(retraction_model(2), 1, "legendre", False, True, messages.append)
-    assert fn["hess"].class_name() == "SXFunction" and "interpreted" in messages[0]
+    assert fn.hess.class_name() == "SXFunction" and "interpreted" in messages[0]
 
 
 @dataclass(frozen=True)
@@ -123,27 +124,27 @@ def test_a_new_objective_term_is_one_class():
     terms = OBJECTIVE + (_TorqueEffort(), _MidAcceleration())
     fn = interval_functions(model, 2, "legendre", True, False, None, terms)
     base = interval_functions(model, 2, "legendre", True, False, None)
-    nv, ng, _, _ = fn["sizes"]
+    nv, ng = fn.nv, fn.ng
     v, last, sigma = ca.SX.sym("v", nv), ca.SX.sym("last"), ca.SX.sym("sigma")
-    lam, c = ca.SX.sym("lam", ng), ca.SX.sym("c", fn["hess"].size1_in(4))
-    f, g = fn["fg"](v, last, c)
+    lam, c = ca.SX.sym("lam", ng), ca.SX.sym("c", fn.hess.size1_in(4))
+    f, g = fn.fg(v, last, c)
     reference = ca.Function("reference", [v, last, sigma, lam, c], [ca.triu(ca.hessian(sigma * f + ca.dot(lam, g), v)[0])])
     rng = np.random.default_rng(3)
-    nc_base = base["hess"].size1_in(4)
+    nc_base = base.hess.size1_in(4)
     for _ in range(3):
         vv, lamv = rng.normal(size=nv), rng.normal(size=ng)
-        cc = _constants(model, rng, fn["hess"].size1_in(4))
-        a, b = np.asarray(reference(vv, 1.0, 0.7, lamv, cc)), np.asarray(fn["hess"](vv, 1.0, 0.7, lamv, cc))
+        cc = _constants(model, rng, fn.hess.size1_in(4))
+        a, b = np.asarray(reference(vv, 1.0, 0.7, lamv, cc)), np.asarray(fn.hess(vv, 1.0, 0.7, lamv, cc))
         np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-10 * np.abs(a).max())
         # with the two new weights zero, f_k is the default objective's
         n_p = model.n_parameters
         zeroed = np.r_[cc[:n_p + 4], 0.0, 0.0, cc[n_p + 6:]]
         shared = np.r_[cc[:n_p + 4], cc[n_p + 6:]]
         assert len(shared) == nc_base
-        f_new = float(fn["fg"](vv, 1.0, zeroed)[0])
-        f_old = float(base["fg"](vv, 1.0, shared)[0])
+        f_new = float(fn.fg(vv, 1.0, zeroed)[0])
+        f_old = float(base.fg(vv, 1.0, shared)[0])
         assert f_new == pytest.approx(f_old, rel=1e-12)
         # and the torque term adds weight * h * u_torque^2 (u = v[-nx - 2:-nx])
         with_torque = np.r_[cc[:n_p + 4], 2.0, 0.0, cc[n_p + 6:]]
         h, u_torque = cc[n_p], vv[nv - model.nx - 1]
-        assert float(fn["fg"](vv, 1.0, with_torque)[0]) - f_new == pytest.approx(2.0 * h * u_torque**2, rel=1e-9)
+        assert float(fn.fg(vv, 1.0, with_torque)[0]) - f_new == pytest.approx(2.0 * h * u_torque**2, rel=1e-9)

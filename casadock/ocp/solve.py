@@ -50,7 +50,7 @@ from ..simulate import Manoeuvre, Profile, RetractionResult, simulate_retraction
 from .collocation import SCHEMES, collocation, output_fractions
 from .objective import OBJECTIVE
 from .objective import weights as objective_weights
-from .transcription import interval_constants, interval_functions
+from .transcription import IntervalFunctions, interval_constants, interval_functions
 
 HESSIANS = ("exact", "limited-memory")
 #: the NLP functions whose evaluation time IPOPT's interface reports
@@ -202,7 +202,8 @@ def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Man
     limit (``max_wall_time``) on an iterate feasible to :data:`FEASIBLE`: a real-time re-plan."""
     if previous.w is None:
         raise ValueError("the previous plan has no solution to start from")
-    nu, nz, s = _layout(model, options)
+    lay = _layout(model, options)
+    nu, nz, s = lay.nu, lay.nz, lay.s
     nx, N = model.nx, manoeuvre.intervals
     n_prev = previous.profile.intervals - shift
     ref_intervals = reference.profile.intervals if reference is not None else at + N
@@ -253,7 +254,7 @@ def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Man
                     scale=previous.scale, row_scale=previous.row_scale)
 
 
-def _discretised(fn: dict, Z: np.ndarray, U: np.ndarray, x0: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _discretised(fn: IntervalFunctions, Z: np.ndarray, U: np.ndarray, x0: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The discretised motion under the controls U (nu, N), interval by interval: Newton on
     each interval's equations of motion from the simulated accelerations Z (nr d, N). IPOPT
     then starts feasible but for the end conditions, instead of at the simulation's distance
@@ -265,12 +266,12 @@ def _discretised(fn: dict, Z: np.ndarray, U: np.ndarray, x0: np.ndarray, c: np.n
     X[:, 0] = x0
     for k in range(N):
         try:
-            w = np.asarray(fn["step"](Z[:, k], np.r_[X[:, k], U[:, k], c])).ravel()
+            w = np.asarray(fn.step(Z[:, k], np.r_[X[:, k], U[:, k], c])).ravel()
         except RuntimeError:
             w = None
         if w is not None and np.all(np.isfinite(w)):
             Z[:, k] = w
-        X[:, k + 1] = np.asarray(fn["end_of"](X[:, k], Z[:, k], U[:, k], c)).ravel()
+        X[:, k + 1] = np.asarray(fn.end_of(X[:, k], Z[:, k], U[:, k], c)).ravel()
     return X, Z
 
 
@@ -306,7 +307,36 @@ def _warm_start(model: RetractionModel, p, x0, profile: Profile, options: Contro
             "jerk_step": float(np.abs(np.diff(np.r_[0.0, profile.jerk, 0.0])).max())}
 
 
-def _transcription(model: RetractionModel, N: int, options: ControlOptions, log=None) -> dict:
+@dataclass(frozen=True)
+class Layout:
+    """The NLP's variables W = (u_(-1), then per interval x_k, q''_r at its first d - 1
+    points, u_k, then x_N): the sizes of one interval's blocks."""
+
+    nu: int  # controls per interval
+    nz: int  # accelerations at the first d - 1 points
+    nx: int  # the state
+
+    @property
+    def s(self) -> int:
+        """An interval's own variables in W (x_k, its accelerations, u_k)."""
+        return self.nx + self.nz + self.nu
+
+
+@dataclass(frozen=True)
+class Transcription:
+    """The NLP of N intervals (:func:`_transcription`) and where its parts sit in W."""
+
+    solver: ca.Function
+    fn: IntervalFunctions
+    P: ca.DM  # W -> the intervals' slices v_k, stacked
+    last: np.ndarray  # (1, N): 1 at the last interval (its end terms)
+    n_w: int
+    ix: np.ndarray  # where x_k starts in W, k = 0..N
+    iu: np.ndarray  # where u_k starts, k = 0..N-1
+    layout: Layout
+
+
+def _transcription(model: RetractionModel, N: int, options: ControlOptions, log=None) -> Transcription:
     """The NLP of N intervals, built once per (model, N, options' structure) and reused: the
     interval constants c (parameters, h, weights, row scales) are the NLP's parameters, so a
     receding-horizon controller re-solves the same solver from new states and constants.
@@ -323,26 +353,27 @@ def _transcription(model: RetractionModel, N: int, options: ControlOptions, log=
     if key in _TRANSCRIPTIONS:
         return _TRANSCRIPTIONS[key]
     d = options.degree
-    nx, il = model.nx, model.length_index
+    nx = model.nx
     fn = interval_functions(model, d, options.scheme, options.torque, options.compiled, log)
-    nv, ng, nu, _ = fn["sizes"]
-    _, nz, s = _layout(model, options)
+    nv, ng, nu = fn.nv, fn.ng, fn.nu
+    lay = _layout(model, options)
+    nz, s = lay.nz, lay.s
     n_w = nu + N * s + nx
     ix = nu + s * np.arange(N + 1)  # where x_k starts in W
     last = np.zeros((1, N))
     last[0, -1] = 1.0
     W = ca.MX.sym("W", n_w)
-    C = ca.MX.sym("c", fn["hess"].size1_in(4))
+    C = ca.MX.sym("c", fn.hess.size1_in(4))
     P = ca.DM.triplet(list(range(nv * N)), [k * s + i for k in range(N) for i in range(nv)], [1.0] * (nv * N),
                       nv * N, n_w)
     Vb = ca.reshape(ca.mtimes(P, W), nv, N)
-    f_k, g_k = fn["fg"].map(N)(Vb, last, C)
+    f_k, g_k = fn.fg.map(N)(Vb, last, C)
     f, g = ca.sum2(f_k), ca.vec(g_k)
-    grad = ca.mtimes(P.T, ca.vec(fn["grad"].map(N)(Vb, last, C)))
-    jac = ca.mtimes(ca.diagcat(*ca.horzsplit(fn["jac"].map(N, "thread", THREADS)(Vb, C), nv)), P)
+    grad = ca.mtimes(P.T, ca.vec(fn.grad.map(N)(Vb, last, C)))
+    jac = ca.mtimes(ca.diagcat(*ca.horzsplit(fn.jac.map(N, "thread", THREADS)(Vb, C), nv)), P)
     sigma = ca.MX.sym("sigma")
     lam = ca.MX.sym("lam", ng * N)
-    Hb = fn["hess"].map(N, "thread", THREADS)(Vb, last, sigma, ca.reshape(lam, ng, N), C)
+    Hb = fn.hess.map(N, "thread", THREADS)(Vb, last, sigma, ca.reshape(lam, ng, N), C)
     # P_k keeps the order of v_k, so the blocks' upper triangles sum to W's
     hess = ca.mtimes([P.T, ca.diagcat(*ca.horzsplit(Hb, nv)), P])
     custom = {
@@ -368,18 +399,14 @@ def _transcription(model: RetractionModel, N: int, options: ControlOptions, log=
             raise
         reason = str(exc).strip().splitlines()[-1].split(": ", 1)[-1]
         raise ParameterError(f"ipopt = {options.ipopt!r} is not accepted by IPOPT: {reason}") from None
-    out = {"solver": solver, "fn": fn, "P": P, "last": last, "n_w": n_w, "ix": ix, "iu": ix[:N] + nx + nz,
-           "nu": nu, "nv": nv, "ng": ng, "nz": nz, "il": il}
+    out = Transcription(solver, fn, P, last, n_w, ix, ix[:N] + nx + nz, lay)
     _TRANSCRIPTIONS[key] = out
     return out
 
 
-def _layout(model: RetractionModel, options: ControlOptions) -> tuple[int, int, int]:
-    """(nu, nz, s): an interval's controls, its accelerations at the first d - 1 points, and
-    all its own variables in W (x_k, those accelerations, u_k)."""
+def _layout(model: RetractionModel, options: ControlOptions) -> Layout:
     nu = 2 if options.torque else 1
-    nz = (model.nq - 1) * (options.degree - 1)
-    return nu, nz, model.nx + nz + nu
+    return Layout(nu, (model.nq - 1) * (options.degree - 1), model.nx)
 
 
 #: the transcriptions built in this process, by their structure (:func:`_transcription`)
@@ -409,8 +436,8 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     duration, E_scale = scale or (manoeuvre.duration, E_ref)
     weights = objective_weights(OBJECTIVE, options, duration, E_scale, b)
     tr = _transcription(model, N, options, log)
-    fn, solver, n_w, ix, iu, nu, nz = (tr[k] for k in ("fn", "solver", "n_w", "ix", "iu", "nu", "nz"))
-    nv, ng = tr["nv"], tr["ng"]
+    fn, solver, n_w, ix, iu = tr.fn, tr.solver, tr.n_w, tr.ix, tr.iu
+    nu, nz, nv, ng = tr.layout.nu, tr.layout.nz, fn.nv, fn.ng
     cv = interval_constants(p, h, weights, row_scale)
     # bounds: the states at the nodes (l'' is linear in time, so its bound holds throughout;
     # the rate's is also imposed at the collocation points, in g), the controls
@@ -450,10 +477,10 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     # per interval: the equations of motion and the continuity, |a_mid| <= the constant-rate
     # profile's peak and the rate's bounds at the points, the controls' steps
     lbg, ubg = np.zeros((ng, N)), np.zeros((ng, N))
-    at = fn["rows"]
-    mid, steps = at["mid"], at["steps"].start
+    at = fn.rows
+    mid, steps = at.mid, at.steps.start
     lbg[mid], ubg[mid] = -start["peak_mid"], start["peak_mid"]
-    lbg[at["rate"]], ubg[at["rate"]] = rate_bounds
+    lbg[at.rate], ubg[at.rate] = rate_bounds
     step = start["jerk_step"] if options.limit_jerk_steps else np.inf
     lbg[steps], ubg[steps] = -step, step
     if options.torque:
@@ -465,7 +492,7 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     solve_s = time.perf_counter() - t1
     stats = solver.stats()
     w = np.asarray(sol["x"]).ravel()
-    G = np.asarray(fn["fg"].map(N)(np.asarray(ca.mtimes(tr["P"], w)).reshape(nv, N, order="F"), tr["last"], cv)[1])
+    G = np.asarray(fn.fg.map(N)(np.asarray(ca.mtimes(tr.P, w)).reshape(nv, N, order="F"), tr.last, cv)[1])
     profile = Profile(manoeuvre.duration, w[iu].copy(), w[iu + 1].copy() if options.torque else np.zeros(N))
     xe = w[ix[N]:]
     # the last iterate's primal infeasibility (IPOPT's inf_pr): how far from feasible a solve

@@ -4,6 +4,8 @@ over the grid)."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import casadi as ca
 import numpy as np
 
@@ -11,6 +13,33 @@ from ..model import RetractionModel
 from ..model import compiled as compiled_code
 from .collocation import collocation
 from .objective import OBJECTIVE, check_terms, share
+
+
+@dataclass(frozen=True)
+class IntervalRows:
+    """Where an interval's bounded constraints sit in g_k (the equalities come first)."""
+
+    mid: slice  # the mid-probe acceleration at the collocation points
+    rate: slice  # the drive's rate l' at the points
+    steps: slice  # the controls' steps u_k - u_(k-1)
+
+
+@dataclass(frozen=True)
+class IntervalFunctions:
+    """One interval's functions of v = (u_(k-1), x_k, q''_r at the first d - 1 points, u_k,
+    x_(k+1)) and the constants c (:func:`interval_functions`)."""
+
+    fg: ca.Function  # (v, last, c) -> (f_k, g_k)
+    grad: ca.Function  # (v, last, c) -> df_k/dv
+    jac: ca.Function  # (v, c) -> dg_k/dv
+    hess: ca.Function  # (v, last, sigma, lam, c) -> upper triangle of the Lagrangian's Hessian
+    step: ca.Function  # Newton on the interval's motion for given start and controls (the warm start)
+    end_of: ca.Function  # (x_k, q''_r at all d points, u_k, c) -> x_(k+1)
+    rows: IntervalRows
+    nv: int  # variables of v
+    ng: int  # rows of g_k
+    nu: int  # controls per interval
+    degree: int
 
 
 #: the interval functions by (configuration, links, degree, scheme, torque, objective terms,
@@ -26,7 +55,7 @@ def interval_constants(p: np.ndarray, h: float, weights: tuple[float, ...], row_
 
 
 def interval_functions(model: RetractionModel, degree: int, scheme: str, with_torque: bool,
-                        compiled: bool = True, log=None, terms: tuple = OBJECTIVE) -> dict:
+                        compiled: bool = True, log=None, terms: tuple = OBJECTIVE) -> IntervalFunctions:
     """SX functions of one interval's variables v = (the previous interval's controls, x_start,
     q''_r at the first d - 1 collocation points, the controls, x_end) and the constants c
     (:func:`interval_constants`): its objective share f_k and constraints g_k, with their
@@ -44,7 +73,7 @@ def interval_functions(model: RetractionModel, degree: int, scheme: str, with_to
 
 
 def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, with_torque: bool, compiled: bool,
-                              log, terms: tuple) -> dict:
+                              log, terms: tuple) -> IntervalFunctions:
     nx, nq, il = model.nx, model.nq, model.length_index
     r = [k for k in range(nq) if k != il]
     nr, d = len(r), degree
@@ -146,13 +175,7 @@ def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, 
         except RuntimeError as exc:
             if log:
                 log(f"{exc}: the OCP's interval functions are interpreted, about four times as slow")
-    rows = {"mid": slice(n_eq, n_eq + d), "rate": slice(n_eq + d, n_eq + 2 * d),
-            "steps": slice(n_eq + 2 * d, n_eq + 2 * d + nu)}
-    return {
-        **dict(zip(("fg", "grad", "jac", "hess"), blocks)),
-        "step": step,
-        "end_of": ca.Function("end_of", [xs, ca.vec(Z_all), u, c], [end_all]),
-        "rows": rows,
-        "sizes": (v.numel(), g.numel(), nu, degree),
-    }
+    rows = IntervalRows(slice(n_eq, n_eq + d), slice(n_eq + d, n_eq + 2 * d), slice(n_eq + 2 * d, n_eq + 2 * d + nu))
+    return IntervalFunctions(*blocks, step, ca.Function("end_of", [xs, ca.vec(Z_all), u, c], [end_all]), rows,
+                             v.numel(), g.numel(), nu, degree)
 
