@@ -38,7 +38,7 @@ def _load(name="fake_n1", text=MODULE, log=None):
                 fh.write("rendered\n")
         return text
 
-    return cache._on_demand(name, "a test module", lambda: "h1", lambda: Target(name, render))
+    return cache.on_demand(name, "a test module", lambda: "h1", lambda: Target(name, render))
 
 
 def test_tampered_module_is_not_executed(fresh_cache, tmp_path, capfd):  # item 1
@@ -131,7 +131,7 @@ def _build(root, log, _):
         time.sleep(0.5)
         return MODULE
 
-    return cache._on_demand("fake_n2", "a test module", lambda: "h1", lambda: Target("fake_n2", slow)).VALUE
+    return cache.on_demand("fake_n2", "a test module", lambda: "h1", lambda: Target("fake_n2", slow)).VALUE
 
 
 def test_concurrent_processes_build_an_entry_once(fresh_cache, tmp_path):  # items 1, 21

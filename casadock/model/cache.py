@@ -187,7 +187,7 @@ def _usable(data: bytes | None, path: Path, name: str, inputs: str) -> ModuleTyp
     return module
 
 
-def _on_demand(name: str, what: str, inputs_hash, target) -> ModuleType:
+def on_demand(name: str, what: str, inputs_hash, target) -> ModuleType:
     """The cached module ``name`` if it is verified and its derivation-input hash is
     ``inputs_hash()``, else generated into the cache by ``target()`` (a
     ``derivation.generate.Target``)."""
@@ -228,7 +228,7 @@ def generated_module(configuration: str, links: int) -> ModuleType:
 
         return generate.chain_target(configuration, links)
 
-    return _on_demand(name, f"the {configuration} model for {links} links", inputs_hash, target)
+    return on_demand(name, f"the {configuration} model for {links} links", inputs_hash, target)
 
 
 @lru_cache(maxsize=None)
@@ -248,4 +248,4 @@ def boundary_module() -> ModuleType:
 
         return generate.boundary_target()
 
-    return _on_demand("boundary", "the boundary-problem module", inputs_hash, target)
+    return on_demand("boundary", "the boundary-problem module", inputs_hash, target)

@@ -67,8 +67,8 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
     grid = (np.arange(N)[:, None] * h + fr[None, :] * h).ravel()
     u = np.vstack([np.repeat(profile.jerk, len(fr)), np.repeat(profile.torque, len(fr))])
     # One call per control interval: CVODES restarts at every switch of the jerk. (A single
-    # call over the whole grid steps past a switch and interpolates back: measured 1e-4 m
-    # of error in the length at 1e-10 tolerances.)
+    # call over the whole grid steps past a switch and interpolates back, an error in the
+    # length far above the tolerances.)
     step = _integrator(model, tuple(fr * h), reltol, abstol, method)
     xs, ws, x, w = [], [], np.asarray(x0, float), np.zeros(2)
     for k in range(N):
@@ -94,8 +94,8 @@ def _integrator(model: RetractionModel, grid: tuple, reltol: float, abstol: floa
     x, u, p = ca.MX.sym("x", model.nx), ca.MX.sym("u", 2), ca.MX.sym("p", model.n_parameters)
     xdot, power, dissipation = model.ode(x, u, p)
     dae = {"x": x, "u": u, "p": p, "ode": xdot, "quad": ca.vertcat(power, dissipation)}
-    # Adams with functional iteration: measured 3x faster than BDF here at the same tolerance
-    # (the high link modes bound the step but do not make Newton iterations pay).
+    # Adams with functional iteration: faster than BDF here at the same tolerance (the high
+    # link modes bound the step but do not make Newton iterations pay).
     return integrator("retraction", method, dae, grid, reltol, abstol, 10**7, functional=True)
 
 
