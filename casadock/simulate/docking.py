@@ -264,13 +264,23 @@ class _ContactLog:
         self.f: list[np.ndarray] = []
         self._integrator: _Evaluation | None = None
         self._interpolant: _Evaluation | None = None
+        self._pch = np.concatenate([p, c, [0.0]])  # (p, c, h): h set per call
+        self._offsets: dict[float, np.ndarray] = {}  # h -> the sample times in [0, h] after 0
+
+    def offsets(self, h: float) -> np.ndarray:
+        """np.linspace(0, h, REFINE_POINTS + 1)[1:], kept per h (a few values recur)."""
+        out = self._offsets.get(h)
+        if out is None:
+            out = self._offsets[h] = np.linspace(0.0, h, REFINE_POINTS + 1)[1:]
+        return out
 
     @staticmethod
     def suspects(g, gd, f, h: float) -> np.ndarray:
         """Intervals (between consecutive rows) to look into: the contact state changes, or it
         is free at both ends but the gap could close within the interval."""
-        touching = f.max(axis=1) > 0
-        near = (g - 2.0 * np.abs(gd) * h).min(axis=1) < 0
+        touching = np.maximum(f[:, 0], f[:, 1]) > 0  # the two walls' columns
+        reach = g - 2.0 * np.abs(gd) * h
+        near = np.minimum(reach[:, 0], reach[:, 1]) < 0
         free = ~touching[:-1] & ~touching[1:]
         return (touching[:-1] != touching[1:]) | (free & (near[:-1] | near[1:]))
 
@@ -284,24 +294,10 @@ class _ContactLog:
         if x1 is not None and h <= self.interpolate_below:
             return self._interpolate(x0, x1, h)
         if self._integrator is None:
-            model, options = self.model, self.options
-            n = 2 * model.nq
-            x = ca.MX.sym("x", n)
-            p = ca.MX.sym("p", len(model.parameter_names))
-            c = ca.MX.sym("c", len(self.c))
-            h_sym = ca.MX.sym("h")
-            dae = {"x": x, "p": ca.vertcat(p, c, h_sym), "ode": h_sym * model.ode(x, p, c)}
-            grid = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
-            F = integrator("docking_refine", options.integrator, dae, grid, options.reltol,
-                           options.abstol, steps_per_interval(options), 1.0 / REFINE_POINTS)
-            x0_sym, pch = ca.MX.sym("x0", n), ca.MX.sym("pch", len(self.p) + len(self.c) + 1)
-            X = F(x0=x0_sym, p=pch)["xf"]
-            contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], pch[:len(self.p)])
-            self._integrator = _Evaluation(ca.Function("docking_refine_contact", [x0_sym, pch],
-                                                       [ca.vertcat(X, *contact)]))
-        pch = np.r_[self.p, self.c, h]
+            self._integrator = _Evaluation(_refine_function(self.model, self.options, len(self.c)))
+        self._pch[-1] = h
         try:
-            out = self._integrator(x0, pch)
+            out = self._integrator(x0, self._pch)
         except RuntimeError:
             return None  # the output grid's samples stand for this interval
         if not np.all(np.isfinite(out)):
@@ -316,21 +312,9 @@ class _ContactLog:
         """As _integrate, from the cubic Hermite interpolant between (x0, x0') and (x1, x1') over
         [0, h] (x' from the ODE): one call of two ODE evaluations and the contact function."""
         if self._interpolant is None:
-            model = self.model
-            n, n_p = 2 * model.nq, len(self.p)
-            a, b = ca.MX.sym("x0", n), ca.MX.sym("x1", n)
-            pch = ca.MX.sym("pch", n_p + len(self.c) + 1)
-            p, c, h_sym = pch[:n_p], pch[n_p:-1], pch[-1]
-            tau = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
-            basis = [ca.DM(v[None, :]) for v in (2 * tau**3 - 3 * tau**2 + 1, tau**3 - 2 * tau**2 + tau,
-                                                 -2 * tau**3 + 3 * tau**2, tau**3 - tau**2)]
-            X = (ca.mtimes(a, basis[0]) + ca.mtimes(h_sym * model.ode(a, p, c), basis[1])
-                 + ca.mtimes(b, basis[2]) + ca.mtimes(h_sym * model.ode(b, p, c), basis[3]))
-            contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], p)
-            self._interpolant = _Evaluation(ca.Function("docking_interpolate_contact", [a, b, pch],
-                                                        [ca.vertcat(X, *contact)]))
-        pch = np.r_[self.p, self.c, h]
-        out = self._interpolant(x0, x1, pch)
+            self._interpolant = _Evaluation(_interpolant_function(self.model, len(self.p), len(self.c)))
+        self._pch[-1] = h
+        out = self._interpolant(x0, x1, self._pch)
         return self._split(out) if np.all(np.isfinite(out)) else None
 
     def refine(self, t0: float, x0: np.ndarray, h: float, start, x1: np.ndarray) -> None:
@@ -340,7 +324,7 @@ class _ContactLog:
         if sampled is None:
             return
         X, g, gd, f = sampled
-        T = t0 + np.linspace(0.0, h, REFINE_POINTS + 1)[1:]
+        T = t0 + self.offsets(h)
         self.t.append(T)
         self.x.append(X)
         self.f.append(f)
@@ -348,18 +332,18 @@ class _ContactLog:
         if sub <= CONTACT_RESOLUTION:
             return
         g0, gd0, f0 = start
-        G, GD, F = np.vstack([g0, g]), np.vstack([gd0, gd]), np.vstack([f0, f])
-        Xs, Ts = np.vstack([x0[None, :], X]), np.concatenate(([t0], T))
+        G, GD, F = np.concatenate((g0, g)), np.concatenate((gd0, gd)), np.concatenate((f0, f))
         for i in np.flatnonzero(self.suspects(G, GD, F, sub)):
-            self.refine(Ts[i], Xs[i], sub, (G[i:i + 1], GD[i:i + 1], F[i:i + 1]), Xs[i + 1])
+            xi, ti = (x0, t0) if i == 0 else (X[i - 1], T[i - 1])
+            self.refine(ti, xi, sub, (G[i:i + 1], GD[i:i + 1], F[i:i + 1]), X[i])
 
     def chunk(self, t0: float, x0: np.ndarray, T: np.ndarray, X: np.ndarray, h: float, Y: np.ndarray) -> None:
         """Look into the suspect output intervals of one chunk (x0 at t0, then X at T; Y the
         point outputs, OUTPUT_ROWS, at x0 and X)."""
-        Xs, Ts = np.vstack([x0[None, :], X]), np.concatenate(([t0], T))
         g, gd, f = Y[:, GAP], Y[:, GAP_RATE], Y[:, FORCE]
         for i in np.flatnonzero(self.suspects(g, gd, f, h)):
-            self.refine(Ts[i], Xs[i], Ts[i + 1] - Ts[i], (g[i:i + 1], gd[i:i + 1], f[i:i + 1]), Xs[i + 1])
+            xi, ti = (x0, t0) if i == 0 else (X[i - 1], T[i - 1])
+            self.refine(ti, xi, T[i] - ti, (g[i:i + 1], gd[i:i + 1], f[i:i + 1]), X[i])
 
     def episodes(self, t: np.ndarray, X: np.ndarray, force: np.ndarray) -> list[tuple[float, float, float]]:
         """(start, end, peak) of each contact on the merged timeline (output grid + refined
@@ -398,7 +382,7 @@ class _ContactLog:
         if sampled is None:
             return None
         X, _, _, f = sampled
-        self.t.append(t0 + np.linspace(0.0, h, REFINE_POINTS + 1)[1:])
+        self.t.append(t0 + self.offsets(h))
         self.x.append(X)
         self.f.append(f)
         return X[-1]
@@ -456,7 +440,7 @@ def simulate_docking(
     steps = max(1, round(options.chunk / options.output_step))
     dt = options.chunk / steps
     grid = np.linspace(0.0, options.chunk, steps + 1)[1:]
-    step = _Evaluation(_stepper(model, options, grid))
+    step = _Evaluation(_chunk_function(model, options, grid))
     log = _ContactLog(model, options, p, c, scenario.contact.stiffness)
     d_t, d_e = scenario.nozzle.throat_distance, scenario.nozzle.exit_distance
 
@@ -534,6 +518,74 @@ def _failure(options: SimulationOptions, scenario: Scenario, t0: float, dt: floa
         f"likely cause: a model too stiff or extreme for it (probe.bending_stiffness = {pr.bending_stiffness:g} "
         f"N m^2, contact.stiffness = {scenario.contact.stiffness:g} N/m, {pr.links} links); try values nearer the "
         "presets (casadock params) or --integrator cvodes")
+
+
+#: The CasADi functions of a run, built once per (model, numerical settings) and reused by the
+#: runs that share them (a Monte Carlo's samples, a benchmark's repeats): building the chunk's
+#: and the contact re-integration's integrators cost a few ms a run. Each run evaluates them
+#: through its own buffers (_Evaluation). Bounded: the least recently used set goes first.
+_FUNCTIONS: dict[tuple, tuple[ChainModel, ca.Function]] = {}
+_FUNCTIONS_KEPT = 32
+
+
+def _cached(kind: str, model: ChainModel, key: tuple, build: Callable[[], ca.Function]) -> ca.Function:
+    full = (kind, id(model), *key)
+    hit = _FUNCTIONS.pop(full, None)
+    if hit is None or hit[0] is not model:
+        hit = (model, build())
+    _FUNCTIONS[full] = hit  # most recent last
+    while len(_FUNCTIONS) > _FUNCTIONS_KEPT:
+        del _FUNCTIONS[next(iter(_FUNCTIONS))]
+    return hit[1]
+
+
+def _integration_key(options: SimulationOptions) -> tuple:
+    return (options.integrator, options.reltol, options.abstol, steps_per_interval(options), options.max_step)
+
+
+def _chunk_function(model: ChainModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
+    """_stepper(model, options, grid), cached."""
+    return _cached("chunk", model, (*_integration_key(options), tuple(grid)),
+                   lambda: _stepper(model, options, grid))
+
+
+def _refine_function(model: ChainModel, options: SimulationOptions, n_c: int) -> ca.Function:
+    """(x0, (p, c, h)) -> the state at REFINE_POINTS equal steps over [0, h] and the contact
+    function's gap, gap rate and force there, rows by points: one integrator for every h, in
+    scaled time tau = t / h (steps at most h / REFINE_POINTS); cached."""
+    def build() -> ca.Function:
+        n, n_p = 2 * model.nq, len(model.parameter_names)
+        x = ca.MX.sym("x", n)
+        p = ca.MX.sym("p", n_p)
+        c = ca.MX.sym("c", n_c)
+        h_sym = ca.MX.sym("h")
+        dae = {"x": x, "p": ca.vertcat(p, c, h_sym), "ode": h_sym * model.ode(x, p, c)}
+        grid = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
+        F = integrator("docking_refine", options.integrator, dae, grid, options.reltol,
+                       options.abstol, steps_per_interval(options), 1.0 / REFINE_POINTS)
+        x0_sym, pch = ca.MX.sym("x0", n), ca.MX.sym("pch", n_p + n_c + 1)
+        X = F(x0=x0_sym, p=pch)["xf"]
+        contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], pch[:n_p])
+        return ca.Function("docking_refine_contact", [x0_sym, pch], [ca.vertcat(X, *contact)])
+    return _cached("refine", model, (*_integration_key(options), n_c), build)
+
+
+def _interpolant_function(model: ChainModel, n_p: int, n_c: int) -> ca.Function:
+    """(x0, x1, (p, c, h)) -> as _refine_function, from the cubic Hermite interpolant between
+    (x0, x0') and (x1, x1') over [0, h] (x' from the ODE); cached."""
+    def build() -> ca.Function:
+        n = 2 * model.nq
+        a, b = ca.MX.sym("x0", n), ca.MX.sym("x1", n)
+        pch = ca.MX.sym("pch", n_p + n_c + 1)
+        p, c, h_sym = pch[:n_p], pch[n_p:-1], pch[-1]
+        tau = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
+        basis = [ca.DM(v[None, :]) for v in (2 * tau**3 - 3 * tau**2 + 1, tau**3 - 2 * tau**2 + tau,
+                                             -2 * tau**3 + 3 * tau**2, tau**3 - tau**2)]
+        X = (ca.mtimes(a, basis[0]) + ca.mtimes(h_sym * model.ode(a, p, c), basis[1])
+             + ca.mtimes(b, basis[2]) + ca.mtimes(h_sym * model.ode(b, p, c), basis[3]))
+        contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], p)
+        return ca.Function("docking_interpolate_contact", [a, b, pch], [ca.vertcat(X, *contact)])
+    return _cached("interpolate", model, (n_p, n_c), build)
 
 
 def _stepper(model: ChainModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
