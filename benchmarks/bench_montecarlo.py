@@ -1,16 +1,18 @@
 """Monte Carlo throughput: runs per second, long probe, n = 10 links, default uncertainty.
 
     python benchmarks/bench_montecarlo.py              # 40 samples, workers 1 and 2
+    python benchmarks/bench_montecarlo.py --samples 400   # the pool's start-up amortised
     python benchmarks/bench_montecarlo.py --samples 20 --workers 2
 
 Prints runs/s for each worker count (the pool's start-up included), where one run's time
 goes (integration vs post-processing inside simulate_docking, measured serially on a few
-samples), and checks that every worker count gave identical results.
+samples), and checks that every worker count gave identical results; the load beside each figure.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 from dataclasses import replace
 import time
 
@@ -20,6 +22,10 @@ from casadock import presets
 from casadock.simulate import docking
 from casadock.studies.montecarlo import MC_OPTIONS, Uncertainty, draw_samples, run_montecarlo, sample_scenario
 from casadock.model import max_offset
+
+
+def load() -> str:
+    return f"load {os.getloadavg()[0]:.2f}"
 
 
 def where_time_goes(scenario, samples: int, seed: int, options=MC_OPTIONS) -> dict:
@@ -62,14 +68,14 @@ def main() -> None:
     split = where_time_goes(scenario, 5, args.seed)
     for name, sp in (("interpreted (baseline)", base), ("compiled (MC_OPTIONS)", split)):
         print(f"one run, {name}, serial mean of 5: {sp['per_run_s']:.3f} s = integration "
-              f"{sp['integration_s']:.3f} s + post-processing {sp['post_processing_s']:.3f} s")
+              f"{sp['integration_s']:.3f} s + post-processing {sp['post_processing_s']:.3f} s  ({load()})")
     print(f"compiled / interpreted speed-up: x{base['per_run_s'] / split['per_run_s']:.2f}")
     reference = None
     for k in args.workers:
         r = run_montecarlo(scenario, args.samples, args.seed, workers=k)
         s = r.summary()
         print(f"workers {k}: {s.runs_per_second:.2f} runs/s ({s.simulated_runs_per_second:.2f} simulated/s; "
-              f"{s.simulated_runs} of {s.samples} simulated, {r.wall_s:.1f} s wall); outcomes {s.outcomes}")
+              f"{s.simulated_runs} of {s.samples} simulated, {r.wall_s:.1f} s wall); outcomes {s.outcomes}  ({load()})")
         if reference is None:
             reference = r.runs
         elif r.runs != reference:

@@ -69,7 +69,7 @@ for x in starts:
 integrator_only = time.perf_counter() - t
 
 print(f"load {os.getloadavg()[0]:.2f}; simulate_docking(paper_long(), time_limit={T}): {total:.3f} s, "
-      f"{r.t.size} points, {r.summary['contacts']} contacts, outcome {r.outcome}")
+      f"{r.t.size} points, {r.summary.contacts} contacts, outcome {r.outcome}")
 chunk = spent["docking_chunk"]
 parts = [(f"chunk calls ({calls['docking_chunk']}): integrator + outputs on its points", chunk),
          ("  of which the integrator alone (re-timed)", integrator_only),
