@@ -45,6 +45,7 @@ over its output intervals); a model too stiff for that ends in NumericalError, n
 from __future__ import annotations
 
 import math
+import threading
 import time
 from dataclasses import dataclass
 from typing import Callable
@@ -528,15 +529,19 @@ _FUNCTIONS: dict[tuple, tuple[ChainModel, ca.Function]] = {}
 _FUNCTIONS_KEPT = 32
 
 
+_FUNCTIONS_LOCK = threading.Lock()  # runs in threads (a dask worker's) share the cache
+
+
 def _cached(kind: str, model: ChainModel, key: tuple, build: Callable[[], ca.Function]) -> ca.Function:
     full = (kind, id(model), *key)
-    hit = _FUNCTIONS.pop(full, None)
-    if hit is None or hit[0] is not model:
-        hit = (model, build())
-    _FUNCTIONS[full] = hit  # most recent last
-    while len(_FUNCTIONS) > _FUNCTIONS_KEPT:
-        del _FUNCTIONS[next(iter(_FUNCTIONS))]
-    return hit[1]
+    with _FUNCTIONS_LOCK:
+        hit = _FUNCTIONS.pop(full, None)
+        if hit is None or hit[0] is not model:
+            hit = (model, build())
+        _FUNCTIONS[full] = hit  # most recent last
+        while len(_FUNCTIONS) > _FUNCTIONS_KEPT:
+            del _FUNCTIONS[next(iter(_FUNCTIONS))]
+        return hit[1]
 
 
 def _integration_key(options: SimulationOptions) -> tuple:
