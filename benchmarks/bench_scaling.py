@@ -64,7 +64,7 @@ def main(argv=None) -> int:
         rows.append((n, ours, base))
         ratio = f"x{base / ours:.1f}" if base else "-"
         print(f"{n:>3} {build:>10.1f} {ours:>21.3f} {base if base else float('nan'):>17.3f} {ratio:>7} "
-              f"{r.summary['contacts']:>8}  {load()}", flush=True)
+              f"{r.summary.contacts:>8}  {load()}", flush=True)
     if len(rows) > 1:
         n = np.log([row[0] for row in rows])
         for label, k in (("simulate_docking", 1), ("numpy + DOP853", 2)):
