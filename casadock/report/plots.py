@@ -249,12 +249,13 @@ def mpc_figure(study, path: Path) -> Path:
     ax.set_ylabel("E_vib(T) / constant rate")
     ax.legend(loc="upper right")
     ax.grid(alpha=0.3, axis="y")
-    ax.set_title(f"Retraction under model error: {len(plants)} plants, re-planning every {study.replan_every:g} s",
-                 fontsize=10)
+    window = study.manoeuvre.duration if study.horizon is None else study.horizon
+    ax.set_title(f"Retraction under model error: {len(plants)} plants, re-planning every {study.replan_every:g} s "
+                 f"over a {window:g} s window", fontsize=10)
     bx.bar(x, [max(p.solve_s) if p.solve_s else 0.0 for p in plants], 0.5, color="tab:orange",
            label="longest re-plan")
-    bx.axhline(study.replan_every, color="tab:red", ls="--", label="budget")
-    bx.set_ylabel("solve [s]")
+    bx.axhline(study.replan_every, color="tab:red", ls="--", label="re-plan period")
+    bx.set_ylabel("re-plan [s]")
     bx.set_xlabel("plant")
     bx.set_xticks(x)
     bx.legend(loc="lower right", fontsize=8)
