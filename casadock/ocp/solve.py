@@ -212,28 +212,30 @@ def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Man
     if n_prev < 1 or (reference is None and n_prev < N):
         raise ValueError(f"the previous plan covers {n_prev} intervals after the shift, the window {N}")
 
-    def window(v, ref_v):
-        """u_(shift-1), ``previous``'s blocks from interval ``shift`` on (then the reference's,
-        from interval ``at + n_prev``) up to the window's N, and the state at its end."""
-        v = np.asarray(v, float)
-        last_u = nu + (shift - 1) * s + nx + nz
-        u_before = v[last_u:last_u + nu] if shift else v[:nu]
-        blocks = v[nu + shift * s:nu + (shift + min(N, n_prev)) * s]
-        if N > n_prev:
-            blocks = np.r_[blocks, ref_v[nu + (at + n_prev) * s:nu + (at + N) * s]]
-        end = (ref_v if N > n_prev else v)[nu + ((at + N) if N > n_prev else (shift + N)) * s:][:nx]
-        return np.r_[u_before, blocks, end]
+    own = min(N, n_prev)  # the window's intervals that ``previous`` covers; the reference the rest
 
-    ref_w = reference.w if reference is not None else None
-    w = window(previous.w, ref_w)
+    def intervals(v, ref_v, size: int, offset: int):
+        """The window's N blocks of ``size`` (from ``offset`` on): ``previous``'s from interval
+        ``shift``, then the reference's from interval ``at + n_prev``."""
+        blocks = v[offset + shift * size:offset + (shift + own) * size]
+        if N > own:
+            blocks = np.r_[blocks, ref_v[offset + (at + own) * size:offset + (at + N) * size]]
+        return blocks
+
+    def window(v, ref_v):
+        """u_(shift-1), the window's blocks and the state at its end, in the layout of W."""
+        v = np.asarray(v, float)
+        u_before = v[nu + (shift - 1) * s + nx + nz:][:nu] if shift else v[:nu]
+        end = ref_v[nu + (at + N) * s:][:nx] if N > own else v[nu + (shift + N) * s:][:nx]
+        return np.r_[u_before, intervals(v, ref_v, s, nu), end]
+
+    w = window(previous.w, reference.w if reference is not None else None)
     start = {**previous.limits, "w": w}
-    if previous.multipliers is not None and (N <= n_prev or (reference is not None and reference.multipliers)):
+    if previous.multipliers is not None and (N == own or reference.multipliers is not None):
+        ref_lam = reference.multipliers if N > own else (None, None)
         lam_x, lam_g = previous.multipliers
         ng = len(lam_g) // previous.profile.intervals
-        lam_g = lam_g[shift * ng:(shift + min(N, n_prev)) * ng]
-        if N > n_prev:
-            lam_g = np.r_[lam_g, reference.multipliers[1][(at + n_prev) * ng:(at + N) * ng]]
-        start["multipliers"] = (window(lam_x, reference.multipliers[0] if reference is not None else None), lam_g)
+        start["multipliers"] = (window(lam_x, ref_lam[0]), intervals(lam_g, ref_lam[1], ng, 0))
     end_drive = None
     if reference is not None and at + N < ref_intervals:
         il = model.length_index
