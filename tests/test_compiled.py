@@ -54,16 +54,20 @@ def test_compiled_functions_agree_with_interpreted(functions):
 
 @pytest.mark.parametrize("links,degree,scheme,torque", [(2, 1, "legendre", True), (3, 2, "radau", False)])
 def test_structured_hessian_is_casadis_hessian_of_the_lagrangian(links, degree, scheme, torque):
-    """The interval Hessian assembled from the points' and the end's curvature (control.py)
+    """The interval Hessian assembled from the points', the controls' and the end's curvature
     equals CasADi's own Hessian of sigma f + lambda' g, taken on the composed expressions."""
     model = retraction_model(links)
-    fn = interval_functions(model, degree, scheme, torque, False, None)
+    _assert_hessian_is_casadis(model, interval_functions(model, degree, scheme, torque, False, None), seed=2)
+
+
+def _assert_hessian_is_casadis(model, fn, seed: int) -> None:
+    """fn.hess against CasADi's Hessian of sigma f + lambda' g of fn.fg, at random points."""
     nv, ng = fn.nv, fn.ng
     v, last, sigma = ca.SX.sym("v", nv), ca.SX.sym("last"), ca.SX.sym("sigma")
     lam, c = ca.SX.sym("lam", ng), ca.SX.sym("c", fn.hess.size1_in(4))
     f, g = fn.fg(v, last, c)
     reference = ca.Function("reference", [v, last, sigma, lam, c], [ca.triu(ca.hessian(sigma * f + ca.dot(lam, g), v)[0])])
-    rng = np.random.default_rng(2)
+    rng = np.random.default_rng(seed)
     for _ in range(3):
         args = [rng.normal(size=nv), 1.0, 0.7, rng.normal(size=ng), _constants(model, rng, c.numel())]
         a, b = np.asarray(reference(*args)), np.asarray(fn.hess(*args))
@@ -124,18 +128,13 @@ def test_a_new_objective_term_is_one_class():
     terms = OBJECTIVE + (_TorqueEffort(), _MidAcceleration())
     fn = interval_functions(model, 2, "legendre", True, False, None, terms)
     base = interval_functions(model, 2, "legendre", True, False, None)
-    nv, ng = fn.nv, fn.ng
-    v, last, sigma = ca.SX.sym("v", nv), ca.SX.sym("last"), ca.SX.sym("sigma")
-    lam, c = ca.SX.sym("lam", ng), ca.SX.sym("c", fn.hess.size1_in(4))
-    f, g = fn.fg(v, last, c)
-    reference = ca.Function("reference", [v, last, sigma, lam, c], [ca.triu(ca.hessian(sigma * f + ca.dot(lam, g), v)[0])])
-    rng = np.random.default_rng(3)
+    _assert_hessian_is_casadis(model, fn, seed=3)
+    nv = fn.nv
+    rng = np.random.default_rng(4)
     nc_base = base.hess.size1_in(4)
     for _ in range(3):
-        vv, lamv = rng.normal(size=nv), rng.normal(size=ng)
+        vv = rng.normal(size=nv)
         cc = _constants(model, rng, fn.hess.size1_in(4))
-        a, b = np.asarray(reference(vv, 1.0, 0.7, lamv, cc)), np.asarray(fn.hess(vv, 1.0, 0.7, lamv, cc))
-        np.testing.assert_allclose(b, a, rtol=1e-10, atol=1e-10 * np.abs(a).max())
         # with the two new weights zero, f_k is the default objective's
         n_p = model.n_parameters
         zeroed = np.r_[cc[:n_p + 4], 0.0, 0.0, cc[n_p + 6:]]

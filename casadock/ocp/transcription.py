@@ -12,7 +12,7 @@ import numpy as np
 from ..model import RetractionModel
 from ..model import compiled as compiled_code
 from .collocation import collocation
-from .objective import OBJECTIVE, check_terms, share
+from .objective import KINDS, OBJECTIVE, check_terms, share
 
 
 @dataclass(frozen=True)
@@ -137,7 +137,7 @@ def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, 
     # the equations of motion, the mid-probe acceleration; the torque enters the residual
     # linearly). Built so, its graph is smaller than CasADi's Hessian of the composed
     # expression (benchmarks/bench_control.py; tests/test_compiled.py checks that the two agree)
-    at = {kind: [i for i, t in enumerate(terms) if t.kind == kind] for kind in ("point", "control", "end")}
+    at = {kind: [i for i, t in enumerate(terms) if t.kind == kind] for kind in KINDS}
     q, qd, qdd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq), ca.SX.sym("qdd", nq)
     l_motion, l_mid = ca.SX.sym("l_motion", nr), ca.SX.sym("l_mid")
     point_weights = ca.SX.sym("point_weights", len(at["point"]))
