@@ -34,7 +34,8 @@ def main(argv=None) -> int:
     import casadock
     from scipy.integrate import solve_ivp
 
-    from casadock.simulate.docking import docking_model, initial_state
+    from casadock.model import chain_model
+    from casadock.simulate.docking import docking_functions, initial_state
     sys.path.insert(0, os.path.dirname(__file__))
     from bench_simulate import numpy_rhs
 
@@ -46,7 +47,7 @@ def main(argv=None) -> int:
         sc = casadock.presets.paper_long().with_values({"probe.links": n})
         opts = casadock.SimulationOptions(time_limit=args.window)
         t = time.perf_counter()
-        docking_model(n, opts)
+        docking_functions(n, opts)
         casadock.simulate_docking(sc, opts)
         build = time.perf_counter() - t
         t = time.perf_counter()
@@ -54,7 +55,7 @@ def main(argv=None) -> int:
         ours = time.perf_counter() - t
         base = None
         if not args.no_baseline:
-            model = docking_model(n, opts)
+            model = chain_model("docking", n)
             p, x0 = model.parameter_vector(sc), initial_state(model, sc)
             t = time.perf_counter()
             sol = solve_ivp(numpy_rhs(model, p), (0.0, args.window), x0, method="DOP853", rtol=1e-10, atol=1e-10)

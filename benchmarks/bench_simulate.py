@@ -14,8 +14,10 @@ grid) to ``--agreement`` (max abs over all states at the grid points outside con
 bench_docking.py). The baseline evaluates M(q) and F(q, qd) with the generated
 ``mass_matrix`` and ``forces`` functions and solves with ``numpy.linalg.solve``: the same
 equations, none of casadock's integration machinery. ``simulate_docking``'s time includes its
-post-processing (accelerations, contact, energy, momenta on its output grid); the ratio is
-baseline / simulate_docking, both measured in this process, with the load beside them.
+post-processing (accelerations, contact, energy, momenta on its output grid) but not the first
+call at each tolerance, which builds its functions (and compiles them to C, once per machine
+and set of numerical settings: printed apart); the ratio is baseline / simulate_docking, both
+measured in this process, with the load beside them.
 """
 
 from __future__ import annotations
@@ -64,9 +66,16 @@ def numpy_rhs(model, p):
     return f
 
 
-def sweep(name, run, ref, free, agreement):
-    """Time ``run(tol)`` -> states from loose to tight; the loosest that agrees is returned."""
+def sweep(name, run, ref, free, agreement, warm=False):
+    """Time ``run(tol)`` -> states from loose to tight; the loosest that agrees is returned.
+    ``warm``: run once untimed first (simulate_docking builds, and compiles to C once per machine,
+    the functions of each new set of numerical settings; that time is printed apart)."""
     for tol in TOLERANCES:
+        if warm:
+            t = time.perf_counter()
+            run(tol)
+            print(f"  {name:<16} tol {tol:.0e}: first call (build / compile / load the functions) "
+                  f"{time.perf_counter() - t:.3f} s")
         t = time.perf_counter()
         X = run(tol)
         wall = time.perf_counter() - t
@@ -112,8 +121,7 @@ def case(label, scenario, window, agreement):
             return sol.y.T if sol.status == 0 else None
         return run
 
-    sim(1e-6)  # warm: builds and caches the integrator
-    results = {"simulate_docking": sweep("simulate_docking", sim, ref, free, agreement)}
+    results = {"simulate_docking": sweep("simulate_docking", sim, ref, free, agreement, warm=True)}
     for method in ("DOP853", "LSODA"):
         results[method] = sweep(f"numpy + {method}", scipy_run(method), ref, free, agreement)
     ours = results["simulate_docking"]

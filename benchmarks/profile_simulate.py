@@ -15,6 +15,8 @@ from collections import defaultdict
 import numpy as np
 
 import casadock
+from casadock.model import chain_model
+from casadock.model.compiled import compile_functions
 from casadock.simulate import docking
 
 T = float(sys.argv[1]) if len(sys.argv) > 1 else 0.5
@@ -58,11 +60,12 @@ r = docking.simulate_docking(sc, opts)
 total = time.perf_counter() - t
 docking._Evaluation.__call__, docking._result = call, result
 
-model = docking.docking_model(sc.probe.links, opts)
+model = chain_model("docking", sc.probe.links)
 p = model.parameter_vector(sc)
 pc = np.r_[p, np.zeros(model.damping.size1_in(1))]
-steps = round(opts.chunk / opts.output_step)
-F = docking._integrator(model, opts, np.linspace(0, opts.chunk, steps + 1)[1:])
+F = docking._integrator(model, opts, docking._grid(opts))
+if docking.docking_functions(sc.probe.links, opts).compiled:  # as the run's chunk function is
+    [F] = compile_functions([F], "-O2")
 t = time.perf_counter()
 for x in starts:
     F(x0=x, p=pc)

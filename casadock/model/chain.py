@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -11,7 +10,6 @@ import numpy as np
 
 from ..params import Scenario
 from .cache import generated_module
-from .compiled import compile_functions
 from .damping import damping_function, joint_damping, upper
 
 
@@ -79,10 +77,6 @@ class ChainModel:
         return upper(joint_damping(M, K, self.joints, ratio))
 
 
-#: Besides the ODE, the accelerations and the outputs, the functions evaluated at many output
-#: points, which ``compiled`` models turn into machine code.
-HOT_FUNCTIONS = ("tip", "contact", "energy", "momentum")
-
 #: The rows of ChainModel.outputs: tip (s, zeta), gap, gap rate, normal force (upper and lower
 #: wall each), the tug's angular acceleration, the root joint's moment.
 TIP, GAP, GAP_RATE, FORCE, ALPHA, ROOT = slice(0, 2), slice(2, 4), slice(4, 6), slice(6, 8), 8, 9
@@ -90,12 +84,9 @@ OUTPUT_ROWS = 10
 
 
 @lru_cache(maxsize=None)
-def chain_model(configuration: str, links: int, compiled: bool = False) -> ChainModel:
-    """The model of ``configuration`` with ``links`` links. ``compiled`` turns the ODE, the
-    accelerations and the HOT_FUNCTIONS into C (casadock.model.compiled: a few seconds of gcc, once
-    per machine; the docking run is then about twice as fast), falling back to the
-    interpreted functions, with a warning, where compilation fails. Compiled functions have no derivatives: for explicit
-    integrators and output evaluation only."""
+def chain_model(configuration: str, links: int) -> ChainModel:
+    """The model of ``configuration`` with ``links`` links, its functions SX (interpreted; the
+    docking simulation compiles the whole functions it evaluates, casadock.simulate.docking)."""
     module = generated_module(configuration, links)
     functions = {name: getattr(module, name)() for name in module.FUNCTIONS}
     nq = len(module.COORDINATES)
@@ -118,17 +109,6 @@ def chain_model(configuration: str, links: int, compiled: bool = False) -> Chain
                           qdd[coordinates.index("theta_tug")], functions["joint_moments"](q, qd, p)[0])
         outputs = ca.Function("outputs", [x, p, c], [ca.cse(rows)], ["x", "p", "c"], ["rows"])
         assert outputs.size1_out(0) == OUTPUT_ROWS
-    if compiled:
-        hot = [name for name in HOT_FUNCTIONS if name in functions]
-        extra = [outputs] if outputs is not None else []
-        try:
-            # -O2 ran the accelerations twice as fast as -O1 for a second more of compilation
-            ode, acc, *fast = compile_functions([ode, acc, *extra, *(functions[name] for name in hot)], "-O2")
-            if extra:
-                outputs, *fast = fast
-            functions.update(zip(hot, fast))
-        except RuntimeError as exc:
-            warnings.warn(f"{exc}; using the interpreted functions", RuntimeWarning, stacklevel=2)
     return ChainModel(
         configuration=configuration,
         links=links,

@@ -47,6 +47,7 @@ from __future__ import annotations
 import math
 import threading
 import time
+import warnings
 from dataclasses import dataclass
 from typing import Callable
 
@@ -56,7 +57,7 @@ import numpy as np
 from ..errors import NumericalError
 from ..model import ChainModel, chain_model, check_start, wall_radius
 from ..model.chain import ALPHA, FORCE, GAP, GAP_RATE, ROOT, TIP
-from ..model.compiled import compiler
+from ..model.compiled import compile_functions, compiler
 from ..model.damping import damping_ratio
 from ..params import ParameterError, Scenario, check, param, validate
 from ..records import Record
@@ -224,6 +225,15 @@ PEAK_SPACING = 1e-5
 #: interpolated). Two ODE evaluations replace about a hundred.
 INTERPOLATE_BELOW = 1e-6
 INTERPOLATE_STIFFNESS = 1e8
+#: An interval free at both ends is looked into where the gap's cubic Hermite interpolant comes
+#: within NEAR_MARGIN h (|g'_0| + |g'_1|) of the wall. Measured on 150 Monte Carlo samples
+#: (docs/performance.md): a contact inside such an interval shows as a bounce, the interpolant's
+#: minimum below -0.089 h (|g'_0| + |g'_1|) in every one of 32 cases; the interpolant's own error
+#: over a free interval was at most 8e-10 m at h = 0.2 ms, ~1e-5 of h (|g'_0| + |g'_1|). Of the
+#: intervals the reach test alone sends, 88 % are free of contact and dropped by this margin.
+NEAR_MARGIN = 0.25
+_TAU = np.linspace(0.0, 1.0, 33)
+_HERMITE = (2 * _TAU**3 - 3 * _TAU**2 + 1, _TAU**3 - 2 * _TAU**2 + _TAU, -2 * _TAU**3 + 3 * _TAU**2, _TAU**3 - _TAU**2)
 
 
 class _Evaluation:
@@ -257,9 +267,11 @@ class _ContactLog:
     could change (module docstring): with the output grid's samples they give contacts,
     durations and peaks independent of the output step."""
 
-    def __init__(self, model: ChainModel, options: SimulationOptions, p, c, stiffness: float):
-        self.model, self.options, self.p, self.c = model, options, p, c
+    def __init__(self, model: ChainModel, functions: DockingFunctions, options: SimulationOptions, p, c,
+                 stiffness: float):
+        self.model, self.functions, self.options, self.p, self.c = model, functions, options, p, c
         self.interpolate_below = INTERPOLATE_BELOW * math.sqrt(INTERPOLATE_STIFFNESS / stiffness)
+        self.longest = _longest_refined(options) * (1 + 1e-9)
         self.t: list[np.ndarray] = []
         self.x: list[np.ndarray] = []
         self.f: list[np.ndarray] = []
@@ -278,24 +290,36 @@ class _ContactLog:
     @staticmethod
     def suspects(g, gd, f, h: float) -> np.ndarray:
         """Intervals (between consecutive rows) to look into: the contact state changes, or it
-        is free at both ends but the gap could close within the interval."""
+        is free at both ends but the gap could close within the interval: at either end the
+        gap is within reach at twice its rate (g < 2 |g'| h), and at either wall the gap's cubic
+        Hermite interpolant (from g and g' at both ends) comes within NEAR_MARGIN h (|g'_0| +
+        |g'_1|) of it."""
         touching = np.maximum(f[:, 0], f[:, 1]) > 0  # the two walls' columns
         reach = g - 2.0 * np.abs(gd) * h
         near = np.minimum(reach[:, 0], reach[:, 1]) < 0
         free = ~touching[:-1] & ~touching[1:]
-        return (touching[:-1] != touching[1:]) | (free & (near[:-1] | near[1:]))
+        out = touching[:-1] != touching[1:]
+        candidates = np.flatnonzero(free & (near[:-1] | near[1:]))
+        if candidates.size:
+            a, b = candidates, candidates + 1
+            curve = (g[a, :, None] * _HERMITE[0] + h * gd[a, :, None] * _HERMITE[1]
+                     + g[b, :, None] * _HERMITE[2] + h * gd[b, :, None] * _HERMITE[3]).min(axis=2)
+            margin = NEAR_MARGIN * h * (np.abs(gd[a]) + np.abs(gd[b]))
+            out[candidates[(curve < margin).any(axis=1)]] = True
+        return out
 
     def _integrate(self, x0: np.ndarray, h: float, x1: np.ndarray | None = None):
         """The state at REFINE_POINTS equal steps over [0, h] from x0 and the contact's gap, gap
         rate and force there, (X, g, gd, f), or None: one integrator for every h, in scaled time
-        tau = t / h (steps at most h / REFINE_POINTS, within max_step), and the contact function
-        on its points, in one call. Where h <= INTERPOLATE_BELOW and the state x1 at h is known,
+        tau = t / h (steps within max_step, _refine_function), and the contact function on its
+        points, in one call. Where h <= INTERPOLATE_BELOW and the state x1 at h is known,
         the points come from the Hermite interpolant instead (_interpolate; the bound scaled
         with the contact stiffness)."""
         if x1 is not None and h <= self.interpolate_below:
             return self._interpolate(x0, x1, h)
+        assert h <= self.longest, (h, self.longest)  # the refine function's step bound assumes it
         if self._integrator is None:
-            self._integrator = _Evaluation(_refine_function(self.model, self.options, len(self.c)))
+            self._integrator = _Evaluation(self.functions.refine)
         self._pch[-1] = h
         try:
             out = self._integrator(x0, self._pch)
@@ -313,7 +337,7 @@ class _ContactLog:
         """As _integrate, from the cubic Hermite interpolant between (x0, x0') and (x1, x1') over
         [0, h] (x' from the ODE): one call of two ODE evaluations and the contact function."""
         if self._interpolant is None:
-            self._interpolant = _Evaluation(_interpolant_function(self.model, len(self.p), len(self.c)))
+            self._interpolant = _Evaluation(self.functions.interpolate)
         self._pch[-1] = h
         out = self._interpolant(x0, x1, self._pch)
         return self._split(out) if np.all(np.isfinite(out)) else None
@@ -432,7 +456,8 @@ def simulate_docking(
     """
     check_start(validate(scenario))
     wall0 = time.perf_counter()
-    model = docking_model(scenario.probe.links, options)
+    model = chain_model("docking", scenario.probe.links)
+    functions = docking_functions(scenario.probe.links, options)
     p = model.parameter_vector(scenario)
     nq = model.nq
     x = initial_state(model, scenario)
@@ -440,9 +465,9 @@ def simulate_docking(
     pc = np.r_[p, c]
     steps = max(1, round(options.chunk / options.output_step))
     dt = options.chunk / steps
-    grid = np.linspace(0.0, options.chunk, steps + 1)[1:]
-    step = _Evaluation(_chunk_function(model, options, grid))
-    log = _ContactLog(model, options, p, c, scenario.contact.stiffness)
+    grid = _grid(options)
+    step = _Evaluation(functions.chunk)
+    log = _ContactLog(model, functions, options, p, c, scenario.contact.stiffness)
     d_t, d_e = scenario.nozzle.throat_distance, scenario.nozzle.exit_distance
 
     s_last = d_e
@@ -486,16 +511,8 @@ def simulate_docking(
         if progress:
             progress(t0, options.time_limit)
     t, X, Y = np.concatenate(ts), np.concatenate(xs), np.concatenate(ys)
-    return _result(scenario, options, model, p, c, outcome, t, dt, X, Y, min(t_event, t[-1]), wall0, log)
-
-
-def docking_model(links: int, options: SimulationOptions) -> ChainModel:
-    """The docking model of ``links`` links that ``options`` simulate: compiled to C if
-    ``options.compiled``, or, where that is None, if the integrator is erk and a C compiler exists."""
-    compiled = options.compiled
-    if compiled is None:
-        compiled = options.integrator == "erk" and compiler() is not None
-    return chain_model("docking", links, compiled)
+    return _result(scenario, options, model, functions, p, c, outcome, t, dt, X, Y, min(t_event, t[-1]), wall0,
+                   log)
 
 
 def steps_per_interval(options: SimulationOptions) -> int:
@@ -521,76 +538,118 @@ def _failure(options: SimulationOptions, scenario: Scenario, t0: float, dt: floa
         "presets (casadock params) or --integrator cvodes")
 
 
-#: The CasADi functions of a run, built once per (model, numerical settings) and reused by the
-#: runs that share them (a Monte Carlo's samples, a benchmark's repeats): building the chunk's
-#: and the contact re-integration's integrators cost a few ms a run. Each run evaluates them
-#: through its own buffers (_Evaluation). Bounded: the least recently used set goes first.
-_FUNCTIONS: dict[tuple, tuple[ChainModel, ca.Function]] = {}
+@dataclass(frozen=True)
+class DockingFunctions:
+    """The CasADi functions a docking run evaluates, for one link count and numerical settings
+    (docking_functions). Compiled, they are one shared library of C generated by CasADi from the
+    whole functions, the erk integrator's adaptive stepping included: the same operations in
+    the same order as the interpreted ones (the same numbers to the bit) without the
+    interpreter's cost per step and per call."""
+
+    chunk: ca.Function  # (x0, (p, c)) -> one chunk: states and outputs on its grid (_stepper)
+    refine: ca.Function  # (x0, (p, c, h)) -> states and contact at REFINE_POINTS over [0, h]
+    interpolate: ca.Function  # (x0, x1, (p, c, h)) -> the same from the cubic Hermite interpolant
+    energy: ca.Function  # the model's (q, qd, p) -> (kinetic, elastic, contact)
+    momentum: ca.Function  # the model's (q, qd, p) -> (linear, angular about the origin)
+    compiled: bool
+
+
+#: The functions of a run, built (and compiled) once per link count and numerical settings
+#: and reused by the runs that share them (a Monte Carlo's samples, a benchmark's repeats);
+#: each run evaluates them through its own buffers (_Evaluation). Bounded: the least recently
+#: used set goes first.
+_FUNCTIONS: dict[tuple, DockingFunctions] = {}
 _FUNCTIONS_KEPT = 32
-
-
 _FUNCTIONS_LOCK = threading.Lock()  # runs in threads (a dask worker's) share the cache
 
 
-def _cached(kind: str, model: ChainModel, key: tuple, build: Callable[[], ca.Function]) -> ca.Function:
-    full = (kind, id(model), *key)
+def docking_functions(links: int, options: SimulationOptions) -> DockingFunctions:
+    """The functions that ``options`` simulate a docking of ``links`` links with: compiled to C
+    (casadock.model.compiled: about two seconds of the C compiler, once per machine and set of
+    numerical settings, then loaded from the cache) if ``options.compiled``, or, where that is
+    None, if the integrator is erk and a C compiler exists; interpreted, with a warning, where
+    compilation fails."""
+    compiled = options.compiled
+    if compiled is None:
+        compiled = options.integrator == "erk" and compiler() is not None
+    key = (links, *_integration_key(options), tuple(_grid(options)), compiled)
     with _FUNCTIONS_LOCK:
-        hit = _FUNCTIONS.pop(full, None)
-        if hit is None or hit[0] is not model:
-            hit = (model, build())
-        _FUNCTIONS[full] = hit  # most recent last
+        hit = _FUNCTIONS.pop(key, None)
+        if hit is None:
+            hit = _build(chain_model("docking", links), options, compiled)
+        _FUNCTIONS[key] = hit  # most recent last
         while len(_FUNCTIONS) > _FUNCTIONS_KEPT:
             del _FUNCTIONS[next(iter(_FUNCTIONS))]
-        return hit[1]
+        return hit
+
+
+def _build(model: ChainModel, options: SimulationOptions, compiled: bool) -> DockingFunctions:
+    n_p, n_c = len(model.parameter_names), model.damping.size1_in(1)
+    functions = [_stepper(model, options, _grid(options)), _refine_function(model, options, n_c),
+                 _interpolant_function(model, n_p, n_c), model["energy"], model["momentum"]]
+    if compiled:
+        try:
+            # -O2: the chunk runs ~10 % faster than at -O1 for half a second more of compilation
+            functions = compile_functions(functions, "-O2")
+        except RuntimeError as exc:
+            warnings.warn(f"{exc}; using the interpreted functions", RuntimeWarning, stacklevel=3)
+            compiled = False
+    return DockingFunctions(*functions, compiled=compiled)
+
+
+def _grid(options: SimulationOptions) -> np.ndarray:
+    """The output times of one chunk after its start [s]: chunk / output_step equal intervals."""
+    steps = max(1, round(options.chunk / options.output_step))
+    return np.linspace(0.0, options.chunk, steps + 1)[1:]
 
 
 def _integration_key(options: SimulationOptions) -> tuple:
     return (options.integrator, options.reltol, options.abstol, steps_per_interval(options), options.max_step)
 
 
-def _chunk_function(model: ChainModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
-    """_stepper(model, options, grid), cached."""
-    return _cached("chunk", model, (*_integration_key(options), tuple(grid)),
-                   lambda: _stepper(model, options, grid))
-
-
 def _refine_function(model: ChainModel, options: SimulationOptions, n_c: int) -> ca.Function:
     """(x0, (p, c, h)) -> the state at REFINE_POINTS equal steps over [0, h] and the contact
     function's gap, gap rate and force there, rows by points: one integrator for every h, in
-    scaled time tau = t / h (steps at most h / REFINE_POINTS); cached."""
-    def build() -> ca.Function:
-        n, n_p = 2 * model.nq, len(model.parameter_names)
-        x = ca.MX.sym("x", n)
-        p = ca.MX.sym("p", n_p)
-        c = ca.MX.sym("c", n_c)
-        h_sym = ca.MX.sym("h")
-        dae = {"x": x, "p": ca.vertcat(p, c, h_sym), "ode": h_sym * model.ode(x, p, c)}
-        grid = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
-        F = integrator("docking_refine", options.integrator, dae, grid, options.reltol,
-                       options.abstol, steps_per_interval(options), 1.0 / REFINE_POINTS)
-        x0_sym, pch = ca.MX.sym("x0", n), ca.MX.sym("pch", n_p + n_c + 1)
-        X = F(x0=x0_sym, p=pch)["xf"]
-        contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], pch[:n_p])
-        return ca.Function("docking_refine_contact", [x0_sym, pch], [ca.vertcat(X, *contact)])
-    return _cached("refine", model, (*_integration_key(options), n_c), build)
+    scaled time tau = t / h, its steps chosen by its error control (the samples in between from
+    its dense output) within max_step."""
+    n, n_p = 2 * model.nq, len(model.parameter_names)
+    x = ca.MX.sym("x", n)
+    p = ca.MX.sym("p", n_p)
+    c = ca.MX.sym("c", n_c)
+    h_sym = ca.MX.sym("h")
+    dae = {"x": x, "p": ca.vertcat(p, c, h_sym), "ode": h_sym * model.ode(x, p, c)}
+    grid = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
+    # The steps are the integrator's own error control's, within max_step: in tau that is
+    # max_step / h for the longest interval re-integrated, _longest_refined(options).
+    tau_step = min(1.0, options.max_step / _longest_refined(options)) if options.max_step else 1.0
+    F = integrator("docking_refine", options.integrator, dae, grid, options.reltol,
+                   options.abstol, steps_per_interval(options), tau_step)
+    x0_sym, pch = ca.MX.sym("x0", n), ca.MX.sym("pch", n_p + n_c + 1)
+    X = F(x0=x0_sym, p=pch)["xf"]
+    contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], pch[:n_p])
+    return ca.Function("docking_refine_contact", [x0_sym, pch], [ca.vertcat(X, *contact)])
+
+
+def _longest_refined(options: SimulationOptions) -> float:
+    """The longest interval [s] the contact log re-integrates: a zoom spans two intervals of the
+    output grid or of the peaks' sampling (REFINE_POINTS x PEAK_SPACING)."""
+    return 2.0 * max(options.output_step, REFINE_POINTS * PEAK_SPACING)
 
 
 def _interpolant_function(model: ChainModel, n_p: int, n_c: int) -> ca.Function:
     """(x0, x1, (p, c, h)) -> as _refine_function, from the cubic Hermite interpolant between
-    (x0, x0') and (x1, x1') over [0, h] (x' from the ODE); cached."""
-    def build() -> ca.Function:
-        n = 2 * model.nq
-        a, b = ca.MX.sym("x0", n), ca.MX.sym("x1", n)
-        pch = ca.MX.sym("pch", n_p + n_c + 1)
-        p, c, h_sym = pch[:n_p], pch[n_p:-1], pch[-1]
-        tau = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
-        basis = [ca.DM(v[None, :]) for v in (2 * tau**3 - 3 * tau**2 + 1, tau**3 - 2 * tau**2 + tau,
-                                             -2 * tau**3 + 3 * tau**2, tau**3 - tau**2)]
-        X = (ca.mtimes(a, basis[0]) + ca.mtimes(h_sym * model.ode(a, p, c), basis[1])
-             + ca.mtimes(b, basis[2]) + ca.mtimes(h_sym * model.ode(b, p, c), basis[3]))
-        contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], p)
-        return ca.Function("docking_interpolate_contact", [a, b, pch], [ca.vertcat(X, *contact)])
-    return _cached("interpolate", model, (n_p, n_c), build)
+    (x0, x0') and (x1, x1') over [0, h] (x' from the ODE)."""
+    n = 2 * model.nq
+    a, b = ca.MX.sym("x0", n), ca.MX.sym("x1", n)
+    pch = ca.MX.sym("pch", n_p + n_c + 1)
+    p, c, h_sym = pch[:n_p], pch[n_p:-1], pch[-1]
+    tau = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
+    basis = [ca.DM(v[None, :]) for v in (2 * tau**3 - 3 * tau**2 + 1, tau**3 - 2 * tau**2 + tau,
+                                         -2 * tau**3 + 3 * tau**2, tau**3 - tau**2)]
+    X = (ca.mtimes(a, basis[0]) + ca.mtimes(h_sym * model.ode(a, p, c), basis[1])
+         + ca.mtimes(b, basis[2]) + ca.mtimes(h_sym * model.ode(b, p, c), basis[3]))
+    contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], p)
+    return ca.Function("docking_interpolate_contact", [a, b, pch], [ca.vertcat(X, *contact)])
 
 
 def _stepper(model: ChainModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
@@ -620,8 +679,8 @@ def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray,
 DIAGNOSTIC_STRIDE = 10
 
 
-def _result(scenario, options, model: ChainModel, p, c, outcome, t, dt, X, Y, t_event, wall0,
-            log: _ContactLog) -> DockingResult:
+def _result(scenario, options, model: ChainModel, functions: DockingFunctions, p, c, outcome, t, dt, X, Y, t_event,
+            wall0, log: _ContactLog) -> DockingResult:
     nq = model.nq
     Q, QD = X[:, :nq].T, X[:, nq:].T
     alpha, normal, tip = (np.ascontiguousarray(Y[:, k]) for k in (ALPHA, FORCE, TIP))
@@ -631,8 +690,8 @@ def _result(scenario, options, model: ChainModel, p, c, outcome, t, dt, X, Y, t_
     pick[-1] = True
     pick |= normal.max(axis=1) > 0
     Qd, QDd = Q[:, pick], QD[:, pick]
-    kin, el, con = (v.full()[0] for v in model["energy"](Qd, QDd, p))
-    lin, ang = model["momentum"](Qd, QDd, p)
+    kin, el, con = (v.full()[0] for v in functions.energy(Qd, QDd, p))
+    lin, ang = functions.momentum(Qd, QDd, p)
     lin = lin.full().T
     _, centre, _ = model["mass_properties"](Q[:, :1], p)
     cx, cy = centre.full().ravel()

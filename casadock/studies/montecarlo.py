@@ -57,7 +57,7 @@ from ..model import max_offset, wall_radius
 from ..records import Record
 from ..params import ParameterError, Scenario, in_range, range_text, spec
 from ..simulate import WALL_TOLERANCE, SimulationOptions, simulate_docking
-from ..simulate.docking import docking_model
+from ..simulate.docking import docking_functions
 
 OUTCOMES = ("docked", "exited", "missed", "timeout", "failed")
 
@@ -551,7 +551,7 @@ def run_montecarlo(
     tasks = [(i, tuple(float(v) for v in row)) for i, row in enumerate(rows)]
     wall0 = time.perf_counter()
     if workers > 1 and backend == "local":
-        docking_model(scenario.probe.links, options)  # built (compiled) once, before the fork
+        docking_functions(scenario.probe.links, options)  # built (compiled) once, before the fork
     results = run_tasks(_sample, tasks, workers, backend, scheduler, progress, shared=(scenario, options))
     return MonteCarloResult(scenario, uncertainty, options, seed, backend, workers, tuple(results),
                             time.perf_counter() - wall0)
