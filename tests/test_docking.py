@@ -195,17 +195,45 @@ def test_initial_state_with_misalignments():
 
 
 def test_compiled_model_gives_the_same_run():
-    """The model's functions compiled to C against the interpreted ones: the same contacts,
-    the same trajectory (round-off differs, so compare as two integrators are compared)."""
+    """The run's functions compiled whole to C (the integrator's stepping included) against the
+    interpreted ones: CasADi's C does the same operations in the same order, so every state,
+    output and contact is the same to the bit."""
+    from casadock.simulate.docking import docking_functions
     sc = _scenario()
     opts = dict(time_limit=WINDOW.time_limit)
     interpreted = simulate_docking(sc, SimulationOptions(compiled=False, **opts))
     compiled = simulate_docking(sc, SimulationOptions(compiled=True, **opts))
+    assert docking_functions(3, SimulationOptions(compiled=True, **opts)).compiled
+    assert not docking_functions(3, SimulationOptions(compiled=False, **opts)).compiled
     assert interpreted.summary.contacts == compiled.summary.contacts >= 1
-    np.testing.assert_allclose(compiled.x, interpreted.x, rtol=0, atol=1e-7)
-    np.testing.assert_allclose(compiled.tug_angular_acceleration, interpreted.tug_angular_acceleration,
-                               rtol=0, atol=1e-6 * np.abs(interpreted.tug_angular_acceleration).max())
-    assert compiled.summary.momentum_drift_rel < 1e-9
+    np.testing.assert_array_equal(compiled.x, interpreted.x)
+    np.testing.assert_array_equal(compiled.tug_angular_acceleration, interpreted.tug_angular_acceleration)
+    np.testing.assert_array_equal(compiled.root_bending_moment, interpreted.root_bending_moment)
+    np.testing.assert_array_equal(compiled.energy, interpreted.energy)
+    assert compiled.contact_episodes == interpreted.contact_episodes
+
+
+def test_near_wall_screening_drops_no_contact(monkeypatch):
+    """The cubic screening of intervals free at both ends (NEAR_MARGIN) skips only intervals
+    without a contact: the episodes equal those found with every interval the reach test sends
+    re-integrated, on Monte Carlo samples that have contacts only such intervals hold (the
+    screening switched off entirely, -inf, loses them: the test is not vacuous)."""
+    from casadock.model import max_offset
+    from casadock.simulate import docking
+    from casadock.studies.montecarlo import MC_OPTIONS, Uncertainty, draw_samples, sample_scenario
+
+    sc = presets.case("long")
+    rows = draw_samples(Uncertainty(), 40, 1)
+    lost, default = 0, docking.NEAR_MARGIN
+    for i in (20, 21, 22, 23, 37):
+        assert abs(rows[i][0]) < max_offset(sc)
+        episodes = {}
+        for margin in (-np.inf, default, np.inf):
+            monkeypatch.setattr(docking, "NEAR_MARGIN", margin)
+            episodes[margin] = simulate_docking(sample_scenario(sc, rows[i]), MC_OPTIONS).contact_episodes
+        assert episodes[default] == episodes[np.inf], i
+        lost += episodes[-np.inf] != episodes[np.inf]
+    assert lost >= 2
 
 
 def test_compiled_needs_erk():

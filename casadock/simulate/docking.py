@@ -32,14 +32,19 @@ between two steps, so the step is bounded (``options.max_step``).
 Contacts are counted, timed and their peak force found from the integrator, not from the
 output grid (:class:`_ContactLog`): every output interval that ends in a different contact
 state than it began, or whose gap could reach the wall within it (gap < 2 |gap rate| x
-interval), is integrated again from its start on a finer grid, recursively, down to
-``CONTACT_RESOLUTION`` seconds; the largest contact forces are then bracketed and zoomed in
-on. The contact count, their durations and the peak force so no longer depend on the output
+interval, and the gap's cubic Hermite interpolant within NEAR_MARGIN of the wall), is
+integrated again from its start on a finer grid, recursively, down to ``CONTACT_RESOLUTION``
+seconds; the largest contact forces are then bracketed and zoomed in on. The contact count, their durations and the peak force so no longer depend on the output
 step (a contact of 0.3 us at c_N = 1e14 N/m between two 10 us output points is counted). The
 state's history itself is the integrator's, unchanged by these re-integrations.
 
 Work is bounded: at most ``options.max_steps_per_chunk`` integrator steps per chunk (spread
 over its output intervals); a model too stiff for that ends in NumericalError, not a hang.
+
+The functions a run evaluates (the chunk: integrator and outputs; the contact re-integration;
+the Hermite sampler; energy and momenta) are built once per link count and numerical settings
+(:func:`docking_functions`) and, where a C compiler exists, compiled whole to C, the
+integrator's adaptive stepping included (docs/performance.md).
 """
 
 from __future__ import annotations
