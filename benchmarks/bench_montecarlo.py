@@ -3,6 +3,7 @@
     python benchmarks/bench_montecarlo.py              # 40 samples, workers 1 and 2
     python benchmarks/bench_montecarlo.py --samples 400   # the pool's start-up amortised
     python benchmarks/bench_montecarlo.py --samples 20 --workers 2
+    python benchmarks/bench_montecarlo.py --samples 400 --repeat 5   # median and range of 5 batches each
 
 Prints runs/s for each worker count (the pool's start-up included), where one run's time
 goes (integration vs post-processing inside simulate_docking, measured serially on a few
@@ -60,6 +61,9 @@ def main() -> None:
     ap.add_argument("--samples", type=int, default=40)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--workers", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="batches per worker count (the median and range are printed: a shared machine's "
+                         "second core comes and goes) [%(default)s]")
     args = ap.parse_args()
     scenario = presets.case("long")
     print(f"long probe, n = {scenario.probe.links} links, {args.samples} samples, seed {args.seed}, options: "
@@ -72,14 +76,21 @@ def main() -> None:
     print(f"compiled / interpreted speed-up: x{base['per_run_s'] / split['per_run_s']:.2f}")
     reference = None
     for k in args.workers:
-        r = run_montecarlo(scenario, args.samples, args.seed, workers=k)
-        s = r.summary()
-        print(f"workers {k}: {s.runs_per_second:.2f} runs/s ({s.simulated_runs_per_second:.2f} simulated/s; "
-              f"{s.simulated_runs} of {s.samples} simulated, {r.wall_s:.1f} s wall); outcomes {s.outcomes}  ({load()})")
-        if reference is None:
-            reference = r.runs
-        elif r.runs != reference:
-            raise SystemExit(f"workers {k} gave different results from workers {args.workers[0]}")
+        rates = []
+        for _ in range(args.repeat):
+            r = run_montecarlo(scenario, args.samples, args.seed, workers=k)
+            s = r.summary()
+            rates.append(s.runs_per_second)
+            print(f"workers {k}: {s.runs_per_second:.2f} runs/s ({s.simulated_runs_per_second:.2f} simulated/s; "
+                  f"{s.simulated_runs} of {s.samples} simulated, {r.wall_s:.1f} s wall); outcomes {s.outcomes}  "
+                  f"({load()})", flush=True)
+            if reference is None:
+                reference = r.runs
+            elif r.runs != reference:
+                raise SystemExit(f"workers {k} gave different results from workers {args.workers[0]}")
+        if args.repeat > 1:
+            print(f"workers {k}: median {np.median(rates):.2f} runs/s over {args.repeat} batches "
+                  f"(range {min(rates):.2f} to {max(rates):.2f})")
     print("identical results for every worker count")
 
 

@@ -32,7 +32,7 @@ def main(argv=None) -> int:
     options = SimulationOptions()
     if args.quick:
         scenario = scenario.with_values({"probe.links": 3})
-        options = SimulationOptions(output_step=1e-4, reltol=1e-8, abstol=1e-8)
+        options = SimulationOptions(output_step=1e-4, reltol=1e-8, abstol=1e-8, compiled=False)
 
     result = simulate_docking(scenario, options)
     s = result.summary

@@ -213,6 +213,21 @@ def test_compiled_model_gives_the_same_run():
     assert compiled.contact_episodes == interpreted.contact_episodes
 
 
+def test_without_diagnostics_only_the_drift_figures_go(lossless_run):
+    """diagnostics=False (the Monte Carlo batch's) leaves out energy and momenta: their four
+    summary fields are None, every other figure and the trajectory are those of the full run."""
+    from dataclasses import replace
+    off = simulate_docking(_scenario(), replace(WINDOW, diagnostics=False))
+    gone = {"momentum_drift_rel", "angular_momentum_drift_rel", "energy_drift_rel", "dissipated_energy_J"}
+    assert all(getattr(off.summary, k) is None for k in gone)
+    assert all(getattr(lossless_run.summary, k) is not None for k in gone)
+    kept = set(vars(off.summary)) - gone - {"wall_s"}
+    assert {k: getattr(off.summary, k) for k in kept} == {k: getattr(lossless_run.summary, k) for k in kept}
+    np.testing.assert_array_equal(off.x, lossless_run.x)
+    assert off.energy.size == off.diagnostic_t.size == 0 and off.momentum.shape == (0, 3)
+    assert off.contact_episodes == lossless_run.contact_episodes
+
+
 def test_near_wall_screening_drops_no_contact(monkeypatch):
     """The cubic screening of intervals free at both ends (NEAR_MARGIN) skips only intervals
     without a contact: the episodes equal those found with every interval the reach test sends

@@ -119,6 +119,8 @@ class Scenario:
 
 
 SECTIONS = tuple(f.name for f in fields(Scenario))
+#: each section's keys, in order (read once: a Scenario() per lookup cost most of value())
+_KEYS = {section: tuple(f.name for f in fields(getattr(Scenario(), section))) for section in SECTIONS}
 
 
 def _split(name: str) -> tuple[str, str]:
@@ -126,7 +128,7 @@ def _split(name: str) -> tuple[str, str]:
     if section not in SECTIONS or not key:
         raise ParameterError(f"unknown parameter {name!r}: names are section.key with section one of "
                              f"{', '.join(SECTIONS)} (see `casadock params`)")
-    known = [f.name for f in fields(getattr(Scenario(), section))]
+    known = _KEYS[section]
     if key not in known:
         raise ParameterError(f"unknown parameter {name!r}: {section} has {', '.join(known)}")
     return section, key

@@ -103,6 +103,10 @@ class SimulationOptions:
     # bound on the integrator's work per chunk (its max_num_steps, spread over the chunk's output
     # intervals, at least 1000 each): beyond it the run fails (NumericalError) instead of hanging
     max_steps_per_chunk: int = param(2_000_000, "1", 1000, integer=True)
+    # energy and momenta along the run (the summary's drift figures and dissipated energy, the
+    # integration's own check); False skips them, those fields None: for batches that report
+    # none of them (the Monte Carlo study's MC_OPTIONS)
+    diagnostics: bool = param(True, flag=True)
 
     def __post_init__(self):
         check(self)
@@ -166,11 +170,12 @@ class DockingSummary(Record):
     # the probe's root: what sizes its section (stress = moment / section modulus)
     peak_root_bending_moment_N_m: float
     contacts: int
-    momentum_drift_rel: float
-    angular_momentum_drift_rel: float
+    # the diagnostics (None where SimulationOptions.diagnostics is off)
+    momentum_drift_rel: float | None
+    angular_momentum_drift_rel: float | None
     # |T + V + V_c + dissipated - the start's|, relative: the integration error alone
-    energy_drift_rel: float
-    dissipated_energy_J: float
+    energy_drift_rel: float | None
+    dissipated_energy_J: float | None
     wall_s: float
 
 
@@ -192,7 +197,7 @@ class DockingResult:
     tug_angular_acceleration_filtered: np.ndarray  # (N,) rad/s^2, low-pass at options.filter_hz
     contact_force: np.ndarray  # (N, 2) N, upper and lower wall, on the output grid
     tip: np.ndarray  # (N, 2) m, (s, zeta) in the debris frame
-    diagnostic_t: np.ndarray  # (K,) s, the output points where energy and momenta were evaluated
+    diagnostic_t: np.ndarray  # (K,) s, the output points where energy and momenta were evaluated (none without diagnostics)
     energy: np.ndarray  # (K,) J, kinetic + elastic + contact
     momentum: np.ndarray  # (K, 3) px, py [kg m/s], H about the initial centre of mass [kg m^2/s]
     t_event: float  # s, time of docking/exit, or the time limit
@@ -284,6 +289,7 @@ class _ContactLog:
         self._interpolant: _Evaluation | None = None
         self._pch = np.concatenate([p, c, [0.0]])  # (p, c, h): h set per call
         self._offsets: dict[float, np.ndarray] = {}  # h -> the sample times in [0, h] after 0
+        self._timeline: tuple | None = None  # _merged's last: (t, T, F, block, row, blocks merged)
 
     def offsets(self, h: float) -> np.ndarray:
         """np.linspace(0, h, REFINE_POINTS + 1)[1:], kept per h (a few values recur)."""
@@ -299,18 +305,17 @@ class _ContactLog:
         gap is within reach at twice its rate (g < 2 |g'| h), and at either wall the gap's cubic
         Hermite interpolant (from g and g' at both ends) comes within NEAR_MARGIN h (|g'_0| +
         |g'_1|) of it."""
-        touching = np.maximum(f[:, 0], f[:, 1]) > 0  # the two walls' columns
-        reach = g - 2.0 * np.abs(gd) * h
-        near = np.minimum(reach[:, 0], reach[:, 1]) < 0
-        free = ~touching[:-1] & ~touching[1:]
+        touching = f.max(axis=1) > 0  # either wall
+        near = (g - (2.0 * h) * np.abs(gd)).min(axis=1) < 0
         out = touching[:-1] != touching[1:]
-        candidates = np.flatnonzero(free & (near[:-1] | near[1:]))
-        if candidates.size:
-            a, b = candidates, candidates + 1
-            curve = (g[a, :, None] * _HERMITE[0] + h * gd[a, :, None] * _HERMITE[1]
-                     + g[b, :, None] * _HERMITE[2] + h * gd[b, :, None] * _HERMITE[3]).min(axis=2)
-            margin = NEAR_MARGIN * h * (np.abs(gd[a]) + np.abs(gd[b]))
-            out[candidates[(curve < margin).any(axis=1)]] = True
+        candidates = (near[:-1] | near[1:]) & ~(touching[:-1] | touching[1:])
+        if not candidates.any():
+            return out
+        i = np.flatnonzero(candidates)
+        g0, g1, r0, r1 = g[i], g[i + 1], (h * gd[i]), (h * gd[i + 1])
+        curve = (g0[..., None] * _HERMITE[0] + r0[..., None] * _HERMITE[1] + g1[..., None] * _HERMITE[2]
+                 + r1[..., None] * _HERMITE[3]).min(axis=2)
+        out[i[(curve < NEAR_MARGIN * (np.abs(r0) + np.abs(r1))).any(axis=1)]] = True
         return out
 
     def _integrate(self, x0: np.ndarray, h: float, x1: np.ndarray | None = None):
@@ -419,18 +424,30 @@ class _ContactLog:
 
     def _merged(self, t, X, force):
         """The merged timeline, sorted: times, a function giving the state at a position of it,
-        and forces (the states are looked up, not concatenated: they are wanted at a few points)."""
-        T = np.concatenate([t, *self.t])
-        F = np.concatenate([force, *self.f]) if self.f else force
-        order = np.argsort(T, kind="stable")
+        and forces (the states are looked up, not concatenated: they are wanted at a few points).
+        Kept between calls: the sample blocks added since the last are appended to the sorted
+        timeline and the two merged by a stable sort (two sorted runs: linear), the order of a
+        stable sort of all of them, not every block concatenated and sorted again at every zoom."""
+        fresh = self._timeline is None or self._timeline[0] is not t
+        if fresh:
+            T, F, block, row, first = t, force, np.zeros(t.size, dtype=np.intp), np.arange(t.size), 0
+        else:
+            _, T, F, block, row, first = self._timeline
+        new = range(first, len(self.t))
+        if len(new):
+            T = np.concatenate([T, *(self.t[k] for k in new)])
+            F = np.concatenate([F, *(self.f[k] for k in new)])
+            block = np.concatenate([block, *(np.full(len(self.t[k]), k + 1, dtype=np.intp) for k in new)])
+            row = np.concatenate([row, *(np.arange(len(self.t[k])) for k in new)])
+        if fresh or len(new):
+            order = np.argsort(T, kind="stable")
+            T, F, block, row = T[order], F[order], block[order], row[order]
+        self._timeline = (t, T, F, block, row, len(self.t))
         sources = [X, *self.x]
-        offsets = np.cumsum([0] + [len(a) for a in sources])
 
         def state(i: int) -> np.ndarray:
-            k = int(order[i])
-            j = int(np.searchsorted(offsets, k, side="right")) - 1
-            return sources[j][k - offsets[j]]
-        return T[order], state, F[order]
+            return sources[block[i]][row[i]]
+        return T, state, F
 
 
 def _episodes(T: np.ndarray, F: np.ndarray) -> list[tuple[float, float, float, int, int, int]]:
@@ -684,12 +701,9 @@ def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray,
 DIAGNOSTIC_STRIDE = 10
 
 
-def _result(scenario, options, model: ChainModel, functions: DockingFunctions, p, c, outcome, t, dt, X, Y, t_event,
-            wall0, log: _ContactLog) -> DockingResult:
-    nq = model.nq
-    Q, QD = X[:, :nq].T, X[:, nq:].T
-    alpha, normal, tip = (np.ascontiguousarray(Y[:, k]) for k in (ALPHA, FORCE, TIP))
-
+def _diagnostics(model: ChainModel, functions: DockingFunctions, p, c, t, Q, QD, normal):
+    """Energy and momenta at every DIAGNOSTIC_STRIDE-th output point and every point in contact:
+    (their times, energy (K,) [J], momentum (K, 3), the summary's drift figures)."""
     pick = np.zeros(t.size, dtype=bool)
     pick[::DIAGNOSTIC_STRIDE] = True
     pick[-1] = True
@@ -708,7 +722,28 @@ def _result(scenario, options, model: ChainModel, functions: DockingFunctions, p
         P_d = np.asarray(model.damping.map(t.size)(QD, c)[1]).ravel()
         dissipated[1:] = np.cumsum((P_d[1:] + P_d[:-1]) / 2 * np.diff(t))
     energy = kin + el + con
-    momentum = np.column_stack([lin, H])
+    drifts = {
+        "momentum_drift_rel": float(np.linalg.norm(lin - lin[0], axis=1).max() / np.linalg.norm(lin[0])),
+        "angular_momentum_drift_rel": float(np.abs(H - H[0]).max() / abs(H[0])),
+        # |T + V + V_c + dissipated - the start's|, relative: the integration error alone
+        "energy_drift_rel": float(np.abs(energy + dissipated[pick] - energy[0]).max() / energy[0]),
+        "dissipated_energy_J": float(dissipated[-1]),
+    }
+    return t[pick], energy, np.column_stack([lin, H]), drifts
+
+
+def _result(scenario, options, model: ChainModel, functions: DockingFunctions, p, c, outcome, t, dt, X, Y, t_event,
+            wall0, log: _ContactLog) -> DockingResult:
+    nq = model.nq
+    Q, QD = X[:, :nq].T, X[:, nq:].T
+    alpha, normal, tip = (np.ascontiguousarray(Y[:, k]) for k in (ALPHA, FORCE, TIP))
+
+    if options.diagnostics:
+        t_d, energy, momentum, drifts = _diagnostics(model, functions, p, c, t, Q, QD, normal)
+    else:
+        t_d, energy, momentum = t[:0], np.zeros(0), np.zeros((0, 3))
+        drifts = dict.fromkeys(("momentum_drift_rel", "angular_momentum_drift_rel", "energy_drift_rel",
+                                "dissipated_energy_J"))
     root = np.ascontiguousarray(Y[:, ROOT])
     if np.any(c):  # the structural damping's share: -(C_j B q')_1
         n = model.links
@@ -718,7 +753,6 @@ def _result(scenario, options, model: ChainModel, functions: DockingFunctions, p
         root = root - C[0] @ (model.joints @ QD)
 
     episodes = log.episodes(t, X, normal)
-    p0 = np.linalg.norm(lin[0])
     # The filtered angular acceleration from the tug's angular velocity, a state: exact at
     # any output step, where filtering the sampled acceleration would alias its kHz content.
     filtered = low_pass_derivative(X[:, nq + model.index("theta_tug")], dt, options.filter_hz)
@@ -749,11 +783,7 @@ def _result(scenario, options, model: ChainModel, functions: DockingFunctions, p
         # the probe's root: what sizes its section (stress = moment / section modulus)
         "peak_root_bending_moment_N_m": float(np.abs(root).max()),
         "contacts": len(episodes),
-        "momentum_drift_rel": float(np.linalg.norm(lin - lin[0], axis=1).max() / p0),
-        "angular_momentum_drift_rel": float(np.abs(H - H[0]).max() / abs(H[0])),
-        # |T + V + V_c + dissipated - the start's|, relative: the integration error alone
-        "energy_drift_rel": float(np.abs(energy + dissipated[pick] - energy[0]).max() / energy[0]),
-        "dissipated_energy_J": float(dissipated[-1]),
+        **drifts,
         "wall_s": wall,
     }
     bad = [k for k, v in summary.items() if isinstance(v, float) and not math.isfinite(v)]
@@ -762,5 +792,5 @@ def _result(scenario, options, model: ChainModel, functions: DockingFunctions, p
                              f"({summary[bad[0]]}) by t = {t[-1]:.6f} s: the state overflowed; likely an extreme "
                              "parameter (speed, stiffness, mass); try values nearer the presets (casadock params)")
     return DockingResult(scenario, options, outcome, t, X, model.coordinates, alpha, filtered, normal, tip,
-                         t[pick], energy, momentum, float(t_event), wall, DockingSummary(**summary), tuple(episodes),
+                         t_d, energy, momentum, float(t_event), wall, DockingSummary(**summary), tuple(episodes),
                          root)

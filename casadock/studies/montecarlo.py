@@ -69,7 +69,8 @@ OUTCOMES = ("docked", "exited", "missed", "timeout", "failed")
 #: 1e-8 and at the default 1e-10 alike) can take one step over a whole grazing contact at
 #: the throat's lip, whose stages all miss it, and the tip passes through the wall
 #: (docs/success.md; seed 1, sample 915 of the long probe).
-MC_OPTIONS = SimulationOptions(output_step=2e-4, reltol=1e-8, abstol=1e-8, max_step=1e-3, compiled=True)
+MC_OPTIONS = SimulationOptions(output_step=2e-4, reltol=1e-8, abstol=1e-8, max_step=1e-3, compiled=True,
+                               diagnostics=False)  # a run records none of the drift figures
 
 
 # ----------------------------------------------------------------------------------------
