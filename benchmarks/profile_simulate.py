@@ -71,7 +71,7 @@ def profile(scenarios, opts) -> None:
     links = scenarios[0].probe.links
     F = docking._integrator(chain_model("docking", links), opts, docking._grid(opts))
     if docking.docking_functions(links, opts).compiled:  # as the run's chunk function is
-        [F] = compile_functions([F], "-O2")
+        [F] = compile_functions([F], "-O1")
     t = time.perf_counter()
     for x, pc in starts:
         F(x0=x, p=pc)

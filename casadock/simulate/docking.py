@@ -587,8 +587,8 @@ _FUNCTIONS_LOCK = threading.Lock()  # runs in threads (a dask worker's) share th
 
 def docking_functions(links: int, options: SimulationOptions) -> DockingFunctions:
     """The functions that ``options`` simulate a docking of ``links`` links with: compiled to C
-    (casadock.model.compiled: about two seconds of the C compiler, once per machine and set of
-    numerical settings, then loaded from the cache) if ``options.compiled``, or, where that is
+    (casadock.model.compiled: once per machine and set of numerical settings, about 1 s of the C
+    compiler at n = 10 and 40 s at n = 40, then loaded from the cache) if ``options.compiled``, or, where that is
     None, if the integrator is erk and a C compiler exists; interpreted, with a warning, where
     compilation fails."""
     compiled = options.compiled
@@ -611,8 +611,9 @@ def _build(model: ChainModel, options: SimulationOptions, compiled: bool) -> Doc
                  _interpolant_function(model, n_p, n_c), model["energy"], model["momentum"]]
     if compiled:
         try:
-            # -O2: the chunk runs ~10 % faster than at -O1 for half a second more of compilation
-            functions = compile_functions(functions, "-O2")
+            # -O1: -O2 runs the chunk ~2 % faster at n = 10 but compiles 1.5x longer there and
+            # 3x at n = 40 (100 s against 37 s: gcc on the unrolled LDL; docs/performance.md)
+            functions = compile_functions(functions, "-O1")
         except RuntimeError as exc:
             warnings.warn(f"{exc}; using the interpreted functions", RuntimeWarning, stacklevel=3)
             compiled = False
