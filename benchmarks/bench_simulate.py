@@ -16,8 +16,9 @@ bench_docking.py). The baseline evaluates M(q) and F(q, qd) with the generated
 equations, none of casadock's integration machinery. ``simulate_docking``'s time includes its
 post-processing (accelerations, contact, energy, momenta on its output grid) but not the first
 call at each tolerance, which builds its functions (and compiles them to C, once per machine
-and set of numerical settings: printed apart); the ratio is baseline / simulate_docking, both
-measured in this process, with the load beside them.
+and set of numerical settings: printed apart), and is the median of three calls (the baseline's,
+of seconds, one call); the ratio is baseline / simulate_docking, both measured in this process,
+with the load beside them.
 """
 
 from __future__ import annotations
@@ -69,16 +70,20 @@ def numpy_rhs(model, p):
 def sweep(name, run, ref, free, agreement, warm=False):
     """Time ``run(tol)`` -> states from loose to tight; the loosest that agrees is returned.
     ``warm``: run once untimed first (simulate_docking builds, and compiles to C once per machine,
-    the functions of each new set of numerical settings; that time is printed apart)."""
+    the functions of each new set of numerical settings; that time is printed apart), then time
+    the median of three calls (the baseline's calls take seconds and are timed once)."""
     for tol in TOLERANCES:
         if warm:
             t = time.perf_counter()
             run(tol)
             print(f"  {name:<16} tol {tol:.0e}: first call (build / compile / load the functions) "
                   f"{time.perf_counter() - t:.3f} s")
-        t = time.perf_counter()
-        X = run(tol)
-        wall = time.perf_counter() - t
+        walls = []
+        for _ in range(3 if warm else 1):  # a call of ~0.1 s: the median of three, past the odd hiccup
+            t = time.perf_counter()
+            X = run(tol)
+            walls.append(time.perf_counter() - t)
+        wall = float(np.median(walls))
         if X is None:
             print(f"  {name:<16} tol {tol:.0e}: failed  ({load()})")
             continue

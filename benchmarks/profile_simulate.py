@@ -15,6 +15,7 @@ import os
 import time
 from collections import defaultdict
 
+import casadi as ca
 import numpy as np
 
 import casadock
@@ -68,13 +69,18 @@ def profile(scenarios, opts) -> None:
     finally:
         docking._Evaluation.__call__, docking._result, docking._ContactLog.episodes = call, result, episodes
 
+    # the chunk's integrator alone, called as the chunk is (compiled alike, through a buffer)
     links = scenarios[0].probe.links
-    F = docking._integrator(chain_model("docking", links), opts, docking._grid(opts))
-    if docking.docking_functions(links, opts).compiled:  # as the run's chunk function is
+    model = chain_model("docking", links)
+    x0, pc = ca.MX.sym("x0", 2 * model.nq), ca.MX.sym("pc", starts[0][1].size)
+    F = docking._integrator(model, opts, docking._grid(opts))
+    F = ca.Function("integrator_only", [x0, pc], [F(x0=x0, p=pc)["xf"]])
+    if docking.docking_functions(links, opts).compiled:
         [F] = compile_functions([F], "-O1")
+    F = docking._Evaluation(F)
     t = time.perf_counter()
     for x, pc in starts:
-        F(x0=x, p=pc)
+        F(x, pc)
     integrator_only = time.perf_counter() - t
 
     n = len(runs)

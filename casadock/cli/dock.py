@@ -23,8 +23,9 @@ def register(sub) -> None:
     ap.add_argument("--time-limit", type=float, default=SimulationOptions.time_limit, metavar="S",
                     help="give up after this many seconds of simulated time [%(default)s]")
     ap.add_argument("--compiled", action="store_true",
-                    help="insist on the model compiled to C (erk only; the default wherever a C compiler "
-                    "exists: a few seconds once per machine, then about twice as fast, the same numbers)")
+                    help="insist on the simulation compiled to C (erk only; the default wherever a C compiler "
+                    "exists: about a second once per machine and set of settings, then several times as fast, "
+                    "the same numbers)")
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
     ap.add_argument("--out", type=path_arg, metavar="DIR",
                     help="write the time histories (CSV), Fig. 7, the system sketch and the probe-shape "

@@ -93,10 +93,10 @@ class SimulationOptions:
     # grazing contacts at the throat's lip (4 of 966 Monte Carlo samples); 0.1 ms, about the
     # shortest contact at n = 10, costs nothing measurable (docs/docking.md).
     max_step: float = param(1e-4, "s", 0)
-    # the model's ODE and output functions compiled to C (casadock.model.compiled; erk only): None
+    # the run's functions, integrator included, compiled to C (docking_functions; erk only): None
     # (the default) where a C compiler exists and the integrator is erk, True insists (a warning
     # and the interpreted functions if compilation fails), False never. The compiled functions give
-    # the same numbers to the bit (the same operations in the same order), about twice as fast.
+    # the same numbers to the bit (the same operations in the same order), several times as fast.
     compiled: bool | None = param(None, flag=True)
     filter_hz: float = param(20.0, "Hz", 0, 1e5, low_open=True)  # cut-off of the low-pass filtered peak (docs/docking.md)
     first_phase: float = param(0.2, "s", 0, 1e4, low_open=True)  # after the first contact: the first-phase peak's window
