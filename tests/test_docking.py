@@ -10,6 +10,7 @@ import pytest
 from casadock import presets
 from casadock.simulate import SimulationOptions, initial_state, simulate_docking
 from casadock.model import chain_model
+from casadock.model.compiled import compiler
 from casadock.params import ParameterError
 
 # 0.3 s covers the approach and the first contacts with the nozzle wall (first at 0.13 s).
@@ -194,6 +195,7 @@ def test_initial_state_with_misalignments():
     np.testing.assert_allclose(mid_velocity, [2.0, 0.3], atol=1e-12)
 
 
+@pytest.mark.skipif(compiler() is None, reason="no C compiler on this machine")
 def test_compiled_model_gives_the_same_run():
     """The run's functions compiled whole to C (the integrator's stepping included) against the
     interpreted ones: CasADi's C does the same operations in the same order, so every state,
@@ -249,6 +251,23 @@ def test_near_wall_screening_drops_no_contact(monkeypatch):
         assert episodes[default] == episodes[np.inf], i
         lost += episodes[-np.inf] != episodes[np.inf]
     assert lost >= 2
+
+
+def test_without_a_compiler_the_docking_runs_interpreted(monkeypatch, lossless_run):
+    """No C compiler: the default (compiled=None) quietly interprets; compiled=True warns and
+    interprets; the run is the compiled one's to the bit either way."""
+    from casadock.model import compiled as compiled_module
+    from casadock.simulate import docking
+    monkeypatch.setattr(docking, "compiler", lambda: None)
+    monkeypatch.setattr(compiled_module, "compiler", lambda: None)
+    monkeypatch.setattr(docking, "_FUNCTIONS", {})  # none of the compiled sets already built
+    assert not docking.docking_functions(3, WINDOW).compiled
+    with pytest.warns(RuntimeWarning, match="no C compiler.*using the interpreted functions"):
+        forced = docking.docking_functions(3, SimulationOptions(time_limit=WINDOW.time_limit, compiled=True))
+    assert not forced.compiled and forced.chunk.class_name() != "External"
+    run = simulate_docking(_scenario(), WINDOW)
+    np.testing.assert_array_equal(run.x, lossless_run.x)
+    assert run.contact_episodes == lossless_run.contact_episodes
 
 
 def test_compiled_needs_erk():
