@@ -56,3 +56,21 @@ def test_filtered_derivative_of_a_coarse_velocity_matches_the_filtered_fine_acce
     np.testing.assert_allclose(coarse[core], reference[::step][core], atol=2e-3)
     aliased = low_pass(acc[::step], fine * step, 20.0)
     assert np.abs(aliased[core] - reference[::step][core]).max() > 0.1  # what it avoids
+
+
+def test_fft_length_is_the_smallest_of_factors_2_3_5():
+    """Against a brute-force search: the filter pads to the first length >= n with no prime
+    factor above 5 (a large prime factor made its FFT several times slower)."""
+    from casadock.simulate.signals import _fast_length
+
+    def smooth(m):
+        for p in (2, 3, 5):
+            while m % p == 0:
+                m //= p
+        return m == 1
+
+    for n in list(range(1, 2000)) + [80001, 50001, 123457]:
+        m = n
+        while not smooth(m):
+            m += 1
+        assert _fast_length(n) == m, n

@@ -43,14 +43,34 @@ def _filtered(signal, dt: float, cutoff_hz: float, derivative: bool) -> np.ndarr
     # two ends (a zero-phase filter with unit DC gain passes a line unchanged) so that the
     # periodic copy has no jump to ring at.
     line = np.linspace(ext[0], ext[-1], ext.size)
-    f = np.fft.rfftfreq(ext.size, dt)
+    # Zero-padded to a length of small prime factors (a large prime factor makes the FFT many
+    # times slower): the detrended signal is zero at both ends, so its periodic copy stays
+    # continuous, and the padding lies beyond the ends' reflections, three cut-off periods out.
+    n = _fast_length(ext.size)
+    f = np.fft.rfftfreq(n, dt)
     response = 1.0 / (1.0 + (f / cutoff_hz) ** 4)
     if derivative:
         response = response * (2j * np.pi * f)
-        if ext.size % 2 == 0:
+        if n % 2 == 0:
             response[-1] = 0.0  # the Nyquist bin of a real signal has no derivative
         trend = np.full(ext.size, (ext[-1] - ext[0]) / ((ext.size - 1) * dt))
     else:
         trend = line
-    y = np.fft.irfft(np.fft.rfft(ext - line) * response, n=ext.size) + trend
+    y = np.fft.irfft(np.fft.rfft(ext - line, n=n) * response, n=n)[:ext.size] + trend
     return y[pad : pad + x.size]
+
+
+def _fast_length(size: int) -> int:
+    """The smallest n >= size whose prime factors are 2, 3 and 5."""
+    best = 1 << max(0, (size - 1).bit_length())
+    p5 = 1
+    while p5 < best:
+        p35 = p5
+        while p35 < best:
+            p = p35
+            while p < size:
+                p *= 2
+            best = min(best, p)
+            p35 *= 3
+        p5 *= 5
+    return best
