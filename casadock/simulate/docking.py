@@ -34,9 +34,10 @@ output grid (:class:`_ContactLog`): every output interval that ends in a differe
 state than it began, or whose gap could reach the wall within it (gap < 2 |gap rate| x
 interval, and the gap's cubic Hermite interpolant within NEAR_MARGIN of the wall), is
 integrated again from its start on a finer grid, recursively, down to ``CONTACT_RESOLUTION``
-seconds; the largest contact forces are then bracketed and zoomed in on. The contact count, their durations and the peak force so no longer depend on the output
-step (a contact of 0.3 us at c_N = 1e14 N/m between two 10 us output points is counted). The
-state's history itself is the integrator's, unchanged by these re-integrations.
+seconds; the largest contact forces are then bracketed and zoomed in on. The contact count,
+their durations and the peak force so no longer depend on the output step (a contact of
+0.3 us at c_N = 1e14 N/m between two 10 us output points is counted). The state's history
+itself is the integrator's, unchanged by these re-integrations.
 
 Work is bounded: at most ``options.max_steps_per_chunk`` integrator steps per chunk (spread
 over its output intervals); a model too stiff for that ends in NumericalError, not a hang.
@@ -197,7 +198,7 @@ class DockingResult:
     tug_angular_acceleration_filtered: np.ndarray  # (N,) rad/s^2, low-pass at options.filter_hz
     contact_force: np.ndarray  # (N, 2) N, upper and lower wall, on the output grid
     tip: np.ndarray  # (N, 2) m, (s, zeta) in the debris frame
-    diagnostic_t: np.ndarray  # (K,) s, the output points where energy and momenta were evaluated (none without diagnostics)
+    diagnostic_t: np.ndarray  # (K,) s, the output points where energy and momenta were evaluated (K = 0 without)
     energy: np.ndarray  # (K,) J, kinetic + elastic + contact
     momentum: np.ndarray  # (K, 3) px, py [kg m/s], H about the initial centre of mass [kg m^2/s]
     t_event: float  # s, time of docking/exit, or the time limit
@@ -242,8 +243,14 @@ INTERPOLATE_STIFFNESS = 1e8
 #: over a free interval was at most 8e-10 m at h = 0.2 ms, ~1e-5 of h (|g'_0| + |g'_1|). Of the
 #: intervals the reach test alone sends, 88 % are free of contact and dropped by this margin.
 NEAR_MARGIN = 0.25
-_TAU = np.linspace(0.0, 1.0, 33)
-_HERMITE = (2 * _TAU**3 - 3 * _TAU**2 + 1, _TAU**3 - 2 * _TAU**2 + _TAU, -2 * _TAU**3 + 3 * _TAU**2, _TAU**3 - _TAU**2)
+
+
+def _hermite_basis(tau: np.ndarray) -> tuple[np.ndarray, ...]:
+    """The cubic Hermite basis at tau in [0, 1]: p(tau) = y0 H00 + h y0' H10 + y1 H01 + h y1' H11."""
+    return (2 * tau**3 - 3 * tau**2 + 1, tau**3 - 2 * tau**2 + tau, -2 * tau**3 + 3 * tau**2, tau**3 - tau**2)
+
+
+_HERMITE = _hermite_basis(np.linspace(0.0, 1.0, 33))  # the near-wall screening's samples of an interval
 
 
 class _Evaluation:
@@ -279,7 +286,7 @@ class _ContactLog:
 
     def __init__(self, model: ChainModel, functions: DockingFunctions, options: SimulationOptions, p, c,
                  stiffness: float):
-        self.model, self.functions, self.options, self.p, self.c = model, functions, options, p, c
+        self.model, self.functions, self.options = model, functions, options
         self.interpolate_below = INTERPOLATE_BELOW * math.sqrt(INTERPOLATE_STIFFNESS / stiffness)
         self.longest = _longest_refined(options) * (1 + 1e-9)
         self.t: list[np.ndarray] = []
@@ -485,8 +492,7 @@ def simulate_docking(
     x = initial_state(model, scenario)
     c = model.damping_input(p, x[:nq], damping_ratio(scenario, "docking"))
     pc = np.r_[p, c]
-    steps = max(1, round(options.chunk / options.output_step))
-    dt = options.chunk / steps
+    dt = options.chunk / _intervals(options)
     grid = _grid(options)
     step = _Evaluation(functions.chunk)
     log = _ContactLog(model, functions, options, p, c, scenario.contact.stiffness)
@@ -539,8 +545,12 @@ def simulate_docking(
 
 def steps_per_interval(options: SimulationOptions) -> int:
     """The integrator's max_num_steps (per output interval) that bounds a chunk's work."""
-    intervals = max(1, round(options.chunk / options.output_step))
-    return max(1000, options.max_steps_per_chunk // intervals)
+    return max(1000, options.max_steps_per_chunk // _intervals(options))
+
+
+def _intervals(options: SimulationOptions) -> int:
+    """The output intervals of one chunk."""
+    return max(1, round(options.chunk / options.output_step))
 
 
 def _failure(options: SimulationOptions, scenario: Scenario, t0: float, dt: float, exc: Exception) -> Exception:
@@ -588,13 +598,13 @@ _FUNCTIONS_LOCK = threading.Lock()  # runs in threads (a dask worker's) share th
 def docking_functions(links: int, options: SimulationOptions) -> DockingFunctions:
     """The functions that ``options`` simulate a docking of ``links`` links with: compiled to C
     (casadock.model.compiled: once per machine and set of numerical settings, about 1 s of the C
-    compiler at n = 10 and 40 s at n = 40, then loaded from the cache) if ``options.compiled``, or, where that is
-    None, if the integrator is erk and a C compiler exists; interpreted, with a warning, where
-    compilation fails."""
+    compiler at n = 10 and 40 s at n = 40, then loaded from the cache) if ``options.compiled``,
+    or, where that is None, if the integrator is erk and a C compiler exists; interpreted, with
+    a warning, where compilation fails."""
     compiled = options.compiled
     if compiled is None:
         compiled = options.integrator == "erk" and compiler() is not None
-    key = (links, *_integration_key(options), tuple(_grid(options)), compiled)
+    key = (links, *_integration_key(options), options.chunk, options.output_step, compiled)  # the grid's too
     with _FUNCTIONS_LOCK:
         hit = _FUNCTIONS.pop(key, None)
         if hit is None:
@@ -621,9 +631,8 @@ def _build(model: ChainModel, options: SimulationOptions, compiled: bool) -> Doc
 
 
 def _grid(options: SimulationOptions) -> np.ndarray:
-    """The output times of one chunk after its start [s]: chunk / output_step equal intervals."""
-    steps = max(1, round(options.chunk / options.output_step))
-    return np.linspace(0.0, options.chunk, steps + 1)[1:]
+    """The output times of one chunk after its start [s]: _intervals(options) equal intervals."""
+    return np.linspace(0.0, options.chunk, _intervals(options) + 1)[1:]
 
 
 def _integration_key(options: SimulationOptions) -> tuple:
@@ -667,8 +676,7 @@ def _interpolant_function(model: ChainModel, n_p: int, n_c: int) -> ca.Function:
     pch = ca.MX.sym("pch", n_p + n_c + 1)
     p, c, h_sym = pch[:n_p], pch[n_p:-1], pch[-1]
     tau = np.linspace(0.0, 1.0, REFINE_POINTS + 1)[1:]
-    basis = [ca.DM(v[None, :]) for v in (2 * tau**3 - 3 * tau**2 + 1, tau**3 - 2 * tau**2 + tau,
-                                         -2 * tau**3 + 3 * tau**2, tau**3 - tau**2)]
+    basis = [ca.DM(v[None, :]) for v in _hermite_basis(tau)]
     X = (ca.mtimes(a, basis[0]) + ca.mtimes(h_sym * model.ode(a, p, c), basis[1])
          + ca.mtimes(b, basis[2]) + ca.mtimes(h_sym * model.ode(b, p, c), basis[3]))
     contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], p)
@@ -700,6 +708,8 @@ def _integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray,
 #: Energy and momenta (diagnostics) are evaluated at every DIAGNOSTIC_STRIDE-th output point
 #: and at every point in contact, where the integrator's error is made.
 DIAGNOSTIC_STRIDE = 10
+#: The summary's fields that come from them (None without diagnostics).
+DIAGNOSTIC_FIELDS = ("momentum_drift_rel", "angular_momentum_drift_rel", "energy_drift_rel", "dissipated_energy_J")
 
 
 def _diagnostics(model: ChainModel, functions: DockingFunctions, p, c, t, Q, QD, normal):
@@ -743,8 +753,7 @@ def _result(scenario, options, model: ChainModel, functions: DockingFunctions, p
         t_d, energy, momentum, drifts = _diagnostics(model, functions, p, c, t, Q, QD, normal)
     else:
         t_d, energy, momentum = t[:0], np.zeros(0), np.zeros((0, 3))
-        drifts = dict.fromkeys(("momentum_drift_rel", "angular_momentum_drift_rel", "energy_drift_rel",
-                                "dissipated_energy_J"))
+        drifts = dict.fromkeys(DIAGNOSTIC_FIELDS)
     root = np.ascontiguousarray(Y[:, ROOT])
     if np.any(c):  # the structural damping's share: -(C_j B q')_1
         n = model.links
