@@ -1,4 +1,6 @@
-"""Issue 15, items 1-3, 10, 21: nothing in the user cache runs unless casadock wrote it.
+"""Nothing in the user cache runs unless casadock wrote it: a tampered, truncated or
+unmanifested entry is discarded and rebuilt, the folders are private and the user's own, an
+unusable cache is one line of error, and concurrent processes build an entry once.
 
 Each test fails on d79e134/5559cca (the loader executed cached modules before any check,
 loaded compiled libraries by name, wrote without a lock and named temporaries by id()).
@@ -41,7 +43,7 @@ def _load(name="fake_n1", text=MODULE, log=None):
     return cache.on_demand(name, "a test module", lambda: "h1", lambda: Target(name, render))
 
 
-def test_tampered_module_is_not_executed(fresh_cache, tmp_path, capfd):  # item 1
+def test_tampered_module_is_not_executed(fresh_cache, tmp_path, capfd):
     assert _load().VALUE == 42
     path = fresh_cache / "generated" / "fake_n1.py"
     marker = tmp_path / "pwned"
@@ -53,7 +55,7 @@ def test_tampered_module_is_not_executed(fresh_cache, tmp_path, capfd):  # item 
     assert "does not match" in err and "fake_n1.py" in err
 
 
-def test_corrupt_module_is_regenerated(fresh_cache, capfd):  # item 3
+def test_corrupt_module_is_regenerated(fresh_cache, capfd):
     _load()
     path = fresh_cache / "generated" / "fake_n1.py"
     path.write_text("INPUTS_SHA256 = 'h1'\nFUNCTIONS = (\n")  # truncated mid-statement: SyntaxError
@@ -62,20 +64,20 @@ def test_corrupt_module_is_regenerated(fresh_cache, capfd):  # item 3
     assert "discarding cache entry" in capfd.readouterr().err
 
 
-def test_module_without_manifest_is_rebuilt(fresh_cache, capfd):  # item 1: only what casadock wrote
+def test_module_without_manifest_is_rebuilt(fresh_cache, capfd):  # only what casadock wrote runs
     _load()
     (fresh_cache / "generated" / "fake_n1.py.sha256").unlink()
     assert _load().VALUE == 42
     assert "no manifest" in capfd.readouterr().err
 
 
-def test_cache_folders_are_private(fresh_cache):  # item 1
+def test_cache_folders_are_private(fresh_cache):
     _load()
     assert (fresh_cache / "generated").stat().st_mode & 0o777 == 0o700
 
 
 @pytest.mark.skipif(os.getuid() != 0, reason="needs root to give a file to another user")
-def test_entries_and_folders_of_another_user_are_not_used(fresh_cache, capfd):  # item 1
+def test_entries_and_folders_of_another_user_are_not_used(fresh_cache, capfd):
     _load()
     path = fresh_cache / "generated" / "fake_n1.py"
     os.chown(path, 12345, 12345)
@@ -86,7 +88,7 @@ def test_entries_and_folders_of_another_user_are_not_used(fresh_cache, capfd):  
         _load()
 
 
-def test_truncated_library_is_rebuilt_not_loaded(tmp_path):  # item 2: SIGBUS on the old code
+def test_truncated_library_is_rebuilt_not_loaded(tmp_path):  # loading it was a SIGBUS on the old code
     script = textwrap.dedent("""
         import glob, os, casadi as ca
         from casadock.model.compiled import compile_functions
@@ -106,7 +108,7 @@ def test_truncated_library_is_rebuilt_not_loaded(tmp_path):  # item 2: SIGBUS on
 
 
 @pytest.mark.parametrize("kind", ["file", "unusable"])
-def test_unusable_cache_is_one_line(tmp_path, monkeypatch, capfd, kind):  # item 10
+def test_unusable_cache_is_one_line(tmp_path, monkeypatch, capfd, kind):
     target = tmp_path / "a_file"
     target.write_text("x")
     # a regular file, or a folder below a file (as unwritable as it gets for root)
@@ -134,7 +136,7 @@ def _build(root, log, _):
     return cache.on_demand("fake_n2", "a test module", lambda: "h1", lambda: Target("fake_n2", slow)).VALUE
 
 
-def test_concurrent_processes_build_an_entry_once(fresh_cache, tmp_path):  # items 1, 21
+def test_concurrent_processes_build_an_entry_once(fresh_cache, tmp_path):  # under the cache's flock
     log = tmp_path / "log"
     ctx = multiprocessing.get_context("fork")
     with ctx.Pool(2) as pool:
@@ -143,7 +145,7 @@ def test_concurrent_processes_build_an_entry_once(fresh_cache, tmp_path):  # ite
     assert log.read_text().count("rendered") == 1
 
 
-def test_generator_temporary_name_is_not_an_object_id(tmp_path):  # item 21
+def test_generator_temporary_name_is_not_an_object_id(tmp_path):  # id() repeats across processes
     target = Target("fake_n3", lambda: MODULE)
     # What the old writer would have used as its temporary: occupied by a folder.
     (tmp_path / f"fake_n3.tmp{id(target)}").mkdir()

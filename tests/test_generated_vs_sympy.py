@@ -99,7 +99,7 @@ def _e(angle):
 
 def random_state(rng, configuration: str, links: int, p: dict[str, float], k: int):
     """A random (q, qd); for docking, the debris is placed so that the tip is where the draw
-    wants it relative to the nozzle (written here from chain.py's docstring geometry)."""
+    wants it relative to the nozzle (written here from the geometry of derivation/chain.py's docstring)."""
     nq = 3 + links + (3 if configuration == "docking" else 1)
     q = np.concatenate([rng.uniform(-3, 3, 2), rng.uniform(-np.pi, np.pi, 1),
                         rng.uniform(-np.pi, np.pi, 1) + rng.uniform(-0.4, 0.4, links)])

@@ -4,7 +4,7 @@ committed generated modules docking_n1 and retraction_n1.
 Kinetic and elastic energy are written here in plain SymPy with explicit cos/sin and turned
 into M q'' = F by Lagrange's equations (M = d2T/dqd2, F = -dV/dq - dR/dqd - (d2T/dqd dq) qd
 + dT/dq + Q). The nozzle contact is written by hand in world-frame vectors from the geometry of
-chain.py's docstring: the tip in the debris frame, the wall's inward normal and tangent, the
+derivation/chain.py's docstring: the tip in the debris frame, the wall's inward normal and tangent, the
 relative velocity of the tip and the debris' material point under it, and the generalised
 force by virtual work of the contact force on the tip and its reaction on the debris (no
 derivative of the gap). Everything is evaluated with mpmath at 50 digits, so the references

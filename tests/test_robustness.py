@@ -1,6 +1,9 @@
-"""Issue 15 (and 14's small CLI items): every defect found by trying ~320 bad inputs, one
-test each, each failing on the code before the fix (5559cca). Exit codes: 0 success, 2 bad
-input, 3 numerical failure, 130/143 interrupted; one line on stderr, never a traceback."""
+"""The command line's exit-status contract under bad input: every defect found by trying ~320
+bad inputs (numerical failures, parsing, unreadable files, unwritable folders, signals, flags,
+atomic outputs), one test each, each failing on the code before its fix (5559cca), and a
+property-based fuzz of the parameter, scenario-file and distribution parsers. Exit codes: 0
+success, 2 bad input, 3 numerical failure, 130/143 interrupted; one line on stderr, never a
+traceback."""
 
 from __future__ import annotations
 
@@ -51,14 +54,14 @@ def one_line(err: str) -> str:
     return lines[0]
 
 
-# ---------------------------------------------------------------- 4, 5, 7: numerical failures
+# ---------------------------------------------------------------- numerical failures
 
 @pytest.mark.parametrize("argv, solver", [
     (["dock", "--links", "1", "--set", "probe.bending_stiffness=1e308", "--json"], "erk integrator"),
     (["retract", "--strategy", "constant", "--links", "2", "--duration", "1e308"], "retraction integrator"),
     (["modes", "--count", "3", "--lengths", "5", "--set", "probe.mass_per_length=1e-300", "--json"], "root finding"),
 ])
-def test_solver_failures_are_one_line_exit_3(capfd, argv, solver):  # item 4
+def test_solver_failures_are_one_line_exit_3(capfd, argv, solver):
     code = main(argv)
     captured = capfd.readouterr()  # fd level: CasADi's own warnings would show here
     err = [ln for ln in error_lines(captured.err)  # less retract's progress lines too
@@ -69,14 +72,14 @@ def test_solver_failures_are_one_line_exit_3(capfd, argv, solver):  # item 4
     assert captured.out == ""
 
 
-def test_json_is_never_half_printed_nor_nan():  # item 5
+def test_json_is_never_half_printed_nor_nan():
     code, out, err = run(["dock", "--links", "1", "--set", "initial.speed=1e308", "--json"])
     assert code == 3 and out == "" and "non-finite" in one_line(err)
     code, out, err = run(["dock", "--links", "1", "--set", "initial.speed=1e308"])
     assert code == 3 and "missed" not in out
 
 
-def test_stiff_docking_ends_instead_of_hanging(tmp_path):  # item 7: hung > 300 s before
+def test_stiff_docking_ends_instead_of_hanging(tmp_path):  # it hung > 300 s before the integrator had a step budget
     t0 = time.perf_counter()
     # cwd outside the checkout: `python -m` puts cwd first on sys.path, where the source tree's
     # casadock/ (without derivation/ and generated/ inside it) would shadow the installed one
@@ -87,14 +90,14 @@ def test_stiff_docking_ends_instead_of_hanging(tmp_path):  # item 7: hung > 300 
     assert time.perf_counter() - t0 < 30
 
 
-# ---------------------------------------------------------------- 6, 14, 15, 16: parsing
+# ---------------------------------------------------------------- parsing
 
-def test_nan_distribution_is_rejected():  # item 6
+def test_nan_distribution_is_rejected():
     code, _, err = run(["montecarlo", "--set", "montecarlo.offset=nan", "--samples", "2"])
     assert code == 2 and "montecarlo.offset" in one_line(err) and "finite" in err
 
 
-def test_toml_booleans_are_not_numbers(tmp_path):  # item 14
+def test_toml_booleans_are_not_numbers(tmp_path):
     for line in ("links = true", "length = true"):
         f = tmp_path / "s.toml"
         f.write_text(f"[probe]\n{line}\n")
@@ -107,7 +110,7 @@ def test_toml_booleans_are_not_numbers(tmp_path):  # item 14
     ({"speed": "uniform(5,1)"}, ["low <= high"]),
     ({"offset_sd": -1}, ["offset_sd", "sd >= 0"]),
 ])
-def test_invalid_distributions_get_the_right_message(values, words):  # item 15
+def test_invalid_distributions_get_the_right_message(values, words):
     with pytest.raises(ParameterError) as exc:
         uncertainty_from(values)
     assert "must be numbers" not in str(exc.value) and "must be a number" not in str(exc.value)
@@ -121,13 +124,13 @@ def test_invalid_distributions_get_the_right_message(values, words):  # item 15
     (["montecarlo", "--samples", "2", "--links", "2", "--set", "montecarlo.offset=1", "--set", "montecarlo.offset=2"],
      ["offset=1", "offset=2"]),
 ])
-def test_conflicts_are_not_resolved_silently(argv, both):  # item 16
+def test_conflicts_are_not_resolved_silently(argv, both):
     code, _, err = run(argv)
     line = one_line(err)
     assert code == 2 and all(b in line for b in both), line
 
 
-# ---------------------------------------------------------------- 9, 11: files and folders
+# ---------------------------------------------------------------- files and folders
 
 def _bad_scenarios(tmp_path):
     binary = tmp_path / "binary.toml"
@@ -138,7 +141,7 @@ def _bad_scenarios(tmp_path):
 
 
 @pytest.mark.parametrize("command", ["dock", "params", "montecarlo", "modes", "retract"])
-def test_unreadable_scenario_files_are_one_line(tmp_path, command):  # item 9
+def test_unreadable_scenario_files_are_one_line(tmp_path, command):
     for what, path in _bad_scenarios(tmp_path).items():
         code, _, err = run([command, "--scenario", path])
         assert code == 2, (what, err[-500:])
@@ -152,7 +155,7 @@ def test_unreadable_scenario_files_are_one_line(tmp_path, command):  # item 9
     (["reproduce"], "casadock.cli.reproduce.reproduce"),
     (["retract", "--strategy", "constant", "--links", "2"], "casadock.cli.retract.retract"),
 ])
-def test_unwritable_out_is_found_before_computing(monkeypatch, argv, target):  # item 11
+def test_unwritable_out_is_found_before_computing(monkeypatch, argv, target):
     def computed(*a, **k):
         raise AssertionError("computed before checking --out")
 
@@ -161,7 +164,7 @@ def test_unwritable_out_is_found_before_computing(monkeypatch, argv, target):  #
     assert code == 2 and "--out" in one_line(err)
 
 
-# ---------------------------------------------------------------- 8: SIGTERM and the pool
+# ---------------------------------------------------------------- SIGTERM and the pool
 
 def _children(pid: int) -> set[int]:
     kids = set()
@@ -174,7 +177,7 @@ def _children(pid: int) -> set[int]:
 
 
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc")
-def test_sigterm_leaves_no_pool_workers(tmp_path):  # item 8
+def test_sigterm_leaves_no_pool_workers(tmp_path):
     log = open(tmp_path / "stderr", "w+")  # not a pipe: orphaned workers would hold it open
     proc = subprocess.Popen([sys.executable, "-m", "casadock", "montecarlo", "--links", "2", "--samples", "400",
                              "--workers", "2", "--time-limit", "2"], stdout=subprocess.DEVNULL, stderr=log,
@@ -205,16 +208,16 @@ def test_sigterm_leaves_no_pool_workers(tmp_path):  # item 8
         log.close()
 
 
-# ---------------------------------------------------------------- 12, 17, 18, 20: flags
+# ---------------------------------------------------------------- flags
 
-def test_retract_equal_lengths_names_the_flags(monkeypatch):  # item 12 (ZeroDivisionError before)
+def test_retract_equal_lengths_names_the_flags(monkeypatch):  # a ZeroDivisionError before
     _no_study(monkeypatch)
     code, _, err = run(["retract", "--from", "10", "--to", "10"])
     line = one_line(err)
     assert code == 2 and "--from" in line and "--to" in line
 
 
-def test_messages_name_the_flag_the_user_typed():  # issue 14 (the study's own check, before computing)
+def test_messages_name_the_flag_the_user_typed():  # the study's own check, before computing
     code, _, err = run(["retract", "--from", "5", "--to", "10"])
     line = one_line(err)
     assert code == 2 and "--to" in line and "--from" in line and "final_length" not in line
@@ -229,7 +232,7 @@ def _no_study(monkeypatch):
     monkeypatch.setattr("casadock.cli.retract.retract", computed)
 
 
-def test_workers_are_capped(monkeypatch):  # item 17
+def test_workers_are_capped(monkeypatch):
     import casadock.parallel as parallel
 
     _no_study(monkeypatch)
@@ -258,13 +261,13 @@ def test_workers_are_capped(monkeypatch):  # item 17
     (["regenerate", "--into", "README.md", "--links", "1"], ["--into", "not a folder"]),
     (["dock", "--out", ""], ["--out", "empty"]),
 ])
-def test_regenerate_and_empty_paths(argv, words):  # item 18
+def test_regenerate_and_empty_paths(argv, words):
     code, _, err = run(argv)
     line = one_line(err)
     assert code == 2 and all(w in line for w in words), line
 
 
-def test_modes_absurd_length_and_jerk_weight(monkeypatch):  # item 20
+def test_modes_absurd_length_and_jerk_weight(monkeypatch):
     _no_study(monkeypatch)
     code, _, err = run(["modes", "--lengths", "1e308"])
     assert code == 2 and "--lengths" in one_line(err)
@@ -272,7 +275,7 @@ def test_modes_absurd_length_and_jerk_weight(monkeypatch):  # item 20
     assert code == 2 and "--jerk-weight" in one_line(err)
 
 
-def test_failed_ocp_predicts_nothing():  # item 20
+def test_failed_ocp_predicts_nothing():
     from casadock.simulate import RetractionSummary
     from casadock.studies.retraction import RetractionStudy
 
@@ -295,10 +298,10 @@ def test_failed_ocp_predicts_nothing():  # item 20
     assert out.to_json()["predicted_final_vibration_energy_J"] is None  # a null key, not a missing one
 
 
-# ---------------------------------------------------------------- 13: contacts from the integrator
+# ---------------------------------------------------------------- contacts from the integrator
 
 @pytest.mark.parametrize("stiffness", [1e8, 1e14])
-def test_contacts_do_not_depend_on_the_output_step(stiffness):  # item 13
+def test_contacts_do_not_depend_on_the_output_step(stiffness):  # counted from the integrator, not the grid
     sc = presets.paper_long().with_values({"probe.links": 2, "contact.stiffness": stiffness})
     fine, coarse = (simulate_docking(sc, SimulationOptions(time_limit=0.3, output_step=dt)).summary
                     for dt in (1e-5, 2e-4))
@@ -309,9 +312,9 @@ def test_contacts_do_not_depend_on_the_output_step(stiffness):  # item 13
         assert fine.first_contact_duration_s < 1e-5
 
 
-# ---------------------------------------------------------------- 19: atomic outputs
+# ---------------------------------------------------------------- atomic outputs
 
-def test_interrupted_csv_leaves_no_truncated_file(tmp_path, monkeypatch):  # item 19
+def test_interrupted_csv_leaves_no_truncated_file(tmp_path, monkeypatch):
     from casadock.report import histories
 
     r = simulate_docking(presets.paper_long().with_values({"probe.links": 1}), SimulationOptions(time_limit=0.01))
@@ -326,7 +329,7 @@ def test_interrupted_csv_leaves_no_truncated_file(tmp_path, monkeypatch):  # ite
     assert list(tmp_path.iterdir()) == []
 
 
-# ---------------------------------------------------------------- issue 14: small CLI items
+# ---------------------------------------------------------------- --version, and no unit "1" after a count's range
 
 def test_version_and_no_unit_one():
     code, out, _ = run(["--version"])
