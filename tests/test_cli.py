@@ -83,6 +83,7 @@ def test_dock_json_is_exactly_one_object(capsys):
     assert obj["outcome"] == "timeout" and obj["docked"] is False
 
 
+@pytest.mark.slow
 def test_dock_compare_writes_history_and_figure(tmp_path, capsys):
     assert main(["dock", "--compare", *QUICK, "--out", str(tmp_path), "--json"]) == 0
     obj = json.loads(capsys.readouterr().out)

@@ -71,6 +71,7 @@ def test_optimal_profile_meets_bounds_and_end_conditions(study):
     assert r.summary.energy_balance_error_J < 1e-5 * (r.energy[0] + abs(r.work).max())
 
 
+@pytest.mark.slow
 def test_tug_torque_damps_the_first_mode_within_its_slew_rate():
     """The attitude torque acts on the first mode directly (the rate only parametrically): the
     optimum, re-simulated, keeps under a tenth of the constant rate's energy, and its torque

@@ -36,6 +36,7 @@ def test_the_stages_default_ratios():
     assert damping_ratio(sc.with_values({"probe.damping_ratio": 0.02}), "docking") == 0.02
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("length", [10.0, 7.5, 5.0])
 def test_modes_decay_at_the_prescribed_ratio(default_chain, length):
     """A small pure mode k held at fixed length: E_vib(t) ~ exp(-2 zeta omega_k t); the slope
@@ -93,6 +94,7 @@ def test_damped_docking_conserves_momenta_and_reports_what_it_dissipated():
     assert undamped.summary.dissipated_energy_J == 0.0
 
 
+@pytest.mark.slow
 def test_the_damped_latched_start_is_regular_and_the_undamped_one_chaotic():
     """Two latched starts 1e-9 apart (n = 10), held at full length for 6 s: undamped they
     separate like e^(lambda t) with lambda of several per second (measured 5.9 /s); with the

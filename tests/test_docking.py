@@ -230,6 +230,7 @@ def test_without_diagnostics_only_the_drift_figures_go(lossless_run):
     assert off.contact_episodes == lossless_run.contact_episodes
 
 
+@pytest.mark.slow
 def test_near_wall_screening_drops_no_contact(monkeypatch):
     """The cubic screening of intervals free at both ends (NEAR_MARGIN) skips only intervals
     without a contact: the episodes equal those found with every interval the reach test sends

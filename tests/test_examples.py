@@ -19,6 +19,8 @@ from casadock.params import load_scenario, presets
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = sorted((ROOT / "examples").glob("*.py"))
 DOC_SCRIPTS = sorted((ROOT / "docs").glob("*.py"))
+#: examples whose quick mode still takes seconds (an OCP solve): the slow tier's
+SLOW_EXAMPLES = {"retract.py"}
 
 
 def _run(args, **env):
@@ -26,7 +28,8 @@ def _run(args, **env):
                           env={**os.environ, "MPLBACKEND": "Agg", **env})
 
 
-@pytest.mark.parametrize("script", EXAMPLES, ids=lambda p: p.name)
+@pytest.mark.parametrize("script", [pytest.param(p, marks=pytest.mark.slow) if p.name in SLOW_EXAMPLES else p
+                                    for p in EXAMPLES], ids=lambda p: p.name)
 def test_example_runs_quick(script):
     out = _run([str(script), "--quick"])
     assert out.returncode == 0, out.stderr[-2000:]

@@ -34,6 +34,7 @@ from casadock.derivation import chain
 from casadock.derivation.symbols import PARAMETERS, parameter_vector
 
 CASES = [("docking", 1), ("docking", 2), ("docking", 3), ("retraction", 2), ("retraction", 3)]
+IDS = [f"{c}_n{n}" for c, n in CASES]
 SAMPLES = 32
 RTOL = 1e-12
 ATOL_REL = 1e-13  # absolute tolerance, relative to the largest entry of the same output
@@ -133,7 +134,7 @@ def random_state(rng, configuration: str, links: int, p: dict[str, float], k: in
     return q, qd
 
 
-@pytest.fixture(scope="module", params=CASES, ids=[f"{c}_n{n}" for c, n in CASES])
+@pytest.fixture(scope="module", params=CASES, ids=IDS)
 def case(request):
     configuration, links = request.param
     m = chain.derive(configuration, links)
@@ -174,6 +175,10 @@ def contact_noise(q, qd, p: dict[str, float], links: int) -> dict[str, float]:
             "F": force * (1 + p["contact.friction"]) * L}
 
 
+# the docking modules' lambdified functions take most of this file's time: the quick tier
+# compares the retraction ones here (test_one_link_by_hand.py checks docking_n1 by hand)
+@pytest.mark.parametrize("case", [pytest.param(c, marks=pytest.mark.slow) if c[0] == "docking" else c
+                                  for c in CASES], ids=IDS, indirect=True)
 def test_every_function_equals_lambdified_derivation(case):
     configuration, links, m, module = case
     q_sym, qd_sym, p_sym = list(m.q), list(m.qd), parameter_vector()

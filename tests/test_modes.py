@@ -49,12 +49,16 @@ def test_huge_tip_bodies_give_the_clamped_roots_above_two_body_modes():
     np.testing.assert_allclose(s.lam[2:], BEAM_ROOTS[:4], rtol=1e-7)
 
 
+# the quick tier keeps the long probe without and with the offsets a and d (every term)
 @pytest.mark.parametrize("case", [
     dict(length=10.0, EJ=1900.0, mu=1.0, m1=150.0, J1=100.0, m2=1500.0, J2=3000.0),
-    dict(length=5.0, EJ=30680.0, mu=1.0, m1=150.0, J1=100.0, m2=1500.0, J2=3000.0),
-    dict(length=7.0, EJ=500.0, mu=2.5, m1=3.0, J1=0.2, m2=8.0, J2=1.5),       # light tips
+    pytest.param(dict(length=5.0, EJ=30680.0, mu=1.0, m1=150.0, J1=100.0, m2=1500.0, J2=3000.0),
+                 marks=pytest.mark.slow),
+    pytest.param(dict(length=7.0, EJ=500.0, mu=2.5, m1=3.0, J1=0.2, m2=8.0, J2=1.5),  # light tips
+                 marks=pytest.mark.slow),
     dict(length=10.0, EJ=1900.0, mu=1.0, m1=150.0, J1=100.0, m2=1500.0, J2=3000.0, a=0.4, d=1.0),
-    dict(length=6.0, EJ=1900.0, mu=1.0, m1=20.0, J1=5.0, m2=1500.0, J2=3000.0, a=0.0, d=0.5),
+    pytest.param(dict(length=6.0, EJ=1900.0, mu=1.0, m1=20.0, J1=5.0, m2=1500.0, J2=3000.0, a=0.0, d=0.5),
+                 marks=pytest.mark.slow),
 ])
 def test_first_four_frequencies_agree_with_a_hermite_fem(case):
     sc = Scenario().with_values({
@@ -155,6 +159,7 @@ def test_modal_response_of_a_single_mode_and_of_the_documented_bow():
     assert np.isfinite(d).all() and np.isfinite(acc).all() and abs(d[0]) > 0.05
 
 
+@pytest.mark.slow
 def test_chain_converges_to_the_boundary_problem():
     """Retraction chain (tip welded to the debris), linearised at the straight state.
 
@@ -216,6 +221,7 @@ def test_cli_json_and_errors(capsys):
         assert word in err and err.count("\n") == 1
 
 
+@pytest.mark.slow
 def test_cli_writes_table_and_figures(tmp_path, capsys):
     assert main(["modes", "--lengths", "5:10:5", "--count", "2", "--convention", "paper", "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out

@@ -121,6 +121,7 @@ def small_study():
                      uncertainty=PlantUncertainty(0.0, 0.0, 0.0))
 
 
+@pytest.mark.slow
 def test_the_nominal_plant_flown_blind_is_the_open_loop_optimum(small_study):
     s = small_study.summary()
     # every 4 of the 60 intervals, while at least 10 remain: after 4, 8, ..., 48
@@ -133,6 +134,7 @@ def test_the_nominal_plant_flown_blind_is_the_open_loop_optimum(small_study):
     assert 0 < s.solve_s_median <= s.solve_s_max and s.real_time_factor > 0
 
 
+@pytest.mark.slow
 def test_cli_mpc_json(capsys):
     argv = ["retract", "--strategy", "mpc", "--links", "2", "--plants", "2", "--duration", "30", "--intervals", "60",
             "--replan-every", "2", "--json"]

@@ -76,6 +76,7 @@ def test_success_map(tmp_path):
     assert w > 1000 and h > 500
 
 
+@pytest.mark.slow
 def test_modes_figures_titles_fit(tmp_path):
     from casadock.analyse import modes
     sc = reproduce.table2_base()
@@ -148,6 +149,7 @@ def test_cli_modes_paper_printed_gives_the_reports_table_2(capsys):
         assert line == f"| {i + 1} | {label} | " + " | ".join(f"{r['omega_rad_s'][i]:.4g}" for r in obj["rows"]) + " |"
 
 
+@pytest.mark.slow
 def test_dock_out_writes_the_new_figures_and_animate_needs_out(tmp_path, capsys):
     assert main(["dock", "--links", "2", "--time-limit", "0.05", "--out", str(tmp_path), "--animate",
                  "--json"]) == 0

@@ -1,10 +1,12 @@
 """The committed generated/ is exactly what the derivation writes, deterministically, and the
 generated modules stand alone (casadi only, headers that say how to regenerate them).
 
-Two full regenerations run as subprocesses in the background while this process renders
-every committed module itself (2 cores): one writes all modules with a different
-PYTHONHASHSEED, the other runs ``--check`` (n = 2, both configurations) on a copy of
-generated/ with one of the two files edited.
+Two regenerations run as subprocesses in the background while this process renders every
+committed module itself (2 cores): one writes all modules with a different PYTHONHASHSEED,
+the other runs ``--check`` (n = 2, both configurations) on a copy of generated/ with one of
+the two files edited. The full renders are the slow tier's; the quick tier keeps the cheap
+forms of the same guarantee: every header's inputs hash is the present derivation's, one
+module (docking_n2) rendered twice gives the committed bytes, and ``--check`` finds the edit.
 """
 
 from __future__ import annotations
@@ -39,30 +41,35 @@ def _parse_name(name: str) -> tuple[str, int]:
     return configuration, int(n)
 
 
+def _background(args: list[str], folder: Path, **env):
+    """``python -m derivation *args`` started in the background; yields (Popen, folder) and
+    kills it at the end if it is still running."""
+    proc = subprocess.Popen([sys.executable, "-m", "derivation", *args], cwd=REPO, env={**os.environ, **env},
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    yield proc, folder
+    if proc.poll() is None:
+        proc.kill()
+    proc.communicate()
+
+
 @pytest.fixture(scope="module")
-def background(tmp_path_factory):
-    """Start the two subprocess regenerations; yields their (Popen, folder) by role."""
-    env = dict(os.environ, PYTHONHASHSEED="12345")
+def hash_seed_regeneration(tmp_path_factory):
+    """Every committed module written into a fresh folder with a different PYTHONHASHSEED."""
     fresh = tmp_path_factory.mktemp("regen_hashseed")
+    yield from _background(["--into", str(fresh)], fresh, PYTHONHASHSEED="12345")
+
+
+@pytest.fixture(scope="module")
+def stale_check(tmp_path_factory):
+    """``--check`` on a copy of generated/ with one module edited by hand."""
     stale = tmp_path_factory.mktemp("regen_stale")
     for name in TARGETS:
         shutil.copy(GENERATED / f"{name}.py", stale / f"{name}.py")
     path = stale / f"{EDITED}.py"
-    text = path.read_text()
-    path.write_text(text + "# edited by hand\n")
-    procs = {
-        "fresh": (subprocess.Popen([sys.executable, "-m", "derivation", "--into", str(fresh)], cwd=REPO,
-                                   env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True), fresh),
-        # --links 2: both configurations at n = 2, one of them edited (a full check would
-        # render every module a third time; the time budget of this file is 60 s on 2 cores)
-        "check": (subprocess.Popen([sys.executable, "-m", "derivation", "--check", "--links", "2",
-                                    "--into", str(stale)], cwd=REPO, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True), stale),
-    }
-    yield procs
-    for proc, _ in procs.values():
-        if proc.poll() is None:
-            proc.kill()
-        proc.communicate()
+    path.write_text(path.read_text() + "# edited by hand\n")
+    # --links 2: both configurations at n = 2, one of them edited (a full check would
+    # render every module a third time; the time budget of this file is 60 s on 2 cores)
+    yield from _background(["--check", "--links", "2", "--into", str(stale)], stale)
 
 
 def _finish(proc: subprocess.Popen) -> tuple[int, str, str]:
@@ -79,7 +86,8 @@ def test_generated_folder_holds_exactly_the_committed_modules():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", list(TARGETS))
-def test_regenerating_gives_the_committed_bytes(name, background, tmp_path):
+def test_regenerating_gives_the_committed_bytes(name, hash_seed_regeneration, stale_check, tmp_path):
+    # the two background regenerations are requested here, so that they run beside these renders
     path = generate.write(TARGETS[name], tmp_path)
     assert path == tmp_path / f"{name}.py"
     assert path.read_bytes() == _committed_bytes(name), (
@@ -95,8 +103,9 @@ def test_rendering_twice_gives_identical_text():
     assert first.encode() == _committed_bytes("docking_n2")
 
 
-def test_regenerating_with_another_hash_seed_gives_the_committed_bytes(background):
-    proc, folder = background["fresh"]
+@pytest.mark.slow
+def test_regenerating_with_another_hash_seed_gives_the_committed_bytes(hash_seed_regeneration):
+    proc, folder = hash_seed_regeneration
     code, out, err = _finish(proc)
     assert code == 0, err
     written = sorted(p.stem for p in folder.glob("*.py"))
@@ -107,8 +116,8 @@ def test_regenerating_with_another_hash_seed_gives_the_committed_bytes(backgroun
     assert sorted(p.name for p in folder.iterdir()) == sorted(f"{n}.py" for n in TARGETS)
 
 
-def test_check_names_the_stale_file_and_the_fix(background):
-    proc, folder = background["check"]
+def test_check_names_the_stale_file_and_the_fix(stale_check):
+    proc, folder = stale_check
     code, out, err = _finish(proc)
     assert code == 1, (code, out, err)
     assert str(folder / f"{EDITED}.py") in err and "stale" in err, err

@@ -2,9 +2,12 @@
 
 import re
 
+import pytest
+
 from casadock.report import reproduce
 
 
+@pytest.mark.slow
 def test_modes_section_reproduces_table_2_as_printed(tmp_path):
     text = reproduce.modes_section(tmp_path)
     for fig in ("fig8_mode_shapes_l10.png", "fig9_mode_shapes_l5.png", "fig10_mid_probe_l10.png",
@@ -21,6 +24,7 @@ def test_modes_section_reproduces_table_2_as_printed(tmp_path):
             assert abs(v / ref - 1) < 5e-3, (i, v, ref)
 
 
+@pytest.mark.slow
 def test_retraction_section_writes_its_table_and_figures(tmp_path):
     text = reproduce.retraction_section(tmp_path, links=2, plants=1, intervals=60)
     for name in ("retraction_latched.png", "retraction_mpc.png", "retraction_constant.csv",

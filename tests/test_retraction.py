@@ -85,6 +85,7 @@ def test_vibration_energy_is_zero_for_rigid_motion_and_positive_otherwise(small)
     assert math.isclose(float(m.vibration_energy(bent[:nq], bent[nq:2 * nq], p)), 3.0, rel_tol=1e-3)
 
 
+@pytest.mark.slow
 def test_frozen_linearisation_agrees_with_the_modes_api():
     """The variable-length chain, linearised with its length held at 10, 7.5 and 5 m (the rest
     of the probe stowed on the tug), against the boundary problem of a probe of that length on
@@ -104,6 +105,7 @@ def test_frozen_linearisation_agrees_with_the_modes_api():
         assert np.all(np.abs(2 * err[1] - err[0]) < 0.15 * np.abs(err[1])), (length, err)
 
 
+@pytest.mark.slow
 def test_slow_retraction_keeps_vibration_energy_over_frequency():
     """Adiabatic invariant: reeling in 10 -> 5 m over many periods of a pure first mode,
     E_vib grows like the mode's frequency (x 1.74 here). Tolerance 1%: measured 0.03% at n = 4,

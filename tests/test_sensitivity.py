@@ -102,6 +102,7 @@ def test_paired_ratio_standard_error_matches_the_spread_of_repeated_ensembles():
     assert np.std(ratios) == pytest.approx(np.sqrt(np.mean(np.square(ses))), rel=0.08)
 
 
+@pytest.mark.slow
 def test_ensemble_in_a_regular_motion_reproduces_the_single_run_in_one_or_two_processes():
     """From the first-mode start (regular) the ensemble's spread is of the size of the
     perturbation and its ratio of means is the single run's; the process pool computes the
