@@ -19,6 +19,10 @@ CHAIN_SOURCES = ("symbols.py", "planar.py", "chain.py", "emit.py", "chain_module
 BOUNDARY_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "boundary.py", "boundary_module.py")
 
 
+#: The derivation files that determine the spatial docking module's text.
+SPATIAL_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "spatial.py", "spatial_module.py")
+
+
 def inputs_hash(sources: tuple[str, ...], *extra: str) -> str:
     h = hashlib.sha256()
     for name in sources:
@@ -35,3 +39,7 @@ def chain_hash(configuration: str, links: int) -> str:
 
 def boundary_hash() -> str:
     return inputs_hash(BOUNDARY_SOURCES, "boundary")
+
+
+def spatial_hash() -> str:
+    return inputs_hash(SPATIAL_SOURCES, "spatial_docking")

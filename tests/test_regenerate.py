@@ -84,7 +84,7 @@ def test_regenerating_gives_the_committed_bytes(name, background, tmp_path):
     assert path == tmp_path / f"{name}.py"
     assert path.read_bytes() == _committed_bytes(name), (
         f"generated/{name}.py is not what the derivation writes; fix with: {FIX}  "
-        f"(or: {generate.chain_module.regenerate_command(*_parse_name(name))})")
+        f"(or: {_expected_header(name)[0]})")
     assert [p.name for p in tmp_path.iterdir()] == [f"{name}.py"]  # no temporary file left behind
 
 
@@ -135,6 +135,9 @@ def _expected_header(name: str) -> tuple[str, str, dict]:
     if name == "boundary":
         digest = fingerprint.boundary_hash()
         return "casadock regenerate", digest, {"INPUTS_SHA256": digest}
+    if name == "spatial_docking":
+        digest = fingerprint.spatial_hash()
+        return "casadock regenerate", digest, {"INPUTS_SHA256": digest, "CONFIGURATION": name}
     configuration, links = _parse_name(name)
     digest = fingerprint.chain_hash(configuration, links)
     return (f"casadock regenerate --links {links} --configuration {configuration}", digest,

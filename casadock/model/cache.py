@@ -249,3 +249,23 @@ def boundary_module() -> ModuleType:
         return generate.boundary_target()
 
     return on_demand("boundary", "the boundary-problem module", inputs_hash, target)
+
+
+@lru_cache(maxsize=None)
+def spatial_module() -> ModuleType:
+    """The generated module of the spatial docking model's pieces."""
+    module = _committed("spatial_docking")
+    if module is not None:
+        return module
+
+    def inputs_hash():
+        from ..derivation.fingerprint import spatial_hash
+
+        return spatial_hash()
+
+    def target():
+        from ..derivation import generate
+
+        return generate.spatial_target()
+
+    return on_demand("spatial_docking", "the spatial docking model", inputs_hash, target)

@@ -1,0 +1,299 @@
+"""The spatial docking model: the generated pieces assembled into the articulated-body algorithm.
+
+The generated module ``spatial_docking`` (derivation/spatial.py) holds what SymPy derives once
+for any number of links: a joint's rotation, rate map and bias, a quaternion's rotation and
+rate, the bodies' inertia, the joints' springs and dampers, the nozzle's gap and the contact
+law. This module assembles them for n links into one ODE, O(n) per evaluation:
+
+* the tug with the probe is a tree on a floating base: Featherstone's articulated-body
+  algorithm (Rigid Body Dynamics Algorithms, 2008, ch. 7 and 9.4) in body coordinates, spatial
+  vectors ordered (angular; linear), the base's velocity that of the tug's centre of mass;
+* the debris is a free rigid body (Euler's and Newton's equations in its frame);
+* the wall's force on the tip acts on link n at its tip and, equal and opposite, on the
+  debris at the same point, so that momentum and angular momentum are conserved through
+  contact.
+
+State x = (positions, velocities), see :class:`SpatialLayout`:
+
+    positions  = (r_tug [m], q_tug [1] (w, x, y, z), alpha_1 .. alpha_n [rad], r_debris [m], q_debris [1]),
+    velocities = (omega_tug [rad/s], v_tug [m/s], alpha_dot_1 .. alpha_dot_n [rad/s], omega_debris, v_debris),
+
+r inertial positions of the centres, q the bodies' attitude quaternions (body -> inertial),
+alpha_i = (twist, bend about y, bend about z) of joint i, omega and v each body's angular
+velocity and its centre's velocity in the body's own frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import casadi as ca
+import numpy as np
+
+from ..params import Scenario
+from .cache import spatial_module
+
+
+@dataclass(frozen=True)
+class SpatialLayout:
+    """Where each part of the spatial state sits in x (slices), for n links."""
+
+    links: int
+
+    @property
+    def positions(self) -> int:
+        return 14 + 3 * self.links
+
+    @property
+    def size(self) -> int:
+        return self.positions + 12 + 3 * self.links
+
+    def _at(self, start: int, width: int) -> slice:
+        return slice(start, start + width)
+
+    @property
+    def r_tug(self) -> slice:
+        return self._at(0, 3)
+
+    @property
+    def q_tug(self) -> slice:
+        return self._at(3, 4)
+
+    @property
+    def alpha(self) -> slice:
+        return self._at(7, 3 * self.links)
+
+    @property
+    def r_debris(self) -> slice:
+        return self._at(7 + 3 * self.links, 3)
+
+    @property
+    def q_debris(self) -> slice:
+        return self._at(10 + 3 * self.links, 4)
+
+    @property
+    def omega_tug(self) -> slice:
+        return self._at(self.positions, 3)
+
+    @property
+    def v_tug(self) -> slice:
+        return self._at(self.positions + 3, 3)
+
+    @property
+    def alpha_dot(self) -> slice:
+        return self._at(self.positions + 6, 3 * self.links)
+
+    @property
+    def omega_debris(self) -> slice:
+        return self._at(self.positions + 6 + 3 * self.links, 3)
+
+    @property
+    def v_debris(self) -> slice:
+        return self._at(self.positions + 9 + 3 * self.links, 3)
+
+
+# ---------------------------------------------------------------------------------------------
+# Spatial algebra (Featherstone's notation): motion vectors (omega; v), force vectors (n; f)
+# ---------------------------------------------------------------------------------------------
+
+def _skew(v):
+    return ca.vertcat(ca.horzcat(0, -v[2], v[1]), ca.horzcat(v[2], 0, -v[0]), ca.horzcat(-v[1], v[0], 0))
+
+
+def _cross_motion(v, m):
+    """v x m for motion vectors."""
+    return ca.vertcat(ca.cross(v[:3], m[:3]), ca.cross(v[:3], m[3:]) + ca.cross(v[3:], m[:3]))
+
+
+def _cross_force(v, f):
+    """v x* f: a motion vector acting on a force vector."""
+    return ca.vertcat(ca.cross(v[:3], f[:3]) + ca.cross(v[3:], f[3:]), ca.cross(v[:3], f[3:]))
+
+
+def _transform(E, r):
+    """The motion transform from a parent frame to a child frame whose axes are E (child
+    coordinates of the parent's unit vectors) and whose origin is at r in the parent frame."""
+    zero = ca.SX.zeros(3, 3)
+    return ca.vertcat(ca.horzcat(E, zero), ca.horzcat(-ca.mtimes(E, _skew(r)), E))
+
+
+def _spatial_inertia(mass, centre, inertia):
+    """A rigid body's spatial inertia about its frame's origin, from its mass, centre and
+    inertia tensor about the centre."""
+    C = _skew(centre)
+    return ca.vertcat(ca.horzcat(inertia + mass * ca.mtimes(C, C.T), mass * C),
+                      ca.horzcat(mass * C.T, mass * ca.SX.eye(3)))
+
+
+# ---------------------------------------------------------------------------------------------
+# The model
+# ---------------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class SpatialModel:
+    """The spatial docking model for n links: its CasADi functions of (x, p).
+
+    ``ode`` (x, p) -> x'; ``energy`` (x, p) -> (kinetic, elastic, contact) [J]; ``momentum``
+    (x, p) -> (linear [kg m/s], angular about the inertial origin [kg m^2/s]), inertial
+    coordinates; ``contact`` (x, p) -> (tip in the debris frame [m], gap [m], gap rate [m/s],
+    normal force [N]); ``tug_acceleration`` (x, p) -> the tug's angular acceleration in its
+    frame [rad/s^2]."""
+
+    links: int
+    layout: SpatialLayout
+    parameter_names: tuple[str, ...]
+    ode: ca.Function
+    energy: ca.Function
+    momentum: ca.Function
+    contact: ca.Function
+    tug_acceleration: ca.Function
+
+    def parameter_vector(self, scenario: Scenario) -> np.ndarray:
+        """``p`` in the generated order, from a scenario (SI units)."""
+        return np.array([float(scenario.value(name)) for name in self.parameter_names])
+
+
+@dataclass(frozen=True)
+class _Chain:
+    """The tree's kinematics at a state, link by link (index 0 the tug)."""
+
+    rotations: list  # body -> inertial
+    origins: list  # inertial position of each frame's origin
+    transforms: list  # parent -> child motion transforms, links 1..n
+    subspaces: list  # 6x3 motion subspaces, links 1..n
+    velocities: list  # spatial velocities in each body's frame
+    biases: list  # velocity-product accelerations, links 1..n
+    inertias: list  # spatial inertias about each frame's origin
+
+
+def _chain(fns: dict, x, p, h, a_root, layout: SpatialLayout) -> _Chain:
+    n = layout.links
+    bodies = fns["bodies"](h, p)
+    link_mass, link_centre, link_inertia, tug_mass, tug_inertia = (bodies[k] for k in range(5))
+    R_tug, _ = fns["attitude"](x[layout.q_tug], x[layout.omega_tug])
+    v0 = ca.vertcat(x[layout.omega_tug], x[layout.v_tug])
+    I_link = _spatial_inertia(link_mass, link_centre, link_inertia)
+    chain = _Chain([R_tug], [x[layout.r_tug]], [], [], [v0], [], [_spatial_inertia(tug_mass, ca.SX.zeros(3), tug_inertia)])
+    alpha, alpha_dot = x[layout.alpha], x[layout.alpha_dot]
+    for i in range(n):
+        a_i, ad_i = alpha[3 * i:3 * i + 3], alpha_dot[3 * i:3 * i + 3]
+        R_j, S_j, bias_j = fns["joint"](a_i, ad_i)
+        offset = ca.vertcat(a_root if i == 0 else h, 0, 0)
+        X = _transform(R_j.T, offset)
+        S = ca.vertcat(S_j, ca.SX.zeros(3, 3))
+        v_joint = ca.mtimes(S, ad_i)
+        v = ca.mtimes(X, chain.velocities[-1]) + v_joint
+        chain.origins.append(chain.origins[-1] + ca.mtimes(chain.rotations[-1], offset))
+        chain.rotations.append(ca.mtimes(chain.rotations[-1], R_j))
+        chain.transforms.append(X)
+        chain.subspaces.append(S)
+        chain.velocities.append(v)
+        chain.biases.append(_cross_motion(v, v_joint) + ca.vertcat(bias_j, 0, 0, 0))
+        chain.inertias.append(I_link)
+    return chain
+
+
+def _articulated(chain: _Chain, taus: list, tip_force) -> tuple:
+    """The articulated-body algorithm on the floating tree: the tug's spatial acceleration
+    (its frame) and each joint's alpha''. ``tip_force`` is the external spatial force on link n
+    about its origin, in its frame."""
+    n = len(chain.transforms)
+    IA = list(chain.inertias)
+    pA = [_cross_force(v, ca.mtimes(I, v)) for v, I in zip(chain.velocities, chain.inertias)]
+    pA[n] = pA[n] - tip_force
+    U, D_inv, u = [None] * n, [None] * n, [None] * n
+    for i in reversed(range(n)):
+        k = i + 1
+        S = chain.subspaces[i]
+        U[i] = ca.mtimes(IA[k], S)
+        D_inv[i] = ca.inv(ca.mtimes(S.T, U[i]))
+        u[i] = taus[i] - ca.mtimes(S.T, pA[k])
+        Ia = IA[k] - ca.mtimes([U[i], D_inv[i], U[i].T])
+        pa = pA[k] + ca.mtimes(Ia, chain.biases[i]) + ca.mtimes([U[i], D_inv[i], u[i]])
+        X = chain.transforms[i]
+        IA[k - 1] = IA[k - 1] + ca.mtimes([X.T, Ia, X])
+        pA[k - 1] = pA[k - 1] + ca.mtimes(X.T, pa)
+    a0 = -ca.solve(IA[0], pA[0])
+    acc, alpha_ddot = a0, []
+    for i in range(n):
+        a_i = ca.mtimes(chain.transforms[i], acc) + chain.biases[i]
+        add = ca.mtimes(D_inv[i], u[i] - ca.mtimes(U[i].T, a_i))
+        acc = a_i + ca.mtimes(chain.subspaces[i], add)
+        alpha_ddot.append(add)
+    return a0, ca.vertcat(*alpha_ddot)
+
+
+@lru_cache(maxsize=None)
+def spatial_model(links: int) -> SpatialModel:
+    """The spatial docking model with ``links`` links (SX functions, interpreted)."""
+    g = spatial_module()
+    fns = {name: getattr(g, name)() for name in g.FUNCTIONS}
+    names = tuple(name for name, _ in g.PARAMETERS)
+    layout = SpatialLayout(links)
+    n = links
+    x = ca.SX.sym("x", layout.size)
+    p = ca.SX.sym("p", len(names))
+    h = p[names.index("probe.length")] / n
+    chain = _chain(fns, x, p, h, p[names.index("tug.probe_offset")], layout)
+
+    taus, elastic = [], 0
+    alpha, alpha_dot = x[layout.alpha], x[layout.alpha_dot]
+    for i in range(n):
+        moments, potential = fns["joint_load"](alpha[3 * i:3 * i + 3], alpha_dot[3 * i:3 * i + 3], h, p)
+        taus.append(moments)
+        elastic = elastic + potential
+
+    # The tip and its contact with the debris' nozzle.
+    R_n, o_n, v_n = chain.rotations[-1], chain.origins[-1], chain.velocities[-1]
+    reach = ca.vertcat(h, 0, 0)
+    tip = o_n + ca.mtimes(R_n, reach)
+    tip_velocity = ca.mtimes(R_n, v_n[3:] + ca.cross(v_n[:3], reach))
+    R_d, q_d_rate = fns["attitude"](x[layout.q_debris], x[layout.omega_debris])
+    w_d, v_d = x[layout.omega_debris], x[layout.v_debris]
+    tip_d = ca.mtimes(R_d.T, tip - x[layout.r_debris])
+    tip_d_rate = ca.mtimes(R_d.T, tip_velocity) - v_d - ca.cross(w_d, tip_d)
+    gap, gap_rate, normal_force, force_d, contact_energy = fns["contact"](tip_d, tip_d_rate, p)
+    f_link = ca.mtimes([R_n.T, R_d, force_d])
+    tip_force = ca.vertcat(ca.cross(reach, f_link), f_link)
+
+    a_tug, alpha_ddot = _articulated(chain, taus, tip_force)
+
+    bodies = fns["bodies"](h, p)
+    m_d, I_d = bodies[5], bodies[6]
+    torque_d = ca.cross(tip_d, -force_d)
+    w_d_dot = ca.solve(I_d, torque_d - ca.cross(w_d, ca.mtimes(I_d, w_d)))
+    v_d_dot = -force_d / m_d - ca.cross(w_d, v_d)
+
+    R_t, q_t_rate = fns["attitude"](x[layout.q_tug], x[layout.omega_tug])
+    xdot = ca.vertcat(
+        ca.mtimes(R_t, x[layout.v_tug]), q_t_rate, alpha_dot,
+        ca.mtimes(R_d, v_d), q_d_rate,
+        a_tug, alpha_ddot, w_d_dot, v_d_dot,
+    )
+
+    kinetic = sum(ca.mtimes([v.T, I, v]) / 2 for v, I in zip(chain.velocities, chain.inertias))
+    kinetic = kinetic + (m_d * ca.dot(v_d, v_d) + ca.mtimes([w_d.T, I_d, w_d])) / 2
+    linear, angular = 0, 0
+    for R, o, v, I in zip(chain.rotations, chain.origins, chain.velocities, chain.inertias):
+        h_body = ca.mtimes(I, v)  # (angular about the frame's origin; linear), body frame
+        l_world = ca.mtimes(R, h_body[3:])
+        linear = linear + l_world
+        angular = angular + ca.mtimes(R, h_body[:3]) + ca.cross(o, l_world)
+    l_d = ca.mtimes(R_d, m_d * v_d)
+    linear = linear + l_d
+    angular = angular + ca.mtimes([R_d, I_d, w_d]) + ca.cross(x[layout.r_debris], l_d)
+
+    xs, ps = ["x", "p"], [x, p]
+    return SpatialModel(
+        links=n,
+        layout=layout,
+        parameter_names=names,
+        ode=ca.Function("spatial_ode", ps, [ca.cse(xdot)], xs, ["xdot"]),
+        energy=ca.Function("spatial_energy", ps, [kinetic, elastic, contact_energy], xs,
+                           ["kinetic", "elastic", "contact"]),
+        momentum=ca.Function("spatial_momentum", ps, [linear, angular], xs, ["linear", "angular"]),
+        contact=ca.Function("spatial_contact", ps, [tip_d, gap, gap_rate, normal_force], xs,
+                            ["tip", "gap", "gap_rate", "normal_force"]),
+        tug_acceleration=ca.Function("spatial_tug_acceleration", ps, [a_tug[:3]], xs, ["alpha_tug"]),
+    )
