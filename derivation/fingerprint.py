@@ -22,6 +22,9 @@ BOUNDARY_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "boundary.py", "
 #: The derivation files that determine the spatial docking module's text.
 SPATIAL_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "spatial.py", "spatial_module.py")
 
+#: The derivation files that determine the torsional boundary problem's module.
+TORSION_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "spatial.py", "torsion.py", "torsion_module.py")
+
 
 def inputs_hash(sources: tuple[str, ...], *extra: str) -> str:
     h = hashlib.sha256()
@@ -43,3 +46,7 @@ def boundary_hash() -> str:
 
 def spatial_hash() -> str:
     return inputs_hash(SPATIAL_SOURCES, "spatial_docking")
+
+
+def torsion_hash() -> str:
+    return inputs_hash(TORSION_SOURCES, "torsion")

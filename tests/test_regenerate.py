@@ -135,6 +135,9 @@ def _expected_header(name: str) -> tuple[str, str, dict]:
     if name == "boundary":
         digest = fingerprint.boundary_hash()
         return "casadock regenerate", digest, {"INPUTS_SHA256": digest}
+    if name == "torsion":
+        digest = fingerprint.torsion_hash()
+        return "casadock regenerate", digest, {"INPUTS_SHA256": digest}
     if name == "spatial_docking":
         digest = fingerprint.spatial_hash()
         return "casadock regenerate", digest, {"INPUTS_SHA256": digest, "CONFIGURATION": name}

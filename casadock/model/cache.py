@@ -269,3 +269,23 @@ def spatial_module() -> ModuleType:
         return generate.spatial_target()
 
     return on_demand("spatial_docking", "the spatial docking model", inputs_hash, target)
+
+
+@lru_cache(maxsize=None)
+def torsion_module() -> ModuleType:
+    """The generated module of the probe's torsional boundary problem."""
+    module = _committed("torsion")
+    if module is not None:
+        return module
+
+    def inputs_hash():
+        from ..derivation.fingerprint import torsion_hash
+
+        return torsion_hash()
+
+    def target():
+        from ..derivation import generate
+
+        return generate.torsion_target()
+
+    return on_demand("torsion", "the torsional boundary problem", inputs_hash, target)

@@ -1,0 +1,45 @@
+"""The probe's torsional frequencies between the tug and the debris, from the continuum.
+
+The zeros of the generated reduced determinant D(lambda) (derivation/torsion.py) on lambda > 0
+are the elastic torsional frequencies omega = lambda sqrt(GJ / iota) / l. D is smooth; its
+zeros are simple and, beyond the first, one in each interval (k pi, (k + 1) pi) (the shaft is a
+Sturm-Liouville problem whose end bodies only shift its fixed-free and fixed-fixed roots); the
+first lies below pi and, for end bodies much heavier than the shaft (beta_i = I_i/(iota l) >> 1),
+near sqrt(1/beta1 + 1/beta2), the two bodies twisting against each other on the shaft's
+spring. So the roots are bracketed on a grid that is geometric from 1e-8 to 1 and then in
+steps of pi/16, and refined by bisection to the last bit.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..model.cache import torsion_module
+
+_GRID = np.r_[np.geomspace(1e-8, 1.0, 400)[:-1], np.arange(1.0, 4096 * np.pi, np.pi / 16)]
+
+
+def _functions():
+    module = torsion_module()
+    return module.torsion_determinant(), module.torsion_frequency_scale()
+
+
+def torsional_frequencies(p: np.ndarray, count: int) -> np.ndarray:
+    """The first ``count`` elastic torsional circular frequencies [rad/s] of the shaft with its
+    end bodies; ``p`` the spatial model's parameter vector (casadock.model.spatial)."""
+    if count < 1:
+        raise ValueError(f"count must be >= 1, not {count}")
+    determinant, scale = _functions()
+    p = np.asarray(p, dtype=float)
+    grid = _GRID[: int(np.searchsorted(_GRID, (count + 2) * np.pi))]
+    D = np.asarray(determinant.map(grid.size)(grid, p)).ravel()
+    changes = np.flatnonzero(np.sign(D[:-1]) * np.sign(D[1:]) < 0)[:count]
+    lo, hi = grid[changes], grid[changes + 1]
+    d_lo = D[changes]
+    for _ in range(64):  # bisection: every bracket at once
+        mid = (lo + hi) / 2
+        d_mid = np.asarray(determinant.map(mid.size)(mid, p)).ravel()
+        left = np.sign(d_mid) == np.sign(d_lo)
+        lo, d_lo = np.where(left, mid, lo), np.where(left, d_mid, d_lo)
+        hi = np.where(left, hi, mid)
+    return (lo + hi) / 2 * float(scale(p))
