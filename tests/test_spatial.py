@@ -211,3 +211,41 @@ def test_a_torque_free_axisymmetric_debris_nutates_at_the_body_frame_rate():
     assert np.abs(w[0] - spin).max() <= 1e-10
     assert np.abs(w[1] + 1j * w[2] - expected).max() <= 1e-9
     assert abs(rate * duration) > 2 * math.pi  # more than one turn of the nutation
+
+
+def _spatial_bending(model, p, plane: str) -> np.ndarray:
+    """Elastic frequencies of the spatial tug and probe (free tip) bending in the x-y plane
+    (about z) or the x-z plane (about y), linearised at the straight state at rest."""
+    L = model.layout
+    x = ca.SX.sym("x", L.size)
+    kinetic, elastic, _ = model.energy(x, p)
+    bend, lateral, turn = {"xy": (2, 1, 2), "xz": (1, 2, 1)}[plane]
+    rates = [L.v_tug.start + lateral, L.omega_tug.start + turn] + list(range(L.alpha_dot.start + bend, L.alpha_dot.stop, 3))
+    angles = list(range(L.alpha.start + bend, L.alpha.stop, 3))
+    x0 = np.zeros(L.size)
+    x0[L.q_tug.start] = x0[L.q_debris.start] = 1.0
+    x0[L.r_debris] = [1e3, 0.0, 0.0]
+    M = np.asarray(ca.Function("M", [x], [ca.hessian(kinetic, x)[0]])(x0))[np.ix_(rates, rates)]
+    K = np.zeros_like(M)
+    K[2:, 2:] = np.asarray(ca.Function("K", [x], [ca.hessian(elastic, x)[0]])(x0))[np.ix_(angles, angles)]
+    w2 = np.sort(np.linalg.eigvals(np.linalg.solve(M, K)).real)
+    return np.sqrt(w2[2:])  # past the two rigid modes (translation, rotation)
+
+
+def _planar_bending(links: int, scenario) -> np.ndarray:
+    planar = chain_model("docking", links)
+    p = planar.parameter_vector(scenario)
+    free = [planar.index("y_tug"), planar.index("theta_tug")] + [planar.index(f"phi_{i}") for i in range(1, links + 1)]
+    M, K = planar.linearised(p, np.zeros(planar.nq), free)
+    w2 = np.sort(np.linalg.eigvals(np.linalg.solve(M, K)).real)
+    return np.sqrt(w2[2:])
+
+
+@pytest.mark.parametrize("links", [3, 10])
+def test_a_round_probe_bends_in_either_plane_at_the_planar_frequencies(links):
+    scenario = casadock.presets.paper_long().with_values({"probe.links": links})
+    model = spatial_model(links)
+    p = _parameters(model, scenario)
+    planar = _planar_bending(links, scenario)
+    for plane in ("xy", "xz"):
+        assert np.allclose(_spatial_bending(model, p, plane), planar, rtol=1e-10, atol=0), plane
