@@ -29,7 +29,8 @@ import casadi as ca
 
 from casadock.model import retraction_model
 from casadock.ocp import ControlOptions, optimise, output_fractions
-from casadock.simulate import Manoeuvre, constant_rate_profile, simulate_retraction
+from casadock.drive import Manoeuvre, constant_rate_profile
+from casadock.simulate import simulate_retraction
 from casadock.ocp.transcription import interval_functions
 from casadock.studies import STARTS, initial_state
 from casadock import presets
@@ -55,6 +56,7 @@ def main() -> None:
     base = constant_rate_profile(man)
     fr = output_fractions(ControlOptions().degree, ControlOptions().scheme)
     run = simulate_retraction(model, p, x0, base, fractions=fr)
+    simulate = lambda profile, at: simulate_retraction(model, p, x0, profile, fractions=at)  # noqa: E731
     print(f"n = {args.links}, {args.intervals} intervals, {args.start} start; warm start simulated in "
           f"{time.perf_counter() - t0:.1f} s; constant rate ends with {run.summary.final_vibration_energy_J:.4g} J")
     t0 = time.perf_counter()
@@ -65,7 +67,7 @@ def main() -> None:
         # mumps_pivot_order: 0 AMD (casadock's), 2 AMF, 5 METIS, 6 QAMD
         for order, name in ((0, "AMD"), (2, "AMF"), (5, "METIS"), (6, "QAMD")):
             opts = ControlOptions(continuation=False, max_iter=1000, ipopt={"mumps_pivot_order": order})
-            sol = optimise(model, p, x0, man, base, opts, baseline_run=run)
+            sol = optimise(model, p, x0, man, base, simulate, opts, baseline_run=run)
             ev = sum(sol.evaluation_s.values())
             print(json.dumps({"ordering": name, "status": sol.status, "iterations": sol.iterations,
                               "solve_s": round(sol.solve_s, 2),
@@ -85,7 +87,7 @@ def main() -> None:
                                         ("limited-memory", True, args.lbfgs_max_iter)):
         opts = ControlOptions(hessian=hessian, compiled=compiled, max_iter=max_iter, continuation=False,
                                 print_level=args.print_level)
-        sol = optimise(model, p, x0, man, base, opts, baseline_run=run)
+        sol = optimise(model, p, x0, man, base, simulate, opts, baseline_run=run)
         E = simulate_retraction(model, p, x0, sol.profile, fractions=fr).summary.final_vibration_energy_J \
             if sol.success else float("nan")
         ev = sum(sol.evaluation_s.values())

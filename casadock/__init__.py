@@ -18,8 +18,8 @@ from .params import ParameterError, Scenario, presets
 
 #: where each lazily imported name of the API lives
 _LAZY = {
-    "natural_frequencies": "analyse", "ControlOptions": "ocp", "Bounds": "simulate", "DockingResult": "simulate",
-    "Manoeuvre": "simulate", "SimulationOptions": "simulate", "simulate_docking": "simulate",
+    "natural_frequencies": "analyse", "ControlOptions": "ocp", "Bounds": "drive", "DockingResult": "simulate",
+    "Manoeuvre": "drive", "SimulationOptions": "simulate", "simulate_docking": "simulate",
     "simulate_retraction": "simulate", "RetractionStudy": "studies", "retract": "studies",
     "run_montecarlo": "studies.montecarlo",
 }

@@ -21,7 +21,8 @@ import numpy as np
 
 from casadock.analyse import growth_rate, nearby_states, separation
 from casadock.model import retraction_model
-from casadock.simulate import Manoeuvre, Profile, constant_rate_profile, simulate_retraction
+from casadock.drive import Manoeuvre, Profile, constant_rate_profile
+from casadock.simulate import simulate_retraction
 from casadock.studies import initial_state
 from casadock import presets
 

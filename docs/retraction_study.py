@@ -17,7 +17,7 @@ import sys
 import time
 
 from casadock.ocp import ControlOptions
-from casadock.simulate import Bounds, Manoeuvre
+from casadock.drive import Bounds, Manoeuvre
 from casadock.studies import STARTS, retract
 from casadock import presets
 

@@ -25,7 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 from casadock import presets  # noqa: E402
 from casadock.ocp import ControlOptions  # noqa: E402
-from casadock.simulate import Bounds, Manoeuvre  # noqa: E402
+from casadock.drive import Bounds, Manoeuvre  # noqa: E402
 from casadock.studies import retract  # noqa: E402
 
 ACCELERATIONS = (0.05, 0.1, 0.2)  # m/s^2, |d2l/dt2|

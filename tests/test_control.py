@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from casadock.ocp import ControlOptions, SCHEMES, collocation
-from casadock.simulate import Bounds, Manoeuvre
+from casadock.drive import Bounds, Manoeuvre
 from casadock.studies import TOLERANCE, retract
 from casadock import presets
 from casadock.cli import main
@@ -174,6 +174,51 @@ def test_cli_rejects_bad_requests_before_any_solve(capsys, argv, word):
     assert main(["retract", "--links", "2", *argv]) == 2
     err = [ln for ln in capsys.readouterr().err.splitlines() if not ln.startswith(PREFIX)]  # less progress
     assert len(err) == 1 and word in err[0], err
+
+
+def _declared_flags() -> dict[str, tuple]:
+    """{flag: (field name, metadata)} of every field of the retraction's settings that
+    declares a command-line flag."""
+    from dataclasses import fields
+
+    return {f.metadata["cli"]: (f.name, f.metadata) for cls in (Manoeuvre, Bounds, ControlOptions)
+            for f in fields(cls) if f.metadata.get("cli")}
+
+
+def _out_of_range(meta: dict) -> str:
+    """A value of the declared field that its range rejects, as the user types it."""
+    if meta["kind"] == "choice":
+        return "bogus"
+    return f"{meta['low'] if meta['low_open'] else meta['low'] - 1:g}"
+
+
+#: the options the study checks as function arguments (casadock.params.require), each with a
+#: value out of its range and what it needs beside it to be checked
+ARGUMENTS = {"--samples": ["0"], "--tolerance": ["1"], "--ensemble": ["1"], "--spread": ["1", "--ensemble", "2"],
+             "--mode-energy": ["0", "--start", "mode"], "--plants": ["0", "--strategy", "mpc"],
+             "--replan-every": ["0.1", "--strategy", "mpc"], "--horizon": ["1", "--strategy", "mpc"],
+             "--workers": ["300", "--ensemble", "2"]}
+
+
+@pytest.mark.parametrize("flag", sorted(_declared_flags()) + sorted(ARGUMENTS))
+def test_every_declared_flag_is_named_by_its_error(capsys, monkeypatch, flag):
+    """Each setting that declares its flag is named by that flag when its value is out of
+    range (the field's own check, raised within the command's run), never by its field name;
+    the check comes before any computation."""
+    def computed(*a, **k):
+        raise AssertionError("the study ran")
+
+    for study in ("retraction", "mpc"):
+        monkeypatch.setattr(f"casadock.studies.{study}.initial_state", computed)
+    declared = _declared_flags()
+    if flag in declared:
+        name, meta = declared[flag]
+        argv = [flag, _out_of_range(meta)] + (["--torque", "50"] if flag == "--torque-rate" else [])
+    else:
+        name, argv = flag.lstrip("-").replace("-", "_"), [flag, *ARGUMENTS[flag]]
+    assert main(["retract", "--links", "2", *argv]) == 2
+    err = [ln for ln in capsys.readouterr().err.splitlines() if not ln.startswith(PREFIX)]
+    assert len(err) == 1 and flag in err[0] and f" {name} =" not in err[0], err
 
 
 def test_latched_optimum_is_measured_on_the_true_model():

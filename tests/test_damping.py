@@ -14,7 +14,8 @@ import pytest
 from casadock import SimulationOptions, presets, simulate_docking
 from casadock.model import chain_modes, mode_state, retraction_model, retraction_parameters, straight_state
 from casadock.model.damping import RETRACTION_DAMPING_RATIO, damping_ratio
-from casadock.simulate import Manoeuvre, Profile, constant_rate_profile, simulate_retraction
+from casadock.drive import Manoeuvre, Profile, constant_rate_profile
+from casadock.simulate import simulate_retraction
 
 
 def _hold(duration: float, intervals: int = 60) -> Profile:

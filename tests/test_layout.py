@@ -1,7 +1,8 @@
 """The package's floors (README, Layout): imports flow one way, cli -> report -> studies ->
-{ocp, simulate, analyse} -> model -> generated, with params and the small helpers at the
-ground; no study imports a sibling study (studies.latched is the compositions they share);
-no module imports itself back through others; only the model floor reaches generated/ and
+{ocp, simulate, analyse} -> model -> generated, with the drive's vocabulary under ocp and
+simulate, and params and the small helpers at the ground; no floor imports another of its
+level; no study imports a sibling study (studies.latched is the compositions they share); no
+module imports itself back through others; only the model floor reaches generated/ and
 derivation/."""
 
 from __future__ import annotations
@@ -12,11 +13,8 @@ from pathlib import Path
 import casadock
 
 PACKAGE = Path(casadock.__file__).resolve().parent
-FLOORS = {"cli": 6, "report": 5, "studies": 4, "ocp": 3, "simulate": 3, "analyse": 3, "model": 2,
+FLOORS = {"cli": 6, "report": 5, "studies": 4, "ocp": 3, "simulate": 3, "analyse": 3, "model": 2, "drive": 1,
           "params": 0, "records": 0, "progress": 0, "parallel": 0, "errors": 0, "atomic": 0, "__init__": 7, "__main__": 7}
-#: sideways on the third floor: the OCP uses the drive (Manoeuvre, Profile) and its simulation
-#: for the warm start
-SIDEWAYS = {("ocp", "simulate")}
 
 
 def _module(path: Path) -> str:
@@ -57,7 +55,7 @@ def test_imports_flow_down_the_floors():
         here = _floor(module)
         for t in targets:
             there = _floor(t)
-            if here == there or (here, there) in SIDEWAYS or FLOORS[here] == FLOORS[there] == 0:
+            if here == there or FLOORS[here] == FLOORS[there] == 0:
                 continue  # within a floor; the ground's helpers use each other
             if FLOORS[there] >= FLOORS[here]:
                 bad.append(f"{module} -> {t}")

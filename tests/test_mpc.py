@@ -18,7 +18,8 @@ from casadock.cli import main
 from casadock.model import mode_state, retraction_model, retraction_parameters
 from casadock.ocp import WARM_START, output_fractions, replan
 from casadock.params import ParameterError
-from casadock.simulate import constant_rate_profile, simulate_retraction
+from casadock.drive import constant_rate_profile
+from casadock.simulate import simulate_retraction
 from casadock.studies.latched import optimal_plan
 from casadock.studies.mpc import PlantUncertainty, draw_plants, study_mpc
 

@@ -9,7 +9,8 @@ from casadock import presets
 from casadock.ocp import ControlOptions
 from casadock.params import ParameterError, Scenario, iter_parameters, load_scenario
 from casadock.records import Record, merged, omitted
-from casadock.simulate import Bounds, Manoeuvre, SimulationOptions
+from casadock.drive import Bounds, Manoeuvre
+from casadock.simulate import SimulationOptions
 from casadock.studies.mpc import PlantUncertainty
 
 

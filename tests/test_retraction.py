@@ -11,7 +11,8 @@ import pytest
 from casadock.analyse import frozen_scenario
 from casadock.model import (chain_modes, latched_state, mode_state, retraction_model, retraction_parameters, slow_part,
                             straight_state)
-from casadock.simulate import Bounds, Manoeuvre, Profile, check_manoeuvre, constant_rate_profile, minimum_duration, simulate_retraction
+from casadock.drive import Bounds, Manoeuvre, Profile, check_manoeuvre, constant_rate_profile, minimum_duration
+from casadock.simulate import simulate_retraction
 from casadock import presets
 from casadock.analyse import modes
 from casadock.params import ParameterError

@@ -11,7 +11,8 @@ from casadock.analyse import Ensemble, growth_rate, nearby_states, separation
 from casadock.analyse.sensitivity import SPEED_FLOOR
 from casadock.model import mode_state, retraction_model, retraction_parameters
 from casadock.ocp import output_fractions
-from casadock.simulate import Manoeuvre, Profile, simulate_retraction
+from casadock.drive import Manoeuvre, Profile
+from casadock.simulate import simulate_retraction
 from casadock.studies import retract
 from casadock.studies.retraction import simulate_ensemble
 from casadock import presets

@@ -32,13 +32,13 @@ SPEED_FLOOR = 1e-3
 def check_ensemble(count: int, spread: float, workers: int = 1) -> None:
     """ParameterError unless an ensemble of ``count`` starts, relative ``spread``, on
     ``workers`` processes can be run and summarised (a standard deviation needs two)."""
-    require("ensemble", count, "1", 2, 10000, integer=True)
+    require("ensemble", count, "1", 2, 10000, integer=True, cli="--ensemble")
     _check_spread(spread)
-    require("workers", workers, "1", 1, 256, integer=True)
+    require("workers", workers, "1", 1, 256, integer=True, cli="--workers")
 
 
 def _check_spread(spread: float) -> None:
-    require("spread", spread, "1", 0, 1e-2, low_open=True)  # relative
+    require("spread", spread, "1", 0, 1e-2, low_open=True, cli="--spread")  # relative
 
 
 def nearby_states(model: RetractionModel, x0: np.ndarray, count: int, spread: float = 1e-9,

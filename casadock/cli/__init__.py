@@ -4,10 +4,6 @@ Exit status is a contract (README, Command line): 0 success; 2 bad input, one li
 naming the flag or parameter, its unit and valid range; 3 a numerical failure, one line
 naming the solver, where, the likely cause and a suggestion; 130 (SIGINT) and 143 (SIGTERM)
 interrupted. No traceback reaches the user for any of these.
-
-A subcommand module may define ``FLAGS = {option_name: "--flag"}``: error messages of the
-layers below, which know option names (``initial_length``), are rewritten here to name the
-flag the user typed (``--from``).
 """
 
 from __future__ import annotations
@@ -16,7 +12,6 @@ import argparse
 import contextlib
 import importlib
 import os
-import re
 import signal
 import sys
 import threading
@@ -47,14 +42,6 @@ def parser() -> argparse.ArgumentParser:
     for name in COMMANDS:
         importlib.import_module(f"{__name__}.{name}").register(sub)
     return ap
-
-
-def with_flags(message: str, flags: dict[str, str]) -> str:
-    """``message`` with each option name of ``flags`` (a whole word, not part of a dotted
-    parameter name) replaced by the command-line flag."""
-    for name, flag in flags.items():
-        message = re.sub(rf"(?<![\w.-]){re.escape(name)}(?![\w.])", flag, message)
-    return message
 
 
 def _one_line(exc: BaseException) -> str:
@@ -105,17 +92,15 @@ def _float_errors_quiet(argv: list[str]):
 
 def _main(argv: list[str]) -> int:
     command = argv[0] if argv else "casadock"
-    flags: dict[str, str] = {}
     try:
         if argv[:1] == ["regenerate"]:
             return regenerate.run(argv[1:])
         args = parser().parse_args(argv)
         progress.enable()  # stage lines on stderr, terminal or not (a log file is not left silent)
         command = args.command
-        flags = getattr(sys.modules[args.func.__module__], "FLAGS", {})
         return int(args.func(args) or 0)
     except ParameterError as exc:
-        print(f"casadock {command}: error: {with_flags(_one_line(exc), flags)}", file=sys.stderr)
+        print(f"casadock {command}: error: {_one_line(exc)}", file=sys.stderr)
         return 2
     except CacheError as exc:
         print(f"casadock {command}: error: {_one_line(exc)}", file=sys.stderr)
@@ -123,7 +108,7 @@ def _main(argv: list[str]) -> int:
     except NumericalError as exc:
         if "KeyboardInterrupt" in str(exc):
             return _interrupted()
-        print(f"casadock {command}: numerical failure: {with_flags(_one_line(exc), flags)}", file=sys.stderr)
+        print(f"casadock {command}: numerical failure: {_one_line(exc)}", file=sys.stderr)
         return 3
     except RecursionError:
         print(f"casadock {command}: numerical failure: recursion too deep (an input nested too deeply?)",
@@ -132,7 +117,7 @@ def _main(argv: list[str]) -> int:
     except RuntimeError as exc:  # a solver's own error that no layer below put into words
         if "KeyboardInterrupt" in str(exc):
             return _interrupted()
-        print(f"casadock {command}: numerical failure: {with_flags(_one_line(exc), flags)}; try parameters "
+        print(f"casadock {command}: numerical failure: {_one_line(exc)}; try parameters "
               "nearer the presets (casadock params) or a tighter tolerance", file=sys.stderr)
         return 3
     except (KeyboardInterrupt, Terminated) as exc:

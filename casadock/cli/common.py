@@ -1,8 +1,10 @@
-"""Options shared by the study subcommands: case, links, --set, --scenario, --json, --out."""
+"""Options shared by the study subcommands: case, links, --set, --scenario, --json, --out; the
+messages of a command's run naming the flags the settings declare."""
 
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import os
 import sys
@@ -11,7 +13,18 @@ from pathlib import Path
 
 from ..errors import NumericalError
 from ..params import presets
-from ..params import ParameterError, Scenario, load_scenario, parse_assignment
+from ..params import ParameterError, Scenario, flag_names, load_scenario, parse_assignment
+
+
+def naming_flags(run):
+    """``run(args)`` with every message of the layers below naming a setting by the flag it
+    declares (``--from``, not ``initial_length``: casadock.params.fields, ``cli``)."""
+    @functools.wraps(run)
+    def named(args):
+        with flag_names():
+            return run(args)
+
+    return named
 
 
 def path_arg(text: str) -> Path:

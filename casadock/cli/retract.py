@@ -10,17 +10,12 @@ from ..errors import NumericalError
 from ..ocp import HESSIANS, ControlOptions
 from ..params import ParameterError
 from ..report.histories import write_retraction_history
-from ..simulate import Bounds, Manoeuvre
+from ..drive import Bounds, Manoeuvre
 from ..progress import Progress
 from ..studies import STARTS, STRATEGIES, TOLERANCE, RetractionStudySummary, retract
 from ..studies.mpc import HORIZON, study_mpc
-from .common import path_arg, add_scenario_options, check_workers, emit_json, output_dir, scenario_from
+from .common import add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg, scenario_from
 
-#: Option names of the layers below -> the flags that set them (casadock.cli.with_flags).
-FLAGS = {"initial_length": "--from", "final_length": "--to", "duration": "--duration", "intervals": "--intervals",
-         "bounds.rate": "--max-rate", "bounds.acceleration": "--max-acceleration", "bounds.jerk": "--max-jerk",
-         "bounds.torque_rate": "--torque-rate", "bounds.torque": "--torque", "jerk_weight": "--jerk-weight",
-         "spread": "--spread", "samples": "--samples", "plants": "--plants", "replan_every": "--replan-every", "horizon": "--horizon", "workers": "--workers", "tolerance": "--tolerance", "mode_energy": "--mode-energy"}
 
 
 def register(sub) -> None:
@@ -79,6 +74,7 @@ def register(sub) -> None:
     ap.set_defaults(func=run)
 
 
+@naming_flags
 def run(args) -> int:
     for name, value, allowed in (("--strategy", args.strategy, STRATEGIES + ("mpc",)), ("--start", args.start, STARTS),
                                  ("--hessian", args.hessian, HESSIANS)):

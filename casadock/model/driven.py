@@ -3,7 +3,7 @@
 Model (derivation/chain.py, configurations ``retraction`` and ``retraction_pinned``): the
 deployed length l is the last coordinate; every link is l/n long and the stowed probe rides
 with the tug at the root (docs/retraction.md). The length follows the drive kinematically
-(casadock.simulate.drive): l'' is a state, its rate the jerk j.
+(casadock.drive): l'' is a state, its rate the jerk j.
 
 State x = (q, q', l'') with q = (x_tug, y_tug, theta_tug, phi_1 .. phi_n[, theta_debris],
 length); controls u = (j, tau). The unconstrained coordinates r (all but the length) obey the

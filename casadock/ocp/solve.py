@@ -27,8 +27,10 @@ symbolically, and every nonlinear constraint involves one point. Interval k's fu
 the contiguous slice (u_(k-1), x_k, its accelerations, u_k, x_(k+1)) of the variables: IPOPT
 gets the Jacobian and the Lagrangian's Hessian as the N blocks of one SX function per kind,
 mapped (exact second derivatives) and summed where neighbours overlap. Start: the simulated
-constant-rate profile at the collocation points. If that solve fails, a continuation solves
-on a four times coarser grid first and starts from its solution.
+constant-rate profile at the collocation points (the simulation is the caller's: the study
+hands in the run, and the function that simulates a profile for the continuation's starts). If
+that solve fails, a continuation solves on a four times coarser grid first and starts from its
+solution.
 
 The grid (h = 0.3 s at the defaults) resolves the first two elastic modes, not the high link
 modes (above ~10 rad/s); the optimum's vibration is therefore always re-measured by simulating
@@ -38,7 +40,9 @@ its profile with CVODES (what the results report).
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from typing import Protocol
 
 import casadi as ca
 import numpy as np
@@ -46,7 +50,7 @@ import numpy as np
 from ..model import RetractionModel
 from ..model import compiled as compiled_code
 from ..params import ParameterError, check, param
-from ..simulate import Manoeuvre, Profile, RetractionResult, simulate_retraction
+from ..drive import Manoeuvre, Profile
 from .collocation import SCHEMES, collocation, output_fractions
 from .objective import OBJECTIVE
 from .objective import weights as objective_weights
@@ -69,10 +73,10 @@ class ControlOptions:
     # w_jerk: weight of the mean squared jerk / J^2. 1e-2 rather than 1e-3: the same E_vib(T),
     # fewer iterations and a simulated peak mid-probe acceleration nearer the constant rate's
     # (docs/retraction.md, the jerk weight's rows)
-    jerk_weight: float = param(1e-2, "1", 0)
+    jerk_weight: float = param(1e-2, "1", 0, cli="--jerk-weight")
     extension: bool = param(False, flag=True)  # allow l' > 0 (extending the probe back out)
     torque: bool = param(False, flag=True)  # the tug's attitude torque as a second control
-    hessian: str = param("exact", choices=HESSIANS)  # or "limited-memory"
+    hessian: str = param("exact", choices=HESSIANS, cli="--hessian")  # or "limited-memory"
     # the interval functions compiled to C (casadock.compiled: cached, and interpreted if no
     # compiler is found) rather than interpreted by CasADi's virtual machine
     compiled: bool = param(True, flag=True)
@@ -101,6 +105,74 @@ class ControlOptions:
             raise ParameterError(f"ipopt must be a dict of IPOPT option names and values, not {self.ipopt!r}")
 
 
+class Run(Protocol):
+    """What the warm start reads of a simulated profile (a casadock.simulate.RetractionResult):
+    the output times [s], the states (rows) and the mid-probe acceleration [m/s^2] there."""
+
+    t: np.ndarray
+    x: np.ndarray
+    mid_acceleration: np.ndarray
+
+
+#: ``simulate(profile, fractions)``: ``profile`` simulated on the OCP's model from its start,
+#: output at ``fractions`` of every interval (the warm starts of the continuation's stages)
+Simulate = Callable[[Profile, np.ndarray], Run]
+
+
+@dataclass(frozen=True)
+class Limits:
+    """The constant-rate profile's bounds that every stage and re-plan keeps: its peak mid-probe
+    acceleration on the whole output grid [m/s^2], the bound of the optimum's at its
+    collocation points, and its largest jump of the jerk between intervals [m/s^3] (the
+    optimal profile is no rougher)."""
+
+    peak_mid: float
+    jerk_step: float
+
+
+@dataclass(frozen=True)
+class SimulatedStart:
+    """A start from a simulated profile: its accelerations at the collocation points (nr, N d),
+    its controls, the state it ends in, and the bounds the solve keeps."""
+
+    Z: np.ndarray
+    jerk: np.ndarray  # (N,) m/s^3
+    torque: np.ndarray  # (N,) N m
+    x_end: np.ndarray
+    limits: Limits
+
+
+@dataclass(frozen=True)
+class ShiftedStart:
+    """A start from a previous solution shifted onto the window: the NLP's vector W, IPOPT's
+    multipliers (lam_x, lam_g) if any, and the bounds the solve keeps."""
+
+    w: np.ndarray
+    limits: Limits
+    multipliers: tuple[np.ndarray, np.ndarray] | None = None
+
+
+@dataclass(frozen=True)
+class Attempt:
+    """One IPOPT solve (:func:`_solve`)."""
+
+    status: str  # IPOPT's return status
+    success: bool
+    iterations: int
+    infeasibility: float  # the last iterate's primal infeasibility (IPOPT's inf_pr)
+    build_s: float
+    solve_s: float
+    evaluation_s: dict  # CasADi's evaluation time [s] by function (:data:`EVALUATIONS`)
+    profile: Profile
+    objective: float
+    final_vibration_energy_J: float  # on the collocation grid
+    peak_mid_acceleration_m_s2: float  # |a_mid| at the collocation points
+    w: np.ndarray
+    multipliers: tuple[np.ndarray, np.ndarray]
+    row_scale: np.ndarray
+    size: tuple[int, int]  # the NLP's variables and constraints
+
+
 @dataclass(frozen=True)
 class Solution:
     """IPOPT's answer. ``profile`` is None unless IPOPT reported success."""
@@ -124,51 +196,56 @@ class Solution:
     # bounds (peak_mid, jerk_step) and the objective's scale (duration [s], E_ref [J])
     w: np.ndarray | None = None
     multipliers: tuple | None = None  # (lam_x, lam_g): IPOPT's multipliers at w
-    limits: dict = field(default_factory=dict)
+    limits: Limits | None = None
     scale: tuple = (0.0, 0.0)
     row_scale: np.ndarray | None = None  # the equations of motion's row scales
 
 
 def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Manoeuvre, baseline: Profile,
-             options: ControlOptions = ControlOptions(), log=None, baseline_run: RetractionResult | None = None) -> Solution:
-    """Solve the OCP (module docstring) from the simulated ``baseline`` profile (``baseline_run``
-    if given: its simulation at :func:`output_fractions`); ``log(msg)`` reports each stage."""
-    start = _warm_start(model, p, x0, baseline, options, baseline_run)
-    E_ref = float(model.vibration_energy(start["x_end"][:model.nq], start["x_end"][model.nq:2 * model.nq], p))
+             simulate: Simulate, options: ControlOptions = ControlOptions(), log=None,
+             baseline_run: Run | None = None) -> Solution:
+    """Solve the OCP (module docstring) from the simulated ``baseline`` profile: ``baseline_run``
+    if given (its simulation at :func:`output_fractions`), else ``simulate(baseline, fractions)``,
+    which also starts the continuation's stages; ``log(msg)`` reports each stage."""
+    fractions = output_fractions(options.degree, options.scheme)
+    run = simulate(baseline, fractions) if baseline_run is None else baseline_run
+    start = _warm_start(model, p, baseline, options, run)
+    E_ref = float(model.vibration_energy(start.x_end[:model.nq], start.x_end[model.nq:2 * model.nq], p))
     E_ref = max(E_ref, 1e-12)
-    # every stage keeps the first start's bounds (its mid-probe peak and jerk step)
-    limits = {"peak_mid": start["peak_mid"], "jerk_step": start["jerk_step"]}
-    stages, totals, evaluation = [], {"build_s": 0.0, "solve_s": 0.0, "iterations": 0}, {}
+    attempts, stages = [], []  # the solves in the order run; (intervals, status, iterations) coarse first
 
-    def stage(man: Manoeuvre, warm: dict, what: str, first: bool = False) -> dict:
+    def stage(man: Manoeuvre, warm: SimulatedStart, what: str, first: bool = False) -> Attempt:
         out = _solve(model, p, x0, man, options, warm, E_ref, log)
-        for key in totals:
-            totals[key] += out[key]
-        for key in EVALUATIONS:
-            evaluation[key] = evaluation.get(key, 0.0) + float(out["stats"].get(f"t_wall_nlp_{key}", 0.0))
-        stages.insert(0 if first else len(stages), (man.intervals, out["status"], out["iterations"]))
+        attempts.append(out)
+        stages.insert(0 if first else len(stages), (man.intervals, out.status, out.iterations))
         if log:
-            log(f"{what}IPOPT on {man.intervals} intervals: {out['status']} after {out['iterations']} "
-                f"iterations ({out['solve_s']:.1f} s)")
+            log(f"{what}IPOPT on {man.intervals} intervals: {out.status} after {out.iterations} "
+                f"iterations ({out.solve_s:.1f} s)")
         return out
 
+    def started(profile: Profile) -> SimulatedStart:
+        """``profile``'s start, keeping the first start's bounds (its mid-probe peak and jerk step)."""
+        return replace(_warm_start(model, p, profile, options, simulate(profile, fractions)), limits=start.limits)
+
     attempt = stage(manoeuvre, start, "")
-    if not attempt["success"] and options.continuation and manoeuvre.intervals >= 40 and manoeuvre.intervals % 4 == 0:
+    if not attempt.success and options.continuation and manoeuvre.intervals >= 40 and manoeuvre.intervals % 4 == 0:
         coarse = replace(manoeuvre, intervals=manoeuvre.intervals // 4)
-        c = stage(coarse, {**_warm_start(model, p, x0, _coarsen(baseline, 4), options), **limits},
-                  "continuation: ", first=True)
-        if c["success"]:
-            fine = Profile(manoeuvre.duration, np.repeat(c["profile"].jerk, 4), np.repeat(c["profile"].torque, 4))
-            attempt = stage(manoeuvre, {**_warm_start(model, p, x0, fine, options), **limits},
-                            "from the coarse solution: ")
-    return Solution(status=attempt["status"], success=attempt["success"], iterations=totals["iterations"],
-                    solve_s=totals["solve_s"], build_s=totals["build_s"],
-                    profile=attempt["profile"] if attempt["success"] else None, objective=attempt["objective"],
-                    predicted_final_vibration_energy_J=attempt["E_final"],
-                    predicted_peak_mid_acceleration_m_s2=attempt["peak_mid"], reference_final_vibration_energy_J=E_ref,
-                    stages=stages, evaluation_s=evaluation, size=attempt["size"],
-                    w=attempt["w"] if attempt["success"] else None, multipliers=attempt["multipliers"], limits=limits,
-                    scale=(manoeuvre.duration, E_ref), row_scale=attempt["row_scale"])
+        c = stage(coarse, started(_coarsen(baseline, 4)), "continuation: ", first=True)
+        if c.success:
+            fine = Profile(manoeuvre.duration, np.repeat(c.profile.jerk, 4), np.repeat(c.profile.torque, 4))
+            attempt = stage(manoeuvre, started(fine), "from the coarse solution: ")
+    evaluation = {}
+    for a in attempts:
+        for key in EVALUATIONS:
+            evaluation[key] = evaluation.get(key, 0.0) + a.evaluation_s[key]
+    return Solution(status=attempt.status, success=attempt.success, iterations=sum(a.iterations for a in attempts),
+                    solve_s=sum(a.solve_s for a in attempts), build_s=sum(a.build_s for a in attempts),
+                    profile=attempt.profile if attempt.success else None, objective=attempt.objective,
+                    predicted_final_vibration_energy_J=attempt.final_vibration_energy_J,
+                    predicted_peak_mid_acceleration_m_s2=attempt.peak_mid_acceleration_m_s2,
+                    reference_final_vibration_energy_J=E_ref, stages=stages, evaluation_s=evaluation,
+                    size=attempt.size, w=attempt.w if attempt.success else None, multipliers=attempt.multipliers,
+                    limits=start.limits, scale=(manoeuvre.duration, E_ref), row_scale=attempt.row_scale)
 
 
 #: IPOPT options that make a re-plan start from the previous plan's primal and dual point
@@ -230,12 +307,13 @@ def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Man
         return np.r_[u_before, intervals(v, ref_v, s, nu), end]
 
     w = window(previous.w, reference.w if reference is not None else None)
-    start = {**previous.limits, "w": w}
+    multipliers = None
     if previous.multipliers is not None and (N == own or reference.multipliers is not None):
         ref_lam = reference.multipliers if N > own else (None, None)
         lam_x, lam_g = previous.multipliers
         ng = len(lam_g) // previous.profile.intervals
-        start["multipliers"] = (window(lam_x, ref_lam[0]), intervals(lam_g, ref_lam[1], ng, 0))
+        multipliers = (window(lam_x, ref_lam[0]), intervals(lam_g, ref_lam[1], ng, 0))
+    start = ShiftedStart(w, previous.limits, multipliers)
     end_drive = None
     if reference is not None and at + N < ref_intervals:
         il = model.length_index
@@ -245,14 +323,14 @@ def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Man
                  scale=previous.scale, row_scale=previous.row_scale, end_drive=end_drive)
     # a re-plan cut short by its time limit is used if its iterate is feasible: a feasible plan
     # that is not yet optimal is better than the previous plan, which was made for another state
-    usable = out["success"] or (out["status"] == "Maximum_WallTime_Exceeded" and out["infeasibility"] <= FEASIBLE)
-    return Solution(status=out["status"], success=out["success"], iterations=out["iterations"],
-                    solve_s=out["solve_s"], build_s=out["build_s"], profile=out["profile"] if usable else None,
-                    objective=out["objective"], predicted_final_vibration_energy_J=out["E_final"],
-                    predicted_peak_mid_acceleration_m_s2=out["peak_mid"],
+    usable = out.success or (out.status == "Maximum_WallTime_Exceeded" and out.infeasibility <= FEASIBLE)
+    return Solution(status=out.status, success=out.success, iterations=out.iterations,
+                    solve_s=out.solve_s, build_s=out.build_s, profile=out.profile if usable else None,
+                    objective=out.objective, predicted_final_vibration_energy_J=out.final_vibration_energy_J,
+                    predicted_peak_mid_acceleration_m_s2=out.peak_mid_acceleration_m_s2,
                     reference_final_vibration_energy_J=previous.reference_final_vibration_energy_J,
-                    stages=[(manoeuvre.intervals, out["status"], out["iterations"])], size=out["size"],
-                    w=out["w"] if usable else None, multipliers=out["multipliers"], limits=previous.limits,
+                    stages=[(manoeuvre.intervals, out.status, out.iterations)], size=out.size,
+                    w=out.w if usable else None, multipliers=out.multipliers, limits=previous.limits,
                     scale=previous.scale, row_scale=previous.row_scale)
 
 
@@ -281,13 +359,10 @@ def _coarsen(profile: Profile, k: int) -> Profile:
     return Profile(profile.duration, profile.jerk.reshape(-1, k).mean(axis=1), profile.torque.reshape(-1, k).mean(axis=1))
 
 
-def _warm_start(model: RetractionModel, p, x0, profile: Profile, options: ControlOptions,
-                run: RetractionResult | None = None) -> dict:
-    """Accelerations and controls of ``profile`` simulated (or ``run``, simulated at
-    :func:`output_fractions`) at the collocation points."""
+def _warm_start(model: RetractionModel, p, profile: Profile, options: ControlOptions, run: Run) -> SimulatedStart:
+    """Accelerations and controls at the collocation points of ``profile`` simulated as ``run``
+    (output at least at :func:`output_fractions`), and the bounds it sets."""
     tau = collocation(options.degree, options.scheme)[0]
-    if run is None:
-        run = simulate_retraction(model, p, x0, profile, fractions=output_fractions(options.degree, options.scheme))
     # the run's output points within an interval, the collocation points among them
     per = (len(run.t) - 1) // profile.intervals
     fr = np.round(run.t[1:per + 1] / (profile.duration / profile.intervals), 9)
@@ -301,12 +376,9 @@ def _warm_start(model: RetractionModel, p, x0, profile: Profile, options: Contro
     U = np.vstack([np.repeat(profile.jerk, len(tau)), np.repeat(profile.torque, len(tau))])
     qdd, _ = model.accelerations.map(X.shape[1])(X, U, p)
     Z = np.asarray(qdd)[r]
-    return {"Z": Z, "jerk": profile.jerk, "torque": profile.torque, "x_end": run.x[-1],
-            # the constant-rate profile's peak on the whole output grid: the bound of the
-            # optimal one's at its collocation points
-            "peak_mid": float(np.abs(run.mid_acceleration).max()),
-            # its largest jump of the jerk between intervals: the optimal profile is no rougher
-            "jerk_step": float(np.abs(np.diff(np.r_[0.0, profile.jerk, 0.0])).max())}
+    limits = Limits(peak_mid=float(np.abs(run.mid_acceleration).max()),
+                    jerk_step=float(np.abs(np.diff(np.r_[0.0, profile.jerk, 0.0])).max()))
+    return SimulatedStart(Z, profile.jerk, profile.torque, run.x[-1], limits)
 
 
 @dataclass(frozen=True)
@@ -415,13 +487,14 @@ def _layout(model: RetractionModel, options: ControlOptions) -> Layout:
 _TRANSCRIPTIONS: dict = {}
 
 
-def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: ControlOptions, start: dict, E_ref: float,
-           log=None, u_before=None, scale: tuple[float, float] | None = None, row_scale=None,
-           end_drive: tuple[float, float, float] | None = None) -> dict:
+def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: ControlOptions,
+           start: SimulatedStart | ShiftedStart, E_ref: float, log=None, u_before=None,
+           scale: tuple[float, float] | None = None, row_scale=None,
+           end_drive: tuple[float, float, float] | None = None) -> Attempt:
     """One IPOPT solve of the OCP on ``manoeuvre``'s grid from ``x0``. ``start`` holds the
-    constant-rate profile's bounds (``peak_mid``, ``jerk_step``) and either the full start
-    ``w`` (a previous solution, shifted) or the simulated accelerations ``Z`` and controls to
-    start from. ``u_before``: the controls held before t = 0 (default: at rest, zero).
+    constant-rate profile's bounds (:class:`Limits`) and either the full start ``w`` (a
+    previous solution, shifted) or the simulated accelerations ``Z`` and controls to start
+    from. ``u_before``: the controls held before t = 0 (default: at rest, zero).
     ``scale``: (duration [s], E_ref [J]) the objective's weights are normalised by (default:
     this manoeuvre's, ``E_ref``) and ``row_scale`` the equations' row scales (default: from
     x0's mass matrix), so that the re-plans of a controller share one scaled problem (and its
@@ -459,13 +532,13 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
         lbw[iu + 1], ubw[iu + 1] = -b.torque, b.torque
         # and ends within one step of switching off
         lbw[iu[-1] + 1], ubw[iu[-1] + 1] = -b.torque_rate * h, b.torque_rate * h
-    if "w" in start:
-        w0 = np.array(start["w"], float)
+    if isinstance(start, ShiftedStart):
+        w0 = np.array(start.w, float)
     else:
         # the start: the discretised motion under the simulated baseline's controls, from its
         # accelerations at the collocation points
-        U = np.vstack([start["jerk"], start["torque"]])[:nu]
-        Z0 = np.stack([start["Z"][:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
+        U = np.vstack([start.jerk, start.torque])[:nu]
+        Z0 = np.stack([start.Z[:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
         X, Z = _discretised(fn, Z0, U, x0, cv)
         w0 = np.zeros(n_w)
         for k in range(N):
@@ -481,15 +554,15 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     lbg, ubg = np.zeros((ng, N)), np.zeros((ng, N))
     at = fn.rows
     mid, steps = at.mid, at.steps.start
-    lbg[mid], ubg[mid] = -start["peak_mid"], start["peak_mid"]
+    lbg[mid], ubg[mid] = -start.limits.peak_mid, start.limits.peak_mid
     lbg[at.rate], ubg[at.rate] = rate_bounds
-    step = start["jerk_step"] if options.limit_jerk_steps else np.inf
+    step = start.limits.jerk_step if options.limit_jerk_steps else np.inf
     lbg[steps], ubg[steps] = -step, step
     if options.torque:
         lbg[steps + 1], ubg[steps + 1] = -b.torque_rate * h, b.torque_rate * h
     duals = {}
-    if "multipliers" in start:
-        duals = {"lam_x0": start["multipliers"][0], "lam_g0": start["multipliers"][1]}
+    if isinstance(start, ShiftedStart) and start.multipliers is not None:
+        duals = {"lam_x0": start.multipliers[0], "lam_g0": start.multipliers[1]}
     sol = solver(x0=w0, p=cv, lbx=lbw, ubx=ubw, lbg=lbg.ravel(order="F"), ubg=ubg.ravel(order="F"), **duals)
     solve_s = time.perf_counter() - t1
     stats = solver.stats()
@@ -500,10 +573,11 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     # the last iterate's primal infeasibility (IPOPT's inf_pr): how far from feasible a solve
     # stopped by its time limit is
     inf_pr = (stats.get("iterations") or {}).get("inf_pr") or [np.inf]
-    return {"status": stats["return_status"], "success": bool(stats["success"]), "iterations": int(stats["iter_count"]),
-            "infeasibility": float(inf_pr[-1]),
-            "build_s": build_s, "solve_s": solve_s, "profile": profile, "objective": float(sol["f"]),
-            "E_final": float(model.vibration_energy(xe[:nq], xe[nq:2 * nq], p)), "stats": stats,
-            "peak_mid": float(np.abs(G[mid]).max()), "w": w,
-            "multipliers": (np.asarray(sol["lam_x"]).ravel(), np.asarray(sol["lam_g"]).ravel()), "row_scale": row_scale,
-            "size": (n_w, ng * N)}
+    return Attempt(status=stats["return_status"], success=bool(stats["success"]), iterations=int(stats["iter_count"]),
+                   infeasibility=float(inf_pr[-1]), build_s=build_s, solve_s=solve_s,
+                   evaluation_s={key: float(stats.get(f"t_wall_nlp_{key}", 0.0)) for key in EVALUATIONS},
+                   profile=profile, objective=float(sol["f"]),
+                   final_vibration_energy_J=float(model.vibration_energy(xe[:nq], xe[nq:2 * nq], p)),
+                   peak_mid_acceleration_m_s2=float(np.abs(G[mid]).max()), w=w,
+                   multipliers=(np.asarray(sol["lam_x"]).ravel(), np.asarray(sol["lam_g"]).ravel()),
+                   row_scale=row_scale, size=(n_w, ng * N))

@@ -3,10 +3,11 @@ validation, TOML scenario files, the paper's presets, and the declared fields (c
 with which every settings dataclass states its ranges."""
 
 from . import presets
-from .fields import ParameterError, check, check_value, in_range, param, range_text, require
+from .fields import (ParameterError, check, check_value, field_label, flag_names, in_range, label, param, range_text,
+                     require)
 from .scenario import (SECTIONS, Contact, Debris, Initial, Nozzle, Probe, Scenario, Tug, iter_parameters,
                        load_scenario, parse_assignment, read_scenario_file, spec, validate)
 
 __all__ = ["presets", "SECTIONS", "Contact", "Debris", "Initial", "Nozzle", "ParameterError", "Probe", "Scenario",
-           "Tug", "check", "check_value", "in_range", "iter_parameters", "load_scenario", "param",
+           "Tug", "check", "check_value", "field_label", "flag_names", "in_range", "label", "iter_parameters", "load_scenario", "param",
            "parse_assignment", "range_text", "read_scenario_file", "require", "spec", "validate"]

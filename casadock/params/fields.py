@@ -12,14 +12,23 @@ is not of its kind or not within its range, in the project's one style::
 
 Cross-field conditions (``max_step <= chunk``) stay as code beside the call.
 
+A field the command line sets declares its flag (``cli="--from"``): within
+:func:`flag_names` (a command's run) every message names the setting by that flag, as the
+user typed it, and elsewhere (the Python API) by its field name::
+
+    --from = 12 m is out of range: must be > 0 m          (casadock retract --from 12 ...)
+    initial_length = 12 m is out of range: must be > 0 m  (Manoeuvre(initial_length=12, ...))
+
 Metadata keys: ``unit`` ("1" for a dimensionless quantity), ``low``/``high`` (None: no bound)
 with ``low_open``/``high_open``, ``kind`` ("number", "integer", "flag", "choice" or None for a
-field that is not checked here), ``choices``, ``optional`` (None allowed), ``source``, ``doc``;
-``integer`` is ``kind == "integer"``.
+field that is not checked here), ``choices``, ``optional`` (None allowed), ``source``, ``doc``,
+``cli`` (the command-line flag that sets it, or ""); ``integer`` is ``kind == "integer"``.
 """
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import math
 from dataclasses import MISSING, field, fields
 from numbers import Integral, Real
@@ -33,17 +42,46 @@ class ParameterError(ValueError):
 
 KINDS = ("number", "integer", "flag", "choice")
 
+#: whether messages name settings by their command-line flags (:func:`flag_names`)
+_FLAG_NAMES = contextvars.ContextVar("flag_names", default=False)
+
+
+@contextlib.contextmanager
+def flag_names():
+    """Within this context (a command-line run) messages name every setting that declares a
+    flag by that flag."""
+    token = _FLAG_NAMES.set(True)
+    try:
+        yield
+    finally:
+        _FLAG_NAMES.reset(token)
+
+
+def label(name: str, cli: str = "") -> str:
+    """How a message names the setting ``name`` whose command-line flag is ``cli``: by the flag
+    within :func:`flag_names`, else by the name."""
+    return cli if cli and _FLAG_NAMES.get() else name
+
+
+def field_label(cls, name: str, prefix: str = "") -> str:
+    """:func:`label` of the declared field ``name`` of the dataclass ``cls`` (``prefix + name``
+    where it declares no flag, as :func:`check` names it)."""
+    meta = next(f.metadata for f in fields(cls) if f.name == name)
+    return label(prefix + name, meta.get("cli", ""))
+
 
 def param(default=MISSING, unit: str = "1", low=None, high=None, *, low_open: bool = False,
           high_open: bool = False, integer: bool = False, choices: tuple | None = None, flag: bool = False,
-          optional: bool | None = None, default_factory=MISSING, source: str = "", doc: str = ""):
+          optional: bool | None = None, default_factory=MISSING, source: str = "", doc: str = "",
+          cli: str = ""):
     """A dataclass field with its declaration: a number (an integer with ``integer``) in
     ``low``..``high`` [unit], one of ``choices``, or a ``flag`` (True or False). ``optional``
-    (default: a default of None) lets the field be None, meaning "the stage's default"."""
+    (default: a default of None) lets the field be None, meaning "the stage's default";
+    ``cli``: the command-line flag that sets it (module docstring)."""
     kind = "choice" if choices is not None else "flag" if flag else "integer" if integer else "number"
     meta = dict(unit=unit, low=low, high=high, low_open=low_open, high_open=high_open, integer=kind == "integer",
                 kind=kind, choices=choices, optional=default is None if optional is None else optional,
-                source=source, doc=doc)
+                source=source, doc=doc, cli=cli)
     if default_factory is not MISSING:
         return field(default_factory=default_factory, metadata=meta)
     return field(default=default, metadata=meta)
@@ -90,6 +128,7 @@ def check_value(name: str, value, meta: dict) -> None:
     kind = meta.get("kind", "integer" if meta.get("integer") else "number")
     if kind is None or (value is None and meta.get("optional")):
         return
+    name = label(name, meta.get("cli", ""))
     if kind == "choice":
         if value not in meta["choices"]:
             raise ParameterError(f"{name} must be one of {', '.join(meta['choices'])}, not {value!r}")

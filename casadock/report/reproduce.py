@@ -21,7 +21,8 @@ from ..atomic import write_text
 from ..params import Scenario, presets
 from .. import progress
 from ..progress import Progress
-from ..simulate import Manoeuvre, SimulationOptions, simulate_docking
+from ..drive import Manoeuvre
+from ..simulate import SimulationOptions, simulate_docking
 from ..model.damping import RETRACTION_DAMPING_RATIO
 from ..ocp import ControlOptions
 from ..studies import TOLERANCE, retract

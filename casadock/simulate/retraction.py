@@ -1,5 +1,5 @@
 """Simulation of the retraction: the driven model (casadock.model.driven) integrated over a
-drive profile (casadock.simulate.drive), with the actuator's work and the damping's
+drive profile (casadock.drive), with the actuator's work and the damping's
 dissipation as quadratures."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import numpy as np
 
 from ..model import RetractionModel
 from ..records import Record
-from .drive import Profile
+from ..drive import Profile
 from .integrators import integrator
 
 

@@ -9,8 +9,9 @@ import numpy as np
 
 from ..model import RetractionModel, latched_state, mode_state, slow_part
 from ..ocp import ControlOptions, Solution, optimise
-from ..params import ParameterError, Scenario, require
-from ..simulate import Manoeuvre, Profile, RetractionResult, SimulationOptions, simulate_docking, simulate_retraction
+from ..params import ParameterError, Scenario, field_label, require
+from ..drive import Manoeuvre, Profile
+from ..simulate import RetractionResult, SimulationOptions, simulate_docking, simulate_retraction
 
 STARTS = ("latched", "mode")
 
@@ -36,9 +37,10 @@ def check_start(scenario: Scenario, manoeuvre: Manoeuvre, start: str, mode_energ
     """ParameterError unless ``start`` can begin ``manoeuvre``."""
     require("start", start, choices=STARTS)
     if start == "mode":
-        require("mode_energy", mode_energy, "J", 0, low_open=True)
+        require("mode_energy", mode_energy, "J", 0, low_open=True, cli="--mode-energy")
     if start == "latched" and abs(manoeuvre.initial_length - scenario.probe.length) > 1e-9:
-        raise ParameterError(f"initial_length = {manoeuvre.initial_length:g} m: the latched start begins with the "
+        raise ParameterError(f"{field_label(Manoeuvre, 'initial_length')} = {manoeuvre.initial_length:g} m: the latched "
+                             "start begins with the "
                              f"whole probe deployed, probe.length = {scenario.probe.length:g} m (or use start = mode)")
 
 
@@ -80,4 +82,9 @@ def optimal_plan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvr
             f"modes with D/EJ = {options.model_damping:g} s (the optimisation's model and start)")
         run = simulate_retraction(model, p_ocp, x0_ocp, base, fractions=fractions, reltol=tolerance, abstol=tolerance)
     say(f"solving the optimal control problem ({manoeuvre.intervals} intervals, {options.hessian} Hessian)")
-    return optimise(model, p_ocp, x0_ocp, manoeuvre, base, options, log=say, baseline_run=run)
+
+    def simulate(profile: Profile, output: np.ndarray) -> RetractionResult:
+        """A continuation stage's start: ``profile`` on the optimisation's model and start."""
+        return simulate_retraction(model, p_ocp, x0_ocp, profile, fractions=output)
+
+    return optimise(model, p_ocp, x0_ocp, manoeuvre, base, simulate, options, log=say, baseline_run=run)

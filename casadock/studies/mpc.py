@@ -38,8 +38,9 @@ from ..model import retraction_model, retraction_parameters
 from ..ocp import WARM_START, ControlOptions, Solution, output_fractions, replan
 from ..parallel import run_tasks
 from ..records import Record
-from ..params import ParameterError, Scenario, check, param, require
-from ..simulate import Manoeuvre, Profile, constant_rate_profile, simulate_retraction
+from ..params import ParameterError, Scenario, check, field_label, label, param, require
+from ..drive import Manoeuvre, Profile, constant_rate_profile
+from ..simulate import simulate_retraction
 from .latched import damped_from, initial_state, optimal_plan, optimisation_start
 
 #: the fewest intervals a re-plan solves (a Manoeuvre's minimum)
@@ -312,17 +313,19 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), options: C
     solved (a successful casadock.retract's ``solution`` for the same scenario, manoeuvre and
     options)."""
     options = options or ControlOptions(torque=True)
-    require("plants", plants, "1", 1, 10000, integer=True)
+    require("plants", plants, "1", 1, 10000, integer=True, cli="--plants")
+    every, window = label("replan_every", "--replan-every"), label("horizon", "--horizon")
+    per_interval = f"({field_label(Manoeuvre, 'duration')} / {field_label(Manoeuvre, 'intervals')})"
     m = replan_every / manoeuvre.dt
     if not (math.isfinite(m) and m >= 1 and abs(m - round(m)) < 1e-9):
-        raise ParameterError(f"replan_every = {replan_every!r} s must be a whole number (>= 1) of the control "
-                             f"interval {manoeuvre.dt:g} s (duration / intervals)")
+        raise ParameterError(f"{every} = {replan_every!r} s must be a whole number (>= 1) of the control "
+                             f"interval {manoeuvre.dt:g} s {per_interval}")
     if horizon is not None:
         k = horizon / manoeuvre.dt if isinstance(horizon, (int, float)) else math.nan
         shortest = max(SHORTEST_REPLAN * manoeuvre.dt, replan_every)
         if not (math.isfinite(k) and abs(k - round(k)) < 1e-9 and horizon >= shortest - 1e-9):
-            raise ParameterError(f"horizon = {horizon!r} s is out of range: must be a whole number of the control "
-                                 f"interval {manoeuvre.dt:g} s and >= {shortest:g} s (replan_every, and "
+            raise ParameterError(f"{window} = {horizon!r} s is out of range: must be a whole number of the control "
+                                 f"interval {manoeuvre.dt:g} s and >= {shortest:g} s ({every}, and "
                                  f"{SHORTEST_REPLAN} intervals)")
         if horizon >= manoeuvre.duration:
             horizon = None

@@ -14,8 +14,8 @@ from ..params import Scenario, require, validate
 from ..parallel import run_tasks
 from ..progress import Progress
 from ..records import Record, merged, omitted
-from ..simulate import (Manoeuvre, Profile, RetractionResult, check_manoeuvre, constant_rate_profile,
-                        simulate_retraction)
+from ..drive import Manoeuvre, Profile, check_manoeuvre, constant_rate_profile
+from ..simulate import RetractionResult, simulate_retraction
 from .latched import check_start, damped_from, initial_state, optimal_plan
 
 
@@ -156,8 +156,8 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     ``workers`` processes: from the latched start, whose motion is chaotic, E_vib(T) is a
     distribution, and the ensemble's means and their ratio are the figures that converge."""
     require("strategy", strategy, choices=STRATEGIES)
-    require("samples", samples, "1", 1, 1000, integer=True)
-    require("tolerance", tolerance, "1", 1e-14, 1e-4)
+    require("samples", samples, "1", 1, 1000, integer=True, cli="--samples")
+    require("tolerance", tolerance, "1", 1e-14, 1e-4, cli="--tolerance")
     if ensemble:
         check_ensemble(ensemble, spread, workers)
     tol = {"reltol": tolerance, "abstol": tolerance}

@@ -1,4 +1,5 @@
-"""The retraction drive: the manoeuvre, the bounds of the reel, and drive profiles.
+"""The retraction drive: the manoeuvre, the bounds of the reel, and drive profiles; the
+vocabulary the simulation and the optimal control share (casadock.simulate, casadock.ocp).
 
 The tug drives the deployed length l kinematically: its acceleration l'' is a state driven by
 the jerk j (piecewise constant on a uniform grid), so l'' is continuous and the bounds
@@ -13,23 +14,24 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..params import ParameterError, Scenario, check, param
+from .params import ParameterError, Scenario, check, field_label, param
 
 
 @dataclass(frozen=True)
 class Bounds:
     """Bounds of the retraction drive and the attitude torque."""
 
-    rate: float = param(0.2, "m/s", 0, low_open=True)  # |l'|
-    acceleration: float = param(0.05, "m/s^2", 0, low_open=True)  # |l''|
+    rate: float = param(0.2, "m/s", 0, low_open=True, cli="--max-rate")  # |l'|
+    acceleration: float = param(0.05, "m/s^2", 0, low_open=True, cli="--max-acceleration")  # |l''|
     # |l'''|: a continuous l'' spares the probe's high link modes
-    jerk: float = param(0.1, "m/s^3", 0, low_open=True)
-    torque: float = param(50.0, "N m", 0, low_open=True)  # |tau| when the tug's attitude torque is a control
+    jerk: float = param(0.1, "m/s^3", 0, low_open=True, cli="--max-jerk")
+    # |tau| when the tug's attitude torque is a control
+    torque: float = param(50.0, "N m", 0, low_open=True, cli="--torque")
     # the torque's slew rate, |tau_k - tau_(k-1)| <= torque_rate h between intervals.
     # Steps ring the link modes the control grid cannot see: unlimited, the optimum from the
     # first-mode start ends with 0.32 J in simulation against 3e-8 J on the grid (n = 10); at
     # 1 N m/s with 0.013 J, against 0.005 J on the grid (docs/retraction.md)
-    torque_rate: float = param(5.0, "N m/s", 0, low_open=True)
+    torque_rate: float = param(5.0, "N m/s", 0, low_open=True, cli="--torque-rate")
 
     def __post_init__(self):
         check(self, "bounds.")
@@ -40,17 +42,17 @@ class Manoeuvre:
     """Reel the probe in from ``initial_length`` to ``final_length`` in ``duration``, the drive
     piecewise constant in jerk on ``intervals`` equal intervals."""
 
-    initial_length: float = param(10.0, "m", 0, low_open=True)
-    final_length: float = param(5.0, "m", 0, low_open=True)
-    duration: float = param(60.0, "s", 0, low_open=True)
-    intervals: int = param(200, "1", 10, 20000, integer=True)
+    initial_length: float = param(10.0, "m", 0, low_open=True, cli="--from")
+    final_length: float = param(5.0, "m", 0, low_open=True, cli="--to")
+    duration: float = param(60.0, "s", 0, low_open=True, cli="--duration")
+    intervals: int = param(200, "1", 10, 20000, integer=True, cli="--intervals")
     ramp: float = param(5.0, "s", 0, low_open=True)  # preferred ramp of the constant-rate profile
     bounds: Bounds = field(default_factory=Bounds)
 
     def __post_init__(self):
         check(self)
         if self.initial_length == self.final_length:
-            raise ParameterError(f"final_length = {self.final_length:g} m equals initial_length = "
+            raise ParameterError(f"{_name('final_length')} = {self.final_length:g} m equals {_name('initial_length')} = "
                                  f"{self.initial_length:g} m: there is nothing to retract (the lengths must differ)")
 
     @property
@@ -63,21 +65,26 @@ class Manoeuvre:
         return self.initial_length - self.final_length
 
 
+def _name(field: str) -> str:
+    """How a message names the manoeuvre's ``field`` (casadock.params.field_label)."""
+    return field_label(Manoeuvre, field)
+
+
 def check_manoeuvre(scenario: Scenario, manoeuvre: Manoeuvre, allow_extension: bool = False) -> None:
     """ParameterError unless the manoeuvre fits the probe and the bounds."""
     L = scenario.probe.length
     for name in ("initial_length", "final_length"):
         v = getattr(manoeuvre, name)
         if not v <= L + 1e-12:
-            raise ParameterError(f"{name} = {v:g} m is out of range: must be <= probe.length = {L:g} m "
+            raise ParameterError(f"{_name(name)} = {v:g} m is out of range: must be <= probe.length = {L:g} m "
                                  "(the whole probe, deployed plus stowed)")
     if manoeuvre.final_length > manoeuvre.initial_length and not allow_extension:
-        raise ParameterError(f"final_length = {manoeuvre.final_length:g} m must be <= initial_length = "
-                             f"{manoeuvre.initial_length:g} m: this is a retraction")
+        raise ParameterError(f"{_name('final_length')} = {manoeuvre.final_length:g} m must be <= "
+                             f"{_name('initial_length')} = {manoeuvre.initial_length:g} m: this is a retraction")
     shortest = minimum_duration(abs(manoeuvre.stroke), manoeuvre.bounds)
     if manoeuvre.duration < shortest:
         b = manoeuvre.bounds
-        raise ParameterError(f"duration = {manoeuvre.duration:g} s is too short: moving {abs(manoeuvre.stroke):g} m "
+        raise ParameterError(f"{_name('duration')} = {manoeuvre.duration:g} s is too short: moving {abs(manoeuvre.stroke):g} m "
                              f"within |rate| <= {b.rate:g} m/s, |acceleration| <= {b.acceleration:g} m/s^2 and "
                              f"|jerk| <= {b.jerk:g} m/s^3 takes at least {shortest:.3f} s")
 
@@ -160,7 +167,7 @@ def constant_rate_profile(manoeuvre: Manoeuvre) -> Profile:
                 jerk[:k_r] = up
                 jerk[N - k_r:] = -up
                 return Profile(manoeuvre.duration, jerk, np.zeros(N))
-    raise ParameterError(f"duration = {manoeuvre.duration:g} s: no constant-rate profile on {N} intervals fits "
+    raise ParameterError(f"{_name('duration')} = {manoeuvre.duration:g} s: no constant-rate profile on {N} intervals fits "
                          f"|rate| <= {b.rate:g} m/s, |acceleration| <= {b.acceleration:g} m/s^2, "
                          f"|jerk| <= {b.jerk:g} m/s^3; lengthen the duration or refine the grid")
 
