@@ -28,7 +28,7 @@ import time
 import casadi as ca
 
 from casadock.model import retraction_model
-from casadock.ocp import ControlOptions, optimise, output_fractions
+from casadock.ocp import ControlProblem, SolverOptions, optimise, output_fractions
 from casadock.drive import Manoeuvre, constant_rate_profile
 from casadock.simulate import simulate_retraction
 from casadock.ocp.transcription import interval_functions
@@ -54,7 +54,7 @@ def main() -> None:
     t0 = time.perf_counter()
     x0 = initial_state(sc, model, man, args.start)
     base = constant_rate_profile(man)
-    fr = output_fractions(ControlOptions().degree, ControlOptions().scheme)
+    fr = output_fractions(ControlProblem().degree, ControlProblem().scheme)
     run = simulate_retraction(model, p, x0, base, fractions=fr)
     simulate = lambda profile, at: simulate_retraction(model, p, x0, profile, fractions=at)  # noqa: E731
     print(f"n = {args.links}, {args.intervals} intervals, {args.start} start; warm start simulated in "
@@ -66,8 +66,8 @@ def main() -> None:
         print("MUMPS orderings, exact Hessian, compiled:")
         # mumps_pivot_order: 0 AMD (casadock's), 2 AMF, 5 METIS, 6 QAMD
         for order, name in ((0, "AMD"), (2, "AMF"), (5, "METIS"), (6, "QAMD")):
-            opts = ControlOptions(continuation=False, max_iter=1000, ipopt={"mumps_pivot_order": order})
-            sol = optimise(model, p, x0, man, base, simulate, opts, baseline_run=run)
+            opts = SolverOptions(continuation=False, max_iter=1000, ipopt={"mumps_pivot_order": order})
+            sol = optimise(model, p, x0, man, base, simulate, solver=opts, baseline_run=run)
             ev = sum(sol.evaluation_s.values())
             print(json.dumps({"ordering": name, "status": sol.status, "iterations": sol.iterations,
                               "solve_s": round(sol.solve_s, 2),
@@ -85,9 +85,9 @@ def main() -> None:
     rows = []
     for hessian, compiled, max_iter in (("exact", False, 1000), ("exact", True, 1000),
                                         ("limited-memory", True, args.lbfgs_max_iter)):
-        opts = ControlOptions(hessian=hessian, compiled=compiled, max_iter=max_iter, continuation=False,
-                                print_level=args.print_level)
-        sol = optimise(model, p, x0, man, base, simulate, opts, baseline_run=run)
+        opts = SolverOptions(hessian=hessian, compiled=compiled, max_iter=max_iter, continuation=False,
+                             print_level=args.print_level)
+        sol = optimise(model, p, x0, man, base, simulate, solver=opts, baseline_run=run)
         E = simulate_retraction(model, p, x0, sol.profile, fractions=fr).summary.final_vibration_energy_J \
             if sol.success else float("nan")
         ev = sum(sol.evaluation_s.values())

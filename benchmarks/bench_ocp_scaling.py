@@ -19,7 +19,7 @@ import numpy as np
 
 from casadock import presets
 from casadock.model import mode_state, retraction_model, retraction_parameters
-from casadock.ocp import ControlOptions, optimise, output_fractions
+from casadock.ocp import ControlProblem, optimise, output_fractions
 from casadock.drive import Manoeuvre, constant_rate_profile
 from casadock.simulate import simulate_retraction
 
@@ -32,9 +32,9 @@ def main() -> None:
     sc = presets.paper_long().with_values({"probe.links": args.links})
     model = retraction_model(args.links)
     p = retraction_parameters(model, sc)
-    options = ControlOptions()
+    problem = ControlProblem()
     x0 = mode_state(model, p, 10.0, 1.0)
-    fr = output_fractions(options.degree, options.scheme)
+    fr = output_fractions(problem.degree, problem.scheme)
     simulate = lambda profile, at: simulate_retraction(model, p, x0, profile, fractions=at)  # noqa: E731
     rows = []
     print(f"n = {args.links}, 10 -> 5 m in 60 s, rate only, first mode 1 J; load {os.getloadavg()[0]:.2f} at the start")
@@ -42,7 +42,7 @@ def main() -> None:
         man = Manoeuvre(intervals=N)
         base = constant_rate_profile(man)
         run = simulate_retraction(model, p, x0, base, fractions=fr)
-        sol = optimise(model, p, x0, man, base, simulate, options, baseline_run=run)
+        sol = optimise(model, p, x0, man, base, simulate, problem, baseline_run=run)
         E = (simulate_retraction(model, p, x0, sol.profile, reltol=1e-8, abstol=1e-8).summary.final_vibration_energy_J
              if sol.profile is not None else math.nan)
         rows.append((N, sol.solve_s, sol.iterations, sol.status, E, run.summary.final_vibration_energy_J))

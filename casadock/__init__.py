@@ -18,7 +18,7 @@ from .params import ParameterError, Scenario, presets
 
 #: where each lazily imported name of the API lives
 _LAZY = {
-    "natural_frequencies": "analyse", "ControlOptions": "ocp", "Bounds": "drive", "DockingResult": "simulate",
+    "natural_frequencies": "analyse", "ControlProblem": "ocp", "SolverOptions": "ocp", "Bounds": "drive", "DockingResult": "simulate",
     "Manoeuvre": "drive", "SimulationOptions": "simulate", "simulate_docking": "simulate",
     "simulate_retraction": "simulate", "RetractionStudy": "studies", "retract": "studies",
     "run_montecarlo": "studies.montecarlo",
@@ -30,7 +30,7 @@ except PackageNotFoundError:  # a source tree that was never installed
     __version__ = "0+unknown"
 
 __all__ = ["presets", "Scenario", "ParameterError", "simulate_docking", "SimulationOptions", "DockingResult",
-           "Manoeuvre", "Bounds", "simulate_retraction", "ControlOptions", "retract", "RetractionStudy",
+           "Manoeuvre", "Bounds", "simulate_retraction", "ControlProblem", "SolverOptions", "retract", "RetractionStudy",
            "natural_frequencies", "run_montecarlo", "__version__"]
 
 

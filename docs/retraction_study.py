@@ -16,12 +16,12 @@ import json
 import sys
 import time
 
-from casadock.ocp import ControlOptions
+from casadock.ocp import ControlProblem
 from casadock.drive import Bounds, Manoeuvre
 from casadock.studies import STARTS, retract
 from casadock import presets
 
-CASES = [  # label, duration, bounds, options, scenario values
+CASES = [  # label, duration, bounds, problem, scenario values
     ("T = 30 s", 30.0, {}, {}, {}),
     ("T = 60 s", 60.0, {}, {}, {}),
     ("T = 120 s", 120.0, {}, {}, {}),
@@ -61,7 +61,7 @@ def main() -> None:
             # mode stays ~0.5 % (at T = 120 s on 200 intervals the prediction was 11 % off)
             man = Manoeuvre(duration=T, intervals=round(T / 0.3), bounds=Bounds(**bounds))
             study = retract(sc.with_values(values) if values else sc, man, "optimal", start,
-                              ControlOptions(**opts))
+                            ControlProblem(**opts))
             s = study.summary().to_json()
             s.update(label=label, wall_s=time.perf_counter() - t0)
             rows.append(s)

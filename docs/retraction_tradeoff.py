@@ -24,7 +24,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from casadock import presets  # noqa: E402
-from casadock.ocp import ControlOptions  # noqa: E402
+from casadock.ocp import ControlProblem  # noqa: E402
 from casadock.drive import Bounds, Manoeuvre  # noqa: E402
 from casadock.studies import retract  # noqa: E402
 
@@ -33,9 +33,9 @@ DURATIONS = (30.0, 60.0, 120.0)  # s
 SLEW_RATES = (1.0, 5.0, 20.0)  # N m/s, with |tau| <= 50 N m
 
 
-def _row(sc, T: float, bounds: Bounds, options: ControlOptions, label: str) -> dict:
+def _row(sc, T: float, bounds: Bounds, problem: ControlProblem, label: str) -> dict:
     t0 = time.perf_counter()
-    study = retract(sc, Manoeuvre(duration=T, intervals=round(T / 0.3), bounds=bounds), "optimal", "latched", options)
+    study = retract(sc, Manoeuvre(duration=T, intervals=round(T / 0.3), bounds=bounds), "optimal", "latched", problem)
     s = study.summary().to_json()
     s.update(label=label, wall_s=time.perf_counter() - t0)
     print(json.dumps(s), file=sys.stderr, flush=True)
@@ -49,9 +49,9 @@ def main() -> None:
     ap.add_argument("--links", type=int, default=10)
     args = ap.parse_args()
     sc = presets.paper_long().with_values({"probe.links": args.links})
-    rate = [_row(sc, T, Bounds(acceleration=a), ControlOptions(), f"rate, |l''| <= {a:g}, T = {T:g} s")
+    rate = [_row(sc, T, Bounds(acceleration=a), ControlProblem(), f"rate, |l''| <= {a:g}, T = {T:g} s")
             for a in ACCELERATIONS for T in DURATIONS]
-    torque = [_row(sc, 60.0, Bounds(torque_rate=r), ControlOptions(torque=True), f"rate and torque, slew {r:g} N m/s")
+    torque = [_row(sc, 60.0, Bounds(torque_rate=r), ControlProblem(torque=True), f"rate and torque, slew {r:g} N m/s")
               for r in SLEW_RATES]
     print("| case | constant rate E_vib(T) [J] | optimal E_vib(T) [J] | ratio | "
           "peak mid-probe acc. constant / optimal [m/s²] | IPOPT |")

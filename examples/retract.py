@@ -15,7 +15,7 @@ import argparse
 import os
 
 # The public API used here (one place, so that a renamed module means one edit).
-from casadock import ControlOptions, Manoeuvre, presets, retract
+from casadock import Manoeuvre, SolverOptions, presets, retract
 from casadock.params import load_scenario
 
 
@@ -31,14 +31,14 @@ def main(argv=None) -> int:
     if args.scenario:
         scenario = load_scenario(args.scenario, scenario)
     manoeuvre = Manoeuvre(initial_length=10.0, final_length=5.0, duration=args.duration)
-    options, extra = ControlOptions(), {}
+    solver, extra = SolverOptions(), {}
     if args.quick:
         scenario = scenario.with_values({"probe.links": 3})
         manoeuvre = Manoeuvre(initial_length=10.0, final_length=5.0, duration=args.duration, intervals=100)
-        options = ControlOptions(compiled=False)
+        solver = SolverOptions(compiled=False)
         extra = dict(tolerance=1e-8, samples=2)
 
-    study = retract(scenario, manoeuvre, strategy="optimal", start="mode", options=options, **extra)
+    study = retract(scenario, manoeuvre, strategy="optimal", start="mode", solver=solver, **extra)
     s = study.summary()
     print(f"n = {scenario.probe.links} links, {manoeuvre.initial_length:g} -> {manoeuvre.final_length:g} m "
           f"in {manoeuvre.duration:g} s, {manoeuvre.intervals} intervals; IPOPT: {s.status}, "

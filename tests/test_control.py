@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from casadock.ocp import ControlOptions, SCHEMES, collocation
+from casadock.ocp import SCHEMES, ControlProblem, SolverOptions, collocation
 from casadock.drive import Bounds, Manoeuvre
 from casadock.studies import TOLERANCE, retract
 from casadock import presets
@@ -78,7 +78,7 @@ def test_tug_torque_damps_the_first_mode_within_its_slew_rate():
     sc = presets.paper_long().with_values({"probe.links": 3, "probe.damping_ratio": 0.0})
     # the default bounds but a slew of 1 N m/s, h = 0.4 s
     man = Manoeuvre(duration=60.0, intervals=150, bounds=Bounds(torque_rate=1.0))
-    st = retract(sc, man, "optimal", "mode", ControlOptions(torque=True))
+    st = retract(sc, man, "optimal", "mode", ControlProblem(torque=True))
     s = st.summary()
     assert s.status == "Solve_Succeeded", s
     assert s.optimisation.ratio_to_constant_rate < 0.1, s
@@ -94,7 +94,7 @@ def test_two_points_per_interval_predict_their_simulation():
     (h = 0.8 s) is confirmed by its simulation to 2 %."""
     sc = presets.paper_long().with_values({"probe.links": 2})
     man = Manoeuvre(duration=40.0, intervals=50)
-    st = retract(sc, man, "optimal", "mode", ControlOptions(degree=2))
+    st = retract(sc, man, "optimal", "mode", ControlProblem(degree=2))
     s = st.summary()
     assert s.status == "Solve_Succeeded", s
     assert s.optimisation.ratio_to_constant_rate < 0.9, s
@@ -116,15 +116,15 @@ def test_unknown_ipopt_option_is_a_parameter_error():
     sc = presets.paper_long().with_values({"probe.links": 2})
     man = Manoeuvre(duration=40.0, intervals=20)
     with pytest.raises(ParameterError, match="ipopt = .*no_such_option.*No such IPOPT option"):
-        retract(sc, man, "optimal", "mode", ControlOptions(ipopt={"no_such_option": 1}))
+        retract(sc, man, "optimal", "mode", solver=SolverOptions(ipopt={"no_such_option": 1}))
     with pytest.raises(ParameterError, match="ipopt must be a dict"):
-        ControlOptions(ipopt=[("tol", 1e-6)])
+        SolverOptions(ipopt=[("tol", 1e-6)])
 
 
 def test_failed_solve_is_reported_not_returned():
     sc = presets.paper_long().with_values({"probe.links": 2})
     man = Manoeuvre(duration=40.0, intervals=20)
-    st = retract(sc, man, "optimal", "mode", ControlOptions(max_iter=2, continuation=False))
+    st = retract(sc, man, "optimal", "mode", solver=SolverOptions(max_iter=2, continuation=False))
     assert st.solution.success is False and st.solution.profile is None and st.optimal is None
     s = st.summary()
     assert s.status == "Maximum_Iterations_Exceeded" and s.final_vibration_energy_J is None
@@ -133,7 +133,7 @@ def test_failed_solve_is_reported_not_returned():
 def test_continuation_runs_the_coarse_grid_first_when_the_solve_fails():
     sc = presets.paper_long().with_values({"probe.links": 2})
     man = Manoeuvre(duration=40.0, intervals=40)
-    st = retract(sc, man, "optimal", "mode", ControlOptions(max_iter=2))
+    st = retract(sc, man, "optimal", "mode", solver=SolverOptions(max_iter=2))
     # the fine solve fails, then the coarse one (10 intervals) fails too: no third stage
     assert [s[0] for s in st.solution.stages] == [10, 40]
     assert st.solution.success is False and st.solution.iterations == 4
@@ -181,7 +181,7 @@ def _declared_flags() -> dict[str, tuple]:
     declares a command-line flag."""
     from dataclasses import fields
 
-    return {f.metadata["cli"]: (f.name, f.metadata) for cls in (Manoeuvre, Bounds, ControlOptions)
+    return {f.metadata["cli"]: (f.name, f.metadata) for cls in (Manoeuvre, Bounds, ControlProblem, SolverOptions)
             for f in fields(cls) if f.metadata.get("cli")}
 
 

@@ -13,7 +13,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from casadock import ControlOptions, Manoeuvre, presets
+from casadock import ControlProblem, Manoeuvre, SolverOptions, presets
 from casadock.cli import main
 from casadock.model import mode_state, retraction_model, retraction_parameters
 from casadock.ocp import WARM_START, output_fractions, replan
@@ -29,21 +29,21 @@ def test_a_replan_from_the_planned_state_returns_the_plans_tail():
     m = retraction_model(2)
     p = retraction_parameters(m, sc)
     man = Manoeuvre(duration=30.0, intervals=60)
-    options = ControlOptions(torque=True, tol=1e-10)
+    problem, solver = ControlProblem(torque=True), SolverOptions(tol=1e-10)
     x0 = mode_state(m, p, 10.0, 1.0)
     base = constant_rate_profile(man)
-    fr = output_fractions(options.degree, options.scheme)
+    fr = output_fractions(problem.degree, problem.scheme)
     run = simulate_retraction(m, p, x0, base, fractions=fr)
-    plan = optimal_plan(m, p, x0, man, base, run, options, "mode", fr, 1e-8)
+    plan = optimal_plan(m, p, x0, man, base, run, problem, solver, "mode", fr, 1e-8)
     assert plan.success
     shift = 10
     s = m.nx + 2  # x_k and (jerk, torque) per interval at degree 1
     x_shift = plan.w[2 + shift * s: 2 + shift * s + m.nx]  # the plan's node state at interval 10
     tail = Manoeuvre(float(x_shift[m.length_index]), man.final_length, (60 - shift) * man.dt, intervals=60 - shift)
-    again = replan(m, p, x_shift, tail, plan, shift, options)
+    again = replan(m, p, x_shift, tail, plan, shift, problem, solver)
     assert again.success, again.stages
     # started from the shifted multipliers too, IPOPT needs far fewer iterations (measured 3 against 13)
-    warm = replan(m, p, x_shift, tail, plan, shift, replace(options, ipopt=WARM_START))
+    warm = replan(m, p, x_shift, tail, plan, shift, problem, replace(solver, ipopt=WARM_START))
     assert warm.success and warm.iterations < again.iterations / 2, (warm.iterations, again.iterations)
     np.testing.assert_allclose(warm.profile.jerk, again.profile.jerk, atol=1e-6 * man.bounds.jerk)
     np.testing.assert_allclose(again.profile.jerk, plan.profile.jerk[shift:], atol=1e-6 * man.bounds.jerk)
@@ -52,7 +52,7 @@ def test_a_replan_from_the_planned_state_returns_the_plans_tail():
     assert again.predicted_final_vibration_energy_J == pytest.approx(plan.predicted_final_vibration_energy_J,
                                                                      rel=1e-6, abs=1e-9)
     # a window that reaches the reference's end is the same tail problem
-    same = replan(m, p, x_shift, tail, plan, shift, options, reference=plan, at=shift)
+    same = replan(m, p, x_shift, tail, plan, shift, problem, solver, reference=plan, at=shift)
     np.testing.assert_allclose(same.profile.jerk, again.profile.jerk, atol=1e-6 * man.bounds.jerk)
 
 
@@ -66,12 +66,12 @@ def test_a_window_ends_on_the_reference_drive_state_and_is_filled_from_it():
     m = retraction_model(2)
     p = retraction_parameters(m, sc)
     man = Manoeuvre(duration=30.0, intervals=60)
-    options = ControlOptions(torque=True)
+    problem, solver = ControlProblem(torque=True), SolverOptions()
     x0 = mode_state(m, p, 10.0, 1.0)
     base = constant_rate_profile(man)
-    fr = output_fractions(options.degree, options.scheme)
-    reference = optimal_plan(m, p, x0, man, base, simulate_retraction(m, p, x0, base, fractions=fr), options,
-                             "mode", fr, 1e-8)
+    fr = output_fractions(problem.degree, problem.scheme)
+    reference = optimal_plan(m, p, x0, man, base, simulate_retraction(m, p, x0, base, fractions=fr), problem,
+                             solver, "mode", fr, 1e-8)
     il, nq, W = m.length_index, m.nq, 20
     s = m.nx + 2
 
@@ -82,7 +82,7 @@ def test_a_window_ends_on_the_reference_drive_state_and_is_filled_from_it():
     def window(x):
         return Manoeuvre(float(x[il]), man.final_length, W * man.dt, intervals=W)
 
-    first = replan(m, p, x0, window(x0), reference, 0, options, reference=reference)
+    first = replan(m, p, x0, window(x0), reference, 0, problem, solver, reference=reference)
     assert first.success and first.profile.intervals == W
     def midpoint(jerk, start=(10.0, 0.0, 0.0)):  # (l, l', l''): l''_m = l'' + h j / 2, l'_m = l' + h l''_m / 2
         h, (l, v, a) = man.dt, start
@@ -95,12 +95,12 @@ def test_a_window_ends_on_the_reference_drive_state_and_is_filled_from_it():
     # 12 intervals on: the previous window covers 8 of the next 20, the reference the other 12
     x12 = simulate_retraction(m, p, x0, replace(first.profile, duration=12 * man.dt, jerk=first.profile.jerk[:12],
                                                 torque=first.profile.torque[:12])).x[-1]
-    second = replan(m, p, x12, window(x12), first, 12, options, reference=reference, at=12)
+    second = replan(m, p, x12, window(x12), first, 12, problem, solver, reference=reference, at=12)
     assert second.success, second.stages
     np.testing.assert_allclose(midpoint(second.profile.jerk, (x12[il], x12[nq + il], x12[2 * nq])),
                                drive(reference, 12 + W), atol=1e-9)
     with pytest.raises(ValueError, match="reference"):
-        replan(m, p, x12, window(x12), first, 12, options, reference=reference, at=50)
+        replan(m, p, x12, window(x12), first, 12, problem, solver, reference=reference, at=50)
 
 
 def test_plants_depend_on_seed_and_index_and_stay_within_the_uncertainty():

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 import pytest
 
 from casadock import presets
-from casadock.ocp import ControlOptions
+from casadock.ocp import ControlProblem
 from casadock.params import ParameterError, Scenario, iter_parameters, load_scenario
 from casadock.records import Record, merged, omitted
 from casadock.drive import Bounds, Manoeuvre
@@ -89,7 +89,7 @@ def test_the_derivation_and_the_vocabulary_agree_on_names_and_units():
     (lambda: SimulationOptions(compiled="yes"), "compiled must be True or False, None (the default), not 'yes'"),
     (lambda: Manoeuvre(intervals=50.0), "intervals must be an integer, not 50.0"),
     (lambda: Bounds(rate=float("nan")), "bounds.rate = nan m/s is out of range: must be finite and > 0 m/s"),
-    (lambda: ControlOptions(jerk_weight=math.inf), "jerk_weight = inf is out of range: must be finite and >= 0"),
+    (lambda: ControlProblem(jerk_weight=math.inf), "jerk_weight = inf is out of range: must be finite and >= 0"),
     (lambda: PlantUncertainty(offset_sd=1.0), "uncertainty.offset_sd = 1.0 m is out of range: must be >= 0 and <= 0.5 m"),
 ])
 def test_settings_dataclasses_declare_their_ranges(make, message):

@@ -112,12 +112,12 @@ def test_ensemble_in_a_regular_motion_reproduces_the_single_run_in_one_or_two_pr
     st = retract(sc, man, "optimal", "mode", ensemble=3, spread=1e-7, tolerance=1e-10)
     s = st.summary()
     e = s.ensemble
-    assert e["count"] == 3
-    assert e["constant_rate_final_vibration_energy_J_mean"] == pytest.approx(
+    assert e.count == 3
+    assert e.constant_rate_final_vibration_energy_J_mean == pytest.approx(
         s.constant_rate_final_vibration_energy_J, rel=1e-5)
-    assert e["optimal_final_vibration_energy_J_mean"] == pytest.approx(s.final_vibration_energy_J, rel=1e-5)
-    assert e["ratio_of_means"] == pytest.approx(s.optimisation.ratio_to_constant_rate, rel=1e-5)
-    assert e["constant_rate_final_vibration_energy_J_std"] < 1e-5 * e["constant_rate_final_vibration_energy_J_mean"]
+    assert e.optimal_final_vibration_energy_J_mean == pytest.approx(s.final_vibration_energy_J, rel=1e-5)
+    assert e.ratio_of_means == pytest.approx(s.optimisation.ratio_to_constant_rate, rel=1e-5)
+    assert e.constant_rate_final_vibration_energy_J_std < 1e-5 * e.constant_rate_final_vibration_energy_J_mean
     x0 = st.baseline.x[0]
     profiles = [st.baseline_profile, st.solution.profile]
     one = simulate_ensemble(sc, x0, profiles, 2, 1e-7, tolerance=1e-10, workers=1,

@@ -117,19 +117,21 @@ class Ensemble:
         se = math.sqrt(np.var(a - r * b, ddof=1) / len(a)) / b.mean() if len(a) > 1 else math.nan
         return float(r), float(se)
 
-    def summary(self, names: tuple[str, ...]) -> dict:
-        """JSON-ready: per profile mean, std and standard error of the mean of E_vib(T), the
-        peak's mean and std; with two profiles, the ratio of the second's mean to the first's."""
-        out = {"count": self.count, "spread": self.spread, "seed": self.seed}
-        mean, std = self.mean(), self.std() if self.count > 1 else np.full(len(names), math.nan)
-        for k, name in enumerate(names):
-            out[f"{name}_final_vibration_energy_J_mean"] = float(mean[k])
-            out[f"{name}_final_vibration_energy_J_std"] = float(std[k])
-            out[f"{name}_final_vibration_energy_J_sem"] = float(std[k] / math.sqrt(self.count))
-            out[f"{name}_peak_mid_acceleration_m_s2_mean"] = float(self.peak_mid_acceleration[k].mean())
-            out[f"{name}_peak_mid_acceleration_m_s2_std"] = (float(self.peak_mid_acceleration[k].std(ddof=1))
-                                                              if self.count > 1 else math.nan)
-        if len(names) == 2:
-            r, se = self.ratio(1, 0)
-            out["ratio_of_means"], out["ratio_of_means_se"] = r, se
-        return out
+    def statistics(self, k: int) -> ProfileStatistics:
+        """Profile ``k``'s mean, std and standard error of the mean of E_vib(T), and its
+        peak's mean and std (NaN where one start gives no spread)."""
+        std = float(self.std()[k]) if self.count > 1 else math.nan
+        peak = self.peak_mid_acceleration[k]
+        return ProfileStatistics(float(self.mean()[k]), std, std / math.sqrt(self.count), float(peak.mean()),
+                                 float(peak.std(ddof=1)) if self.count > 1 else math.nan)
+
+
+@dataclass(frozen=True)
+class ProfileStatistics:
+    """One profile's E_vib(T) [J] and peak mid-probe acceleration [m/s^2] over an ensemble."""
+
+    final_vibration_energy_J_mean: float
+    final_vibration_energy_J_std: float
+    final_vibration_energy_J_sem: float
+    peak_mid_acceleration_m_s2_mean: float
+    peak_mid_acceleration_m_s2_std: float

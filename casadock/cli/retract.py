@@ -7,7 +7,7 @@ import math
 import sys
 
 from ..errors import NumericalError
-from ..ocp import HESSIANS, ControlOptions
+from ..ocp import HESSIANS, ControlProblem, SolverOptions
 from ..params import ParameterError
 from ..report.histories import write_retraction_history
 from ..drive import Bounds, Manoeuvre
@@ -64,7 +64,7 @@ def register(sub) -> None:
     ap.add_argument("--horizon", type=float, default=HORIZON, metavar="S",
                     help="mpc: each re-plan's window [s], a whole number of intervals; 0: to the end of the "
                     "manoeuvre [%(default)s]")
-    ap.add_argument("--jerk-weight", type=float, default=ControlOptions.jerk_weight, metavar="W",
+    ap.add_argument("--jerk-weight", type=float, default=ControlProblem.jerk_weight, metavar="W",
                     help="weight of the mean squared jerk / J^2 in the objective [%(default)s]")
     ap.add_argument("--hessian", default="exact", metavar="{exact,limited-memory}", help="IPOPT's Hessian [%(default)s]")
     add_scenario_options(ap, case=False)
@@ -97,13 +97,13 @@ def run(args) -> int:
     bounds = Bounds(rate=args.max_rate, acceleration=args.max_acceleration, jerk=args.max_jerk,
                     torque=args.torque if args.torque is not None else Bounds.torque, torque_rate=args.torque_rate)
     manoeuvre = Manoeuvre(args.initial, args.final, args.duration, args.intervals, bounds=bounds)
-    options = ControlOptions(extension=args.extension, torque=args.torque is not None, hessian=args.hessian,
-                             jerk_weight=args.jerk_weight)
+    problem = ControlProblem(extension=args.extension, torque=args.torque is not None, jerk_weight=args.jerk_weight)
+    solver = SolverOptions(hessian=args.hessian)
     out = output_dir(args.out)
     if args.strategy == "mpc":
-        return _mpc(args, sc, manoeuvre, options)
+        return _mpc(args, sc, manoeuvre, problem, solver)
     try:
-        study = retract(sc, manoeuvre, args.strategy, args.start, options, args.mode_energy,
+        study = retract(sc, manoeuvre, args.strategy, args.start, problem, solver, args.mode_energy,
                         log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr, flush=True),
                         samples=args.samples, tolerance=args.tolerance, ensemble=args.ensemble, spread=args.spread,
                         workers=args.workers)
@@ -129,9 +129,9 @@ def run(args) -> int:
     return 0 if study.result is not None else 1
 
 
-def _mpc(args, sc, manoeuvre, options) -> int:
+def _mpc(args, sc, manoeuvre, problem, solver) -> int:
     bar = Progress("retract: plants")
-    study = study_mpc(sc, manoeuvre, options, args.replan_every, args.plants, args.seed, workers=args.workers,
+    study = study_mpc(sc, manoeuvre, problem, solver, args.replan_every, args.plants, args.seed, workers=args.workers,
                       horizon=args.horizon or None,
                       tolerance=args.tolerance, log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr,
                                                                        flush=True), progress=bar)
@@ -155,14 +155,13 @@ def _print(s: RetractionStudySummary) -> None:
     _print_single(s)
     e = s.ensemble
     if e:
-        print(f"  ensemble of {e['count']} starts within a relative {e['spread']:g} (E_vib at the end, mean +- std):")
+        print(f"  ensemble of {e.count} starts within a relative {e.spread:g} (E_vib at the end, mean +- std):")
         for name, label in (("constant_rate", "constant rate"), ("optimal", "optimal")):
-            if f"{name}_final_vibration_energy_J_mean" in e:
-                print(f"    {label + ':':<15} {e[f'{name}_final_vibration_energy_J_mean']:.4g} +- "
-                      f"{e[f'{name}_final_vibration_energy_J_std']:.2g} J (standard error "
-                      f"{e[f'{name}_final_vibration_energy_J_sem']:.2g} J)")
-        if "ratio_of_means" in e:
-            print(f"    ratio of the means: {e['ratio_of_means']:.3f} +- {e['ratio_of_means_se']:.3f} (standard error)")
+            mean, std, sem = (getattr(e, f"{name}_final_vibration_energy_J_{k}") for k in ("mean", "std", "sem"))
+            if mean is not None:
+                print(f"    {label + ':':<15} {mean:.4g} +- {std:.2g} J (standard error {sem:.2g} J)")
+        if e.ratio_of_means is not None:
+            print(f"    ratio of the means: {e.ratio_of_means:.3f} +- {e.ratio_of_means_se:.3f} (standard error)")
 
 
 def _print_single(s: RetractionStudySummary) -> None:

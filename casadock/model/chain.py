@@ -10,7 +10,7 @@ import numpy as np
 
 from ..params import Scenario
 from .cache import generated_module
-from .damping import damping_function, joint_damping, upper
+from .damping import damping_function, joint_damping, triangle, upper
 
 
 @dataclass(frozen=True)
@@ -71,7 +71,7 @@ class ChainModel:
         (casadock.model.damping; zero for ratio 0)."""
         n = self.joints.shape[0]
         if ratio == 0:
-            return np.zeros(n * (n + 1) // 2)
+            return np.zeros(triangle(n))
         free = list(range(self.nq))
         M, K = self.linearised(p, q0, free)
         return upper(joint_damping(M, K, self.joints, ratio))
@@ -95,7 +95,7 @@ def chain_model(configuration: str, links: int) -> ChainModel:
     damping = damping_function(B)
     x = ca.SX.sym("x", 2 * nq)
     p = ca.SX.sym("p", len(module.PARAMETERS))
-    c = ca.SX.sym("c", B.shape[0] * (B.shape[0] + 1) // 2)
+    c = ca.SX.sym("c", triangle(B.shape[0]))
     q, qd = x[:nq], x[nq:]
     M = functions["mass_matrix"](q, p)
     F = functions["forces"](q, qd, p) + damping(qd, c)[0]

@@ -67,13 +67,27 @@ def series_size(links: int) -> int:
     return 2 + (DEGREE + 1) * triangle(links)
 
 
-def joint_damping(M: np.ndarray, K: np.ndarray, B: np.ndarray, ratio: float) -> np.ndarray:
-    """C_j [N m s] giving every elastic mode of (M, K) the damping ratio ``ratio`` (module
-    docstring), over the coordinates of M, K and B's columns."""
+def eigenproblem(M: np.ndarray, K: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The modes of M x'' + K x = 0 as the symmetric eigenproblem of L^-1 K L^-T (M = L L^T):
+    the squared angular frequencies w2 [rad^2/s^2] ascending, its orthonormal eigenvectors V
+    (columns) and L; the mass-normalised shapes (S^T M S = I) are L^-T V."""
     L = np.linalg.cholesky(M)
     A = np.linalg.solve(L, np.linalg.solve(L, K).T)
     w2, V = np.linalg.eigh((A + A.T) / 2)
-    rigid = M.shape[0] - B.shape[0]  # null(B): the modes without stiffness
+    return w2, V, L
+
+
+def rigid_modes(M: np.ndarray, joints: int) -> int:
+    """How many modes of a chain over M's coordinates have no stiffness: the motions that bend
+    none of its ``joints`` (null(B)), one per coordinate beyond the joints."""
+    return M.shape[0] - joints
+
+
+def joint_damping(M: np.ndarray, K: np.ndarray, B: np.ndarray, ratio: float) -> np.ndarray:
+    """C_j [N m s] giving every elastic mode of (M, K) the damping ratio ``ratio`` (module
+    docstring), over the coordinates of M, K and B's columns."""
+    w2, V, L = eigenproblem(M, K)
+    rigid = rigid_modes(M, B.shape[0])
     S = np.linalg.solve(L.T, V[:, rigid:])
     omega = np.sqrt(np.maximum(w2[rigid:], 0.0))
     MS = M @ S
@@ -91,6 +105,15 @@ def _nodes(shortest: float, longest: float) -> np.ndarray:
 def upper(C: np.ndarray) -> np.ndarray:
     """The upper triangle of C, row by row: the docking model's damping input."""
     return C[np.triu_indices(C.shape[0])]
+
+
+def symmetric(c, n: int, zeros):
+    """The symmetric n x n matrix whose upper triangle, row by row, is ``c`` (the inverse of
+    :func:`upper`); ``zeros`` the empty matrix to fill (``np.zeros((n, n))``, ``ca.SX(n, n)``)."""
+    C = zeros
+    for e, (i, j) in enumerate(zip(*np.triu_indices(n))):
+        C[i, j] = C[j, i] = c[e]
+    return C
 
 
 def series(joint_damping_at, links: int, shortest: float, longest: float) -> np.ndarray:
@@ -128,9 +151,7 @@ def damping_function(B: np.ndarray) -> ca.Function:
     [N, N m] and the dissipated power psi'^T C_j psi' [W], C_j from its upper triangle c."""
     n, nq = B.shape
     qd, c = ca.SX.sym("qd", nq), ca.SX.sym("c", triangle(n))
-    C = ca.SX(n, n)
-    for e, (i, j) in enumerate(zip(*np.triu_indices(n))):
-        C[i, j] = C[j, i] = c[e]
+    C = symmetric(c, n, ca.SX(n, n))
     psi_rate = ca.mtimes(ca.DM(B), qd)
     moment = ca.mtimes(C, psi_rate)
     return ca.Function("damping", [qd, c], [-ca.mtimes(ca.DM(B).T, moment), ca.dot(psi_rate, moment)],

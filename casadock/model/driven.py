@@ -35,7 +35,9 @@ from ..params import ParameterError
 from .chain import ChainModel, chain_model
 from .damping import series_size, series_upper
 
-CONFIGURATIONS = ("retraction", "retraction_pinned")
+#: the configurations of the driven model: the tip welded in the throat, or pinned there (the
+#: debris free to turn about it); the derivation derives these and the docking one
+RETRACTION_CONFIGURATIONS = ("retraction", "retraction_pinned")
 
 
 @dataclass(frozen=True)
@@ -73,6 +75,26 @@ class RetractionModel:
         return self.chain.index("length")
 
     @property
+    def free(self) -> list[int]:
+        """The unconstrained coordinates r: every one but the length (in order)."""
+        return free_coordinates(self.chain)
+
+    def parameter(self, p: np.ndarray, name: str) -> float:
+        """The generated parameter ``name`` (e.g. "probe.length") of ``p``, SI."""
+        return float(p[self.chain.parameter_names.index(name)])
+
+    def with_joint_damping(self, p: np.ndarray, kelvin_voigt: float) -> np.ndarray:
+        """``p`` with the Kelvin-Voigt joint damping ``probe.joint_damping`` raised to at least
+        D = ``kelvin_voigt`` EJ (``kelvin_voigt`` = D/EJ [s]): the OCP's model of a start whose
+        link modes its grid cannot follow (casadock.studies.latched.optimisation_start)."""
+        out = np.array(p, float)
+        names = self.chain.parameter_names
+        iD = names.index("probe.joint_damping")
+        out[iD] = max(p[iD], kelvin_voigt * p[names.index("probe.bending_stiffness")])
+        return out
+
+
+    @property
     def n_parameters(self) -> int:
         """Length of ``p``: the generated parameters and the damping series."""
         return len(self.chain.parameter_names) + series_size(self.chain.links)
@@ -82,14 +104,20 @@ class RetractionModel:
         return np.asarray(p, float)[: len(self.chain.parameter_names)]
 
 
+def free_coordinates(chain: ChainModel) -> list[int]:
+    """Indices of a retraction chain's coordinates other than the length."""
+    il = chain.index("length")
+    return [k for k in range(chain.nq) if k != il]
+
+
 @lru_cache(maxsize=None)
 def retraction_model(links: int, configuration: str = "retraction") -> RetractionModel:
-    if configuration not in CONFIGURATIONS:
-        raise ParameterError(f"configuration must be one of {', '.join(CONFIGURATIONS)}, not {configuration!r}")
+    if configuration not in RETRACTION_CONFIGURATIONS:
+        raise ParameterError(f"configuration must be one of {', '.join(RETRACTION_CONFIGURATIONS)}, not {configuration!r}")
     chain = chain_model(configuration, links)
     nq = chain.nq
     il, ith = chain.index("length"), chain.index("theta_tug")
-    r = [k for k in range(nq) if k != il]
+    r = free_coordinates(chain)
     n_gen = len(chain.parameter_names)
     n_par = n_gen + series_size(links)
 

@@ -44,13 +44,13 @@ def latched_state(model: RetractionModel, p: np.ndarray, docking_x: np.ndarray) 
     to_docking = ca.Function("to_docking", [qr, pp], [qd_map, ca.jacobian(qd_map, qr)])
     q_r = np.zeros(nr)
     q_r[: 3 + links] = docking_x[: 3 + links]
-    q_r[il] = float(p[names.index("probe.length")])
+    q_r[il] = model.parameter(p, "probe.length")
     q_d, J = (np.asarray(v) for v in to_docking(q_r, p))
     J = np.delete(J, il, axis=1)  # the length is held
     Md = np.asarray(dock["mass_matrix"](q_d.ravel(), p))
     qd_r = np.linalg.solve(J.T @ Md @ J, J.T @ Md @ docking_x[nd:])
     x = np.zeros(model.nx)
     x[:nr] = q_r
-    x[nr:2 * nr][[k for k in range(nr) if k != il]] = qd_r
+    x[nr:2 * nr][model.free] = qd_r
     return x
 

@@ -10,7 +10,7 @@ import casadi as ca
 import numpy as np
 
 from ..params import Scenario
-from .damping import damping_ratio, joint_damping, series, series_size
+from .damping import damping_ratio, eigenproblem, joint_damping, rigid_modes, series, series_size
 from .driven import RetractionModel
 
 
@@ -33,7 +33,7 @@ def linearised(model: RetractionModel, p: np.ndarray, length: float) -> tuple[np
     """Mass and stiffness matrices [SI] of the frozen-length chain linearised at the straight
     state at rest, over the coordinates other than the length (their indices returned)."""
     x = straight_state(model, length)
-    free = [k for k in range(model.nq) if k != model.length_index]
+    free = model.free
     M, K = model.chain.linearised(model.generated(p), x[: model.nq], free)
     return M, K, free
 
@@ -42,12 +42,12 @@ def chain_modes(model: RetractionModel, p: np.ndarray, length: float) -> tuple[n
     """Elastic angular frequencies [rad/s] and mass-normalised mode shapes (columns, over the
     free coordinates) of the frozen-length chain; the rigid modes (3 welded, 4 pinned) dropped."""
     M, K, _ = linearised(model, p, length)
-    L = np.linalg.cholesky(M)
-    A = np.linalg.solve(L, np.linalg.solve(L, K).T)
-    w2, V = np.linalg.eigh((A + A.T) / 2)
-    shapes = np.linalg.solve(L.T, V)
-    rigid = 3 if model.chain.configuration == "retraction" else 4
-    return np.sqrt(np.maximum(w2[rigid:], 0.0)), shapes[:, rigid:]
+    w2, V, L = eigenproblem(M, K)
+    rigid = rigid_modes(M, model.chain.links)
+    # every shape back-substituted at once, then the elastic ones kept (joint_damping solves
+    # for the elastic ones alone: LAPACK's blocking makes the two differ in the last bits, and
+    # the OCP's start from the latched state is measured with these)
+    return np.sqrt(np.maximum(w2[rigid:], 0.0)), np.linalg.solve(L.T, V)[:, rigid:]
 
 
 def retraction_parameters(model: RetractionModel, scenario: Scenario, shortest: float | None = None,
@@ -63,8 +63,7 @@ def retraction_parameters(model: RetractionModel, scenario: Scenario, shortest: 
     if ratio == 0:
         d = np.r_[shortest, longest, np.zeros(series_size(model.chain.links) - 2)]
     else:
-        free = [k for k in range(model.nq) if k != model.length_index]
-        B = model.chain.joints[:, free]
+        B = model.chain.joints[:, model.free]
         d = series(lambda L: joint_damping(*linearised(model, p, L)[:2], B, ratio), model.chain.links,
                    shortest, longest)
     return np.concatenate([p, d])
@@ -75,8 +74,7 @@ def mode_state(model: RetractionModel, p: np.ndarray, length: float, energy: flo
     ``energy`` [J] (linear: E = A^2 omega^2 / 2 for the mass-normalised shape)."""
     omega, shapes = chain_modes(model, p, length)
     x = straight_state(model, length)
-    free = [k for k in range(model.nq) if k != model.length_index]
-    x[free] += math.sqrt(2 * energy) / omega[mode - 1] * shapes[:, mode - 1]
+    x[model.free] += math.sqrt(2 * energy) / omega[mode - 1] * shapes[:, mode - 1]
     return x
 
 
@@ -88,8 +86,7 @@ def slow_part(model: RetractionModel, p: np.ndarray, x: np.ndarray, keep: int = 
     the coordinates and the speeds; the rigid motion (translation, spin) is left as it is.
     What the retraction OCP starts from when the state carries link modes its grid cannot
     resolve (the latched state: docs/retraction.md)."""
-    nq, il = model.nq, model.length_index
-    free = [k for k in range(nq) if k != il]
+    nq, il, free = model.nq, model.length_index, model.free
     length = float(x[il])
     M, _, _ = linearised(model, p, length)
     _, S = chain_modes(model, p, length)

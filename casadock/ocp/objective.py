@@ -11,8 +11,9 @@ interval's objective share f_k and its exact Hessian block, so a new term is one
 * ``end``: a function g(q, q') of the state at the end of the last interval, once.
 
 A term's weight is a number of the interval constants c, so changing it re-solves the same
-NLP; :meth:`Term.weight` gives it from the options, the objective's time scale T [s] and
-energy scale E_ref [J] (the constant-rate profile's E_vib(T)) and the drive's bounds.
+NLP; :meth:`Term.weight` gives it from the problem (casadock.ocp.ControlProblem), the
+objective's time scale T [s] and energy scale E_ref [J] (the constant-rate profile's E_vib(T))
+and the drive's bounds.
 
 The default objective (:data:`OBJECTIVE`), dimensionless:
 
@@ -40,7 +41,7 @@ class Term:
         for ``end``; ``p`` the model's parameters (SX)."""
         raise NotImplementedError
 
-    def weight(self, options, duration: float, energy: float, bounds) -> float:
+    def weight(self, problem, duration: float, energy: float, bounds) -> float:
         """The term's weight: its coefficient over the objective's scales (module docstring)."""
         raise NotImplementedError
 
@@ -54,45 +55,45 @@ class FinalVibration(Term):
     def expression(self, model, p, q, qd):
         return model.vibration_energy(q, qd, p)
 
-    def weight(self, options, duration, energy, bounds):
+    def weight(self, problem, duration, energy, bounds):
         return 1.0 / energy
 
 
 @dataclass(frozen=True)
 class VibrationIntegral(Term):
     """w_int / T int_0^T E_vib dt / E_ref: the time-averaged vibration, so that the optimum
-    damps early rather than only at T (``options.integral_weight``)."""
+    damps early rather than only at T (``problem.integral_weight``)."""
 
     kind: ClassVar[str] = "point"
 
     def expression(self, model, p, q, qd, qdd):
         return model.vibration_energy(q, qd, p)
 
-    def weight(self, options, duration, energy, bounds):
-        return options.integral_weight / duration / energy
+    def weight(self, problem, duration, energy, bounds):
+        return problem.integral_weight / duration / energy
 
 
 @dataclass(frozen=True)
 class JerkEffort(Term):
     """w_jerk / T int_0^T (j / J)^2 dt: the mean squared jerk over its bound J, which keeps
-    the profile smooth (``options.jerk_weight``)."""
+    the profile smooth (``problem.jerk_weight``)."""
 
     kind: ClassVar[str] = "control"
 
     def expression(self, model, p, u):
         return u[0] ** 2
 
-    def weight(self, options, duration, energy, bounds):
-        return options.jerk_weight / duration / bounds.jerk**2
+    def weight(self, problem, duration, energy, bounds):
+        return problem.jerk_weight / duration / bounds.jerk**2
 
 
 #: the objective of casadock's retraction OCP; the interval constants hold the weights in this order
 OBJECTIVE: tuple[Term, ...] = (VibrationIntegral(), JerkEffort(), FinalVibration())
 
 
-def weights(terms, options, duration: float, energy: float, bounds) -> tuple[float, ...]:
+def weights(terms, problem, duration: float, energy: float, bounds) -> tuple[float, ...]:
     """The ``terms``' weights, in their order (:meth:`Term.weight`)."""
-    return tuple(float(t.weight(options, duration, energy, bounds)) for t in terms)
+    return tuple(float(t.weight(problem, duration, energy, bounds)) for t in terms)
 
 
 def check_terms(terms) -> None:

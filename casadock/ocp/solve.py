@@ -49,60 +49,18 @@ import numpy as np
 
 from ..model import RetractionModel
 from ..model import compiled as compiled_code
-from ..params import ParameterError, check, param
+from ..params import ParameterError
 from ..drive import Manoeuvre, Profile
-from .collocation import SCHEMES, collocation, output_fractions
+from .collocation import collocation, output_fractions
 from .objective import OBJECTIVE
 from .objective import weights as objective_weights
+from .settings import ControlProblem, SolverOptions
 from .transcription import IntervalFunctions, interval_constants, interval_functions
 
-HESSIANS = ("exact", "limited-memory")
 #: the NLP functions whose evaluation time IPOPT's interface reports
 EVALUATIONS = ("f", "g", "grad_f", "jac_g", "hess_l")
 #: threads evaluating the interval Jacobians and Hessians (the machine's two cores)
 THREADS = 2
-
-
-@dataclass(frozen=True)
-class ControlOptions:
-    """Settings of the retraction OCP."""
-
-    scheme: str = param("legendre", choices=SCHEMES)  # collocation points: Gauss-Legendre or Radau IIA
-    degree: int = param(1, "1", 1, 9, integer=True)  # points per interval (Gauss-Legendre 1: the implicit midpoint rule)
-    integral_weight: float = param(0.1, "1", 0)  # w_int: weight of the time-averaged E_vib, relative to E_vib(T)
-    # w_jerk: weight of the mean squared jerk / J^2. 1e-2 rather than 1e-3: the same E_vib(T),
-    # fewer iterations and a simulated peak mid-probe acceleration nearer the constant rate's
-    # (docs/retraction.md, the jerk weight's rows)
-    jerk_weight: float = param(1e-2, "1", 0, cli="--jerk-weight")
-    extension: bool = param(False, flag=True)  # allow l' > 0 (extending the probe back out)
-    torque: bool = param(False, flag=True)  # the tug's attitude torque as a second control
-    hessian: str = param("exact", choices=HESSIANS, cli="--hessian")  # or "limited-memory"
-    # the interval functions compiled to C (casadock.compiled: cached, and interpreted if no
-    # compiler is found) rather than interpreted by CasADi's virtual machine
-    compiled: bool = param(True, flag=True)
-    # well above what the study's rows take (docs/retraction.md)
-    max_iter: int = param(500, "1", 1, integer=True)
-    tol: float = param(1e-8, "1", 0, low_open=True)
-    print_level: int = param(0, "1", 0, 12, integer=True)  # IPOPT's
-    continuation: bool = param(True, flag=True)  # retry from a coarser grid when the direct solve fails
-    # elastic modes of the latched state the OCP starts from (retraction.slow_part): the grid
-    # resolves the first two; the link modes above carry the docking impact's energy at
-    # 10-1100 rad/s, which no profile on it can act on (docs/retraction.md)
-    resolved_modes: int = param(2, "1", 0, integer=True)
-    # Kelvin-Voigt damping D/EJ [s] added to the optimisation's model of the latched start, so
-    # that the link modes the grid cannot follow decay there instead of ringing (first-mode
-    # damping ratio omega1 D / (2 EJ) < 0.001); the profile is then simulated undamped
-    model_damping: float = param(1e-3, "s", 0)
-    # bound every jump of the jerk by the constant-rate profile's largest (False: free jumps)
-    limit_jerk_steps: bool = param(True, flag=True)
-    # further IPOPT options, over casadock's (e.g. {"linear_solver": "ma57"} where HSL is
-    # installed, or another "mumps_pivot_order")
-    ipopt: dict = field(default_factory=dict)
-
-    def __post_init__(self):
-        check(self)
-        if not isinstance(self.ipopt, dict) or not all(isinstance(k, str) for k in self.ipopt):
-            raise ParameterError(f"ipopt must be a dict of IPOPT option names and values, not {self.ipopt!r}")
 
 
 class Run(Protocol):
@@ -202,20 +160,21 @@ class Solution:
 
 
 def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Manoeuvre, baseline: Profile,
-             simulate: Simulate, options: ControlOptions = ControlOptions(), log=None,
-             baseline_run: Run | None = None) -> Solution:
+             simulate: Simulate, problem: ControlProblem = ControlProblem(), solver: SolverOptions = SolverOptions(),
+             log=None, baseline_run: Run | None = None) -> Solution:
     """Solve the OCP (module docstring) from the simulated ``baseline`` profile: ``baseline_run``
     if given (its simulation at :func:`output_fractions`), else ``simulate(baseline, fractions)``,
-    which also starts the continuation's stages; ``log(msg)`` reports each stage."""
-    fractions = output_fractions(options.degree, options.scheme)
+    which also starts the continuation's stages; ``problem`` is what is optimised, ``solver``
+    how IPOPT solves it; ``log(msg)`` reports each stage."""
+    fractions = output_fractions(problem.degree, problem.scheme)
     run = simulate(baseline, fractions) if baseline_run is None else baseline_run
-    start = _warm_start(model, p, baseline, options, run)
+    start = _warm_start(model, p, baseline, problem, run)
     E_ref = float(model.vibration_energy(start.x_end[:model.nq], start.x_end[model.nq:2 * model.nq], p))
     E_ref = max(E_ref, 1e-12)
     attempts, stages = [], []  # the solves in the order run; (intervals, status, iterations) coarse first
 
     def stage(man: Manoeuvre, warm: SimulatedStart, what: str, first: bool = False) -> Attempt:
-        out = _solve(model, p, x0, man, options, warm, E_ref, log)
+        out = _solve(model, p, x0, man, problem, solver, warm, E_ref, log)
         attempts.append(out)
         stages.insert(0 if first else len(stages), (man.intervals, out.status, out.iterations))
         if log:
@@ -225,10 +184,10 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
 
     def started(profile: Profile) -> SimulatedStart:
         """``profile``'s start, keeping the first start's bounds (its mid-probe peak and jerk step)."""
-        return replace(_warm_start(model, p, profile, options, simulate(profile, fractions)), limits=start.limits)
+        return replace(_warm_start(model, p, profile, problem, simulate(profile, fractions)), limits=start.limits)
 
     attempt = stage(manoeuvre, start, "")
-    if not attempt.success and options.continuation and manoeuvre.intervals >= 40 and manoeuvre.intervals % 4 == 0:
+    if not attempt.success and solver.continuation and manoeuvre.intervals >= 40 and manoeuvre.intervals % 4 == 0:
         coarse = replace(manoeuvre, intervals=manoeuvre.intervals // 4)
         c = stage(coarse, started(_coarsen(baseline, 4)), "continuation: ", first=True)
         if c.success:
@@ -259,7 +218,8 @@ FEASIBLE = 1e-6
 
 
 def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Manoeuvre, previous: Solution,
-           shift: int, options: ControlOptions = ControlOptions(), log=None, reference: Solution | None = None,
+           shift: int, problem: ControlProblem = ControlProblem(), solver: SolverOptions = SolverOptions(), log=None,
+           reference: Solution | None = None,
            at: int = 0) -> Solution:
     """Re-solve from the state ``x0`` reached ``shift`` intervals into ``previous``'s plan over
     the window ``manoeuvre`` (the same interval h; its ``intervals`` the window's length),
@@ -274,12 +234,12 @@ def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Man
     reference's rest stays a feasible continuation, and the terminal term weighs E_vib at the
     window's end; where ``previous`` ends before the window does, the reference's blocks fill
     the warm start. ``previous``'s multipliers, shifted too, start IPOPT's duals: with
-    ``options.ipopt`` of :data:`WARM_START` IPOPT then starts near the optimum instead of at
+    ``solver.ipopt`` of :data:`WARM_START` IPOPT then starts near the optimum instead of at
     the central path. ``profile`` is None unless IPOPT succeeded, or stopped at its wall-time
     limit (``max_wall_time``) on an iterate feasible to :data:`FEASIBLE`: a real-time re-plan."""
     if previous.w is None:
         raise ValueError("the previous plan has no solution to start from")
-    lay = _layout(model, options)
+    lay = _layout(model, problem)
     nu, nz, s = lay.nu, lay.nz, lay.s
     nx, N = model.nx, manoeuvre.intervals
     n_prev = previous.profile.intervals - shift
@@ -319,7 +279,7 @@ def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Man
         il = model.length_index
         xe = reference.w[nu + (at + N) * s:][:nx]
         end_drive = (float(xe[il]), float(xe[model.nq + il]), float(xe[2 * model.nq]))
-    out = _solve(model, p, x0, manoeuvre, options, start, previous.scale[1], log, u_before=w[:nu],
+    out = _solve(model, p, x0, manoeuvre, problem, solver, start, previous.scale[1], log, u_before=w[:nu],
                  scale=previous.scale, row_scale=previous.row_scale, end_drive=end_drive)
     # a re-plan cut short by its time limit is used if its iterate is feasible: a feasible plan
     # that is not yet optimal is better than the previous plan, which was made for another state
@@ -359,10 +319,10 @@ def _coarsen(profile: Profile, k: int) -> Profile:
     return Profile(profile.duration, profile.jerk.reshape(-1, k).mean(axis=1), profile.torque.reshape(-1, k).mean(axis=1))
 
 
-def _warm_start(model: RetractionModel, p, profile: Profile, options: ControlOptions, run: Run) -> SimulatedStart:
+def _warm_start(model: RetractionModel, p, profile: Profile, problem: ControlProblem, run: Run) -> SimulatedStart:
     """Accelerations and controls at the collocation points of ``profile`` simulated as ``run``
     (output at least at :func:`output_fractions`), and the bounds it sets."""
-    tau = collocation(options.degree, options.scheme)[0]
+    tau = collocation(problem.degree, problem.scheme)[0]
     # the run's output points within an interval, the collocation points among them
     per = (len(run.t) - 1) // profile.intervals
     fr = np.round(run.t[1:per + 1] / (profile.duration / profile.intervals), 9)
@@ -371,8 +331,7 @@ def _warm_start(model: RetractionModel, p, profile: Profile, options: ControlOpt
         raise ValueError("the warm start's run is not sampled at the collocation points (control.output_fractions)")
     rows = 1 + (np.arange(profile.intervals)[:, None] * per + at[None, :]).ravel()
     X = run.x[rows].T  # (nx, N d)
-    nq, il = model.nq, model.length_index
-    r = [k for k in range(nq) if k != il]
+    r = model.free
     U = np.vstack([np.repeat(profile.jerk, len(tau)), np.repeat(profile.torque, len(tau))])
     qdd, _ = model.accelerations.map(X.shape[1])(X, U, p)
     Z = np.asarray(qdd)[r]
@@ -410,8 +369,10 @@ class Transcription:
     layout: Layout
 
 
-def _transcription(model: RetractionModel, N: int, options: ControlOptions, log=None) -> Transcription:
-    """The NLP of N intervals, built once per (model, N, options' structure) and reused: the
+def _transcription(model: RetractionModel, N: int, problem: ControlProblem, solver: SolverOptions,
+                   log=None) -> Transcription:
+    """The NLP of N intervals, built once per (model, N, the problem's structure, the solver
+    options) and reused: the
     interval constants c (parameters, h, weights, row scales) are the NLP's parameters, so a
     receding-horizon controller re-solves the same solver from new states and constants.
 
@@ -419,18 +380,18 @@ def _transcription(model: RetractionModel, N: int, options: ControlOptions, log=
     then x_N); interval k's functions take the contiguous slice (u_(k-1), x_k, Z_k, u_k,
     x_(k+1)) of W, v_k = P_k W. The constraint Jacobian is diag(J_k) P and the Lagrangian's
     Hessian P' diag(H_k) P: the N blocks of one small SX function, mapped, rather than
-    CasADi's AD of the whole problem (that took 0.35 s per Hessian at N = 20 against a few ms:
-    python benchmarks/bench_control.py)."""
-    key = (model.chain.configuration, model.chain.links, N, options.degree, options.scheme, options.torque,
-           compiled_code.compiler() if options.compiled else None, options.hessian, options.print_level, options.max_iter, options.tol,
-           tuple(sorted((k, repr(v)) for k, v in options.ipopt.items())))
+    CasADi's AD of the whole problem, which is orders of magnitude slower per Hessian
+    (docs/performance.md, "Figures moved from comments"; python benchmarks/bench_control.py)."""
+    key = (model.chain.configuration, model.chain.links, N, problem.degree, problem.scheme, problem.torque,
+           compiled_code.compiler() if solver.compiled else None, solver.hessian, solver.print_level, solver.max_iter, solver.tol,
+           tuple(sorted((k, repr(v)) for k, v in solver.ipopt.items())))
     if key in _TRANSCRIPTIONS:
         return _TRANSCRIPTIONS[key]
-    d = options.degree
+    d = problem.degree
     nx = model.nx
-    fn = interval_functions(model, d, options.scheme, options.torque, options.compiled, log)
+    fn = interval_functions(model, d, problem.scheme, problem.torque, solver.compiled, log)
     nv, ng, nu = fn.nv, fn.ng, fn.nu
-    lay = _layout(model, options)
+    lay = _layout(model, problem)
     nz, s = lay.nz, lay.s
     n_w = nu + N * s + nx
     ix = nu + s * np.arange(N + 1)  # where x_k starts in W
@@ -455,39 +416,39 @@ def _transcription(model: RetractionModel, N: int, options: ControlOptions, log=
         "jac_g": ca.Function("jac_g", [W, C], [g, jac]),
         "hess_lag": ca.Function("hess_lag", [W, C, sigma, lam], [hess]),
     }
-    ipopt = {"print_level": options.print_level, "max_iter": options.max_iter, "tol": options.tol,
+    ipopt = {"print_level": solver.print_level, "max_iter": solver.max_iter, "tol": solver.tol,
              "sb": "yes", "mu_strategy": "adaptive", "linear_solver": "mumps",
              # MUMPS' own (permuting) scaling costs more than the factorisation here, and the
              # approximate-minimum-degree ordering factorises these banded KKT systems faster
              # than METIS (docs/retraction.md; python benchmarks/bench_control.py --orderings)
              "mumps_permuting_scaling": 0, "mumps_scaling": 0, "mumps_pivot_order": 0}
-    if options.hessian == "limited-memory":
+    if solver.hessian == "limited-memory":
         ipopt["hessian_approximation"] = "limited-memory"
         custom.pop("hess_lag")
-    ipopt.update(options.ipopt)
+    ipopt.update(solver.ipopt)
     try:
         solver = ca.nlpsol("retraction_ocp", "ipopt", {"x": W, "f": f, "g": g, "p": C},
                            {"ipopt": ipopt, "print_time": False, **custom})
     except RuntimeError as exc:
-        if not options.ipopt:
+        if not solver.ipopt:
             raise
         reason = str(exc).strip().splitlines()[-1].split(": ", 1)[-1]
-        raise ParameterError(f"ipopt = {options.ipopt!r} is not accepted by IPOPT: {reason}") from None
+        raise ParameterError(f"ipopt = {solver.ipopt!r} is not accepted by IPOPT: {reason}") from None
     out = Transcription(solver, fn, P, last, n_w, ix, ix[:N] + nx + nz, lay)
     _TRANSCRIPTIONS[key] = out
     return out
 
 
-def _layout(model: RetractionModel, options: ControlOptions) -> Layout:
-    nu = 2 if options.torque else 1
-    return Layout(nu, (model.nq - 1) * (options.degree - 1), model.nx)
+def _layout(model: RetractionModel, problem: ControlProblem) -> Layout:
+    nu = 2 if problem.torque else 1
+    return Layout(nu, (model.nq - 1) * (problem.degree - 1), model.nx)
 
 
 #: the transcriptions built in this process, by their structure (:func:`_transcription`)
 _TRANSCRIPTIONS: dict = {}
 
 
-def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: ControlOptions,
+def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, problem: ControlProblem, solver: SolverOptions,
            start: SimulatedStart | ShiftedStart, E_ref: float, log=None, u_before=None,
            scale: tuple[float, float] | None = None, row_scale=None,
            end_drive: tuple[float, float, float] | None = None) -> Attempt:
@@ -501,34 +462,33 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     multipliers stay meaningful from one re-plan to the next). ``end_drive``: the drive's
     (l [m], l' [m/s], l'' [m/s^2]) at the window's end (default: final_length, at rest)."""
     t0 = time.perf_counter()
-    N, d, h = manoeuvre.intervals, options.degree, manoeuvre.dt
-    nx, nq, il = model.nx, model.nq, model.length_index
-    r = [k for k in range(nq) if k != il]
+    N, d, h = manoeuvre.intervals, problem.degree, manoeuvre.dt
+    nx, nq, il, r = model.nx, model.nq, model.length_index, model.free
     b = manoeuvre.bounds
     # rows of M q'' = F in units of the diagonal of M at the start: O(1) accelerations
     if row_scale is None:
         row_scale = 1.0 / np.abs(np.diag(np.asarray(model.chain["mass_matrix"](x0[:nq], model.generated(p)))))[r]
     duration, E_scale = scale or (manoeuvre.duration, E_ref)
-    weights = objective_weights(OBJECTIVE, options, duration, E_scale, b)
-    tr = _transcription(model, N, options, log)
+    weights = objective_weights(OBJECTIVE, problem, duration, E_scale, b)
+    tr = _transcription(model, N, problem, solver, log)
     fn, solver, n_w, ix, iu = tr.fn, tr.solver, tr.n_w, tr.ix, tr.iu
     nu, nz, nv, ng = tr.layout.nu, tr.layout.nz, fn.nv, fn.ng
     cv = interval_constants(p, h, weights, row_scale)
     # bounds: the states at the nodes (l'' is linear in time, so its bound holds throughout;
     # the rate's is also imposed at the collocation points, in g), the controls
     lbw, ubw = np.full(n_w, -np.inf), np.full(n_w, np.inf)
-    rate_bounds = (-b.rate, b.rate if options.extension else 0.0)
+    rate_bounds = (-b.rate, b.rate if problem.extension else 0.0)
     lbw[ix + nq + il], ubw[ix + nq + il] = rate_bounds
     lbw[ix + 2 * nq], ubw[ix + 2 * nq] = -b.acceleration, b.acceleration
     lbw[ix + il] = 1e-3
-    ubw[ix + il] = float(p[model.chain.parameter_names.index("probe.length")]) if options.extension \
+    ubw[ix + il] = model.parameter(p, "probe.length") if problem.extension \
         else max(manoeuvre.initial_length, manoeuvre.final_length, float(x0[il]))
     before = np.zeros(nu) if u_before is None else np.asarray(u_before, float)[:nu]
     lbw[:nx + nu] = ubw[:nx + nu] = np.r_[before, x0]
     end = ix[N] + np.array([il, nq + il, 2 * nq])
     lbw[end] = ubw[end] = end_drive if end_drive is not None else (manoeuvre.final_length, 0.0, 0.0)
     lbw[iu], ubw[iu] = -b.jerk, b.jerk
-    if options.torque:
+    if problem.torque:
         lbw[iu + 1], ubw[iu + 1] = -b.torque, b.torque
         # and ends within one step of switching off
         lbw[iu[-1] + 1], ubw[iu[-1] + 1] = -b.torque_rate * h, b.torque_rate * h
@@ -556,9 +516,9 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     mid, steps = at.mid, at.steps.start
     lbg[mid], ubg[mid] = -start.limits.peak_mid, start.limits.peak_mid
     lbg[at.rate], ubg[at.rate] = rate_bounds
-    step = start.limits.jerk_step if options.limit_jerk_steps else np.inf
+    step = start.limits.jerk_step if problem.limit_jerk_steps else np.inf
     lbg[steps], ubg[steps] = -step, step
-    if options.torque:
+    if problem.torque:
         lbg[steps + 1], ubg[steps + 1] = -b.torque_rate * h, b.torque_rate * h
     duals = {}
     if isinstance(start, ShiftedStart) and start.multipliers is not None:
@@ -568,7 +528,7 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: Control
     stats = solver.stats()
     w = np.asarray(sol["x"]).ravel()
     G = np.asarray(fn.fg.map(N)(np.asarray(ca.mtimes(tr.P, w)).reshape(nv, N, order="F"), tr.last, cv)[1])
-    profile = Profile(manoeuvre.duration, w[iu].copy(), w[iu + 1].copy() if options.torque else np.zeros(N))
+    profile = Profile(manoeuvre.duration, w[iu].copy(), w[iu + 1].copy() if problem.torque else np.zeros(N))
     xe = w[ix[N]:]
     # the last iterate's primal infeasibility (IPOPT's inf_pr): how far from feasible a solve
     # stopped by its time limit is

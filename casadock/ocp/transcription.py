@@ -74,8 +74,7 @@ def interval_functions(model: RetractionModel, degree: int, scheme: str, with_to
 
 def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, with_torque: bool, compiled: bool,
                               log, terms: tuple) -> IntervalFunctions:
-    nx, nq, il = model.nx, model.nq, model.length_index
-    r = [k for k in range(nq) if k != il]
+    nx, nq, il, r = model.nx, model.nq, model.length_index, model.free
     nr, d = len(r), degree
     nu = 2 if with_torque else 1
     tau, A, B = collocation(degree, scheme)

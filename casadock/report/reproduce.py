@@ -24,7 +24,7 @@ from ..progress import Progress
 from ..drive import Manoeuvre
 from ..simulate import SimulationOptions, simulate_docking
 from ..model.damping import RETRACTION_DAMPING_RATIO
-from ..ocp import ControlOptions
+from ..ocp import ControlProblem
 from ..studies import TOLERANCE, retract
 from ..studies.mpc import study_mpc
 from . import plots, sketch
@@ -123,11 +123,10 @@ def write_modes_outputs(out: Path, sc: Scenario, spectra, count: int, convention
                                  f"Fig. {fig}: mode shapes, l = {L:g} m ({name} convention)", paper_omega=paper)
     initial = modes.InitialBow()
     for L, fig in ((10.0, 10), (5.0, 11)):
-        m = modes.mode_shapes(vsc, L, 8, conv)
-        period = 2 * np.pi / m.omega[0]
+        period = 2 * np.pi / modes.mode_shapes(vsc, L, 8, conv).omega[0]
         t = np.linspace(0.0, 3 * period, 3000)
-        r = modes.modal_response(m, modes.bow(initial, L))
-        plots.mid_probe_history_figure(t, r.deflection([L / 2], t)[:, 0], out / f"fig{fig}_mid_probe_l{L:g}.png",
+        deflection, _ = modes.mid_probe_history(vsc, L, t, 8, conv, initial)
+        plots.mid_probe_history_figure(t, deflection, out / f"fig{fig}_mid_probe_l{L:g}.png",
                                        f"Fig. {fig}: mid-probe deflection, l = {L:g} m ({name} convention); "
                                        f"initial half-sine bow {initial.amplitude:g} m, rigid part removed, at rest",
                                        period=period)
@@ -225,12 +224,12 @@ def retraction_section(out: Path, full: bool = False, log=None, links: int | Non
     plants = plants or (20 if full else 2)
     sc = presets.paper_long().with_values({"probe.links": links})
     man = Manoeuvre(intervals=intervals)
-    torque = ControlOptions(torque=True)
+    torque = ControlProblem(torque=True)
     rows = []
-    strategies = [("rate", ControlOptions())] if full else []
-    for label, options in strategies + [("rate and torque", torque)]:
+    strategies = [("rate", ControlProblem())] if full else []
+    for label, problem in strategies + [("rate and torque", torque)]:
         with progress.stage(f"reproduce: retraction, open-loop optimum of the {label}"):
-            study = retract(sc, man, "optimal", "latched", options, log=log)
+            study = retract(sc, man, "optimal", "latched", problem, log=log)
         rows.append((label, study.summary()))
     write_retraction_history(study.baseline, out / "retraction_constant.csv", study.frequencies)
     if study.optimal is not None:
@@ -239,7 +238,7 @@ def retraction_section(out: Path, full: bool = False, log=None, links: int | Non
     bar = Progress(f"reproduce: retraction, receding-horizon control on {plants} plants")
     try:
         # the controller starts from the open-loop optimum of rate and torque just solved
-        mpc = study_mpc(sc, man, torque, 10 * man.dt, plants=plants, workers=min(2, plants), log=log, progress=bar,
+        mpc = study_mpc(sc, man, torque, replan_every=10 * man.dt, plants=plants, workers=min(2, plants), log=log, progress=bar,
                         nominal=study.solution if study.optimal is not None else None)
     finally:
         bar.close()

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..model import RetractionModel, latched_state, mode_state, slow_part
-from ..ocp import ControlOptions, Solution, optimise
+from ..ocp import ControlProblem, Solution, SolverOptions, optimise
 from ..params import ParameterError, Scenario, field_label, require
 from ..drive import Manoeuvre, Profile
 from ..simulate import RetractionResult, SimulationOptions, simulate_docking, simulate_retraction
@@ -45,21 +45,17 @@ def check_start(scenario: Scenario, manoeuvre: Manoeuvre, start: str, mode_energ
 
 
 
-def optimisation_start(model: RetractionModel, p: np.ndarray, x: np.ndarray, options: ControlOptions,
+def optimisation_start(model: RetractionModel, p: np.ndarray, x: np.ndarray, problem: ControlProblem,
                        start: str) -> tuple[np.ndarray, np.ndarray]:
     """(x, p) the optimisation sees of the state ``x`` and the model ``p``. From the latched
-    start its first ``options.resolved_modes`` elastic modes (casadock.model.slow_part: the
+    start its first ``problem.resolved_modes`` elastic modes (casadock.model.slow_part: the
     link modes above carry the docking impact's energy at 10-1100 rad/s, beyond any grid's
-    reach) and a Kelvin-Voigt damping D/EJ = ``options.model_damping`` [s] on top of the
+    reach) and a Kelvin-Voigt damping D/EJ = ``problem.model_damping`` [s] on top of the
     model's, so that the link modes the grid cannot follow decay there instead of ringing.
     From a pure mode, the state and the model as they are."""
     if start != "latched":
         return x, p
-    p_ocp = np.array(p, float)
-    names = model.chain.parameter_names
-    iD, iEJ = names.index("probe.joint_damping"), names.index("probe.bending_stiffness")
-    p_ocp[iD] = max(p[iD], options.model_damping * p[iEJ])
-    return slow_part(model, p, x, options.resolved_modes), p_ocp
+    return slow_part(model, p, x, problem.resolved_modes), model.with_joint_damping(p, problem.model_damping)
 
 
 def damped_from(scenario: Scenario, manoeuvre: Manoeuvre) -> float:
@@ -69,22 +65,22 @@ def damped_from(scenario: Scenario, manoeuvre: Manoeuvre) -> float:
 
 
 def optimal_plan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Manoeuvre, base: Profile,
-                 baseline: RetractionResult, options: ControlOptions, start: str, fractions, tolerance: float,
-                 log=None) -> Solution:
+                 baseline: RetractionResult, problem: ControlProblem, solver: SolverOptions, start: str, fractions,
+                 tolerance: float, log=None) -> Solution:
     """The open-loop optimum from ``x0`` (:func:`optimisation_start` of it), warm-started from
     the constant-rate profile ``base`` and its simulation ``baseline`` (re-simulated on the
     optimisation's model and start from the latched start)."""
     say = log or (lambda msg: None)
-    x0_ocp, p_ocp = optimisation_start(model, p, x0, options, start)
+    x0_ocp, p_ocp = optimisation_start(model, p, x0, problem, start)
     run = baseline
     if start == "latched":
-        say(f"simulating the constant-rate retraction of the latched state's first {options.resolved_modes} "
-            f"modes with D/EJ = {options.model_damping:g} s (the optimisation's model and start)")
+        say(f"simulating the constant-rate retraction of the latched state's first {problem.resolved_modes} "
+            f"modes with D/EJ = {problem.model_damping:g} s (the optimisation's model and start)")
         run = simulate_retraction(model, p_ocp, x0_ocp, base, fractions=fractions, reltol=tolerance, abstol=tolerance)
-    say(f"solving the optimal control problem ({manoeuvre.intervals} intervals, {options.hessian} Hessian)")
+    say(f"solving the optimal control problem ({manoeuvre.intervals} intervals, {solver.hessian} Hessian)")
 
     def simulate(profile: Profile, output: np.ndarray) -> RetractionResult:
         """A continuation stage's start: ``profile`` on the optimisation's model and start."""
         return simulate_retraction(model, p_ocp, x0_ocp, profile, fractions=output)
 
-    return optimise(model, p_ocp, x0_ocp, manoeuvre, base, simulate, options, log=say, baseline_run=run)
+    return optimise(model, p_ocp, x0_ocp, manoeuvre, base, simulate, problem, solver, log=say, baseline_run=run)

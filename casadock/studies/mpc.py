@@ -35,7 +35,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..model import retraction_model, retraction_parameters
-from ..ocp import WARM_START, ControlOptions, Solution, output_fractions, replan
+from ..ocp import WARM_START, ControlProblem, Solution, SolverOptions, output_fractions, replan
 from ..parallel import run_tasks
 from ..records import Record
 from ..params import ParameterError, Scenario, check, field_label, label, param, require
@@ -65,6 +65,17 @@ class PlantUncertainty:
 
     def __post_init__(self):
         check(self, "uncertainty.")
+
+
+@dataclass(frozen=True)
+class Flight:
+    """What the controller left in one plant (:func:`fly`)."""
+
+    final_vibration_energy_J: float
+    peak_mid_acceleration_m_s2: float
+    dissipated_energy_J: float
+    solve_s: tuple[float, ...]  # each re-plan's wall time, from the measured state to the plan
+    kept_plans: int  # re-plans that failed or ran out of time: the previous plan was kept
 
 
 @dataclass(frozen=True)
@@ -237,8 +248,9 @@ def _flown(plan: Solution, used: int, nominal: Solution, done: int, count: int, 
                    np.r_[plan.profile.torque[used:used + own], nominal.profile.torque[rest]])
 
 
-def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: Manoeuvre, options: ControlOptions,
-        nominal: Solution, replan_every: float, tolerance: float = 1e-8, horizon: float | None = None) -> dict:
+def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: Manoeuvre, problem: ControlProblem,
+        solver: SolverOptions, nominal: Solution, replan_every: float, tolerance: float = 1e-8,
+        horizon: float | None = None) -> Flight:
     """The controller on one plant (module docstring) from its state ``x``: E_vib(T), the peak
     mid-probe acceleration, the dissipated energy, and each re-plan's solve time.
     ``horizon`` [s]: the re-plans' window (None: to the manoeuvre's end)."""
@@ -251,12 +263,12 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
     p_model = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
     p_plant = retraction_parameters(model, plant_scenario, damped_from(plant_scenario, manoeuvre))
     # the first plan, from the plant's own latched state, before the retraction starts
-    x_ocp, p_ocp = optimisation_start(model, p_model, x, options, "latched")
-    plan = replan(model, p_ocp, x_ocp, replace(manoeuvre, duration=H * h, intervals=H), nominal, 0, options,
+    x_ocp, p_ocp = optimisation_start(model, p_model, x, problem, "latched")
+    plan = replan(model, p_ocp, x_ocp, replace(manoeuvre, duration=H * h, intervals=H), nominal, 0, problem, solver,
                   reference=nominal)
     if plan.profile is None:
         plan = nominal
-    timed = replace(options, ipopt={**options.ipopt, **WARM_START, "max_wall_time": BUDGET * replan_every})
+    timed = replace(solver, ipopt={**solver.ipopt, **WARM_START, "max_wall_time": BUDGET * replan_every})
     used, done = 0, 0  # intervals of `plan` already flown; intervals of the manoeuvre flown
     solves, kept, peak, dissipated = [], 0, 0.0, 0.0
     while done < N:
@@ -271,19 +283,19 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
             n = min(H, N - done)
             window = Manoeuvre(float(x[model.length_index]), manoeuvre.final_length, n * h,
                                intervals=n, ramp=manoeuvre.ramp, bounds=manoeuvre.bounds)
-            x_ocp, p_ocp = optimisation_start(model, p_model, x, options, "latched")
+            x_ocp, p_ocp = optimisation_start(model, p_model, x, problem, "latched")
             prev, shift = (plan, used) if used < plan.profile.intervals else (nominal, done)
-            new = replan(model, p_ocp, x_ocp, window, prev, shift, timed, reference=nominal, at=done)
+            new = replan(model, p_ocp, x_ocp, window, prev, shift, problem, timed, reference=nominal, at=done)
             solves.append(time.perf_counter() - t0)
             if new.profile is not None:
                 plan, used = new, 0
             else:
                 kept += 1
     final = float(model.vibration_energy(x[:model.nq], x[model.nq:2 * model.nq], p_plant))
-    return {"final": final, "peak": peak, "dissipated": dissipated, "solves": tuple(solves), "kept": kept}
+    return Flight(final, peak, dissipated, tuple(solves), kept)
 
 
-def _plant(scenario: Scenario, manoeuvre: Manoeuvre, options: ControlOptions, nominal: Solution,
+def _plant(scenario: Scenario, manoeuvre: Manoeuvre, problem: ControlProblem, solver: SolverOptions, nominal: Solution,
            replan_every: float, tolerance: float, horizon: float | None, task: tuple) -> Plant:
     index, EJ, J2, offset = task
     plant = scenario.with_values({"probe.bending_stiffness": EJ, "debris.inertia": J2, "initial.offset": offset})
@@ -293,14 +305,15 @@ def _plant(scenario: Scenario, manoeuvre: Manoeuvre, options: ControlOptions, no
     tol = {"reltol": tolerance, "abstol": tolerance}
     constant = simulate_retraction(model, p, x0, constant_rate_profile(manoeuvre), **tol)
     blind = simulate_retraction(model, p, x0, nominal.profile, **tol)
-    run = fly(scenario, plant, x0, manoeuvre, options, nominal, replan_every, tolerance, horizon)
+    run = fly(scenario, plant, x0, manoeuvre, problem, solver, nominal, replan_every, tolerance, horizon)
     return Plant(index, EJ, J2, offset, constant.summary.final_vibration_energy_J,
-                 blind.summary.final_vibration_energy_J, run["final"], run["peak"],
-                 constant.summary.peak_mid_acceleration_m_s2, run["dissipated"], run["solves"],
-                 len(run["solves"]), run["kept"])
+                 blind.summary.final_vibration_energy_J, run.final_vibration_energy_J, run.peak_mid_acceleration_m_s2,
+                 constant.summary.peak_mid_acceleration_m_s2, run.dissipated_energy_J, run.solve_s,
+                 len(run.solve_s), run.kept_plans)
 
 
-def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), options: ControlOptions | None = None,
+def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: ControlProblem | None = None,
+              solver: SolverOptions = SolverOptions(),
               replan_every: float = 3.0, plants: int = 20, seed: int = 0,
               uncertainty: PlantUncertainty = PlantUncertainty(), workers: int = 1, tolerance: float = 1e-8,
               log=None, progress=None, nominal: Solution | None = None,
@@ -310,9 +323,9 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), options: C
     ``workers`` processes. ``replan_every`` and ``horizon`` [s] (None: to the manoeuvre's end)
     must be whole numbers of the manoeuvre's intervals, the horizon at least ``replan_every``
     and :data:`SHORTEST_REPLAN` intervals. ``nominal``: that open-loop optimum if already
-    solved (a successful casadock.retract's ``solution`` for the same scenario, manoeuvre and
-    options)."""
-    options = options or ControlOptions(torque=True)
+    solved (a successful casadock.retract's ``solution`` for the same scenario, manoeuvre,
+    problem and solver options). ``problem`` defaults to rate and torque."""
+    problem = problem or ControlProblem(torque=True)
     require("plants", plants, "1", 1, 10000, integer=True, cli="--plants")
     every, window = label("replan_every", "--replan-every"), label("horizon", "--horizon")
     per_interval = f"({field_label(Manoeuvre, 'duration')} / {field_label(Manoeuvre, 'intervals')})"
@@ -336,15 +349,16 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), options: C
     p = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
     x0 = initial_state(scenario, model, manoeuvre, "latched")
     base = constant_rate_profile(manoeuvre)
-    fractions = output_fractions(options.degree, options.scheme)
+    fractions = output_fractions(problem.degree, problem.scheme)
     baseline = simulate_retraction(model, p, x0, base, fractions=fractions, reltol=tolerance, abstol=tolerance)
     if nominal is None:
-        nominal = optimal_plan(model, p, x0, manoeuvre, base, baseline, options, "latched", fractions, tolerance, say)
+        nominal = optimal_plan(model, p, x0, manoeuvre, base, baseline, problem, solver, "latched", fractions,
+                               tolerance, say)
     if not nominal.success:
         raise RuntimeError(f"IPOPT found no nominal plan ({nominal.status}): the controller has no first plan "
                            "to start from")
     say(f"flying {plants} plant(s), re-planning every {replan_every:g} s ({workers} worker(s))")
     runs = run_tasks(_plant, draw_plants(scenario, uncertainty, plants, seed), workers, progress=progress,
-                     shared=(scenario, manoeuvre, options, nominal, replan_every, tolerance, horizon))
+                     shared=(scenario, manoeuvre, problem, solver, nominal, replan_every, tolerance, horizon))
     return MPCStudy(manoeuvre, replan_every, horizon, uncertainty, seed, nominal,
                     baseline.summary.final_vibration_energy_J, tuple(runs), time.perf_counter() - t0)

@@ -3,13 +3,13 @@ latched or the first-mode start, optionally as an ensemble of nearby starts."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 
 from ..analyse import Ensemble, check_ensemble, frequencies_along, nearby_states
 from ..model import retraction_model, retraction_parameters
-from ..ocp import ControlOptions, Solution, output_fractions
+from ..ocp import ControlProblem, Solution, SolverOptions, output_fractions
 from ..params import Scenario, require, validate
 from ..parallel import run_tasks
 from ..progress import Progress
@@ -42,6 +42,40 @@ class OptimisationSummary(Record):
 
 
 @dataclass(frozen=True)
+class EnsembleSummary(Record):
+    """E_vib(T) from nearby starts (:class:`casadock.analyse.Ensemble`): per profile its mean,
+    std and standard error of the mean, the peak's mean and std; with the optimal profile, the
+    ratio of its mean to the constant rate's and that ratio's standard error."""
+
+    count: int
+    spread: float
+    seed: int
+    constant_rate_final_vibration_energy_J_mean: float
+    constant_rate_final_vibration_energy_J_std: float
+    constant_rate_final_vibration_energy_J_sem: float
+    constant_rate_peak_mid_acceleration_m_s2_mean: float
+    constant_rate_peak_mid_acceleration_m_s2_std: float
+    optimal_final_vibration_energy_J_mean: float | None = omitted()
+    optimal_final_vibration_energy_J_std: float | None = omitted()
+    optimal_final_vibration_energy_J_sem: float | None = omitted()
+    optimal_peak_mid_acceleration_m_s2_mean: float | None = omitted()
+    optimal_peak_mid_acceleration_m_s2_std: float | None = omitted()
+    ratio_of_means: float | None = omitted()
+    ratio_of_means_se: float | None = omitted()
+
+    @classmethod
+    def of(cls, ensemble: Ensemble) -> EnsembleSummary:
+        """The summary of an ensemble of the constant-rate profile (row 0) and, if simulated,
+        the optimal one (row 1)."""
+        profiles = {name: ensemble.statistics(k) for k, name in
+                    enumerate(("constant_rate", "optimal")[:ensemble.final_vibration_energy.shape[0]])}
+        figures = {f"{name}_{f.name}": getattr(s, f.name) for name, s in profiles.items() for f in fields(s)}
+        if "optimal" in profiles:
+            figures["ratio_of_means"], figures["ratio_of_means_se"] = ensemble.ratio(1, 0)
+        return cls(ensemble.count, ensemble.spread, ensemble.seed, **figures)
+
+
+@dataclass(frozen=True)
 class RetractionStudySummary(Record):
     """A retraction study's figures: the strategy's retraction (None where it has no profile)
     beside the constant-rate baseline (SI)."""
@@ -70,7 +104,7 @@ class RetractionStudySummary(Record):
     # where the peaks were sampled (retract's samples, with the collocation points)
     output_points_per_interval: int
     optimisation: OptimisationSummary | None = merged()  # the optimal strategy only
-    ensemble: dict | None = omitted()  # Ensemble.summary: E_vib(T) from nearby starts
+    ensemble: EnsembleSummary | None = omitted()  # E_vib(T) from nearby starts
 
 
 @dataclass(frozen=True)
@@ -108,10 +142,7 @@ class RetractionStudy:
                 sol.predicted_final_vibration_energy_J if ok else None,
                 sol.predicted_peak_mid_acceleration_m_s2 if ok else None,
                 sol.reference_final_vibration_energy_J, tuple(tuple(stage) for stage in sol.stages))
-        ensemble = None
-        if self.ensemble is not None:
-            rows = self.ensemble.final_vibration_energy.shape[0]
-            ensemble = self.ensemble.summary(("constant_rate", "optimal")[:rows])
+        ensemble = EnsembleSummary.of(self.ensemble) if self.ensemble is not None else None
         return RetractionStudySummary(
             strategy=self.strategy,
             start=self.start,
@@ -139,7 +170,8 @@ class RetractionStudy:
 
 
 def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optimal", start: str = "latched",
-            options: ControlOptions = ControlOptions(), mode_energy: float = 1.0, log=None,
+            problem: ControlProblem = ControlProblem(), solver: SolverOptions = SolverOptions(),
+            mode_energy: float = 1.0, log=None,
             samples: int = 10, tolerance: float = TOLERANCE, ensemble: int = 0, spread: float = 1e-9,
             workers: int = 1) -> RetractionStudy:
     """Retract by ``strategy`` (constant or optimal) from the ``start`` state (latched or mode),
@@ -162,7 +194,7 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
         check_ensemble(ensemble, spread, workers)
     tol = {"reltol": tolerance, "abstol": tolerance}
     validate(scenario)
-    check_manoeuvre(scenario, manoeuvre, allow_extension=options.extension)
+    check_manoeuvre(scenario, manoeuvre, allow_extension=problem.extension)
     check_start(scenario, manoeuvre, start, mode_energy)
     say = log or (lambda msg: None)
     model = retraction_model(scenario.probe.links)
@@ -171,11 +203,12 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     say(f"initial state: {start}")
     x0 = initial_state(scenario, model, manoeuvre, start, mode_energy)
     say("simulating the constant-rate retraction")
-    fractions = output_fractions(options.degree, options.scheme, samples)
+    fractions = output_fractions(problem.degree, problem.scheme, samples)
     baseline = simulate_retraction(model, p, x0, base, fractions=fractions, **tol)
     solution = optimal = None
     if strategy == "optimal":
-        solution = optimal_plan(model, p, x0, manoeuvre, base, baseline, options, start, fractions, tolerance, say)
+        solution = optimal_plan(model, p, x0, manoeuvre, base, baseline, problem, solver, start, fractions, tolerance,
+                                say)
         if solution.success:
             say("simulating the optimal retraction")
             optimal = simulate_retraction(model, p, x0, solution.profile, fractions=fractions, **tol)
