@@ -9,8 +9,8 @@ import math
 import numpy as np
 import pytest
 
-from casadock.ocp import ControlOptions, SCHEMES, collocation
-from casadock.simulate import Bounds, Manoeuvre
+from casadock.ocp import SCHEMES, ControlProblem, SolverOptions, collocation
+from casadock.drive import Bounds, Manoeuvre
 from casadock.studies import TOLERANCE, retract
 from casadock import presets
 from casadock.cli import main
@@ -78,7 +78,7 @@ def test_tug_torque_damps_the_first_mode_within_its_slew_rate():
     sc = presets.paper_long().with_values({"probe.links": 3, "probe.damping_ratio": 0.0})
     # the default bounds but a slew of 1 N m/s, h = 0.4 s
     man = Manoeuvre(duration=60.0, intervals=150, bounds=Bounds(torque_rate=1.0))
-    st = retract(sc, man, "optimal", "mode", ControlOptions(torque=True))
+    st = retract(sc, man, "optimal", "mode", ControlProblem(torque=True))
     s = st.summary()
     assert s.status == "Solve_Succeeded", s
     assert s.optimisation.ratio_to_constant_rate < 0.1, s
@@ -94,7 +94,7 @@ def test_two_points_per_interval_predict_their_simulation():
     (h = 0.8 s) is confirmed by its simulation to 2 %."""
     sc = presets.paper_long().with_values({"probe.links": 2})
     man = Manoeuvre(duration=40.0, intervals=50)
-    st = retract(sc, man, "optimal", "mode", ControlOptions(degree=2))
+    st = retract(sc, man, "optimal", "mode", ControlProblem(degree=2))
     s = st.summary()
     assert s.status == "Solve_Succeeded", s
     assert s.optimisation.ratio_to_constant_rate < 0.9, s
@@ -116,15 +116,15 @@ def test_unknown_ipopt_option_is_a_parameter_error():
     sc = presets.paper_long().with_values({"probe.links": 2})
     man = Manoeuvre(duration=40.0, intervals=20)
     with pytest.raises(ParameterError, match="ipopt = .*no_such_option.*No such IPOPT option"):
-        retract(sc, man, "optimal", "mode", ControlOptions(ipopt={"no_such_option": 1}))
+        retract(sc, man, "optimal", "mode", solver=SolverOptions(ipopt={"no_such_option": 1}))
     with pytest.raises(ParameterError, match="ipopt must be a dict"):
-        ControlOptions(ipopt=[("tol", 1e-6)])
+        SolverOptions(ipopt=[("tol", 1e-6)])
 
 
 def test_failed_solve_is_reported_not_returned():
     sc = presets.paper_long().with_values({"probe.links": 2})
     man = Manoeuvre(duration=40.0, intervals=20)
-    st = retract(sc, man, "optimal", "mode", ControlOptions(max_iter=2, continuation=False))
+    st = retract(sc, man, "optimal", "mode", solver=SolverOptions(max_iter=2, continuation=False))
     assert st.solution.success is False and st.solution.profile is None and st.optimal is None
     s = st.summary()
     assert s.status == "Maximum_Iterations_Exceeded" and s.final_vibration_energy_J is None
@@ -133,7 +133,7 @@ def test_failed_solve_is_reported_not_returned():
 def test_continuation_runs_the_coarse_grid_first_when_the_solve_fails():
     sc = presets.paper_long().with_values({"probe.links": 2})
     man = Manoeuvre(duration=40.0, intervals=40)
-    st = retract(sc, man, "optimal", "mode", ControlOptions(max_iter=2))
+    st = retract(sc, man, "optimal", "mode", solver=SolverOptions(max_iter=2))
     # the fine solve fails, then the coarse one (10 intervals) fails too: no third stage
     assert [s[0] for s in st.solution.stages] == [10, 40]
     assert st.solution.success is False and st.solution.iterations == 4
@@ -174,6 +174,51 @@ def test_cli_rejects_bad_requests_before_any_solve(capsys, argv, word):
     assert main(["retract", "--links", "2", *argv]) == 2
     err = [ln for ln in capsys.readouterr().err.splitlines() if not ln.startswith(PREFIX)]  # less progress
     assert len(err) == 1 and word in err[0], err
+
+
+def _declared_flags() -> dict[str, tuple]:
+    """{flag: (field name, metadata)} of every field of the retraction's settings that
+    declares a command-line flag."""
+    from dataclasses import fields
+
+    return {f.metadata["cli"]: (f.name, f.metadata) for cls in (Manoeuvre, Bounds, ControlProblem, SolverOptions)
+            for f in fields(cls) if f.metadata.get("cli")}
+
+
+def _out_of_range(meta: dict) -> str:
+    """A value of the declared field that its range rejects, as the user types it."""
+    if meta["kind"] == "choice":
+        return "bogus"
+    return f"{meta['low'] if meta['low_open'] else meta['low'] - 1:g}"
+
+
+#: the options the study checks as function arguments (casadock.params.require), each with a
+#: value out of its range and what it needs beside it to be checked
+ARGUMENTS = {"--samples": ["0"], "--tolerance": ["1"], "--ensemble": ["1"], "--spread": ["1", "--ensemble", "2"],
+             "--mode-energy": ["0", "--start", "mode"], "--plants": ["0", "--strategy", "mpc"],
+             "--replan-every": ["0.1", "--strategy", "mpc"], "--horizon": ["1", "--strategy", "mpc"],
+             "--workers": ["300", "--ensemble", "2"]}
+
+
+@pytest.mark.parametrize("flag", sorted(_declared_flags()) + sorted(ARGUMENTS))
+def test_every_declared_flag_is_named_by_its_error(capsys, monkeypatch, flag):
+    """Each setting that declares its flag is named by that flag when its value is out of
+    range (the field's own check, raised within the command's run), never by its field name;
+    the check comes before any computation."""
+    def computed(*a, **k):
+        raise AssertionError("the study ran")
+
+    for study in ("retraction", "mpc"):
+        monkeypatch.setattr(f"casadock.studies.{study}.initial_state", computed)
+    declared = _declared_flags()
+    if flag in declared:
+        name, meta = declared[flag]
+        argv = [flag, _out_of_range(meta)] + (["--torque", "50"] if flag == "--torque-rate" else [])
+    else:
+        name, argv = flag.lstrip("-").replace("-", "_"), [flag, *ARGUMENTS[flag]]
+    assert main(["retract", "--links", "2", *argv]) == 2
+    err = [ln for ln in capsys.readouterr().err.splitlines() if not ln.startswith(PREFIX)]
+    assert len(err) == 1 and flag in err[0] and f" {name} =" not in err[0], err
 
 
 def test_latched_optimum_is_measured_on_the_true_model():
