@@ -261,10 +261,11 @@ class Baseline:
 
 
 def casadock_run(model, x0, p, grid, integrator="erk", tol=1e-10, repeats=1):
-    """Build the integrator of casadock.simulate.docking (setup, untimed), then time its call."""
-    from casadock.simulate.docking import SimulationOptions, _integrator
+    """Build the chunk integrator of casadock.simulate.functions (setup, untimed), then time its call."""
+    from casadock.simulate import SimulationOptions
+    from casadock.simulate.functions import chunk_integrator
 
-    F = _integrator(model, SimulationOptions(integrator=integrator, reltol=tol, abstol=tol), grid)
+    F = chunk_integrator(model, SimulationOptions(integrator=integrator, reltol=tol, abstol=tol), grid)
     wall, X = median_time(lambda: F(x0=x0, p=np.r_[p, np.zeros(model.damping.size1_in(1))])["xf"].full().T, repeats)
     return wall, X, F.stats().get("n_steps")
 

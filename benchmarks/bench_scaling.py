@@ -35,7 +35,8 @@ def main(argv=None) -> int:
     from scipy.integrate import solve_ivp
 
     from casadock.model import chain_model
-    from casadock.simulate.docking import docking_functions, initial_state
+    from casadock.simulate import initial_state
+    from casadock.simulate.functions import docking_functions
     sys.path.insert(0, os.path.dirname(__file__))
     from bench_simulate import numpy_rhs
 

@@ -45,9 +45,10 @@ def load() -> str:
 
 def reference(model, x0, p, grid):
     """States on ``grid`` from casadock's erk at rtol = atol = 1e-14, and the contact-free mask."""
-    from casadock.simulate.docking import SimulationOptions, _integrator
+    from casadock.simulate import SimulationOptions
+    from casadock.simulate.functions import chunk_integrator
 
-    F = _integrator(model, SimulationOptions(reltol=1e-14, abstol=1e-14), grid)
+    F = chunk_integrator(model, SimulationOptions(reltol=1e-14, abstol=1e-14), grid)
     X = F(x0=x0, p=np.r_[p, np.zeros(model.damping.size1_in(1))])["xf"].full().T
     normal = model["contact"](X[:, :model.nq].T, X[:, model.nq:].T, p)[2].full().max(axis=0)
     return X, normal <= 0

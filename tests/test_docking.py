@@ -200,7 +200,7 @@ def test_compiled_model_gives_the_same_run():
     """The run's functions compiled whole to C (the integrator's stepping included) against the
     interpreted ones: CasADi's C does the same operations in the same order, so every state,
     output and contact is the same to the bit."""
-    from casadock.simulate.docking import docking_functions
+    from casadock.simulate.functions import docking_functions
     sc = _scenario()
     opts = dict(time_limit=WINDOW.time_limit)
     interpreted = simulate_docking(sc, SimulationOptions(compiled=False, **opts))
@@ -236,17 +236,17 @@ def test_near_wall_screening_drops_no_contact(monkeypatch):
     re-integrated, on Monte Carlo samples that have contacts only such intervals hold (the
     screening switched off entirely, -inf, loses them: the test is not vacuous)."""
     from casadock.model import max_offset
-    from casadock.simulate import docking
+    from casadock.simulate import contact_log
     from casadock.studies.montecarlo import MC_OPTIONS, Uncertainty, draw_samples, sample_scenario
 
     sc = presets.case("long")
     rows = draw_samples(Uncertainty(), 40, 1)
-    lost, default = 0, docking.NEAR_MARGIN
+    lost, default = 0, contact_log.NEAR_MARGIN
     for i in (20, 21, 22, 23, 37):
         assert abs(rows[i][0]) < max_offset(sc)
         episodes = {}
         for margin in (-np.inf, default, np.inf):
-            monkeypatch.setattr(docking, "NEAR_MARGIN", margin)
+            monkeypatch.setattr(contact_log, "NEAR_MARGIN", margin)
             episodes[margin] = simulate_docking(sample_scenario(sc, rows[i]), MC_OPTIONS).contact_episodes
         assert episodes[default] == episodes[np.inf], i
         lost += episodes[-np.inf] != episodes[np.inf]
@@ -257,13 +257,14 @@ def test_without_a_compiler_the_docking_runs_interpreted(monkeypatch, lossless_r
     """No C compiler: the default (compiled=None) quietly interprets; compiled=True warns and
     interprets; the run is the compiled one's to the bit either way."""
     from casadock.model import compiled as compiled_module
-    from casadock.simulate import docking
-    monkeypatch.setattr(docking, "compiler", lambda: None)
+    from casadock.memo import Memo
+    from casadock.simulate import functions
+    monkeypatch.setattr(functions, "compiler", lambda: None)
     monkeypatch.setattr(compiled_module, "compiler", lambda: None)
-    monkeypatch.setattr(docking, "_FUNCTIONS", {})  # none of the compiled sets already built
-    assert not docking.docking_functions(3, WINDOW).compiled
+    monkeypatch.setattr(functions, "_KEPT", Memo(32))  # none of the compiled sets already built
+    assert not functions.docking_functions(3, WINDOW).compiled
     with pytest.warns(RuntimeWarning, match="no C compiler.*using the interpreted functions"):
-        forced = docking.docking_functions(3, SimulationOptions(time_limit=WINDOW.time_limit, compiled=True))
+        forced = functions.docking_functions(3, SimulationOptions(time_limit=WINDOW.time_limit, compiled=True))
     assert not forced.compiled and forced.chunk.class_name() != "External"
     run = simulate_docking(_scenario(), WINDOW)
     np.testing.assert_array_equal(run.x, lossless_run.x)

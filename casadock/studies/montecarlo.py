@@ -57,7 +57,7 @@ from ..model import max_offset, wall_radius
 from ..records import Record
 from ..params import ParameterError, Scenario, in_range, range_text, spec
 from ..simulate import WALL_TOLERANCE, SimulationOptions, simulate_docking
-from ..simulate.docking import docking_functions
+from ..simulate.functions import docking_functions
 
 OUTCOMES = ("docked", "exited", "missed", "timeout", "failed")
 

@@ -1,0 +1,100 @@
+"""The integration's own check: energy and momenta along a run, and their drifts.
+
+The contact force is internal and the docking undamped by default, so the linear and angular
+momenta are conserved exactly by the equations, and the energy (kinetic + elastic + contact,
+plus what the structural damping dissipated) too: what they drift by is the integration's
+error. They are evaluated at every DIAGNOSTIC_STRIDE-th output point and at every point in
+contact, where that error is made, by one function of a block of states (:func:`conservation_function`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from ..model import ChainModel
+from .evaluation import Evaluation
+
+DIAGNOSTIC_STRIDE = 10
+#: States per call of the conservation function: the points are evaluated a block at a time
+#: through one buffer (the last block padded with copies of its last point), not converted to
+#: and from CasADi matrices in one call of the whole run.
+BLOCK = 256
+
+
+@dataclass(frozen=True)
+class Conservation:
+    """Energy and momenta at the points of a run they were evaluated at, and the summary's four
+    figures from them (all empty and None where the run skips them)."""
+
+    t: np.ndarray  # (K,) s
+    energy: np.ndarray  # (K,) J, kinetic + elastic + contact
+    momentum: np.ndarray  # (K, 3) px, py [kg m/s], H about the initial centre of mass [kg m^2/s]
+    momentum_drift_rel: float | None = None
+    angular_momentum_drift_rel: float | None = None
+    # |T + V + V_c + dissipated - the start's|, relative: the integration error alone
+    energy_drift_rel: float | None = None
+    dissipated_energy_J: float | None = None
+
+    def drifts(self) -> dict[str, float | None]:
+        """The summary's fields (DIAGNOSTIC_FIELDS) by name."""
+        return {name: getattr(self, name) for name in DIAGNOSTIC_FIELDS}
+
+    @classmethod
+    def skipped(cls, t: np.ndarray) -> Conservation:
+        return cls(t[:0], np.zeros(0), np.zeros((0, 3)))
+
+
+#: The summary's fields that come from energy and momenta (None without them).
+DIAGNOSTIC_FIELDS = ("momentum_drift_rel", "angular_momentum_drift_rel", "energy_drift_rel", "dissipated_energy_J")
+
+
+def conservation_function(model: ChainModel) -> ca.Function:
+    """(X, p) -> rows kinetic, elastic and contact energy [J], linear momentum px, py [kg m/s]
+    and angular momentum about the origin [kg m^2/s], a column per state (q, qd) of X
+    (2 nq x BLOCK): the model's ``energy`` and ``momentum``, mapped."""
+    nq = model.nq
+    X, p = ca.MX.sym("X", 2 * nq, BLOCK), ca.MX.sym("p", len(model.parameter_names))
+    q, qd = X[:nq, :], X[nq:, :]
+    rows = [*model["energy"].map(BLOCK)(q, qd, p), *model["momentum"].map(BLOCK)(q, qd, p)]
+    return ca.Function("docking_conservation", [X, p], [ca.vertcat(*rows)])
+
+
+def conservation(model: ChainModel, function: ca.Function, p, c, t, X, normal) -> Conservation:
+    """Energy and momenta of the run (t, X: (N, 2 nq) states) at every DIAGNOSTIC_STRIDE-th
+    output point and every point in contact (``normal`` (N, walls) > 0), by ``function``
+    (:func:`conservation_function`, maybe compiled); the structural damping's dissipation
+    (input ``c``) by the trapezoid rule over the whole output grid."""
+    nq = model.nq
+    pick = np.zeros(t.size, dtype=bool)
+    pick[::DIAGNOSTIC_STRIDE] = True
+    pick[-1] = True
+    pick |= normal.max(axis=1) > 0
+    states = X[pick]
+    evaluate = Evaluation(function)
+    blocks = []
+    for k in range(0, len(states), BLOCK):
+        block = states[k:k + BLOCK]
+        if len(block) < BLOCK:
+            block = np.concatenate([block, np.repeat(block[-1:], BLOCK - len(block), axis=0)])
+        blocks.append(evaluate(block.ravel(), p))
+    rows = np.concatenate(blocks)[:len(states)]
+    kin, el, con, lin, ang = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3:5], rows[:, 5]
+    _, centre, _ = model["mass_properties"](X[:1, :nq].T, p)
+    cx, cy = centre.full().ravel()
+    # Angular momentum about the (fixed) initial centre of mass: H_O - r_G0 x p.
+    H = ang - (cx * lin[:, 1] - cy * lin[:, 0])
+    dissipated = np.zeros(t.size)
+    if np.any(c):
+        P_d = np.asarray(model.damping.map(t.size)(X[:, nq:].T, c)[1]).ravel()
+        dissipated[1:] = np.cumsum((P_d[1:] + P_d[:-1]) / 2 * np.diff(t))
+    energy = kin + el + con
+    return Conservation(
+        t[pick], energy, np.column_stack([lin, H]),
+        momentum_drift_rel=float(np.linalg.norm(lin - lin[0], axis=1).max() / np.linalg.norm(lin[0])),
+        angular_momentum_drift_rel=float(np.abs(H - H[0]).max() / abs(H[0])),
+        energy_drift_rel=float(np.abs(energy + dissipated[pick] - energy[0]).max() / energy[0]),
+        dissipated_energy_J=float(dissipated[-1]),
+    )
