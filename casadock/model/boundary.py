@@ -2,22 +2,21 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
-
 import casadi as ca
 import numpy as np
 
+from ..memo import memo
 from ..params import Scenario
 from .cache import boundary_module
 
 
-@lru_cache(maxsize=None)
+@memo(32)
 def function(name: str) -> ca.Function:
     """The generated function ``name`` (see the module's FUNCTIONS)."""
     return getattr(boundary_module(), name)()
 
 
-@lru_cache(maxsize=None)
+@memo(64)
 def _mapped(name: str, n: int) -> ca.Function:
     return function(name).map(n)
 

@@ -32,12 +32,12 @@ import importlib
 import os
 import stat
 import sys
-from functools import lru_cache
 from pathlib import Path
 from types import ModuleType
 
 from ..atomic import write_bytes
 from ..errors import CacheError
+from ..memo import memo
 
 try:
     import fcntl
@@ -210,7 +210,7 @@ def on_demand(name: str, what: str, inputs_hash, target) -> ModuleType:
     return _from_source(data, path, name)
 
 
-@lru_cache(maxsize=None)
+@memo(64)
 def generated_module(configuration: str, links: int) -> ModuleType:
     """The generated chain module for a configuration and link count."""
     name = f"{configuration}_n{links}"
@@ -231,7 +231,7 @@ def generated_module(configuration: str, links: int) -> ModuleType:
     return on_demand(name, f"the {configuration} model for {links} links", inputs_hash, target)
 
 
-@lru_cache(maxsize=None)
+@memo(1)
 def boundary_module() -> ModuleType:
     """The generated module of the tip-mass boundary problem."""
     module = _committed("boundary")

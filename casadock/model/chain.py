@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import casadi as ca
 import numpy as np
 
+from ..memo import memo
 from ..params import Scenario
 from .cache import generated_module
 from .damping import damping_function, joint_damping, upper
@@ -83,7 +83,7 @@ TIP, GAP, GAP_RATE, FORCE, ALPHA, ROOT = slice(0, 2), slice(2, 4), slice(4, 6), 
 OUTPUT_ROWS = 10
 
 
-@lru_cache(maxsize=None)
+@memo(32)
 def chain_model(configuration: str, links: int) -> ChainModel:
     """The model of ``configuration`` with ``links`` links, its functions SX (interpreted; the
     docking simulation compiles the whole functions it evaluates, casadock.simulate.docking)."""

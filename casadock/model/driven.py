@@ -26,11 +26,11 @@ centre of mass (I_c the instantaneous polar inertia about it).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import casadi as ca
 import numpy as np
 
+from ..memo import memo
 from ..params import ParameterError
 from .chain import ChainModel, chain_model
 from .damping import series_size, series_upper
@@ -82,7 +82,7 @@ class RetractionModel:
         return np.asarray(p, float)[: len(self.chain.parameter_names)]
 
 
-@lru_cache(maxsize=None)
+@memo(32)
 def retraction_model(links: int, configuration: str = "retraction") -> RetractionModel:
     if configuration not in CONFIGURATIONS:
         raise ParameterError(f"configuration must be one of {', '.join(CONFIGURATIONS)}, not {configuration!r}")

@@ -15,15 +15,14 @@ extended beyond its throat and exit planes.
 
 from __future__ import annotations
 
-from functools import lru_cache
-
 import casadi as ca
 
+from ..memo import memo
 from ..params import ParameterError, Scenario
 from .cache import generated_module
 
 
-@lru_cache(maxsize=None)
+@memo(32)
 def _wall(links: int) -> tuple[ca.Function, tuple[str, ...]]:
     """The generated ``nozzle_wall`` of the docking module for ``links`` links (the wall does
     not depend on the link count; this is the module the scenario's docking runs) and the

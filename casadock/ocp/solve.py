@@ -43,6 +43,7 @@ from dataclasses import dataclass, field, replace
 import casadi as ca
 import numpy as np
 
+from ..memo import Memo
 from ..model import RetractionModel
 from ..model import compiled as compiled_code
 from ..params import ParameterError, check, param
@@ -352,8 +353,10 @@ def _transcription(model: RetractionModel, N: int, options: ControlOptions, log=
     key = (model.chain.configuration, model.chain.links, N, options.degree, options.scheme, options.torque,
            compiled_code.compiler() if options.compiled else None, options.hessian, options.print_level, options.max_iter, options.tol,
            tuple(sorted((k, repr(v)) for k, v in options.ipopt.items())))
-    if key in _TRANSCRIPTIONS:
-        return _TRANSCRIPTIONS[key]
+    return _TRANSCRIPTIONS.get(key, lambda: _transcribe(model, N, options, log))
+
+
+def _transcribe(model: RetractionModel, N: int, options: ControlOptions, log) -> Transcription:
     d = options.degree
     nx = model.nx
     fn = interval_functions(model, d, options.scheme, options.torque, options.compiled, log)
@@ -401,9 +404,7 @@ def _transcription(model: RetractionModel, N: int, options: ControlOptions, log=
             raise
         reason = str(exc).strip().splitlines()[-1].split(": ", 1)[-1]
         raise ParameterError(f"ipopt = {options.ipopt!r} is not accepted by IPOPT: {reason}") from None
-    out = Transcription(solver, fn, P, last, n_w, ix, ix[:N] + nx + nz, lay)
-    _TRANSCRIPTIONS[key] = out
-    return out
+    return Transcription(solver, fn, P, last, n_w, ix, ix[:N] + nx + nz, lay)
 
 
 def _layout(model: RetractionModel, options: ControlOptions) -> Layout:
@@ -412,7 +413,7 @@ def _layout(model: RetractionModel, options: ControlOptions) -> Layout:
 
 
 #: the transcriptions built in this process, by their structure (:func:`_transcription`)
-_TRANSCRIPTIONS: dict = {}
+_TRANSCRIPTIONS: Memo[Transcription] = Memo(16)
 
 
 def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, options: ControlOptions, start: dict, E_ref: float,

@@ -9,6 +9,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
+from ..memo import Memo
 from ..model import RetractionModel
 from ..model import compiled as compiled_code
 from .collocation import collocation
@@ -44,7 +45,7 @@ class IntervalFunctions:
 
 #: the interval functions by (configuration, links, degree, scheme, torque, objective terms,
 #: the compiler used or None): a compiled set stands only while the compiler it came from does
-_FUNCTIONS: dict = {}
+_FUNCTIONS: Memo[IntervalFunctions] = Memo(32)
 
 
 def interval_constants(p: np.ndarray, h: float, weights: tuple[float, ...], row_scale: np.ndarray) -> np.ndarray:
@@ -67,9 +68,8 @@ def interval_functions(model: RetractionModel, degree: int, scheme: str, with_to
     check_terms(terms)
     key = (model.chain.configuration, model.chain.links, degree, scheme, with_torque, terms,
            compiled_code.compiler() if compiled else None)
-    if key not in _FUNCTIONS:
-        _FUNCTIONS[key] = _build_interval_functions(model, degree, scheme, with_torque, compiled, log, terms)
-    return _FUNCTIONS[key]
+    return _FUNCTIONS.get(key, lambda: _build_interval_functions(model, degree, scheme, with_torque, compiled, log,
+                                                                 terms))
 
 
 def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, with_torque: bool, compiled: bool,

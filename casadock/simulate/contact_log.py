@@ -117,7 +117,8 @@ class ContactLog:
         self._integrator: Evaluation | None = None
         self._interpolant: Evaluation | None = None
         self._params = np.concatenate([params, [0.0]])  # (params, h): h set per call
-        self._offsets: dict[float, np.ndarray] = {}  # h -> the sample times in [0, h] after 0
+        # h -> the sample times in [0, h] after 0: one run's, in one thread (no memo needed)
+        self._offsets: dict[float, np.ndarray] = {}
         self._timeline: tuple | None = None  # _merged's last: (t, T, F, block, row, blocks merged)
 
     def offsets(self, h: float) -> np.ndarray:
