@@ -21,7 +21,8 @@ import numpy as np
 
 from casadock import presets
 from casadock.simulate import docking
-from casadock.studies.montecarlo import MC_OPTIONS, Uncertainty, draw_samples, run_montecarlo, sample_scenario
+from casadock.params.uncertainty import Uncertainty, draw_samples, sample_scenario
+from casadock.studies.montecarlo import MC_OPTIONS, run_montecarlo
 from casadock.model import max_offset
 
 

@@ -27,7 +27,8 @@ from casadock.simulate.contact_log import ContactLog
 from casadock.simulate.evaluation import Evaluation
 from casadock.simulate.functions import chunk_integrator, docking_functions
 from casadock.simulate.options import chunk_grid
-from casadock.studies.montecarlo import MC_OPTIONS, Uncertainty, draw_samples, sample_scenario
+from casadock.params.uncertainty import Uncertainty, draw_samples, sample_scenario
+from casadock.studies.montecarlo import MC_OPTIONS
 
 
 def profile(scenarios, opts) -> None:

@@ -1,5 +1,5 @@
 """A small Monte Carlo of docking success over uncertain initial conditions (offset, speeds,
-attitudes, tumbling rate: the distributions of casadock.studies.montecarlo.Uncertainty).
+attitudes, tumbling rate: the distributions of casadock.params.uncertainty.Uncertainty).
 
     python examples/montecarlo.py --samples 20 --workers 2
     python examples/montecarlo.py --quick        # 3 samples of a 3-link probe, interpreted

@@ -161,7 +161,7 @@ def test_default_steps_catch_a_grazing_contact_at_the_throat():
     """Monte Carlo sample 915 of seed 1 (long probe): the tip grazes the throat's lip. With
     unbounded steps erk jumped over the whole contact and the tip went 17 mm into the wall
     unopposed (the output grid then showed 1.4 MN); the default step bound feels the wall."""
-    from casadock.studies.montecarlo import Uncertainty, draw_samples, sample_scenario
+    from casadock.params.uncertainty import Uncertainty, draw_samples, sample_scenario
 
     row = draw_samples(Uncertainty(), 916, 1)[915]
     sc = sample_scenario(presets.paper_long(), row)
@@ -237,7 +237,8 @@ def test_near_wall_screening_drops_no_contact(monkeypatch):
     screening switched off entirely, -inf, loses them: the test is not vacuous)."""
     from casadock.model import max_offset
     from casadock.simulate import contact_log
-    from casadock.studies.montecarlo import MC_OPTIONS, Uncertainty, draw_samples, sample_scenario
+    from casadock.params.uncertainty import Uncertainty, draw_samples, sample_scenario
+    from casadock.studies.montecarlo import MC_OPTIONS
 
     sc = presets.case("long")
     rows = draw_samples(Uncertainty(), 40, 1)

@@ -12,9 +12,10 @@ import pytest
 from casadock import presets
 from casadock.cli import main
 from casadock.model import max_offset, wall_radius
-from casadock.studies.montecarlo import (MC_OPTIONS, QUANTITIES, Fixed, Normal, Uniform, Uncertainty, classify, csv_text,
-                                 draw_samples, paired, parse_distribution, run_montecarlo, run_sample,
-                                 uncertainty_from, wilson_interval)
+from casadock.params.uncertainty import (QUANTITIES, Fixed, Normal, Uniform, Uncertainty, draw_samples,
+                                        parse_distribution, uncertainty_from)
+from casadock.report.montecarlo import csv_text, paired
+from casadock.studies.montecarlo import MC_OPTIONS, classify, run_montecarlo, run_sample, wilson_interval
 from casadock.params import ParameterError
 
 # A cheap scenario for real runs: the long probe with 3 links.
@@ -191,7 +192,7 @@ def test_fixed_seed_outcomes_match_independent_integrations(serial):
 
 def test_paired_comparison(serial):
     same = paired(serial, serial)
-    assert same["first_only"] == same["second_only"] == 0 and same["mcnemar_p"] == 1.0
+    assert same.first_only == same.second_only == 0 and same.mcnemar_p == 1.0
     with pytest.raises(ValueError, match="same samples"):
         paired(serial, run_montecarlo(SMALL, N, 12, WIDE))
 

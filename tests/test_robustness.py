@@ -25,7 +25,7 @@ from casadock.progress import PREFIX
 from casadock import SimulationOptions, presets, simulate_docking
 from casadock.cli import main
 from casadock.params import ParameterError, iter_parameters, spec
-from casadock.studies.montecarlo import parse_distribution, uncertainty_from
+from casadock.params.uncertainty import parse_distribution, uncertainty_from
 
 
 def run(argv):

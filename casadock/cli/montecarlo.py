@@ -14,7 +14,9 @@ from ..params import ParameterError, presets, read_scenario_file
 from ..progress import Progress
 from ..report import plots
 from ..simulate import SimulationOptions
-from ..studies.montecarlo import MC_OPTIONS, csv_text, paired, run_montecarlo, uncertainty_from
+from ..params.uncertainty import uncertainty_from
+from ..report.montecarlo import csv_text, paired
+from ..studies.montecarlo import MC_OPTIONS, run_montecarlo
 from ..atomic import write_text
 from .common import add_scenario_options, check_workers, emit_json, output_dir, path_arg, set_values
 
@@ -92,7 +94,7 @@ def run(args) -> int:
     if args.json:
         if args.compare:
             obj = {c: s.to_json() for c, s in summaries.items()}
-            obj["paired_long_vs_short"] = paired(results["long"], results["short"])
+            obj["paired_long_vs_short"] = paired(results["long"], results["short"]).to_json()
             emit_json(obj)
         else:
             emit_json(summaries[args.case].to_json())
@@ -104,8 +106,8 @@ def run(args) -> int:
               f"{s.samples} samples [{counts}]; {s.runs_per_second:.2f} runs/s")
     if args.compare:
         pr = paired(results["long"], results["short"])
-        print(f"paired: only long docked {pr['first_only']}, only short docked {pr['second_only']} "
-              f"(McNemar p = {pr['mcnemar_p']:.3g})")
+        print(f"paired: only long docked {pr.first_only}, only short docked {pr.second_only} "
+              f"(McNemar p = {pr.mcnemar_p:.3g})")
     if out:
         print(f"wrote {out}/")
     return 0

@@ -1,6 +1,7 @@
 """The ground floor: the scenario's vocabulary (frozen dataclasses with units and ranges), its
-validation, TOML scenario files, the paper's presets, and the declared fields (casadock.params.fields)
-with which every settings dataclass states its ranges."""
+validation, TOML scenario files, the paper's presets, the declared fields (casadock.params.fields)
+with which every settings dataclass states its ranges, and the uncertainty of the initial
+conditions that the Monte Carlo study samples (casadock.params.uncertainty)."""
 
 from . import presets
 from .fields import ParameterError, check, check_value, in_range, param, range_text, require
