@@ -1,8 +1,8 @@
 """CasADi functions compiled to C by the machine's compiler, cached on disk.
 
 CasADi evaluates an SX function by interpreting its instruction list; the same function
-generated as C and compiled runs several times faster (the docking ODE about twice; the
-n = 10 retraction OCP's interval Hessian, 234k instructions, about thirteen times at -O1).
+generated as C and compiled runs without that interpretation, several times faster for the
+largest functions (docs/performance.md).
 Compiling the largest takes tens of seconds, so each shared library is kept in the folder
 ``compiled`` of casadock's user cache (casadock.model.cache.cache_dir), named by the hash of its C
 source and flags: a set of functions is compiled once per machine, and reused whatever the

@@ -65,10 +65,10 @@ OUTCOMES = ("docked", "exited", "missed", "timeout", "failed")
 #: Lean numerical settings for batch runs (output_step 0.2 ms: the filtered peaks come from
 #: the tug's angular velocity and do not alias): a batch wants outcomes, which these give as
 #: the defaults (output_step 1e-5 s, tolerances 1e-10) do, for a fraction of their work
-#: (docs/performance.md); the costs in peak accuracy are measured in docs/success.md. max_step = 1 ms: without a bound, erk (at
-#: 1e-8 and at the default 1e-10 alike) can take one step over a whole grazing contact at
-#: the throat's lip, whose stages all miss it, and the tip passes through the wall
-#: (docs/success.md; seed 1, sample 915 of the long probe).
+#: (docs/performance.md); the costs in peak accuracy are measured in docs/success.md.
+#: max_step = 1 ms: without a bound, erk (at 1e-8 and at the default 1e-10 alike) can take
+#: one step over a whole grazing contact at the throat's lip, whose stages all miss it, and
+#: the tip passes through the wall (docs/success.md; seed 1, sample 915 of the long probe).
 MC_OPTIONS = SimulationOptions(output_step=2e-4, reltol=1e-8, abstol=1e-8, max_step=1e-3, compiled=True,
                                diagnostics=False)  # a run records none of the drift figures
 
