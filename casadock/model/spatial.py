@@ -26,11 +26,10 @@ velocity and its centre's velocity in the body's own frame.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
-
 import casadi as ca
 import numpy as np
 
+from ..memo import memo
 from ..params import Scenario
 from .cache import spatial_module
 
@@ -224,7 +223,7 @@ def _articulated(chain: _Chain, taus: list, tip_force) -> tuple:
     return a0, ca.vertcat(*alpha_ddot)
 
 
-@lru_cache(maxsize=None)
+@memo(32)
 def spatial_model(links: int) -> SpatialModel:
     """The spatial docking model with ``links`` links (SX functions, interpreted)."""
     g = spatial_module()

@@ -47,6 +47,7 @@ from typing import Protocol
 import casadi as ca
 import numpy as np
 
+from ..memo import Memo
 from ..model import RetractionModel
 from ..model import compiled as compiled_code
 from ..params import ParameterError
@@ -385,8 +386,10 @@ def _transcription(model: RetractionModel, N: int, problem: ControlProblem, solv
     key = (model.chain.configuration, model.chain.links, N, problem.degree, problem.scheme, problem.torque,
            compiled_code.compiler() if solver.compiled else None, solver.hessian, solver.print_level, solver.max_iter, solver.tol,
            tuple(sorted((k, repr(v)) for k, v in solver.ipopt.items())))
-    if key in _TRANSCRIPTIONS:
-        return _TRANSCRIPTIONS[key]
+    return _TRANSCRIPTIONS.get(key, lambda: _transcribe(model, N, problem, solver, log))
+
+
+def _transcribe(model: RetractionModel, N: int, problem: ControlProblem, solver: SolverOptions, log) -> Transcription:
     d = problem.degree
     nx = model.nx
     fn = interval_functions(model, d, problem.scheme, problem.torque, solver.compiled, log)
@@ -427,16 +430,14 @@ def _transcription(model: RetractionModel, N: int, problem: ControlProblem, solv
         custom.pop("hess_lag")
     ipopt.update(solver.ipopt)
     try:
-        solver = ca.nlpsol("retraction_ocp", "ipopt", {"x": W, "f": f, "g": g, "p": C},
+        nlp = ca.nlpsol("retraction_ocp", "ipopt", {"x": W, "f": f, "g": g, "p": C},
                            {"ipopt": ipopt, "print_time": False, **custom})
     except RuntimeError as exc:
         if not solver.ipopt:
             raise
         reason = str(exc).strip().splitlines()[-1].split(": ", 1)[-1]
         raise ParameterError(f"ipopt = {solver.ipopt!r} is not accepted by IPOPT: {reason}") from None
-    out = Transcription(solver, fn, P, last, n_w, ix, ix[:N] + nx + nz, lay)
-    _TRANSCRIPTIONS[key] = out
-    return out
+    return Transcription(nlp, fn, P, last, n_w, ix, ix[:N] + nx + nz, lay)
 
 
 def _layout(model: RetractionModel, problem: ControlProblem) -> Layout:
@@ -445,7 +446,7 @@ def _layout(model: RetractionModel, problem: ControlProblem) -> Layout:
 
 
 #: the transcriptions built in this process, by their structure (:func:`_transcription`)
-_TRANSCRIPTIONS: dict = {}
+_TRANSCRIPTIONS: Memo[Transcription] = Memo(16)
 
 
 def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, problem: ControlProblem, solver: SolverOptions,
