@@ -52,7 +52,7 @@ import numpy as np
 from ..errors import NumericalError
 from ..model import ChainModel, chain_model, check_start, wall_radius
 from ..model.chain import ALPHA, FORCE, GAP, GAP_RATE, ROOT, TIP
-from ..model.damping import damping_ratio
+from ..model.damping import damping_ratio, symmetric
 from ..params import Scenario, validate
 from ..records import Record
 from .conservation import Conservation, conservation
@@ -263,9 +263,7 @@ def _result(scenario, options, model: ChainModel, functions: DockingFunctions, p
     root = np.ascontiguousarray(Y[:, ROOT])
     if np.any(c):  # the structural damping's share: -(C_j B q')_1
         n = model.links
-        C = np.zeros((n, n))
-        C[np.triu_indices(n)] = c
-        C = C + np.triu(C, 1).T
+        C = symmetric(c, n, np.zeros((n, n)))
         root = root - C[0] @ (model.joints @ X[:, nq:].T)
 
     episodes = log.episodes(t, X, normal)
