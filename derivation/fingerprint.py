@@ -19,6 +19,13 @@ CHAIN_SOURCES = ("symbols.py", "planar.py", "chain.py", "emit.py", "chain_module
 BOUNDARY_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "boundary.py", "boundary_module.py")
 
 
+#: The derivation files that determine the spatial docking module's text.
+SPATIAL_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "spatial.py", "spatial_module.py")
+
+#: The derivation files that determine the torsional boundary problem's module.
+TORSION_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "spatial.py", "torsion.py", "torsion_module.py")
+
+
 def inputs_hash(sources: tuple[str, ...], *extra: str) -> str:
     h = hashlib.sha256()
     for name in sources:
@@ -35,3 +42,11 @@ def chain_hash(configuration: str, links: int) -> str:
 
 def boundary_hash() -> str:
     return inputs_hash(BOUNDARY_SOURCES, "boundary")
+
+
+def spatial_hash() -> str:
+    return inputs_hash(SPATIAL_SOURCES, "spatial_docking")
+
+
+def torsion_hash() -> str:
+    return inputs_hash(TORSION_SOURCES, "torsion")

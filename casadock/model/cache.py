@@ -32,12 +32,12 @@ import importlib
 import os
 import stat
 import sys
-from functools import lru_cache
 from pathlib import Path
 from types import ModuleType
 
 from ..atomic import write_bytes
 from ..errors import CacheError
+from ..memo import memo
 
 try:
     import fcntl
@@ -210,7 +210,7 @@ def on_demand(name: str, what: str, inputs_hash, target) -> ModuleType:
     return _from_source(data, path, name)
 
 
-@lru_cache(maxsize=None)
+@memo(64)
 def generated_module(configuration: str, links: int) -> ModuleType:
     """The generated chain module for a configuration and link count."""
     name = f"{configuration}_n{links}"
@@ -231,7 +231,7 @@ def generated_module(configuration: str, links: int) -> ModuleType:
     return on_demand(name, f"the {configuration} model for {links} links", inputs_hash, target)
 
 
-@lru_cache(maxsize=None)
+@memo(1)
 def boundary_module() -> ModuleType:
     """The generated module of the tip-mass boundary problem."""
     module = _committed("boundary")
@@ -249,3 +249,43 @@ def boundary_module() -> ModuleType:
         return generate.boundary_target()
 
     return on_demand("boundary", "the boundary-problem module", inputs_hash, target)
+
+
+@memo(1)
+def spatial_module() -> ModuleType:
+    """The generated module of the spatial docking model's pieces."""
+    module = _committed("spatial_docking")
+    if module is not None:
+        return module
+
+    def inputs_hash():
+        from ..derivation.fingerprint import spatial_hash
+
+        return spatial_hash()
+
+    def target():
+        from ..derivation import generate
+
+        return generate.spatial_target()
+
+    return on_demand("spatial_docking", "the spatial docking model", inputs_hash, target)
+
+
+@memo(1)
+def torsion_module() -> ModuleType:
+    """The generated module of the probe's torsional boundary problem."""
+    module = _committed("torsion")
+    if module is not None:
+        return module
+
+    def inputs_hash():
+        from ..derivation.fingerprint import torsion_hash
+
+        return torsion_hash()
+
+    def target():
+        from ..derivation import generate
+
+        return generate.torsion_target()
+
+    return on_demand("torsion", "the torsional boundary problem", inputs_hash, target)
