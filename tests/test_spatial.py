@@ -151,6 +151,7 @@ def _drifts(model, X, p) -> tuple[float, float, float]:
             np.abs(energy - energy[0]).max() / energy[0])
 
 
+@pytest.mark.slow
 def test_free_motion_in_three_dimensions_conserves_momenta_and_energy():
     """The drifts are the integrator's: below 1e-9 at a tolerance of 1e-13, and they shrink
     with the tolerance (a model that did not conserve would keep its drift)."""

@@ -91,6 +91,7 @@ def _chain_torsion(links: int, p: np.ndarray) -> np.ndarray:
     return np.sqrt(w2[1:])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("tug_inertia", [0.05, 60.0])
 def test_the_chain_converges_to_the_continuum_at_first_order(tug_inertia):
     """Errors of the first three torsional frequencies at n = 5, 10, 20, 40 links. First order,
