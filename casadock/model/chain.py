@@ -1,4 +1,5 @@
-"""The chain model: a generated module's CasADi functions and the ODE assembled from them."""
+"""The planar model of one configuration: a generated module's CasADi functions and the ODE assembled
+from them (derivation/chain.py derives them; the spatial model is casadock.model.spatial)."""
 
 from __future__ import annotations
 
@@ -14,7 +15,7 @@ from .damping import damping_function, joint_damping, triangle, upper
 
 
 @dataclass(frozen=True)
-class ChainModel:
+class PlanarModel:
     """The CasADi functions of one configuration and link count, plus the ODE assembled from them.
 
     State ``x = (q, qd)``; the ODE is ``x' = (qd, M(q, p)^-1 (F(q, qd, p) + Q_d(qd, c)))``, the
@@ -77,14 +78,14 @@ class ChainModel:
         return upper(joint_damping(M, K, self.joints, ratio))
 
 
-#: The rows of ChainModel.outputs: tip (s, zeta), gap, gap rate, normal force (upper and lower
+#: The rows of PlanarModel.outputs: tip (s, zeta), gap, gap rate, normal force (upper and lower
 #: wall each), the tug's angular acceleration, the root joint's moment.
 TIP, GAP, GAP_RATE, FORCE, ALPHA, ROOT = slice(0, 2), slice(2, 4), slice(4, 6), slice(6, 8), 8, 9
 OUTPUT_ROWS = 10
 
 
 @memo(32)
-def chain_model(configuration: str, links: int) -> ChainModel:
+def chain_model(configuration: str, links: int) -> PlanarModel:
     """The model of ``configuration`` with ``links`` links, its functions SX (interpreted; the
     docking simulation compiles the whole functions it evaluates, casadock.simulate.docking)."""
     module = generated_module(configuration, links)
@@ -109,7 +110,7 @@ def chain_model(configuration: str, links: int) -> ChainModel:
                           qdd[coordinates.index("theta_tug")], functions["joint_moments"](q, qd, p)[0])
         outputs = ca.Function("outputs", [x, p, c], [ca.cse(rows)], ["x", "p", "c"], ["rows"])
         assert outputs.size1_out(0) == OUTPUT_ROWS
-    return ChainModel(
+    return PlanarModel(
         configuration=configuration,
         links=links,
         coordinates=coordinates,

@@ -32,7 +32,7 @@ import numpy as np
 
 from ..memo import memo
 from ..params import ParameterError
-from .chain import ChainModel, chain_model
+from .chain import PlanarModel, chain_model
 from .damping import series_size, series_upper
 
 #: the configurations of the driven model: the tip welded in the throat, or pinned there (the
@@ -55,7 +55,7 @@ class RetractionModel:
     ``mid_acceleration(q, qd, qdd, p)`` (transverse, m/s^2).
     """
 
-    chain: ChainModel
+    chain: PlanarModel
     ode: ca.Function
     accelerations: ca.Function
     residual: ca.Function
@@ -104,7 +104,7 @@ class RetractionModel:
         return np.asarray(p, float)[: len(self.chain.parameter_names)]
 
 
-def free_coordinates(chain: ChainModel) -> list[int]:
+def free_coordinates(chain: PlanarModel) -> list[int]:
     """Indices of a retraction chain's coordinates other than the length."""
     il = chain.index("length")
     return [k for k in range(chain.nq) if k != il]
@@ -161,7 +161,7 @@ def retraction_model(links: int, configuration: str = "retraction") -> Retractio
     return RetractionModel(chain, ode, accelerations, residual, vib, mid)
 
 
-def _vibration_energy(chain: ChainModel, q, qd, p):
+def _vibration_energy(chain: PlanarModel, q, qd, p):
     """E_vib = V_el + T - |p|^2/(2M) - H_c^2/(2 I_c) [J] (module docstring)."""
     T, V, _ = chain["energy"](q, qd, p)
     lin, H = chain["momentum"](q, qd, p)
@@ -171,7 +171,7 @@ def _vibration_energy(chain: ChainModel, q, qd, p):
     return V + T - ca.sumsqr(lin) / (2 * mass) - H_c**2 / (2 * I_c)
 
 
-def _mid_transverse(chain: ChainModel, q, qd, qdd, p, links: int):
+def _mid_transverse(chain: PlanarModel, q, qd, qdd, p, links: int):
     """Acceleration of the probe's middle [m/s^2] across the probe's mean direction
     e(mean phi + pi/2): the quantity of the paper's Fig. 12, in the inertial frame."""
     _, v = chain["mid_point"](q, qd, p)

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from ..model import ChainModel
+from ..model import PlanarModel
 from .evaluation import Evaluation
 
 DIAGNOSTIC_STRIDE = 10
@@ -51,7 +51,7 @@ class Conservation:
 DIAGNOSTIC_FIELDS = ("momentum_drift_rel", "angular_momentum_drift_rel", "energy_drift_rel", "dissipated_energy_J")
 
 
-def conservation_function(model: ChainModel) -> ca.Function:
+def conservation_function(model: PlanarModel) -> ca.Function:
     """(X, p) -> rows kinetic, elastic and contact energy [J], linear momentum px, py [kg m/s]
     and angular momentum about the origin [kg m^2/s], a column per state (q, qd) of X
     (2 nq x BLOCK): the model's ``energy`` and ``momentum``, mapped."""
@@ -62,7 +62,7 @@ def conservation_function(model: ChainModel) -> ca.Function:
     return ca.Function("docking_conservation", [X, p], [ca.vertcat(*rows)])
 
 
-def conservation(model: ChainModel, function: ca.Function, p, c, t, X, normal) -> Conservation:
+def conservation(model: PlanarModel, function: ca.Function, p, c, t, X, normal) -> Conservation:
     """Energy and momenta of the run (t, X: (N, 2 nq) states) at every DIAGNOSTIC_STRIDE-th
     output point and every point in contact (``normal`` (N, walls) > 0), by ``function``
     (:func:`conservation_function`, maybe compiled); the structural damping's dissipation

@@ -50,7 +50,7 @@ from typing import Callable
 import numpy as np
 
 from ..errors import NumericalError
-from ..model import ChainModel, chain_model, check_start, wall_radius
+from ..model import PlanarModel, chain_model, check_start, wall_radius
 from ..model.chain import ALPHA, FORCE, GAP, GAP_RATE, ROOT, TIP
 from ..model.damping import damping_ratio, symmetric
 from ..params import Scenario, validate
@@ -72,7 +72,7 @@ OUTCOMES = ("docked", "exited", "missed", "timeout")
 #: at the forces seen here: c_N = 1e8 N/m, forces ~1e4 N).
 WALL_TOLERANCE = 0.01
 
-def initial_state(model: ChainModel, scenario: Scenario) -> np.ndarray:
+def initial_state(model: PlanarModel, scenario: Scenario) -> np.ndarray:
     """x0 of Fig. 6, generalised: the debris centre at the origin, its nozzle pointing at -x
     turned by ``initial.debris_attitude_deg``; the probe tip on the exit plane at lateral
     offset ``initial.offset`` from the nozzle axis; tug and straight probe along
@@ -254,7 +254,7 @@ def _failure(options: SimulationOptions, scenario: Scenario, t0: float, dt: floa
         "presets (casadock params) or --integrator cvodes")
 
 
-def _result(scenario, options, model: ChainModel, functions: DockingFunctions, p, c, outcome, t, dt, X, Y, t_event,
+def _result(scenario, options, model: PlanarModel, functions: DockingFunctions, p, c, outcome, t, dt, X, Y, t_event,
             wall0, log: ContactLog) -> DockingResult:
     nq = model.nq
     alpha, normal, tip = (np.ascontiguousarray(Y[:, k]) for k in (ALPHA, FORCE, TIP))

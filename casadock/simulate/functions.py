@@ -18,7 +18,7 @@ import casadi as ca
 import numpy as np
 
 from ..memo import Memo
-from ..model import ChainModel, chain_model
+from ..model import PlanarModel, chain_model
 from ..model.compiled import compile_functions, compiler
 from .contact_log import REFINE_POINTS, hermite_basis, longest_refined
 from .conservation import conservation_function
@@ -57,7 +57,7 @@ def docking_functions(links: int, options: SimulationOptions) -> DockingFunction
     return _KEPT.get(key, lambda: _build(chain_model("docking", links), options, compiled))
 
 
-def _build(model: ChainModel, options: SimulationOptions, compiled: bool) -> DockingFunctions:
+def _build(model: PlanarModel, options: SimulationOptions, compiled: bool) -> DockingFunctions:
     n_c = model.damping.size1_in(1)
     functions = [_stepper(model, options, chunk_grid(options)), _refine_function(model, options, n_c),
                  _interpolant_function(model, n_c), conservation_function(model)]
@@ -72,7 +72,7 @@ def _build(model: ChainModel, options: SimulationOptions, compiled: bool) -> Doc
     return DockingFunctions(*functions, compiled=compiled)
 
 
-def _refine_function(model: ChainModel, options: SimulationOptions, n_c: int) -> ca.Function:
+def _refine_function(model: PlanarModel, options: SimulationOptions, n_c: int) -> ca.Function:
     """(x0, (p, c, h)) -> the state at REFINE_POINTS equal steps over [0, h] and the contact
     function's gap, gap rate and force there, rows by points: one integrator for every h, in
     scaled time tau = t / h, its steps chosen by its error control (the samples in between from
@@ -96,7 +96,7 @@ def _refine_function(model: ChainModel, options: SimulationOptions, n_c: int) ->
     return ca.Function("docking_refine_contact", [x0_sym, pch], [ca.vertcat(X, *contact)])
 
 
-def _interpolant_function(model: ChainModel, n_c: int) -> ca.Function:
+def _interpolant_function(model: PlanarModel, n_c: int) -> ca.Function:
     """(x0, x1, (p, c, h)) -> as _refine_function, from the cubic Hermite interpolant between
     (x0, x0') and (x1, x1') over [0, h] (x' from the ODE)."""
     n, n_p = 2 * model.nq, len(model.parameter_names)
@@ -111,9 +111,9 @@ def _interpolant_function(model: ChainModel, n_c: int) -> ca.Function:
     return ca.Function("docking_interpolate_contact", [a, b, pch], [ca.vertcat(X, *contact)])
 
 
-def _stepper(model: ChainModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
+def _stepper(model: PlanarModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
     """(x0, (p, c)) -> one chunk in one call: the state at each point of ``grid`` and, there,
-    the model's outputs (ChainModel.outputs), rows (2 nq + OUTPUT_ROWS) by points."""
+    the model's outputs (PlanarModel.outputs), rows (2 nq + OUTPUT_ROWS) by points."""
     n_p = len(model.parameter_names)
     x0 = ca.MX.sym("x0", 2 * model.nq)
     pc = ca.MX.sym("pc", n_p + model.damping.size1_in(1))
@@ -122,7 +122,7 @@ def _stepper(model: ChainModel, options: SimulationOptions, grid: np.ndarray) ->
     return ca.Function("docking_chunk", [x0, pc], [ca.vertcat(X, Y)])
 
 
-def chunk_integrator(model: ChainModel, options: SimulationOptions, grid: np.ndarray,
+def chunk_integrator(model: PlanarModel, options: SimulationOptions, grid: np.ndarray,
                      name: str = "docking") -> ca.Function:
     """The chunk's integrator of the model's ODE over ``grid`` (parameters and damping input c
     as one vector), its steps per output interval bounding the work (steps_per_interval)."""
