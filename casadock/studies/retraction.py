@@ -21,8 +21,8 @@ from .latched import check_start, damped_from, initial_state, optimal_plan
 
 STRATEGIES = ("constant", "optimal")
 #: CVODES' tolerance for the study's simulations. With the structure's damping the latched
-#: start is regular and its E_vib(T) agrees with 1e-12's to about 1e-6 (tests/test_retraction_study.py;
-#: docs/retraction.md); the undamped idealisation (probe.damping_ratio = 0) needs 1e-12, where
+#: start is regular (tests/test_damping.py) and its E_vib(T) agrees with 1e-12's to about 1e-6
+#: (docs/retraction.md); the undamped idealisation (probe.damping_ratio = 0) needs 1e-12, where
 #: the top link modes' amplitude at 1e-8 is integration noise.
 TOLERANCE = 1e-8
 
