@@ -7,12 +7,12 @@ in one import::
     import casadock
     result = casadock.simulate_docking(casadock.presets.paper_long())
 
-The names of the API are imported on first use (PEP 562), so that ``casadock regenerate``,
-which needs SymPy alone, does not start numpy, CasADi and the simulation floors.
+The names of the API, and ``__version__`` (read from the installed metadata), are looked up
+on first use (PEP 562), so that ``casadock regenerate``, which needs SymPy alone, and
+``casadock --help`` do not start CasADi and the simulation floors.
 """
 
 from importlib import import_module
-from importlib.metadata import PackageNotFoundError, version
 
 from .params import ParameterError, Scenario, presets
 
@@ -24,11 +24,6 @@ _LAZY = {
     "run_montecarlo": "studies.montecarlo",
 }
 
-try:
-    __version__ = version("casadock")
-except PackageNotFoundError:  # a source tree that was never installed
-    __version__ = "0+unknown"
-
 __all__ = ["presets", "Scenario", "ParameterError", "simulate_docking", "SimulationOptions", "DockingResult",
            "Manoeuvre", "Bounds", "simulate_retraction", "ControlOptions", "retract", "RetractionStudy",
            "natural_frequencies", "run_montecarlo", "__version__"]
@@ -37,10 +32,22 @@ __all__ = ["presets", "Scenario", "ParameterError", "simulate_docking", "Simulat
 def __getattr__(name: str):
     if name in _LAZY:
         value = getattr(import_module(f".{_LAZY[name]}", __name__), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    elif name == "__version__":
+        value = _version()
+    else:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    globals()[name] = value
+    return value
+
+
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("casadock")
+    except PackageNotFoundError:  # a source tree that was never installed
+        return "0+unknown"
 
 
 def __dir__():
-    return sorted(set(globals()) | set(_LAZY))
+    return sorted(set(globals()) | set(_LAZY) | {"__version__"})

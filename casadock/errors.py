@@ -1,8 +1,8 @@
 """The failures casadock names, beside :class:`casadock.params.ParameterError` (bad input).
 
 The command line maps them to its exit codes (README, Command line): ``ParameterError`` and
-``CacheError`` 2, ``NumericalError`` 3, ``Terminated`` 143 (SIGTERM; SIGINT is Python's
-KeyboardInterrupt, 130).
+``CacheError`` 2, ``NumericalError`` 3, ``Interrupted`` 130 (SIGINT, Ctrl-C) and ``Terminated``
+143 (SIGTERM), raised by :mod:`casadock.interrupt`.
 """
 
 from __future__ import annotations
@@ -16,6 +16,11 @@ class NumericalError(RuntimeError):
 
 class CacheError(OSError):
     """casadock's user cache cannot be used (not a directory, not writable, owned by someone else)."""
+
+
+class Interrupted(KeyboardInterrupt):
+    """SIGINT (Ctrl-C) arrived; a KeyboardInterrupt, as Python's own, so that pools and temporary
+    files are cleaned up on the way out."""
 
 
 class Terminated(BaseException):

@@ -11,21 +11,28 @@ from __future__ import annotations
 
 import contextlib
 import os
-import signal
-import threading
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from multiprocessing import get_all_start_methods, get_context
 from typing import Any, Callable, Sequence
 
-from .errors import Terminated
+from . import interrupt
 from .params import ParameterError
 
 #: A local pool has at most this many processes per core (and never more than batches of work).
 WORKERS_PER_CORE = 4
 
 
+def cores() -> int:
+    """The cores this process may run on: its CPU affinity where the platform reports it (a
+    container's or a batch job's share), else the machine's count."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
 def max_workers() -> int:
-    return WORKERS_PER_CORE * (os.cpu_count() or 1)
+    return WORKERS_PER_CORE * cores()
 
 BACKENDS = ("local", "dask")
 
@@ -61,6 +68,7 @@ def run_tasks(fn: Callable, items: Sequence, workers: int = 1, backend: str = "l
     elif workers == 1:
         for i, item in enumerate(items):
             results[i] = fn(*shared, item)
+            interrupt.check()  # a signal CasADi turned into a failed run still ends the study
             tell(len(results), total)
     else:
         batches = _batches(items, workers)
@@ -70,36 +78,19 @@ def run_tasks(fn: Callable, items: Sequence, workers: int = 1, backend: str = "l
 
 
 def _worker_init() -> None:
-    # A forked worker inherits the parent's Python SIGTERM handler; it must die on SIGTERM.
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
-
-
-def _raise_terminated(signum, frame):
-    raise Terminated()
-
-
-@contextlib.contextmanager
-def _sigterm_raises():
-    """In the main thread, SIGTERM raises Terminated while the pool runs, so that the pool
-    is shut down and its workers terminated rather than orphaned."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = signal.signal(signal.SIGTERM, _raise_terminated)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, previous)
+    # A forked worker inherits the parent's handlers; it must die on SIGTERM.
+    interrupt.restore_defaults()
 
 
 def _pool(fn, shared, batches, workers, results, tell) -> None:
     context = get_context("fork" if "fork" in get_all_start_methods() else "spawn")
-    with _sigterm_raises():
+    with interrupt.handling():  # SIGTERM raises, so that the pool is shut down, its workers not orphaned
         pool = ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_worker_init)
         try:
             futures = [pool.submit(_run_batch, fn, shared, b) for b in batches]
             for fut in as_completed(futures):
                 results.update(fut.result())
+                interrupt.check()
                 tell()
         except BaseException:  # Ctrl-C, SIGTERM, a failed run: no worker outlives this call
             _terminate(pool)
@@ -140,6 +131,7 @@ def _dask(fn, shared, batches, workers, scheduler, results, tell) -> None:
         futures = [client.submit(_run_batch, fn, scattered, b, pure=False) for b in batches]
         for fut in dask_completed(futures):
             results.update(fut.result())
+            interrupt.check()
             tell()
     finally:
         client.close()

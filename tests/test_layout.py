@@ -13,7 +13,7 @@ import casadock
 
 PACKAGE = Path(casadock.__file__).resolve().parent
 FLOORS = {"cli": 6, "report": 5, "studies": 4, "ocp": 3, "simulate": 3, "analyse": 3, "model": 2,
-          "params": 0, "records": 0, "progress": 0, "parallel": 0, "errors": 0, "atomic": 0, "__init__": 7, "__main__": 7}
+          "params": 0, "records": 0, "progress": 0, "parallel": 0, "errors": 0, "interrupt": 0, "atomic": 0, "__init__": 7, "__main__": 7}
 #: sideways on the third floor: the OCP uses the drive (Manoeuvre, Profile) and its simulation
 #: for the warm start
 SIDEWAYS = {("ocp", "simulate")}

@@ -1,4 +1,5 @@
-"""The ``casadock`` command line: one module per subcommand, each with ``register(subparsers)``.
+"""The ``casadock`` command line: one module per subcommand, each with ``register(ap)`` (its
+options on the subcommand's parser) and ``run(args)``.
 
 Exit status is a contract (README, Command line): 0 success; 2 bad input, one line on stderr
 naming the flag or parameter, its unit and valid range; 3 a numerical failure, one line
@@ -17,18 +18,28 @@ import contextlib
 import importlib
 import os
 import re
-import signal
 import sys
-import threading
 
-from .. import progress
+from .. import interrupt, progress
 from ..errors import CacheError, NumericalError, Terminated
 from ..params import ParameterError
 from . import regenerate
 
-#: the subcommand modules, imported when the parser is built: `casadock regenerate` is
-#: dispatched before it and needs neither matplotlib nor the simulation floors
-COMMANDS = ("dock", "params_cmd", "regenerate", "montecarlo", "reproduce", "modes", "retract")
+#: the subcommands, in the order of the usage: name -> (module, the line of ``casadock --help``).
+#: A subcommand's module, and the floors it stands on (CasADi, the simulation, matplotlib for
+#: the figures), is imported only when that subcommand is parsed (_Subcommand): ``casadock
+#: --help`` imports none of them, ``casadock params`` only the vocabulary.
+COMMANDS = {
+    "dock": ("dock", "simulate docking of the probe into the tumbling nozzle (Fig. 7)"),
+    "params": ("params_cmd", "list every parameter with value, unit and source"),
+    "regenerate": ("regenerate", "write or --check the generated CasADi modules (needs SymPy; see --help)"),
+    "montecarlo": ("montecarlo", "docking success probability over initial-condition uncertainty"),
+    "reproduce": ("reproduce", "regenerate the paper's results into DIR with a report.md"),
+    "modes": ("modes", "natural frequencies and mode shapes of the probe with the tug and debris at its ends "
+              "(Table 2, Figs. 8-12)"),
+    "retract": ("retract", "retraction stage: reel the latched probe in at constant rate or by the optimal "
+                "rate profile that damps its vibration (CasADi + IPOPT)"),
+}
 
 
 class _Parser(argparse.ArgumentParser):
@@ -37,15 +48,39 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def parser() -> argparse.ArgumentParser:
-    from .. import __version__
+class _Subcommand(_Parser):
+    """A subcommand's parser whose options its module declares (``register``) when the
+    subcommand is parsed, and not before."""
 
+    def __init__(self, *args, module: str, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._module = module
+
+    def parse_known_args(self, args=None, namespace=None):
+        if self._module:
+            importlib.import_module(f"{__name__}.{self._module}").register(self)
+            self._module = None
+        return super().parse_known_args(args, namespace)
+
+
+class _Version(argparse._VersionAction):
+    """``--version``: the installed version, read from the package's metadata only when asked."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        from .. import __version__
+
+        self.version = f"casadock {__version__}"
+        super().__call__(parser, namespace, values, option_string)
+
+
+def parser() -> argparse.ArgumentParser:
     ap = _Parser(prog="casadock", description="Docking a space tug to a tumbling upper stage "
                  "with a long flexible probe (Aslanov & Yudintsev), in SymPy + CasADi.")
-    ap.add_argument("--version", action="version", version=f"casadock {__version__}")
-    sub = ap.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    for name in COMMANDS:
-        importlib.import_module(f"{__name__}.{name}").register(sub)
+    ap.add_argument("--version", action=_Version)
+    sub = ap.add_subparsers(dest="command", required=True, parser_class=_Subcommand)
+    for name, (module, help_line) in COMMANDS.items():
+        # regenerate hands its arguments, --help included, to the derivation's own parser
+        sub.add_parser(name, help=help_line, module=module, add_help=name != "regenerate")
     return ap
 
 
@@ -62,41 +97,25 @@ def _one_line(exc: BaseException) -> str:
     return " ".join(lines) if lines else type(exc).__name__
 
 
-_signals: list[int] = []  # SIGTERMs received during this main()
-
-
-def _on_sigterm(signum, frame):
-    _signals.append(signum)
-    raise Terminated()
-
-
-def _interrupted(terminated: bool = False) -> int:
-    """130 after Ctrl-C, 143 after SIGTERM (CasADi turns either, inside a solver, into an error
-    that says KeyboardInterrupt)."""
-    if terminated or _signals:
-        print("casadock: terminated", file=sys.stderr)
-        return 143
-    print("casadock: interrupted", file=sys.stderr)
-    return 130
+def _interrupted(error: BaseException | None = None) -> int:
+    """130 after Ctrl-C, 143 after SIGTERM: the signal recorded (casadock.interrupt), whatever
+    error it became on its way out of a solver."""
+    status = interrupt.exit_status(error)
+    print(f"casadock: {'terminated' if status == 143 else 'interrupted'}", file=sys.stderr)
+    return status
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else list(argv)
-    in_main_thread = threading.current_thread() is threading.main_thread()
-    previous = signal.signal(signal.SIGTERM, _on_sigterm) if in_main_thread else None
-    _signals.clear()
-    try:
-        with _float_errors_quiet(argv):
-            return _main(argv)
-    finally:
-        if in_main_thread:
-            signal.signal(signal.SIGTERM, previous)
+    with interrupt.handling():
+        return _main(argv)
 
 
-def _float_errors_quiet(argv: list[str]):
+def _float_errors_quiet():
     """numpy's floating-point warnings off (an overflow is reported once, as a failure, not
-    as warnings); ``regenerate`` (SymPy only) does not import numpy."""
-    if argv[:1] == ["regenerate"]:
+    as warnings), once the subcommand's module is imported: one that has not imported numpy
+    by then (``params``, ``regenerate``) computes nothing with it."""
+    if "numpy" not in sys.modules:
         return contextlib.nullcontext()
     import numpy as np
 
@@ -113,7 +132,8 @@ def _main(argv: list[str]) -> int:
         progress.enable()  # stage lines on stderr, terminal or not (a log file is not left silent)
         command = args.command
         flags = getattr(sys.modules[args.func.__module__], "FLAGS", {})
-        return int(args.func(args) or 0)
+        with _float_errors_quiet():
+            return int(args.func(args) or 0)
     except ParameterError as exc:
         print(f"casadock {command}: error: {with_flags(_one_line(exc), flags)}", file=sys.stderr)
         return 2
@@ -121,7 +141,7 @@ def _main(argv: list[str]) -> int:
         print(f"casadock {command}: error: {_one_line(exc)}", file=sys.stderr)
         return 2
     except NumericalError as exc:
-        if "KeyboardInterrupt" in str(exc):
+        if interrupt.received():  # a signal that a solver turned into its failure
             return _interrupted()
         print(f"casadock {command}: numerical failure: {with_flags(_one_line(exc), flags)}", file=sys.stderr)
         return 3
@@ -130,13 +150,13 @@ def _main(argv: list[str]) -> int:
               file=sys.stderr)
         return 3
     except RuntimeError as exc:  # a solver's own error that no layer below put into words
-        if "KeyboardInterrupt" in str(exc):
+        if interrupt.received():
             return _interrupted()
         print(f"casadock {command}: numerical failure: {with_flags(_one_line(exc), flags)}; try parameters "
               "nearer the presets (casadock params) or a tighter tolerance", file=sys.stderr)
         return 3
     except (KeyboardInterrupt, Terminated) as exc:
-        return _interrupted(isinstance(exc, Terminated))
+        return _interrupted(exc)
     except BrokenPipeError:  # e.g. `casadock params | head`: the reader left, not an error
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0

@@ -10,6 +10,7 @@ import tempfile
 from pathlib import Path
 
 from ..errors import NumericalError
+from ..parallel import WORKERS_PER_CORE, cores, max_workers
 from ..params import presets
 from ..params import ParameterError, Scenario, load_scenario, parse_assignment
 
@@ -100,8 +101,8 @@ def output_dir(path: Path | None) -> Path | None:
 
 
 def check_workers(workers: int) -> None:
-    """--workers in [1, 4 x the cores]: more processes than that only cost memory."""
-    limit = 4 * (os.cpu_count() or 1)
+    """--workers in [1, max_workers()]: more processes than that only cost memory."""
+    limit = max_workers()
     if not 1 <= workers <= limit:
-        raise ParameterError(f"--workers must be >= 1 and <= {limit} (4 x the {os.cpu_count() or 1} cores), "
+        raise ParameterError(f"--workers must be >= 1 and <= {limit} ({WORKERS_PER_CORE} x the {cores()} cores), "
                              f"not {workers}")

@@ -7,15 +7,13 @@ from ..params.presets import CASES
 from .. import progress
 from ..model import check_start
 from ..progress import Progress
-from ..report import plots, sketch
 from ..report.histories import write_docking_history
 from ..simulate import INTEGRATORS, SimulationOptions, simulate_docking
 from ..params import ParameterError
 from .common import add_scenario_options, emit_json, output_dir, path_arg, scenario_from
 
 
-def register(sub) -> None:
-    ap = sub.add_parser("dock", help="simulate docking of the probe into the tumbling nozzle (Fig. 7)")
+def register(ap) -> None:
     add_scenario_options(ap)
     ap.add_argument("--compare", action="store_true", help="run both probes (long and short)")
     ap.add_argument("--integrator", choices=INTEGRATORS, default=SimulationOptions.integrator,
@@ -53,6 +51,8 @@ def run(args) -> int:
         if out:
             write_docking_history(results[c], out / f"docking_{c}.csv")
     if out:
+        from ..report import plots, sketch  # matplotlib: only for a command that draws
+
         with progress.stage("dock: figures"):
             plots.tug_angular_acceleration(results, out / "fig7_tug_angular_acceleration.png")
             for c, r in results.items():

@@ -7,13 +7,10 @@ import math
 from ..analyse import modes
 from ..errors import NumericalError
 from ..params import ParameterError, load_scenario, presets
-from ..report.reproduce import write_modes_outputs
 from .common import emit_json, output_dir, path_arg, set_values
 
 
-def register(sub) -> None:
-    ap = sub.add_parser("modes", help="natural frequencies and mode shapes of the probe with the tug "
-                        "and debris at its ends (Table 2, Figs. 8-12)")
+def register(ap) -> None:
     ap.add_argument("--lengths", default="5:10:1", metavar="START:STOP:STEP",
                     help="probe lengths [m], STOP included [%(default)s]")
     ap.add_argument("--count", type=int, default=3, metavar="N",
@@ -85,6 +82,8 @@ def run(args) -> int:
                                  "and finite; likely an extreme parameter (casadock params); try values nearer the "
                                  "presets")
     if out:
+        from ..report.reproduce import write_modes_outputs  # matplotlib: only for a command that draws
+
         write_modes_outputs(out, sc, spectra, args.count, args.convention)
     if args.json:
         emit_json({"convention": args.convention,

@@ -12,7 +12,6 @@ from __future__ import annotations
 from ..parallel import BACKENDS
 from ..params import ParameterError, presets, read_scenario_file
 from ..progress import Progress
-from ..report import plots
 from ..simulate import SimulationOptions
 from ..studies.montecarlo import MC_OPTIONS, csv_text, paired, run_montecarlo, uncertainty_from
 from ..atomic import write_text
@@ -21,8 +20,7 @@ from .common import add_scenario_options, check_workers, emit_json, output_dir, 
 SECTION = "montecarlo"
 
 
-def register(sub) -> None:
-    ap = sub.add_parser("montecarlo", help="docking success probability over initial-condition uncertainty")
+def register(ap) -> None:
     add_scenario_options(ap)
     ap.add_argument("--compare", action="store_true",
                     help="run both probes (long and short) over the same samples")
@@ -87,6 +85,8 @@ def run(args) -> int:
         if out:
             write_text(out / f"montecarlo_{c}.csv", csv_text(results[c]))
     if out:
+        from ..report import plots  # matplotlib: only for a command that draws
+
         plots.success_probability_map(results, out / "success_map.png")
     summaries = {c: r.summary() for c, r in results.items()}
     if args.json:

@@ -6,8 +6,7 @@ from ..params import iter_parameters, range_text
 from .common import add_scenario_options, emit_json, scenario_from
 
 
-def register(sub) -> None:
-    ap = sub.add_parser("params", help="list every parameter with value, unit and source")
+def register(ap) -> None:
     add_scenario_options(ap)
     ap.add_argument("--json", action="store_true", help="print one JSON object")
     ap.set_defaults(func=run)

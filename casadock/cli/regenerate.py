@@ -25,9 +25,9 @@ class _Parser(argparse.ArgumentParser):
         raise _Usage(message)
 
 
-def register(sub) -> None:
-    sub.add_parser("regenerate", add_help=False,
-                   help="write or --check the generated CasADi modules (needs SymPy; see --help)")
+def register(ap) -> None:
+    """Nothing to declare: the options are the derivation's, and :func:`casadock.cli.main` hands
+    them to :func:`run` before its own parser sees them."""
 
 
 def _check(argv: list[str]) -> None:

@@ -8,8 +8,7 @@ from ..report.reproduce import reproduce
 from .common import path_arg, output_dir
 
 
-def register(sub) -> None:
-    ap = sub.add_parser("reproduce", help="regenerate the paper's results into DIR with a report.md")
+def register(ap) -> None:
     ap.add_argument("--out", type=path_arg, default=Path("results"), metavar="DIR",
                     help="output folder [%(default)s]")
     ap.add_argument("--full", action="store_true",

@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 import sys
 
+from .. import interrupt
 from ..errors import NumericalError
 from ..ocp import HESSIANS, ControlOptions
 from ..params import ParameterError
@@ -23,9 +24,7 @@ FLAGS = {"initial_length": "--from", "final_length": "--to", "duration": "--dura
          "spread": "--spread", "samples": "--samples", "plants": "--plants", "replan_every": "--replan-every", "horizon": "--horizon", "workers": "--workers", "tolerance": "--tolerance", "mode_energy": "--mode-energy"}
 
 
-def register(sub) -> None:
-    ap = sub.add_parser("retract", help="retraction stage: reel the latched probe in at constant rate or by "
-                        "the optimal rate profile that damps its vibration (CasADi + IPOPT)")
+def register(ap) -> None:
     ap.add_argument("--strategy", default="optimal", metavar="{constant,optimal,mpc}",
                     help="constant rate with smooth ramps, the IPOPT-optimal profile, or a receding-horizon "
                     "controller (rate and torque) flown on --plants perturbed plants [%(default)s]")
@@ -112,7 +111,8 @@ def run(args) -> int:
                         samples=args.samples, tolerance=args.tolerance, ensemble=args.ensemble, spread=args.spread,
                         workers=args.workers)
     except RuntimeError as exc:
-        if isinstance(exc, NumericalError) or "KeyboardInterrupt" in str(exc):
+        interrupt.check()  # a signal that the solver turned into its failure
+        if isinstance(exc, NumericalError):
             raise
         raise NumericalError(f"{str(exc).splitlines()[0]}; likely cause: the latched probe's equations blow up "
                              f"for these values (--duration {args.duration:g} s, {sc.probe.links} links, "

@@ -45,6 +45,7 @@ import numpy as np
 
 from ..model import RetractionModel
 from ..model import compiled as compiled_code
+from ..parallel import cores
 from ..params import ParameterError, check, param
 from ..simulate import Manoeuvre, Profile, RetractionResult, simulate_retraction
 from .collocation import SCHEMES, collocation, output_fractions
@@ -55,8 +56,8 @@ from .transcription import IntervalFunctions, interval_constants, interval_funct
 HESSIANS = ("exact", "limited-memory")
 #: the NLP functions whose evaluation time IPOPT's interface reports
 EVALUATIONS = ("f", "g", "grad_f", "jac_g", "hess_l")
-#: threads evaluating the interval Jacobians and Hessians (the machine's two cores)
-THREADS = 2
+#: threads evaluating the interval Jacobians and Hessians: one per core
+THREADS = cores()
 
 
 @dataclass(frozen=True)

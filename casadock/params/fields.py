@@ -24,8 +24,6 @@ import math
 from dataclasses import MISSING, field, fields
 from numbers import Integral, Real
 
-import numpy as np
-
 
 class ParameterError(ValueError):
     """A parameter value is unknown or outside its valid range."""
@@ -75,14 +73,20 @@ def range_text(meta: dict) -> str:
 def in_range(meta: dict, value):
     """Whether ``value`` (a number, or elementwise an array) is finite and within the range
     ``meta`` declares."""
-    v = np.asarray(value, dtype=float)
-    ok = np.isfinite(v)
+    if isinstance(value, Real):  # a number: no numpy, which `casadock params` need not start
+        v = float(value)
+        ok = math.isfinite(v)
+    else:
+        import numpy as np
+
+        v = np.asarray(value, dtype=float)
+        ok = np.isfinite(v)
     lo, hi = meta["low"], meta["high"]
     if lo is not None:
         ok &= (v > lo) if meta["low_open"] else (v >= lo)
     if hi is not None:
         ok &= (v < hi) if meta["high_open"] else (v <= hi)
-    return ok if v.ndim else bool(ok)
+    return ok if getattr(v, "ndim", 0) else bool(ok)
 
 
 def check_value(name: str, value, meta: dict) -> None:

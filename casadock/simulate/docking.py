@@ -60,6 +60,7 @@ from typing import Callable
 import casadi as ca
 import numpy as np
 
+from .. import interrupt
 from ..errors import NumericalError
 from ..model import ChainModel, chain_model, check_start, wall_radius
 from ..model.chain import ALPHA, FORCE, GAP, GAP_RATE, ROOT, TIP
@@ -503,6 +504,7 @@ def simulate_docking(
     ts, xs, ys = [np.zeros(1)], [x[None, :]], [y]
     t0, outcome, t_event = 0.0, "timeout", options.time_limit
     while t0 < options.time_limit - 1e-12:
+        interrupt.check()
         try:
             out = step(x, pc)  # (steps, 2 nq + OUTPUT_ROWS)
         except RuntimeError as exc:

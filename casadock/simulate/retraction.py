@@ -9,6 +9,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
+from .. import interrupt
 from ..model import RetractionModel
 from ..records import Record
 from .drive import Profile
@@ -72,6 +73,7 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
     step = _integrator(model, tuple(fr * h), reltol, abstol, method)
     xs, ws, x, w = [], [], np.asarray(x0, float), np.zeros(2)
     for k in range(N):
+        interrupt.check()
         try:
             out = step(x0=x, p=p, u=np.array([profile.jerk[k], profile.torque[k]]))
         except RuntimeError as exc:

@@ -1,0 +1,114 @@
+"""Ctrl-C and SIGTERM: recorded as a flag (casadock.interrupt), exit 130 / 143 with one line on
+stderr and nothing on stdout, wherever the signal arrives (Python code, a compiled chunk,
+CVODES, IPOPT); a signal that a solver turned into an error that a layer below tolerates
+still ends the work."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import casadi as ca
+import pytest
+
+from casadock import interrupt
+from casadock.errors import Interrupted, Terminated
+from casadock.parallel import run_tasks
+
+EXIT = {signal.SIGINT: (130, "casadock: interrupted"), signal.SIGTERM: (143, "casadock: terminated")}
+
+
+def _signalled(argv: list[str], sig: int, first_line: str, delay: float) -> tuple[int, str, list[str]]:
+    """Run ``casadock argv``, send ``sig`` ``delay`` s after its first stderr line that starts
+    with ``first_line``: (exit status, stdout, stderr lines)."""
+    proc = subprocess.Popen([sys.executable, "-m", "casadock", *argv], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    lines = []
+    try:
+        while not lines or not lines[-1].startswith(first_line):
+            line = proc.stderr.readline()
+            assert line, ("the command ended before its first progress line", lines)
+            lines.append(line)
+        time.sleep(delay)
+        proc.send_signal(sig)
+        out, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    return proc.returncode, out, [ln for ln in lines + err.splitlines(True) if ln.strip()]
+
+
+def _check(code, out, lines, sig):
+    status, message = EXIT[sig]
+    text = "".join(lines)
+    assert (code, out) == (status, ""), (code, out, text[-1000:])
+    assert lines[-1].strip() == message and sum(ln.strip() == message for ln in lines) == 1, text[-1000:]
+    assert "Traceback" not in text and "numerical failure" not in text, text[-1000:]
+
+
+@pytest.mark.parametrize("delay", [0.0, 0.3, 0.8])
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_an_interrupted_docking_exits_130_or_143(sig, delay):
+    _check(*_signalled(["dock", "--links", "10", "--time-limit", "5"], sig, "casadock: dock", delay), sig)
+
+
+@pytest.mark.parametrize("delay", [0.2, 0.8])
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_an_interrupted_retraction_exits_130_or_143(sig, delay):
+    """Signalled in the CVODES simulations or in IPOPT's solve."""
+    argv = ["retract", "--links", "3", "--start", "mode", "--duration", "60", "--intervals", "60"]
+    _check(*_signalled(argv, sig, "casadock retract", delay), sig)
+
+
+def _cvodes_after_a_signal():
+    """A CVODES integration during which this process receives SIGINT: CasADi ends it with a
+    RuntimeError (the handler's exception, turned into the solver's failure)."""
+    x = ca.SX.sym("x", 2)
+    F = ca.integrator("F", "cvodes", {"x": x, "ode": ca.vertcat(x[1], -1e4 * x[0])}, 0, list(range(1, 100)),
+                      {"reltol": 1e-12, "abstol": 1e-12, "max_num_steps": 10**8})
+    threading.Timer(0.2, os.kill, (os.getpid(), signal.SIGINT)).start()  # seconds before CVODES is done
+    F(x0=[1, 0])
+
+
+def test_a_signal_that_casadi_turned_into_an_error_is_still_recorded():
+    with interrupt.handling():
+        with pytest.raises(RuntimeError) as failure:
+            _cvodes_after_a_signal()
+        assert not isinstance(failure.value, KeyboardInterrupt)
+        assert interrupt.received() == signal.SIGINT
+        with pytest.raises(Interrupted):
+            interrupt.check()
+
+
+def _tolerant(item):
+    """A run whose failure the study counts (as Monte Carlo does), not raises."""
+    try:
+        if item == 1:
+            _cvodes_after_a_signal()
+        return "ok"
+    except RuntimeError:
+        return "failed"
+
+
+def test_the_executor_stops_after_a_run_that_swallowed_the_signal():
+    with interrupt.handling():
+        with pytest.raises(Interrupted):
+            run_tasks(_tolerant, [0, 1, 2, 3])
+
+
+def test_handling_restores_the_handlers_and_nests():
+    before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    with interrupt.handling():
+        with interrupt.handling():  # a pool inside the command line: the record is kept
+            with pytest.raises(Terminated):
+                os.kill(os.getpid(), signal.SIGTERM)
+                time.sleep(1)  # the handler runs here
+        assert interrupt.received() == signal.SIGTERM
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+    assert interrupt.received() is None
+    interrupt.check()  # outside the block, nothing is left to raise
