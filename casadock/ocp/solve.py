@@ -50,8 +50,9 @@ import numpy as np
 from ..memo import Memo
 from ..model import RetractionModel
 from ..model import compiled as compiled_code
-from ..params import ParameterError
 from ..drive import Manoeuvre, Profile
+from ..parallel import cores
+from ..params import ParameterError
 from .collocation import collocation, output_fractions
 from .objective import OBJECTIVE
 from .objective import weights as objective_weights
@@ -60,8 +61,8 @@ from .transcription import IntervalFunctions, interval_constants, interval_funct
 
 #: the NLP functions whose evaluation time IPOPT's interface reports
 EVALUATIONS = ("f", "g", "grad_f", "jac_g", "hess_l")
-#: threads evaluating the interval Jacobians and Hessians (the machine's two cores)
-THREADS = 2
+#: threads evaluating the interval Jacobians and Hessians: one per core
+THREADS = cores()
 
 
 class Run(Protocol):
