@@ -69,18 +69,20 @@ def test_toml_top_level_key_must_be_a_section(tmp_path):
 
 
 def test_the_derivation_and_the_vocabulary_agree_on_names_and_units():
-    """Two registries, kept in step by this test: derivation/symbols.py (the generated
-    functions' parameter vector) and casadock.params (the user's vocabulary). Every derived
-    parameter is a vocabulary entry with the same SI unit; the vocabulary's other entries are
-    runtime-only (initial conditions, the modal damping ratio)."""
-    from casadock.derivation.symbols import PARAMETERS
+    """Two registries, kept in step by this test: the derivation's (derivation/symbols.py,
+    the planar functions' parameter vector, and derivation/spatial.py, the spatial ones') and
+    casadock.params (the user's vocabulary). Every derived parameter is a vocabulary entry with
+    the same SI unit; the vocabulary's other entries are runtime-only (initial conditions, the
+    debris' rates, the modal damping ratio)."""
+    from casadock.derivation.spatial import SPATIAL_PARAMETERS
     from casadock.params import spec
 
-    for par in PARAMETERS:
+    for par in SPATIAL_PARAMETERS:
         assert spec(par.name)["unit"] == par.unit, par.name
-    runtime_only = {name for name, _, _ in iter_parameters(Scenario())} - {par.name for par in PARAMETERS}
-    assert all(name.startswith("initial.") or name in ("debris.angular_velocity_deg_s", "probe.links",
-                                                       "probe.damping_ratio") for name in runtime_only), runtime_only
+    runtime_only = {name for name, _, _ in iter_parameters(Scenario())} - {par.name for par in SPATIAL_PARAMETERS}
+    assert all(name.startswith("initial.") or name in ("debris.angular_velocity_deg_s", "debris.spin_deg_s",
+                                                       "probe.links", "probe.damping_ratio")
+               for name in runtime_only), runtime_only
 
 
 @pytest.mark.parametrize("make,message", [

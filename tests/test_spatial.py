@@ -12,13 +12,17 @@ import pytest
 
 import casadock
 from casadock.model import chain_model
-from casadock.model.spatial import spatial_model
+from casadock.model.spatial import TIP, spatial_model
 from casadock.simulate.docking import initial_state
 
 #: the spatial-only values these tests use (a thin aluminium tube of the long probe's EJ and mu:
 #: GJ = EJ / (1 + nu), iota = mu r^2 with r = 1.2 cm; a tug and a debris of distinct axial inertia)
 SPATIAL = {"tug.axial_inertia": 60.0, "probe.torsional_stiffness": 1460.0,
            "probe.polar_inertia_per_length": 1.5e-4, "debris.axial_inertia": 600.0}
+
+
+#: the spatial ODE's structural damping input: none
+NO_DAMPING = np.zeros(0)
 
 
 def _parameters(model, scenario, **values) -> np.ndarray:
@@ -99,7 +103,7 @@ def test_in_the_plane_the_spatial_accelerations_are_the_planar_ones(links):
             assert np.asarray(planar["contact"](x[:nq], x[nq:], p_planar)[2]).max() > 1e4  # pressed
         expected = np.asarray(planar.accelerations(x, p_planar, c)).ravel()
         xs = _planar_to_spatial(layout, x, nq, links)
-        xdot = np.asarray(spatial.ode(xs, p_spatial)).ravel()
+        xdot = np.asarray(spatial.ode(xs, p_spatial, NO_DAMPING)).ravel()
         got = _planar_accelerations(layout, xs, xdot, links)
         assert np.abs(got - expected).max() <= 1e-11 * np.abs(expected).max(), (side, got - expected)
         out_of_plane = np.r_[xdot[layout.alpha_dot][0::3], xdot[layout.alpha_dot][1::3],
@@ -111,7 +115,7 @@ def test_in_the_plane_the_spatial_accelerations_are_the_planar_ones(links):
 def _integrate(model, x0, p, duration: float, steps: int, tol: float = 1e-11) -> np.ndarray:
     X, P = ca.SX.sym("x", model.layout.size), ca.SX.sym("p", len(p))
     grid = np.linspace(0.0, duration, steps + 1)
-    F = ca.integrator("F", "cvodes", {"x": X, "p": P, "ode": model.ode(X, P)}, 0.0, grid[1:],
+    F = ca.integrator("F", "cvodes", {"x": X, "p": P, "ode": model.ode(X, P, NO_DAMPING)}, 0.0, grid[1:],
                       {"reltol": tol, "abstol": tol, "max_num_steps": 200000})
     return np.hstack([np.asarray(x0)[:, None], np.asarray(F(x0=x0, p=p)["xf"])])
 
@@ -164,6 +168,11 @@ def test_free_motion_in_three_dimensions_conserves_momenta_and_energy():
     assert max(fine) <= 1e-9, fine
     assert all(f <= c / 10 for f, c in zip(fine, coarse)), (coarse, fine)
     assert np.abs(X[model.layout.alpha][0::3]).max() > 1e-3  # the probe did twist
+    # the centre of mass moves uniformly, at the momentum over the mass
+    mass, start = (np.asarray(v).ravel() for v in model.mass_properties(X[:, 0], p))
+    end = np.asarray(model.mass_properties(X[:, -1], p)[1]).ravel()
+    velocity = np.asarray(model.momentum(X[:, 0], p)[0]).ravel() / mass
+    assert np.abs(end - start - 0.2 * velocity).max() <= 1e-9 * np.linalg.norm(0.2 * velocity)
 
 
 def test_contact_off_the_plane_conserves_momenta_and_energy():
@@ -181,11 +190,12 @@ def test_contact_off_the_plane_conserves_momenta_and_energy():
         nz.exit_distance - nz.throat_distance)
     radial = np.array([0.0, 1.0, 1.0]) / math.sqrt(2)
     target = np.array([-2.0, 0.0, 0.0]) + (R_wall + 1e-3) * radial
-    tip_now = np.asarray(model.contact(x, p)[0]).ravel()
+    s_axial, y, z = np.asarray(model.outputs(x, p, NO_DAMPING)).ravel()[TIP]
+    tip_now = np.array([-s_axial, y, z])
     x[L.r_tug] += target - tip_now
-    assert float(model.contact(x, p)[3]) > 1e4  # pressed
+    assert float(model.contact(x, p)[2]) > 1e4  # pressed
     X = _integrate(model, x, p, 0.01, 20, tol=1e-13)
-    normal = np.array([float(model.contact(xk, p)[3]) for xk in X.T])
+    normal = np.array([float(model.contact(xk, p)[2]) for xk in X.T])
     assert normal[-1] == 0.0  # thrown back off the wall
     assert max(_drifts(model, X, p)) <= 1e-9
 

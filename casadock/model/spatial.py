@@ -31,6 +31,7 @@ import numpy as np
 
 from ..memo import memo
 from ..params import Scenario
+from ..params.tube import spatial_value
 from .cache import spatial_module
 
 
@@ -129,28 +130,56 @@ def _spatial_inertia(mass, centre, inertia):
 # The model
 # ---------------------------------------------------------------------------------------------
 
+#: The rows of SpatialModel.outputs: the tip (s, y, z) in the debris frame (s = -x, the axial
+#: distance from the debris centre towards the exit), the gap, its rate and the normal force at
+#: the cone's wall, the tug's angular acceleration in its frame, the root joint's moments on
+#: link 1 (twist, bend about y, bend about z).
+TIP, GAP, GAP_RATE, FORCE, ALPHA, ROOT = slice(0, 3), slice(3, 4), slice(4, 5), slice(5, 6), slice(6, 9), slice(9, 12)
+OUTPUT_ROWS = 12
+
+
 @dataclass(frozen=True)
 class SpatialModel:
-    """The spatial docking model for n links: its CasADi functions of (x, p).
+    """The spatial docking model for n links: its CasADi functions of the state x
+    (:class:`SpatialLayout`) and the parameters p (``parameter_names``).
 
-    ``ode`` (x, p) -> x'; ``energy`` (x, p) -> (kinetic, elastic, contact) [J]; ``momentum``
-    (x, p) -> (linear [kg m/s], angular about the inertial origin [kg m^2/s]), inertial
-    coordinates; ``contact`` (x, p) -> (tip in the debris frame [m], gap [m], gap rate [m/s],
-    normal force [N]); ``tug_acceleration`` (x, p) -> the tug's angular acceleration in its
-    frame [rad/s^2]."""
+    ``ode`` (x, p, c) -> x' and ``outputs`` (x, p, c) -> :data:`OUTPUT_ROWS` rows, c the
+    structural damping's input, empty here (the docking stage is undamped; its Kelvin-Voigt
+    joint dampers are parameters); ``contact`` (x, p) -> (gap [m], gap rate [m/s], normal force
+    [N]); ``energy`` (x, p) -> (kinetic, elastic, contact) [J]; ``momentum`` (x, p) -> (linear
+    [kg m/s], angular about the inertial origin [kg m^2/s]); ``mass_properties`` (x, p) ->
+    (total mass [kg], centre of mass [m]), inertial coordinates."""
 
     links: int
     layout: SpatialLayout
     parameter_names: tuple[str, ...]
     ode: ca.Function
+    outputs: ca.Function
+    contact: ca.Function
     energy: ca.Function
     momentum: ca.Function
-    contact: ca.Function
-    tug_acceleration: ca.Function
+    mass_properties: ca.Function
+
+    n_c = 0  # the ODE's damping input: none
+
+    @property
+    def nx(self) -> int:
+        return self.layout.size
 
     def parameter_vector(self, scenario: Scenario) -> np.ndarray:
-        """``p`` in the generated order, from a scenario (SI units)."""
-        return np.array([float(scenario.value(name)) for name in self.parameter_names])
+        """``p`` in the generated order, from a scenario (SI units; the probe's torsion, where
+        unset, that of a thin-walled round tube: casadock.params.torsion)."""
+        return np.array([float(spatial_value(scenario, name)) for name in self.parameter_names])
+
+    def contact_rows(self, X, p) -> list:
+        """The gap, gap rate and normal force rows of the states X (columns)."""
+        return list(self.contact.map(X.size2())(X, p))
+
+    def invariants(self, X, p) -> list:
+        """Rows kinetic, elastic and contact energy, linear momentum (3) and angular momentum
+        about the origin (3) of the states X (columns)."""
+        K = X.size2()
+        return [*self.energy.map(K)(X, p), *self.momentum.map(K)(X, p)]
 
 
 @dataclass(frozen=True)
@@ -283,16 +312,25 @@ def spatial_model(links: int) -> SpatialModel:
     linear = linear + l_d
     angular = angular + ca.mtimes([R_d, I_d, w_d]) + ca.cross(x[layout.r_debris], l_d)
 
-    xs, ps = ["x", "p"], [x, p]
+    centre = 0
+    for R, o, I in zip(chain.rotations, chain.origins, chain.inertias):
+        centre = centre + I[3, 3] * o + ca.mtimes(R, ca.vertcat(I[2, 4], I[0, 5], I[1, 3]))  # m o + R (m c)
+    mass = sum(I[3, 3] for I in chain.inertias) + m_d
+    centre = (centre + m_d * x[layout.r_debris]) / mass
+
+    c = ca.SX.sym("c", 0)
+    rows = ca.vertcat(-tip_d[0], tip_d[1:], gap, gap_rate, normal_force, a_tug[:3], taus[0])
+    assert rows.size1() == OUTPUT_ROWS
+    xs, ps, xpc = ["x", "p"], [x, p], [x, p, c]
     return SpatialModel(
         links=n,
         layout=layout,
         parameter_names=names,
-        ode=ca.Function("spatial_ode", ps, [ca.cse(xdot)], xs, ["xdot"]),
+        ode=ca.Function("spatial_ode", xpc, [ca.cse(xdot)], ["x", "p", "c"], ["xdot"]),
+        outputs=ca.Function("spatial_outputs", xpc, [ca.cse(rows)], ["x", "p", "c"], ["rows"]),
+        contact=ca.Function("spatial_contact", ps, [gap, gap_rate, normal_force], xs, ["gap", "gap_rate", "normal_force"]),
         energy=ca.Function("spatial_energy", ps, [kinetic, elastic, contact_energy], xs,
                            ["kinetic", "elastic", "contact"]),
         momentum=ca.Function("spatial_momentum", ps, [linear, angular], xs, ["linear", "angular"]),
-        contact=ca.Function("spatial_contact", ps, [tip_d, gap, gap_rate, normal_force], xs,
-                            ["tip", "gap", "gap_rate", "normal_force"]),
-        tug_acceleration=ca.Function("spatial_tug_acceleration", ps, [a_tug[:3]], xs, ["alpha_tug"]),
+        mass_properties=ca.Function("spatial_mass_properties", ps, [mass, centre], xs, ["mass", "centre"]),
     )

@@ -25,6 +25,9 @@ class Tug:
     inertia: float = param(100.0, "kg m^2", 0, low_open=True, source="Table 1", doc="tug moment of inertia J1")
     probe_offset: float = param(0.0, "m", 0, source="chosen (tip-mass model: probe retracts into the tug)",
                                 doc="probe root ahead of the tug's centre of mass, a")
+    axial_inertia: float = param(60.0, "kg m^2", 0, low_open=True,
+                                 source="chosen (spatial model: a tug longer along the probe's axis than across)",
+                                 doc="tug moment of inertia about the probe's axis (spatial model)")
 
 
 @dataclass(frozen=True)
@@ -41,6 +44,12 @@ class Probe:
     damping_ratio: float | None = param(None, "1", 0, 1, high_open=True,
                                         source="unset: docking 0 (the paper), retraction 0.01 (booms: 0.5-2 %)",
                                         doc="structural damping, the ratio of critical of every elastic mode")
+    torsional_stiffness: float | None = param(None, "N m^2", 0, low_open=True,
+                                              source="unset: EJ/(1 + nu), a thin-walled round tube, nu = 0.33",
+                                              doc="GJ (spatial model); each joint's twist spring is GJ/h")
+    polar_inertia_per_length: float | None = param(
+        None, "kg m", 0, low_open=True, source="unset: 2 EJ rho/E, the same tube in aluminium (E/rho = 2.6e7 m^2/s^2)",
+        doc="rho J_p, the probe's polar moment of inertia per length (spatial model)")
 
 
 @dataclass(frozen=True)
@@ -51,6 +60,11 @@ class Debris:
     inertia: float = param(3000.0, "kg m^2", 0, low_open=True, source="Table 1", doc="debris moment of inertia J2")
     angular_velocity_deg_s: float = param(10.0, "deg/s", -360, 360, source="Table 1",
                                           doc="initial tumbling rate omega0 (counter-clockwise positive)")
+    axial_inertia: float = param(1000.0, "kg m^2", 0, low_open=True,
+                                 source="chosen (spatial model: a slender stage, axial < transverse)",
+                                 doc="debris moment of inertia about its axis (spatial model)")
+    spin_deg_s: float = param(0.0, "deg/s", -360, 360, source="paper: 0 (a planar tumble)",
+                              doc="initial spin about the debris' own axis (spatial model; with omega0: a nutating tumble)")
 
 
 @dataclass(frozen=True)
@@ -81,6 +95,8 @@ class Initial:
 
     offset: float = param(1.0, "m", source="Section 4.2",
                           doc="lateral offset y0 of the probe tip from the nozzle axis, on the exit plane")
+    offset_z: float = param(0.0, "m", source="paper: 0 (in the plane)",
+                            doc="offset of the probe tip from the nozzle axis out of the plane, on the exit plane (spatial model)")
     speed: float = param(2.0, "m/s", 0, low_open=True, source="Section 4.2",
                          doc="approach speed V0 of tug and probe along the line of approach (+x)")
     lateral_speed: float = param(0.0, "m/s", -10, 10, source="paper: 0",
