@@ -47,6 +47,27 @@ class PlanarModel:
     def nq(self) -> int:
         return len(self.coordinates)
 
+    @property
+    def nx(self) -> int:
+        return 2 * self.nq
+
+    @property
+    def n_c(self) -> int:
+        """The size of the ODE's structural damping input c."""
+        return self.damping.size1_in(1)
+
+    def contact_rows(self, X, p) -> list:
+        """The gap, gap rate and normal force rows (upper and lower wall each) of the states X
+        (columns, docking configuration)."""
+        return list(self["contact"].map(X.size2())(X[:self.nq, :], X[self.nq:, :], p))
+
+    def invariants(self, X, p) -> list:
+        """Rows kinetic, elastic and contact energy, linear momentum (px, py) and angular
+        momentum about the origin of the states X (columns)."""
+        K = X.size2()
+        q, qd = X[:self.nq, :], X[self.nq:, :]
+        return [*self["energy"].map(K)(q, qd, p), *self["momentum"].map(K)(q, qd, p)]
+
     def index(self, coordinate: str) -> int:
         return self.coordinates.index(coordinate)
 

@@ -51,14 +51,12 @@ class Conservation:
 DIAGNOSTIC_FIELDS = ("momentum_drift_rel", "angular_momentum_drift_rel", "energy_drift_rel", "dissipated_energy_J")
 
 
-def conservation_function(model: PlanarModel) -> ca.Function:
-    """(X, p) -> rows kinetic, elastic and contact energy [J], linear momentum px, py [kg m/s]
-    and angular momentum about the origin [kg m^2/s], a column per state (q, qd) of X
-    (2 nq x BLOCK): the model's ``energy`` and ``momentum``, mapped."""
-    nq = model.nq
-    X, p = ca.MX.sym("X", 2 * nq, BLOCK), ca.MX.sym("p", len(model.parameter_names))
-    q, qd = X[:nq, :], X[nq:, :]
-    rows = [*model["energy"].map(BLOCK)(q, qd, p), *model["momentum"].map(BLOCK)(q, qd, p)]
+def conservation_function(model) -> ca.Function:
+    """(X, p) -> rows kinetic, elastic and contact energy [J], linear momentum [kg m/s] and
+    angular momentum about the origin [kg m^2/s], a column per state of X (nx x BLOCK): the
+    model's ``invariants`` (a docking model: casadock.simulate.functions.DockingModel)."""
+    X, p = ca.MX.sym("X", model.nx, BLOCK), ca.MX.sym("p", len(model.parameter_names))
+    rows = model.invariants(X, p)
     return ca.Function("docking_conservation", [X, p], [ca.vertcat(*rows)])
 
 

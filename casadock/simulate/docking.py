@@ -185,33 +185,72 @@ def simulate_docking(
     nq = model.nq
     x = initial_state(model, scenario)
     c = model.damping_input(p, x[:nq], damping_ratio(scenario, "docking"))
+    flight = fly(model, functions, x, p, c, scenario, options, PLANAR_ROWS, progress)
+    return _result(scenario, options, model, functions, p, c, flight, wall0)
+
+
+@dataclass(frozen=True)
+class Rows:
+    """Where a model's output rows (its ``outputs``) hold what the stage reads: the tip's axial
+    position s and its lateral coordinates in the debris frame, and each wall's gap, gap rate
+    and normal force."""
+
+    axial: int
+    lateral: slice
+    gap: slice
+    gap_rate: slice
+    force: slice
+
+
+PLANAR_ROWS = Rows(TIP.start, slice(TIP.start + 1, TIP.stop), GAP, GAP_RATE, FORCE)
+
+
+@dataclass(frozen=True)
+class Flight:
+    """A docking run's chunks joined: the output grid, the states and the output rows on it,
+    the outcome, the time of the event that ended it, and its contact log."""
+
+    t: np.ndarray
+    X: np.ndarray
+    Y: np.ndarray
+    outcome: str
+    t_event: float
+    dt: float
+    log: ContactLog
+
+
+def fly(model, functions: DockingFunctions, x: np.ndarray, p: np.ndarray, c: np.ndarray, scenario: Scenario,
+        options: SimulationOptions, rows: Rows, progress: Callable[[float, float], None] | None) -> Flight:
+    """Integrate chunk by chunk from ``x`` until the tip crosses the throat or the exit plane
+    (module docstring) or the time limit, logging the contacts; the stage of any docking model
+    (casadock.simulate.functions.DockingModel) whose outputs ``rows`` describes."""
     pc = np.r_[p, c]
     dt = options.chunk / intervals(options)
     grid = chunk_grid(options)
     step = Evaluation(functions.chunk)
     log = ContactLog(functions, pc, options.output_step, scenario.contact.stiffness)
     d_t, d_e = scenario.nozzle.throat_distance, scenario.nozzle.exit_distance
+    nx = model.nx
 
     s_last = d_e
-    y = model.outputs(x, p, c).full().T  # (1, OUTPUT_ROWS) at t = 0
+    y = model.outputs(x, p, c).full().T  # (1, output rows) at t = 0
     ts, xs, ys = [np.zeros(1)], [x[None, :]], [y]
     t0, outcome, t_event = 0.0, "timeout", options.time_limit
     while t0 < options.time_limit - 1e-12:
         interrupt.check()
         try:
-            out = step(x, pc)  # (steps, 2 nq + OUTPUT_ROWS)
+            out = step(x, pc)  # (steps, nx + output rows)
         except RuntimeError as exc:
             raise _failure(options, scenario, t0, dt, exc) from None
         T = t0 + grid
         keep = T <= options.time_limit + 1e-12  # the last chunk stops at the time limit
         out, T = out[keep], T[keep]
-        X, Y = out[:, :2 * nq], out[:, 2 * nq:]
+        X, Y = out[:, :nx], out[:, nx:]
         if not np.all(np.isfinite(X)):
             raise NumericalError(f"the {options.integrator} integrator's state became non-finite between t = "
                                  f"{t0:.6f} s and {t0 + options.chunk:.6f} s: likely an extreme parameter "
                                  "(speed, stiffness, mass); try values nearer the presets (casadock params)")
-        tip = Y[:, TIP]  # (steps, 2): s, zeta
-        s = tip[:, 0]
+        s = Y[:, rows.axial]
         s_prev = np.concatenate(([s_last], s[:-1]))
         # The first grid point past the throat plane (docked) or the exit plane (exited).
         past = np.flatnonzero((s < d_t) | (s > d_e))
@@ -219,7 +258,7 @@ def simulate_docking(
             first = past[0]
             bound = d_t if s[first] < d_t else d_e
             outcome = "docked" if bound == d_t else "exited"
-            if abs(tip[first, 1]) > wall_radius(scenario, bound) + WALL_TOLERANCE:
+            if math.hypot(*Y[first, rows.lateral]) > wall_radius(scenario, bound) + WALL_TOLERANCE:
                 outcome = "missed"
             frac = (s_prev[first] - bound) / (s_prev[first] - s[first])
             t_event = T[first] - dt + frac * dt
@@ -227,7 +266,7 @@ def simulate_docking(
         ts.append(T)
         xs.append(X)
         both = np.vstack([y[-1:], Y])  # the chunk's start and its points
-        log.chunk(t0, x, T, X, dt, both[:, GAP], both[:, GAP_RATE], both[:, FORCE])
+        log.chunk(t0, x, T, X, dt, both[:, rows.gap], both[:, rows.gap_rate], both[:, rows.force])
         ys.append(Y)
         if past.size:
             break
@@ -235,8 +274,7 @@ def simulate_docking(
         if progress:
             progress(t0, options.time_limit)
     t, X, Y = np.concatenate(ts), np.concatenate(xs), np.concatenate(ys)
-    return _result(scenario, options, model, functions, p, c, outcome, t, dt, X, Y, min(t_event, t[-1]), wall0,
-                   log)
+    return Flight(t, X, Y, outcome, min(t_event, t[-1]), dt, log)
 
 
 def _failure(options: SimulationOptions, scenario: Scenario, t0: float, dt: float, exc: Exception) -> Exception:
@@ -256,8 +294,10 @@ def _failure(options: SimulationOptions, scenario: Scenario, t0: float, dt: floa
         "presets (casadock params) or --integrator cvodes")
 
 
-def _result(scenario, options, model: PlanarModel, functions: DockingFunctions, p, c, outcome, t, dt, X, Y, t_event,
-            wall0, log: ContactLog) -> DockingResult:
+def _result(scenario, options, model: PlanarModel, functions: DockingFunctions, p, c, flight: Flight,
+            wall0) -> DockingResult:
+    t, X, Y, outcome, t_event, dt, log = (flight.t, flight.X, flight.Y, flight.outcome, flight.t_event, flight.dt,
+                                          flight.log)
     nq = model.nq
     alpha, normal, tip = (np.ascontiguousarray(Y[:, k]) for k in (ALPHA, FORCE, TIP))
     checked = (conservation(model, functions.conservation, p, c, t, X, normal) if options.diagnostics

@@ -13,17 +13,37 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
+from typing import Protocol
 
 import casadi as ca
 import numpy as np
 
 from ..memo import Memo
-from ..model import PlanarModel, chain_model
+from ..model import chain_model
+from ..model.spatial import spatial_model
 from ..model.compiled import compile_functions, compiler
 from .contact_log import REFINE_POINTS, hermite_basis, longest_refined
 from .conservation import conservation_function
 from .integrators import integrator
 from .options import SimulationOptions, chunk_grid, steps_per_interval
+
+
+class DockingModel(Protocol):
+    """What a docking run evaluates of a model (casadock.model's PlanarModel, SpatialModel)."""
+
+    parameter_names: tuple[str, ...]
+    ode: ca.Function  # (x, p, c) -> x'
+    outputs: ca.Function  # (x, p, c) -> the model's output rows at a state
+
+    @property
+    def nx(self) -> int: ...  # the state's size
+
+    @property
+    def n_c(self) -> int: ...  # the structural damping input's size
+
+    def contact_rows(self, X, p) -> list: ...  # gap, gap rate, normal force rows of states X
+
+    def invariants(self, X, p) -> list: ...  # energies and momenta rows of states X
 
 
 @dataclass(frozen=True)
@@ -43,22 +63,31 @@ class DockingFunctions:
 _KEPT: Memo[DockingFunctions] = Memo(32)
 
 
-def docking_functions(links: int, options: SimulationOptions) -> DockingFunctions:
-    """The functions that ``options`` simulate a docking of ``links`` links with: compiled to C
-    (casadock.model.compiled: once per machine and set of numerical settings, then loaded from
-    the cache) if ``options.compiled``, or, where that is None, if the integrator is erk and a C
-    compiler exists; interpreted, with a warning, where compilation fails. A compiled set is
-    kept only while the compiler it came from is there (its path is in the key)."""
+#: The docking models by name: the planar chain and the spatial one (casadock.model.spatial).
+#: Each gives the state's size ``nx``, the damping input's ``n_c``, ``ode`` and ``outputs`` of
+#: (x, p, c), ``contact_rows`` and ``invariants`` of a matrix of states.
+MODELS = {"planar": lambda links: chain_model("docking", links), "spatial": spatial_model}
+
+
+def docking_functions(links: int, options: SimulationOptions, model: str = "planar") -> DockingFunctions:
+    """The functions that ``options`` simulate a docking of ``links`` links with, in the
+    ``model`` (:data:`MODELS`): compiled to C (casadock.model.compiled: once per machine and set
+    of numerical settings, then loaded from the cache) if ``options.compiled``, or, where that
+    is None, if the integrator is erk and a C compiler exists; interpreted, with a warning, where
+    compilation fails. A compiled set is kept only while the compiler it came from is there (its
+    path is in the key)."""
     compiled = options.compiled
     if compiled is None:
         compiled = options.integrator == "erk" and compiler() is not None
     key = (links, options.integrator, options.reltol, options.abstol, steps_per_interval(options),
            options.max_step, options.chunk, options.output_step, compiled, compiler() if compiled else None)
-    return _KEPT.get(key, lambda: _build(chain_model("docking", links), options, compiled))
+    if model != "planar":  # the planar key as it was: its compiled library's name is unchanged
+        key = (model, *key)
+    return _KEPT.get(key, lambda: _build(MODELS[model](links), options, compiled))
 
 
-def _build(model: PlanarModel, options: SimulationOptions, compiled: bool) -> DockingFunctions:
-    n_c = model.damping.size1_in(1)
+def _build(model: DockingModel, options: SimulationOptions, compiled: bool) -> DockingFunctions:
+    n_c = model.n_c
     functions = [_stepper(model, options, chunk_grid(options)), _refine_function(model, options, n_c),
                  _interpolant_function(model, n_c), conservation_function(model)]
     if compiled:
@@ -72,12 +101,12 @@ def _build(model: PlanarModel, options: SimulationOptions, compiled: bool) -> Do
     return DockingFunctions(*functions, compiled=compiled)
 
 
-def _refine_function(model: PlanarModel, options: SimulationOptions, n_c: int) -> ca.Function:
+def _refine_function(model: DockingModel, options: SimulationOptions, n_c: int) -> ca.Function:
     """(x0, (p, c, h)) -> the state at REFINE_POINTS equal steps over [0, h] and the contact
     function's gap, gap rate and force there, rows by points: one integrator for every h, in
     scaled time tau = t / h, its steps chosen by its error control (the samples in between from
     its dense output) within max_step."""
-    n, n_p = 2 * model.nq, len(model.parameter_names)
+    n, n_p = model.nx, len(model.parameter_names)
     x = ca.MX.sym("x", n)
     p = ca.MX.sym("p", n_p)
     c = ca.MX.sym("c", n_c)
@@ -92,14 +121,14 @@ def _refine_function(model: PlanarModel, options: SimulationOptions, n_c: int) -
                    options.abstol, steps_per_interval(options), tau_step)
     x0_sym, pch = ca.MX.sym("x0", n), ca.MX.sym("pch", n_p + n_c + 1)
     X = F(x0=x0_sym, p=pch)["xf"]
-    contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], pch[:n_p])
+    contact = model.contact_rows(X, pch[:n_p])
     return ca.Function("docking_refine_contact", [x0_sym, pch], [ca.vertcat(X, *contact)])
 
 
-def _interpolant_function(model: PlanarModel, n_c: int) -> ca.Function:
+def _interpolant_function(model: DockingModel, n_c: int) -> ca.Function:
     """(x0, x1, (p, c, h)) -> as _refine_function, from the cubic Hermite interpolant between
     (x0, x0') and (x1, x1') over [0, h] (x' from the ODE)."""
-    n, n_p = 2 * model.nq, len(model.parameter_names)
+    n, n_p = model.nx, len(model.parameter_names)
     a, b = ca.MX.sym("x0", n), ca.MX.sym("x1", n)
     pch = ca.MX.sym("pch", n_p + n_c + 1)
     p, c, h_sym = pch[:n_p], pch[n_p:-1], pch[-1]
@@ -107,28 +136,28 @@ def _interpolant_function(model: PlanarModel, n_c: int) -> ca.Function:
     basis = [ca.DM(v[None, :]) for v in hermite_basis(tau)]
     X = (ca.mtimes(a, basis[0]) + ca.mtimes(h_sym * model.ode(a, p, c), basis[1])
          + ca.mtimes(b, basis[2]) + ca.mtimes(h_sym * model.ode(b, p, c), basis[3]))
-    contact = model["contact"].map(REFINE_POINTS)(X[:model.nq, :], X[model.nq:, :], p)
+    contact = model.contact_rows(X, p)
     return ca.Function("docking_interpolate_contact", [a, b, pch], [ca.vertcat(X, *contact)])
 
 
-def _stepper(model: PlanarModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
+def _stepper(model: DockingModel, options: SimulationOptions, grid: np.ndarray) -> ca.Function:
     """(x0, (p, c)) -> one chunk in one call: the state at each point of ``grid`` and, there,
-    the model's outputs (PlanarModel.outputs), rows (2 nq + OUTPUT_ROWS) by points."""
+    the model's outputs, rows (nx + the outputs' rows) by points."""
     n_p = len(model.parameter_names)
-    x0 = ca.MX.sym("x0", 2 * model.nq)
-    pc = ca.MX.sym("pc", n_p + model.damping.size1_in(1))
+    x0 = ca.MX.sym("x0", model.nx)
+    pc = ca.MX.sym("pc", n_p + model.n_c)
     X = chunk_integrator(model, options, grid)(x0=x0, p=pc)["xf"]
     Y = model.outputs.map(len(grid))(X, pc[:n_p], pc[n_p:])
     return ca.Function("docking_chunk", [x0, pc], [ca.vertcat(X, Y)])
 
 
-def chunk_integrator(model: PlanarModel, options: SimulationOptions, grid: np.ndarray,
+def chunk_integrator(model: DockingModel, options: SimulationOptions, grid: np.ndarray,
                      name: str = "docking") -> ca.Function:
     """The chunk's integrator of the model's ODE over ``grid`` (parameters and damping input c
     as one vector), its steps per output interval bounding the work (steps_per_interval)."""
-    x = ca.MX.sym("x", 2 * model.nq)
+    x = ca.MX.sym("x", model.nx)
     n_p = len(model.parameter_names)
-    pc = ca.MX.sym("p", n_p + model.damping.size1_in(1))
+    pc = ca.MX.sym("p", n_p + model.n_c)
     dae = {"x": x, "p": pc, "ode": model.ode(x, pc[:n_p], pc[n_p:])}
     return integrator(name, options.integrator, dae, grid, options.reltol, options.abstol,
                       steps_per_interval(options), options.max_step)
