@@ -31,7 +31,9 @@ class Conservation:
 
     t: np.ndarray  # (K,) s
     energy: np.ndarray  # (K,) J, kinetic + elastic + contact
-    momentum: np.ndarray  # (K, 3) px, py [kg m/s], H about the initial centre of mass [kg m^2/s]
+    # (K, 3) px, py [kg m/s], H about the initial centre of mass [kg m^2/s]; spatial: (K, 6), the
+    # linear momentum and H, three components each
+    momentum: np.ndarray
     momentum_drift_rel: float | None = None
     angular_momentum_drift_rel: float | None = None
     # |T + V + V_c + dissipated - the start's|, relative: the integration error alone
@@ -60,17 +62,18 @@ def conservation_function(model) -> ca.Function:
     return ca.Function("docking_conservation", [X, p], [ca.vertcat(*rows)])
 
 
-def conservation(model: PlanarModel, function: ca.Function, p, c, t, X, normal) -> Conservation:
-    """Energy and momenta of the run (t, X: (N, 2 nq) states) at every DIAGNOSTIC_STRIDE-th
-    output point and every point in contact (``normal`` (N, walls) > 0), by ``function``
-    (:func:`conservation_function`, maybe compiled); the structural damping's dissipation
-    (input ``c``) by the trapezoid rule over the whole output grid."""
-    nq = model.nq
+def _picked(t: np.ndarray, normal: np.ndarray) -> np.ndarray:
+    """The output points whose energy and momenta are evaluated: every DIAGNOSTIC_STRIDE-th,
+    the last, and every one in contact (``normal`` (N, walls) > 0)."""
     pick = np.zeros(t.size, dtype=bool)
     pick[::DIAGNOSTIC_STRIDE] = True
     pick[-1] = True
     pick |= normal.max(axis=1) > 0
-    states = X[pick]
+    return pick
+
+
+def _evaluated(function: ca.Function, states: np.ndarray, p) -> np.ndarray:
+    """``function``'s rows at each of ``states`` (rows), a block of BLOCK at a time."""
     evaluate = Evaluation(function)
     blocks = []
     for k in range(0, len(states), BLOCK):
@@ -78,7 +81,17 @@ def conservation(model: PlanarModel, function: ca.Function, p, c, t, X, normal) 
         if len(block) < BLOCK:
             block = np.concatenate([block, np.repeat(block[-1:], BLOCK - len(block), axis=0)])
         blocks.append(evaluate(block.ravel(), p))
-    rows = np.concatenate(blocks)[:len(states)]
+    return np.concatenate(blocks)[:len(states)]
+
+
+def conservation(model: PlanarModel, function: ca.Function, p, c, t, X, normal) -> Conservation:
+    """Energy and momenta of the run (t, X: (N, 2 nq) states) at every DIAGNOSTIC_STRIDE-th
+    output point and every point in contact (``normal`` (N, walls) > 0), by ``function``
+    (:func:`conservation_function`, maybe compiled); the structural damping's dissipation
+    (input ``c``) by the trapezoid rule over the whole output grid."""
+    nq = model.nq
+    pick = _picked(t, normal)
+    rows = _evaluated(function, X[pick], p)
     kin, el, con, lin, ang = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3:5], rows[:, 5]
     _, centre, _ = model["mass_properties"](X[:1, :nq].T, p)
     cx, cy = centre.full().ravel()
@@ -95,4 +108,22 @@ def conservation(model: PlanarModel, function: ca.Function, p, c, t, X, normal) 
         angular_momentum_drift_rel=float(np.abs(H - H[0]).max() / abs(H[0])),
         energy_drift_rel=float(np.abs(energy + dissipated[pick] - energy[0]).max() / energy[0]),
         dissipated_energy_J=float(dissipated[-1]),
+    )
+
+
+def spatial_conservation(model, function: ca.Function, p, t, X, normal) -> Conservation:
+    """As :func:`conservation`, for the spatial model (casadock.model.spatial, undamped):
+    ``momentum`` (K, 6) holds the linear momentum and the angular momentum about the initial
+    centre of mass, three components each."""
+    pick = _picked(t, normal)
+    rows = _evaluated(function, X[pick], p)
+    energy, lin, ang = rows[:, 0] + rows[:, 1] + rows[:, 2], rows[:, 3:6], rows[:, 6:9]
+    centre = np.asarray(model.mass_properties(X[0], p)[1]).ravel()
+    H = ang - np.cross(centre, lin)  # about the initial centre of mass: H_O - r_G0 x p
+    return Conservation(
+        t[pick], energy, np.column_stack([lin, H]),
+        momentum_drift_rel=float(np.linalg.norm(lin - lin[0], axis=1).max() / np.linalg.norm(lin[0])),
+        angular_momentum_drift_rel=float(np.linalg.norm(H - H[0], axis=1).max() / np.linalg.norm(H[0])),
+        energy_drift_rel=float(np.abs(energy - energy[0]).max() / energy[0]),
+        dissipated_energy_J=0.0,
     )
