@@ -34,6 +34,13 @@ def _error(capsys, argv):
         (["dock", "--set", "debris.angular_velocity_deg_s=400"], ["debris.angular_velocity_deg_s", "deg/s", "<= 360"]),
         (["dock", "--scenario", "/nonexistent/file.toml"], ["does not exist"]),
         (["params", "--set", "contact.stiffness=0"], ["contact.stiffness", "N/m", "> 0"]),
+        (["dock", "--set", "initial.offset_z=0.5"], ["initial.offset_z", "spatial model only", "--model spatial"]),
+        (["retract", "--set", "debris.spin_deg_s=5"], ["debris.spin_deg_s", "spatial model only"]),
+        (["modes", "--set", "probe.torsional_stiffness=5"], ["probe.torsional_stiffness", "spatial model only"]),
+        (["montecarlo", "--set", "tug.axial_inertia=5"], ["tug.axial_inertia", "spatial model only"]),
+        (["dock", "--model", "spatial", "--set", "initial.offset_z=1.0"], ["offset_z", "outside the nozzle"]),
+        (["dock", "--model", "spatial", "--set", "probe.damping_ratio=0.01"], ["probe.damping_ratio", "spatial"]),
+        (["dock", "--model", "spatial", "--out", "/tmp/casadock-never"], ["--out", "--model spatial"]),
     ],
 )
 def test_bad_input_is_one_line_naming_the_parameter(capsys, argv, words):
@@ -121,3 +128,13 @@ def test_regenerate_check_passes_on_the_committed_modules(capsys):
 def test_regenerate_rejects_bad_links(capsys):
     assert main(["regenerate", "--links", "0"]) == 2
     assert "--links" in capsys.readouterr().err
+
+
+def test_dock_spatial_json_has_the_planar_keys_and_the_spatial_ones(capsys):
+    assert main(["dock", "--model", "spatial", "--json", "--set", "initial.offset_z=0.3", *QUICK]) == 0
+    obj = json.loads(capsys.readouterr().out)
+    assert main(["dock", "--json", *QUICK]) == 0
+    planar = json.loads(capsys.readouterr().out)
+    assert set(planar) < set(obj)
+    assert set(obj) - set(planar) == {"model", "peak_tug_roll_acceleration_deg_s2", "peak_root_torsion_N_m"}
+    assert obj["model"] == "spatial"

@@ -14,7 +14,7 @@ from pathlib import Path
 from ..errors import NumericalError
 from ..parallel import WORKERS_PER_CORE, cores, max_workers
 from ..params import presets
-from ..params import ParameterError, Scenario, flag_names, load_scenario, parse_assignment
+from ..params import SPATIAL_ONLY, ParameterError, Scenario, flag_names, parse_assignment, read_scenario_file
 
 
 def naming_flags(run):
@@ -63,13 +63,28 @@ def set_values(sets: list[str], links: int | None = None) -> dict[str, str]:
     return values
 
 
-def scenario_from(args, case: str | None = None) -> Scenario:
-    """Case preset, then the scenario file, then --links and --set, all validated."""
+def scenario_from(args, case: str | None = None, model: str | None = None) -> Scenario:
+    """Case preset, then the scenario file, then --links and --set, all validated; for a
+    ``model`` of "planar", a parameter only the spatial model reads is an error, not ignored."""
     base = presets.case(case or getattr(args, "case", "long"))
     values = set_values(args.set, args.links)  # conflicts first: they need no file
+    given = dict.fromkeys(values, "--set")
     if args.scenario:
-        base = load_scenario(args.scenario, base)
+        from_file = read_scenario_file(args.scenario)
+        given = {**dict.fromkeys(from_file, f"the scenario file {args.scenario}"), **given}
+        base = base.with_values(from_file)
+    if model == "planar":
+        planar_only(given)
     return base.with_values(values) if values else base
+
+
+def planar_only(given: dict[str, str]) -> None:
+    """ParameterError if a parameter only the spatial model reads is among ``given`` ({name:
+    where it came from}) for a planar run, which would ignore it."""
+    spatial = [name for name in given if name in SPATIAL_ONLY]
+    if spatial:
+        raise ParameterError(f"{spatial[0]} (from {given[spatial[0]]}) is a parameter of the spatial model only: "
+                             "give --model spatial, or leave it out")
 
 
 def json_text(obj) -> str:

@@ -9,12 +9,20 @@ from ..model import check_start
 from ..progress import Progress
 from ..report.histories import write_docking_history
 from ..simulate import INTEGRATORS, SimulationOptions, simulate_docking
+from ..simulate.spatial_docking import check_spatial_start, simulate_spatial_docking
 from ..params import ParameterError
 from .common import add_scenario_options, emit_json, output_dir, path_arg, scenario_from
 
 
+#: the docking models: the planar one (the paper's) and the spatial one (docs/design.md)
+MODELS = ("planar", "spatial")
+
+
 def register(ap) -> None:
     add_scenario_options(ap)
+    ap.add_argument("--model", choices=MODELS, default="planar",
+                    help="planar (the paper's) or spatial (a tumbling, nutating debris; a probe that bends in "
+                    "two planes and twists) [%(default)s]")
     ap.add_argument("--compare", action="store_true", help="run both probes (long and short)")
     ap.add_argument("--integrator", choices=INTEGRATORS, default=SimulationOptions.integrator,
                     help="CasADi integrator plugin [%(default)s]")
@@ -37,15 +45,20 @@ def register(ap) -> None:
 def run(args) -> int:
     if args.animate and args.out is None:
         raise ParameterError("--animate writes a GIF into --out DIR: give --out")
+    if args.model == "spatial" and args.out is not None:
+        raise ParameterError("--out with --model spatial: the spatial docking's histories and figures are not "
+                             "written yet; use --json, or the Python API (simulate_spatial_docking)")
     cases = CASES if args.compare else (args.case,)
-    scenarios = {c: check_start(scenario_from(args, c)) for c in cases}  # before any stage line
+    check = check_spatial_start if args.model == "spatial" else check_start
+    simulate = simulate_spatial_docking if args.model == "spatial" else simulate_docking
+    scenarios = {c: check(scenario_from(args, c, args.model)) for c in cases}  # before any stage line
     options = SimulationOptions(integrator=args.integrator, time_limit=args.time_limit, compiled=True if args.compiled else None)
     out = output_dir(args.out)
     results = {}
     for c, sc in scenarios.items():
-        bar = Progress(f"dock: {c} probe, {sc.probe.links} links")
+        bar = Progress(f"dock: {c} probe, {sc.probe.links} links" + (", spatial" if args.model == "spatial" else ""))
         try:
-            results[c] = simulate_docking(sc, options, progress=bar)
+            results[c] = simulate(sc, options, progress=bar)
         finally:
             bar.close()
         if out:

@@ -17,7 +17,7 @@ from ..params.uncertainty import uncertainty_from
 from ..report.montecarlo import csv_text, paired
 from ..studies.montecarlo import MC_OPTIONS, run_montecarlo
 from ..atomic import write_text
-from .common import add_scenario_options, check_workers, emit_json, output_dir, path_arg, set_values
+from .common import add_scenario_options, check_workers, emit_json, output_dir, path_arg, planar_only, set_values
 
 SECTION = "montecarlo"
 
@@ -71,6 +71,7 @@ def run(args) -> int:
     if not (args.time_limit > 0 and args.time_limit <= 1e4):
         raise ParameterError(f"--time-limit = {args.time_limit:g} s is out of range: must be > 0 and <= 10000 s")
     values, uncertainty = _split_inputs(args)
+    planar_only(dict.fromkeys(values, "--set or the scenario file"))
     cases = presets.CASES if args.compare else (args.case,)
     scenarios = {c: presets.case(c).with_values(values) for c in cases}
     options = SimulationOptions(**{**{f: getattr(MC_OPTIONS, f) for f in MC_OPTIONS.__dataclass_fields__},

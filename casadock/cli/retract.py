@@ -92,7 +92,7 @@ def run(args) -> int:
         raise ParameterError(f"--workers {args.workers} needs --ensemble K or --strategy mpc: only the ensemble's "
                              "and the plants' runs are parallel")
     check_workers(args.workers)
-    sc = scenario_from(args, "long")
+    sc = scenario_from(args, "long", model="planar")
     bounds = Bounds(rate=args.max_rate, acceleration=args.max_acceleration, jerk=args.max_jerk,
                     torque=args.torque if args.torque is not None else Bounds.torque, torque_rate=args.torque_rate)
     manoeuvre = Manoeuvre(args.initial, args.final, args.duration, args.intervals, bounds=bounds)

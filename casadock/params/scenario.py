@@ -135,6 +135,9 @@ class Scenario:
 
 
 SECTIONS = tuple(f.name for f in fields(Scenario))
+#: The parameters only the spatial model reads (the planar model would ignore them).
+SPATIAL_ONLY = ("tug.axial_inertia", "probe.torsional_stiffness", "probe.polar_inertia_per_length",
+                "debris.axial_inertia", "debris.spin_deg_s", "initial.offset_z")
 #: each section's keys, in order (read once: a Scenario() per lookup cost most of value())
 _KEYS = {section: tuple(f.name for f in fields(getattr(Scenario(), section))) for section in SECTIONS}
 
