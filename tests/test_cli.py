@@ -138,3 +138,17 @@ def test_dock_spatial_json_has_the_planar_keys_and_the_spatial_ones(capsys):
     assert set(planar) < set(obj)
     assert set(obj) - set(planar) == {"model", "peak_tug_roll_acceleration_deg_s2", "peak_root_torsion_N_m"}
     assert obj["model"] == "spatial"
+
+
+def test_modes_spatial_json_gives_the_torsion_family_beside_the_bending_one(capsys):
+    """Bending as the planar model's (a round probe: both planes alike), and torsion: the
+    first mode is the two axial inertias on the probe's spring GJ/l to O(iota l / I)."""
+    assert main(["modes", "--model", "spatial", "--lengths", "10", "--count", "2", "--json"]) == 0
+    spatial = json.loads(capsys.readouterr().out)
+    assert main(["modes", "--lengths", "10", "--count", "2", "--json"]) == 0
+    planar = json.loads(capsys.readouterr().out)
+    (row,), (planar_row,) = spatial["rows"], planar["rows"]
+    assert spatial["model"] == "spatial" and row["omega_rad_s"] == planar_row["omega_rad_s"]
+    GJ, I_tug, I_debris = 1900 / 1.33, 60.0, 1000.0  # the tube's GJ, the default axial inertias
+    assert abs(row["torsion_omega_rad_s"][0] / (GJ / 10 * (1 / I_tug + 1 / I_debris)) ** 0.5 - 1) < 1e-3
+    assert main(["modes", "--model", "spatial", "--convention", "paper"]) == 2

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import casadock
-from casadock.analyse.torsion import torsional_frequencies
+from casadock.analyse.torsion import torsion_roots, torsional_frequencies
 from casadock.model.spatial import spatial_model
 
 SPATIAL = {"tug.axial_inertia": 60.0, "probe.torsional_stiffness": 1460.0,
@@ -39,7 +39,7 @@ def _beta(p, key) -> float:
 
 def test_bare_shaft_is_free_free():
     p = _parameters(**{"tug.axial_inertia": 0.0, "debris.axial_inertia": 0.0})
-    lam = torsional_frequencies(p, 5) / _scale(p)
+    lam = torsion_roots(p, 5) / _scale(p)
     assert np.allclose(lam, np.pi * np.arange(1, 6), rtol=1e-13, atol=0)
 
 
@@ -47,7 +47,7 @@ def test_shaft_on_the_tug_alone_solves_tan_lambda_equals_minus_beta_lambda():
     """A shaft hanging off the tug with a free tip: beta1 lambda cos(lambda) + sin(lambda) = 0."""
     for inertia in (1e-3, 0.05, 60.0):
         p = _parameters(**{"tug.axial_inertia": inertia, "debris.axial_inertia": 0.0})
-        lam = torsional_frequencies(p, 6) / _scale(p)
+        lam = torsion_roots(p, 6) / _scale(p)
         b = _beta(p, "tug.axial_inertia")
         assert np.abs(b * lam * np.cos(lam) + np.sin(lam)).max() <= 1e-12 * max(1.0, b)
         # one root in each ((k - 1/2) pi, k pi): between the fixed-free and the free-free shaft
@@ -60,7 +60,7 @@ def test_heavy_end_bodies_twist_against_each_other_on_the_shaft():
     shaft's spring GJ/l, omega^2 = GJ/l (1/I1 + 1/I2), to O(1/beta); the next are the
     fixed-fixed shaft's, lambda = k pi."""
     p = _parameters()
-    omega = torsional_frequencies(p, 4)
+    omega = torsion_roots(p, 4)
     names = spatial_model(1).parameter_names
     GJ, l = p[names.index("probe.torsional_stiffness")], p[names.index("probe.length")]
     I1, I2 = SPATIAL["tug.axial_inertia"], SPATIAL["debris.axial_inertia"]
@@ -99,7 +99,7 @@ def test_the_chain_converges_to_the_continuum_at_first_order(tug_inertia):
     Between n = 20 and 40 the first two modes' observed order lies in (0.9, 1.2), and a
     Richardson step of order 1 removes more than 90 % of their error."""
     p = _parameters(**{"tug.axial_inertia": tug_inertia, "debris.axial_inertia": 0.0})
-    exact = torsional_frequencies(p, 3)
+    exact = torsion_roots(p, 3)
     chains = np.array([_chain_torsion(n, p)[:3] for n in (5, 10, 20, 40)])
     errors = chains / exact - 1
     assert np.abs(errors[-1]).max() <= 0.02
@@ -107,3 +107,14 @@ def test_the_chain_converges_to_the_continuum_at_first_order(tug_inertia):
     assert np.all((order > 0.9) & (order < 1.2)), order
     richardson = 2 * chains[-1, :2] - chains[-2, :2]
     assert np.all(np.abs(richardson / exact[:2] - 1) < 0.1 * np.abs(errors[-1, :2])), (richardson, exact)
+
+
+def test_the_scenario_form_reads_the_tube_defaults_and_the_length():
+    """torsional_frequencies(scenario, length, count): unset torsion is the thin-walled tube's,
+    and the length is the one given, not the scenario's."""
+    from casadock.params.tube import spatial_value
+
+    scenario = casadock.presets.paper_long()
+    values = {k: spatial_value(scenario, k) for k in SPATIAL}
+    p = _parameters(**{**values, "probe.length": 7.0})
+    assert np.array_equal(torsional_frequencies(scenario, 7.0, 3), torsion_roots(p, 3))

@@ -15,6 +15,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..model.cache import torsion_module
+from ..params import Scenario
+from ..params.tube import spatial_value
 
 _GRID = np.r_[np.geomspace(1e-8, 1.0, 400)[:-1], np.arange(1.0, 4096 * np.pi, np.pi / 16)]
 
@@ -24,9 +26,18 @@ def _functions():
     return module.torsion_determinant(), module.torsion_frequency_scale()
 
 
-def torsional_frequencies(p: np.ndarray, count: int) -> np.ndarray:
-    """The first ``count`` elastic torsional circular frequencies [rad/s] of the shaft with its
-    end bodies; ``p`` the spatial model's parameter vector (casadock.model.spatial)."""
+def torsional_frequencies(scenario: Scenario, length: float, count: int) -> np.ndarray:
+    """The first ``count`` elastic torsional circular frequencies [rad/s] of the probe of
+    ``length`` [m] between the tug and the latched debris: ``scenario`` gives GJ, rho J_p (where
+    unset, a thin-walled tube's: casadock.params.tube) and the two axial inertias."""
+    names = [name for name, _ in torsion_module().PARAMETERS]
+    values = {**{name: spatial_value(scenario, name) for name in names}, "probe.length": float(length)}
+    return torsion_roots(np.array([values[name] for name in names]), count)
+
+
+def torsion_roots(p: np.ndarray, count: int) -> np.ndarray:
+    """As :func:`torsional_frequencies`, from the spatial parameter vector ``p`` (the order of
+    casadock.model.spatial's)."""
     if count < 1:
         raise ValueError(f"count must be >= 1, not {count}")
     determinant, scale = _functions()

@@ -11,6 +11,9 @@ from .common import emit_json, output_dir, path_arg, planar_only, set_values
 
 
 def register(ap) -> None:
+    ap.add_argument("--model", choices=("planar", "spatial"), default="planar",
+                    help="planar (bending in the plane) or spatial (bending, the same in both planes for a round "
+                    "probe, and torsion) [%(default)s]")
     ap.add_argument("--lengths", default="5:10:1", metavar="START:STOP:STEP",
                     help="probe lengths [m], STOP included [%(default)s]")
     ap.add_argument("--count", type=int, default=3, metavar="N",
@@ -65,7 +68,8 @@ def scenario(args):
         from_file = read_scenario_file(args.scenario)
         given = {**dict.fromkeys(from_file, f"the scenario file {args.scenario}"), **given}
         base = base.with_values(from_file)
-    planar_only(given)
+    if args.model == "planar":
+        planar_only(given)
     return base.with_values(values) if values else base
 
 
@@ -74,6 +78,9 @@ def run(args) -> int:
         raise ParameterError(f"--convention must be one of {', '.join(modes.VARIANTS)}, not {args.convention!r}")
     if args.count < 1:
         raise ParameterError(f"--count (number of elastic modes) = {args.count} is out of range: must be >= 1")
+    if args.model == "spatial" and args.convention != "physical":
+        raise ParameterError(f"--model spatial takes --convention physical, not {args.convention!r}: the paper's "
+                             "printed boundary conditions have no torsion")
     lengths = parse_lengths(args.lengths)
     sc = scenario(args)
     out = output_dir(args.out)
@@ -89,9 +96,19 @@ def run(args) -> int:
         from ..report.reproduce import write_modes_outputs  # matplotlib: only for a command that draws
 
         write_modes_outputs(out, sc, spectra, args.count, args.convention)
+    torsion = None
+    if args.model == "spatial":
+        from ..analyse.torsion import torsional_frequencies
+
+        torsion = [torsional_frequencies(sc, s.length, args.count) for s in spectra]
     if args.json:
-        emit_json({"convention": args.convention,
-                   "rows": [{"length_m": s.length, "omega_rad_s": [float(w) for w in s.omega]} for s in spectra]})
+        rows = [{"length_m": s.length, "omega_rad_s": [float(w) for w in s.omega]} for s in spectra]
+        obj = {"convention": args.convention, "rows": rows}
+        if torsion is not None:
+            for row, t in zip(rows, torsion):
+                row["torsion_omega_rad_s"] = [float(w) for w in t]
+            obj = {"model": "spatial", **obj}
+        emit_json(obj)
         return 0
     offsets = (sc.tug.probe_offset, sc.nozzle.throat_distance)
     where = ("tip bodies' centres at the probe's ends" if offsets == (0.0, 0.0) else
@@ -101,6 +118,10 @@ def run(args) -> int:
     print(" i " + "".join(f"{f'l={s.length:g} m':>11s}" for s in spectra))
     for i in range(args.count):
         print(f"{i + 1:2d} " + "".join(f"{s.omega[i]:11.4g}" for s in spectra))
+    if torsion is not None:
+        print("Torsional frequencies [rad/s] (the probe between the tug's and the debris' axial inertias)")
+        for i in range(args.count):
+            print(f"{i + 1:2d} " + "".join(f"{t[i]:11.4g}" for t in torsion))
     if out:
         print(f"wrote {out}/")
     return 0
