@@ -34,6 +34,13 @@ def _error(capsys, argv):
         (["dock", "--set", "debris.angular_velocity_deg_s=400"], ["debris.angular_velocity_deg_s", "deg/s", "<= 360"]),
         (["dock", "--scenario", "/nonexistent/file.toml"], ["does not exist"]),
         (["params", "--set", "contact.stiffness=0"], ["contact.stiffness", "N/m", "> 0"]),
+        (["dock", "--set", "initial.offset_z=0.5"], ["initial.offset_z", "spatial model only", "--model spatial"]),
+        (["retract", "--set", "debris.spin_deg_s=5"], ["debris.spin_deg_s", "spatial model only"]),
+        (["modes", "--set", "probe.torsional_stiffness=5"], ["probe.torsional_stiffness", "spatial model only"]),
+        (["montecarlo", "--set", "tug.axial_inertia=5"], ["tug.axial_inertia", "spatial model only"]),
+        (["dock", "--model", "spatial", "--set", "initial.offset_z=1.0"], ["offset_z", "outside the nozzle"]),
+        (["dock", "--model", "spatial", "--set", "probe.damping_ratio=0.01"], ["probe.damping_ratio", "spatial"]),
+        (["dock", "--model", "spatial", "--out", "/tmp/casadock-never"], ["--out", "--model spatial"]),
     ],
 )
 def test_bad_input_is_one_line_naming_the_parameter(capsys, argv, words):
@@ -122,3 +129,27 @@ def test_regenerate_check_passes_on_the_committed_modules(capsys):
 def test_regenerate_rejects_bad_links(capsys):
     assert main(["regenerate", "--links", "0"]) == 2
     assert "--links" in capsys.readouterr().err
+
+
+def test_dock_spatial_json_has_the_planar_keys_and_the_spatial_ones(capsys):
+    assert main(["dock", "--model", "spatial", "--json", "--set", "initial.offset_z=0.3", *QUICK]) == 0
+    obj = json.loads(capsys.readouterr().out)
+    assert main(["dock", "--json", *QUICK]) == 0
+    planar = json.loads(capsys.readouterr().out)
+    assert set(planar) < set(obj)
+    assert set(obj) - set(planar) == {"model", "peak_tug_roll_acceleration_deg_s2", "peak_root_torsion_N_m"}
+    assert obj["model"] == "spatial"
+
+
+def test_modes_spatial_json_gives_the_torsion_family_beside_the_bending_one(capsys):
+    """Bending as the planar model's (a round probe: both planes alike), and torsion: the
+    first mode is the two axial inertias on the probe's spring GJ/l to O(iota l / I)."""
+    assert main(["modes", "--model", "spatial", "--lengths", "10", "--count", "2", "--json"]) == 0
+    spatial = json.loads(capsys.readouterr().out)
+    assert main(["modes", "--lengths", "10", "--count", "2", "--json"]) == 0
+    planar = json.loads(capsys.readouterr().out)
+    (row,), (planar_row,) = spatial["rows"], planar["rows"]
+    assert spatial["model"] == "spatial" and row["omega_rad_s"] == planar_row["omega_rad_s"]
+    GJ, I_tug, I_debris = 1900 / 1.33, 60.0, 1000.0  # the tube's GJ, the default axial inertias
+    assert abs(row["torsion_omega_rad_s"][0] / (GJ / 10 * (1 / I_tug + 1 / I_debris)) ** 0.5 - 1) < 1e-3
+    assert main(["modes", "--model", "spatial", "--convention", "paper"]) == 2

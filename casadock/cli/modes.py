@@ -6,14 +6,14 @@ import math
 
 from ..analyse import modes
 from ..errors import NumericalError
-from ..params import ParameterError, load_scenario, presets
-from ..report.reproduce import write_modes_outputs
-from .common import emit_json, output_dir, path_arg, set_values
+from ..params import ParameterError, presets, read_scenario_file
+from .common import emit_json, output_dir, path_arg, planar_only, set_values
 
 
-def register(sub) -> None:
-    ap = sub.add_parser("modes", help="natural frequencies and mode shapes of the probe with the tug "
-                        "and debris at its ends (Table 2, Figs. 8-12)")
+def register(ap) -> None:
+    ap.add_argument("--model", choices=("planar", "spatial"), default="planar",
+                    help="planar (bending in the plane) or spatial (bending, the same in both planes for a round "
+                    "probe, and torsion) [%(default)s]")
     ap.add_argument("--lengths", default="5:10:1", metavar="START:STOP:STEP",
                     help="probe lengths [m], STOP included [%(default)s]")
     ap.add_argument("--count", type=int, default=3, metavar="N",
@@ -63,8 +63,13 @@ def parse_lengths(text: str) -> list[float]:
 def scenario(args):
     base = modes.classic(presets.paper_long())
     values = set_values(args.set)
+    given = dict.fromkeys(values, "--set")
     if args.scenario:
-        base = load_scenario(args.scenario, base)
+        from_file = read_scenario_file(args.scenario)
+        given = {**dict.fromkeys(from_file, f"the scenario file {args.scenario}"), **given}
+        base = base.with_values(from_file)
+    if args.model == "planar":
+        planar_only(given)
     return base.with_values(values) if values else base
 
 
@@ -73,6 +78,9 @@ def run(args) -> int:
         raise ParameterError(f"--convention must be one of {', '.join(modes.VARIANTS)}, not {args.convention!r}")
     if args.count < 1:
         raise ParameterError(f"--count (number of elastic modes) = {args.count} is out of range: must be >= 1")
+    if args.model == "spatial" and args.convention != "physical":
+        raise ParameterError(f"--model spatial takes --convention physical, not {args.convention!r}: the paper's "
+                             "printed boundary conditions have no torsion")
     lengths = parse_lengths(args.lengths)
     sc = scenario(args)
     out = output_dir(args.out)
@@ -85,10 +93,22 @@ def run(args) -> int:
                                  "and finite; likely an extreme parameter (casadock params); try values nearer the "
                                  "presets")
     if out:
+        from ..report.reproduce import write_modes_outputs  # matplotlib: only for a command that draws
+
         write_modes_outputs(out, sc, spectra, args.count, args.convention)
+    torsion = None
+    if args.model == "spatial":
+        from ..analyse.torsion import torsional_frequencies
+
+        torsion = [torsional_frequencies(sc, s.length, args.count) for s in spectra]
     if args.json:
-        emit_json({"convention": args.convention,
-                   "rows": [{"length_m": s.length, "omega_rad_s": [float(w) for w in s.omega]} for s in spectra]})
+        rows = [{"length_m": s.length, "omega_rad_s": [float(w) for w in s.omega]} for s in spectra]
+        obj = {"convention": args.convention, "rows": rows}
+        if torsion is not None:
+            for row, t in zip(rows, torsion):
+                row["torsion_omega_rad_s"] = [float(w) for w in t]
+            obj = {"model": "spatial", **obj}
+        emit_json(obj)
         return 0
     offsets = (sc.tug.probe_offset, sc.nozzle.throat_distance)
     where = ("tip bodies' centres at the probe's ends" if offsets == (0.0, 0.0) else
@@ -98,6 +118,10 @@ def run(args) -> int:
     print(" i " + "".join(f"{f'l={s.length:g} m':>11s}" for s in spectra))
     for i in range(args.count):
         print(f"{i + 1:2d} " + "".join(f"{s.omega[i]:11.4g}" for s in spectra))
+    if torsion is not None:
+        print("Torsional frequencies [rad/s] (the probe between the tug's and the debris' axial inertias)")
+        for i in range(args.count):
+            print(f"{i + 1:2d} " + "".join(f"{t[i]:11.4g}" for t in torsion))
     if out:
         print(f"wrote {out}/")
     return 0

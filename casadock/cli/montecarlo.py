@@ -12,19 +12,17 @@ from __future__ import annotations
 from ..parallel import BACKENDS
 from ..params import ParameterError, presets, read_scenario_file
 from ..progress import Progress
-from ..report import plots
 from ..simulate import SimulationOptions
 from ..params.uncertainty import uncertainty_from
 from ..report.montecarlo import csv_text, paired
 from ..studies.montecarlo import MC_OPTIONS, run_montecarlo
 from ..atomic import write_text
-from .common import add_scenario_options, check_workers, emit_json, output_dir, path_arg, set_values
+from .common import add_scenario_options, check_workers, emit_json, output_dir, path_arg, planar_only, set_values
 
 SECTION = "montecarlo"
 
 
-def register(sub) -> None:
-    ap = sub.add_parser("montecarlo", help="docking success probability over initial-condition uncertainty")
+def register(ap) -> None:
     add_scenario_options(ap)
     ap.add_argument("--compare", action="store_true",
                     help="run both probes (long and short) over the same samples")
@@ -73,6 +71,7 @@ def run(args) -> int:
     if not (args.time_limit > 0 and args.time_limit <= 1e4):
         raise ParameterError(f"--time-limit = {args.time_limit:g} s is out of range: must be > 0 and <= 10000 s")
     values, uncertainty = _split_inputs(args)
+    planar_only(dict.fromkeys(values, "--set or the scenario file"))
     cases = presets.CASES if args.compare else (args.case,)
     scenarios = {c: presets.case(c).with_values(values) for c in cases}
     options = SimulationOptions(**{**{f: getattr(MC_OPTIONS, f) for f in MC_OPTIONS.__dataclass_fields__},
@@ -89,6 +88,8 @@ def run(args) -> int:
         if out:
             write_text(out / f"montecarlo_{c}.csv", csv_text(results[c]))
     if out:
+        from ..report import plots  # matplotlib: only for a command that draws
+
         plots.success_probability_map(results, out / "success_map.png")
     summaries = {c: r.summary() for c, r in results.items()}
     if args.json:

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from ..model import ChainModel
+from ..model import PlanarModel
 from .evaluation import Evaluation
 
 DIAGNOSTIC_STRIDE = 10
@@ -31,7 +31,9 @@ class Conservation:
 
     t: np.ndarray  # (K,) s
     energy: np.ndarray  # (K,) J, kinetic + elastic + contact
-    momentum: np.ndarray  # (K, 3) px, py [kg m/s], H about the initial centre of mass [kg m^2/s]
+    # (K, 3) px, py [kg m/s], H about the initial centre of mass [kg m^2/s]; spatial: (K, 6), the
+    # linear momentum and H, three components each
+    momentum: np.ndarray
     momentum_drift_rel: float | None = None
     angular_momentum_drift_rel: float | None = None
     # |T + V + V_c + dissipated - the start's|, relative: the integration error alone
@@ -51,28 +53,27 @@ class Conservation:
 DIAGNOSTIC_FIELDS = ("momentum_drift_rel", "angular_momentum_drift_rel", "energy_drift_rel", "dissipated_energy_J")
 
 
-def conservation_function(model: ChainModel) -> ca.Function:
-    """(X, p) -> rows kinetic, elastic and contact energy [J], linear momentum px, py [kg m/s]
-    and angular momentum about the origin [kg m^2/s], a column per state (q, qd) of X
-    (2 nq x BLOCK): the model's ``energy`` and ``momentum``, mapped."""
-    nq = model.nq
-    X, p = ca.MX.sym("X", 2 * nq, BLOCK), ca.MX.sym("p", len(model.parameter_names))
-    q, qd = X[:nq, :], X[nq:, :]
-    rows = [*model["energy"].map(BLOCK)(q, qd, p), *model["momentum"].map(BLOCK)(q, qd, p)]
+def conservation_function(model) -> ca.Function:
+    """(X, p) -> rows kinetic, elastic and contact energy [J], linear momentum [kg m/s] and
+    angular momentum about the origin [kg m^2/s], a column per state of X (nx x BLOCK): the
+    model's ``invariants`` (a docking model: casadock.simulate.functions.DockingModel)."""
+    X, p = ca.MX.sym("X", model.nx, BLOCK), ca.MX.sym("p", len(model.parameter_names))
+    rows = model.invariants(X, p)
     return ca.Function("docking_conservation", [X, p], [ca.vertcat(*rows)])
 
 
-def conservation(model: ChainModel, function: ca.Function, p, c, t, X, normal) -> Conservation:
-    """Energy and momenta of the run (t, X: (N, 2 nq) states) at every DIAGNOSTIC_STRIDE-th
-    output point and every point in contact (``normal`` (N, walls) > 0), by ``function``
-    (:func:`conservation_function`, maybe compiled); the structural damping's dissipation
-    (input ``c``) by the trapezoid rule over the whole output grid."""
-    nq = model.nq
+def _picked(t: np.ndarray, normal: np.ndarray) -> np.ndarray:
+    """The output points whose energy and momenta are evaluated: every DIAGNOSTIC_STRIDE-th,
+    the last, and every one in contact (``normal`` (N, walls) > 0)."""
     pick = np.zeros(t.size, dtype=bool)
     pick[::DIAGNOSTIC_STRIDE] = True
     pick[-1] = True
     pick |= normal.max(axis=1) > 0
-    states = X[pick]
+    return pick
+
+
+def _evaluated(function: ca.Function, states: np.ndarray, p) -> np.ndarray:
+    """``function``'s rows at each of ``states`` (rows), a block of BLOCK at a time."""
     evaluate = Evaluation(function)
     blocks = []
     for k in range(0, len(states), BLOCK):
@@ -80,7 +81,17 @@ def conservation(model: ChainModel, function: ca.Function, p, c, t, X, normal) -
         if len(block) < BLOCK:
             block = np.concatenate([block, np.repeat(block[-1:], BLOCK - len(block), axis=0)])
         blocks.append(evaluate(block.ravel(), p))
-    rows = np.concatenate(blocks)[:len(states)]
+    return np.concatenate(blocks)[:len(states)]
+
+
+def conservation(model: PlanarModel, function: ca.Function, p, c, t, X, normal) -> Conservation:
+    """Energy and momenta of the run (t, X: (N, 2 nq) states) at every DIAGNOSTIC_STRIDE-th
+    output point and every point in contact (``normal`` (N, walls) > 0), by ``function``
+    (:func:`conservation_function`, maybe compiled); the structural damping's dissipation
+    (input ``c``) by the trapezoid rule over the whole output grid."""
+    nq = model.nq
+    pick = _picked(t, normal)
+    rows = _evaluated(function, X[pick], p)
     kin, el, con, lin, ang = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3:5], rows[:, 5]
     _, centre, _ = model["mass_properties"](X[:1, :nq].T, p)
     cx, cy = centre.full().ravel()
@@ -97,4 +108,22 @@ def conservation(model: ChainModel, function: ca.Function, p, c, t, X, normal) -
         angular_momentum_drift_rel=float(np.abs(H - H[0]).max() / abs(H[0])),
         energy_drift_rel=float(np.abs(energy + dissipated[pick] - energy[0]).max() / energy[0]),
         dissipated_energy_J=float(dissipated[-1]),
+    )
+
+
+def spatial_conservation(model, function: ca.Function, p, t, X, normal) -> Conservation:
+    """As :func:`conservation`, for the spatial model (casadock.model.spatial, undamped):
+    ``momentum`` (K, 6) holds the linear momentum and the angular momentum about the initial
+    centre of mass, three components each."""
+    pick = _picked(t, normal)
+    rows = _evaluated(function, X[pick], p)
+    energy, lin, ang = rows[:, 0] + rows[:, 1] + rows[:, 2], rows[:, 3:6], rows[:, 6:9]
+    centre = np.asarray(model.mass_properties(X[0], p)[1]).ravel()
+    H = ang - np.cross(centre, lin)  # about the initial centre of mass: H_O - r_G0 x p
+    return Conservation(
+        t[pick], energy, np.column_stack([lin, H]),
+        momentum_drift_rel=float(np.linalg.norm(lin - lin[0], axis=1).max() / np.linalg.norm(lin[0])),
+        angular_momentum_drift_rel=float(np.linalg.norm(H - H[0], axis=1).max() / np.linalg.norm(H[0])),
+        energy_drift_rel=float(np.abs(energy - energy[0]).max() / energy[0]),
+        dissipated_energy_J=0.0,
     )
