@@ -136,6 +136,7 @@ def test_docked_outcome_and_event_time():
     assert r.t[-2] <= r.summary.t_dock_s <= r.t[-1]
 
 
+@pytest.mark.slow
 def test_long_probe_loads_the_tug_several_times_less_than_the_short_one():
     """The paper's headline result (Fig. 7), at n = 10."""
     long_ = simulate_docking(presets.paper_long())

@@ -51,8 +51,15 @@ def _check(code, out, lines, sig):
     assert "Traceback" not in text and "numerical failure" not in text, text[-1000:]
 
 
-@pytest.mark.parametrize("delay", [0.0, 0.3, 0.8])
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def _cases(delays, quick):
+    """(signal, delay) for SIGINT and SIGTERM at each delay, as ``SIGINT-0.3``; the pairs not in
+    ``quick`` are the slow tier's (the quick one keeps each signal and each phase once)."""
+    return [pytest.param(sig, delay, id=f"{sig.name}-{delay}",
+                         marks=() if (sig.name, delay) in quick else pytest.mark.slow)
+            for sig in (signal.SIGINT, signal.SIGTERM) for delay in delays]
+
+
+@pytest.mark.parametrize("sig, delay", _cases([0.0, 0.3, 0.8], {("SIGINT", 0.0), ("SIGTERM", 0.8)}))
 def test_an_interrupted_docking_exits_130_or_143(sig, delay):
     """A slow approach (0.4 m/s: about 4 s simulated, seconds of wall) so that every delay
     falls inside the run."""
@@ -60,8 +67,7 @@ def test_an_interrupted_docking_exits_130_or_143(sig, delay):
     _check(*_signalled(argv, sig, "casadock: dock", delay), sig)
 
 
-@pytest.mark.parametrize("delay", [0.2, 0.8])
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+@pytest.mark.parametrize("sig, delay", _cases([0.2, 0.8], {("SIGINT", 0.2), ("SIGTERM", 0.8)}))
 def test_an_interrupted_retraction_exits_130_or_143(sig, delay):
     """Signalled in the CVODES simulations or in IPOPT's solve."""
     argv = ["retract", "--links", "3", "--start", "mode", "--duration", "60", "--intervals", "60"]

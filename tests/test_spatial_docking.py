@@ -122,8 +122,10 @@ def _first_contact_by_kinematics(scenario) -> float:
     return t[k - 1] + (t[k] - t[k - 1]) * g0 / (g0 - g1)
 
 
-@pytest.mark.parametrize("values", [{"initial.offset_z": 0.5},
-                                    {"debris.axial_inertia": 600.0, "debris.spin_deg_s": 20.0},
+# the quick tier keeps "both" (the offset out of the plane and the spin together)
+@pytest.mark.parametrize("values", [pytest.param({"initial.offset_z": 0.5}, marks=pytest.mark.slow),
+                                    pytest.param({"debris.axial_inertia": 600.0, "debris.spin_deg_s": 20.0},
+                                                 marks=pytest.mark.slow),
                                     {"initial.offset": 0.3, "initial.offset_z": -0.6, "debris.spin_deg_s": -15.0}],
                          ids=["offset_z", "nutating", "both"])
 def test_the_first_contact_in_three_dimensions_is_the_rigid_kinematics(values):
