@@ -102,7 +102,9 @@ def _first_contact_by_kinematics(scenario) -> float:
     interpolated linearly between (its error there, g'' h^2 / (8 g'), ~1e-10 s)."""
     nz, ini = scenario.nozzle, scenario.initial
     J = np.array([scenario.debris.axial_inertia, scenario.debris.inertia, scenario.debris.inertia])
-    omega0 = np.radians([scenario.debris.spin_deg_s, 0.0, scenario.debris.angular_velocity_deg_s])
+    d = scenario.debris
+    psi = math.radians(d.tumble_axis_deg)  # omega0 about (0, -sin psi, cos psi)
+    omega0 = np.radians([d.spin_deg_s, -d.angular_velocity_deg_s * math.sin(psi), d.angular_velocity_deg_s * math.cos(psi)])
     t_end, steps = 0.5, 5000
     quats = _free_body(omega0, J, t_end, steps)
     t = np.linspace(0.0, t_end, steps + 1)
@@ -124,8 +126,10 @@ def _first_contact_by_kinematics(scenario) -> float:
 
 @pytest.mark.parametrize("values", [{"initial.offset_z": 0.5},
                                     {"debris.axial_inertia": 600.0, "debris.spin_deg_s": 20.0},
-                                    {"initial.offset": 0.3, "initial.offset_z": -0.6, "debris.spin_deg_s": -15.0}],
-                         ids=["offset_z", "nutating", "both"])
+                                    {"initial.offset": 0.3, "initial.offset_z": -0.6, "debris.spin_deg_s": -15.0},
+                                    {"debris.tumble_axis_deg": 60.0, "debris.spin_deg_s": 10.0,
+                                     "initial.tug_pitch_deg": 5.0, "initial.offset_z": 0.2}],
+                         ids=["offset_z", "nutating", "both", "tumble axis and pitch"])
 def test_the_first_contact_in_three_dimensions_is_the_rigid_kinematics(values):
     scenario = casadock.presets.paper_long().with_values({"probe.links": 3, **values})
     result = simulate_spatial_docking(scenario, SimulationOptions(time_limit=0.8))

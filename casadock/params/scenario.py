@@ -65,6 +65,8 @@ class Debris:
                                  doc="debris moment of inertia about its axis (spatial model)")
     spin_deg_s: float = param(0.0, "deg/s", -360, 360, source="paper: 0 (a planar tumble)",
                               doc="initial spin about the debris' own axis (spatial model; with omega0: a nutating tumble)")
+    tumble_axis_deg: float = param(0.0, "deg", -180, 180, source="paper: 0 (omega0 about z)",
+                                   doc="the axis of omega0 turned about the debris' axis from +z (spatial model)")
 
 
 @dataclass(frozen=True)
@@ -97,6 +99,9 @@ class Initial:
                           doc="lateral offset y0 of the probe tip from the nozzle axis, on the exit plane")
     offset_z: float = param(0.0, "m", source="paper: 0 (in the plane)",
                             doc="offset of the probe tip from the nozzle axis out of the plane, on the exit plane (spatial model)")
+    tug_pitch_deg: float = param(0.0, "deg", -60, 60, source="paper: 0 (axes parallel)",
+                                 doc="the tug (and straight probe) axis pitched about y, after tug_attitude_deg about z "
+                                 "(spatial model)")
     speed: float = param(2.0, "m/s", 0, low_open=True, source="Section 4.2",
                          doc="approach speed V0 of tug and probe along the line of approach (+x)")
     lateral_speed: float = param(0.0, "m/s", -10, 10, source="paper: 0",
@@ -137,7 +142,8 @@ class Scenario:
 SECTIONS = tuple(f.name for f in fields(Scenario))
 #: The parameters only the spatial model reads (the planar model would ignore them).
 SPATIAL_ONLY = ("tug.axial_inertia", "probe.torsional_stiffness", "probe.polar_inertia_per_length",
-                "debris.axial_inertia", "debris.spin_deg_s", "initial.offset_z")
+                "debris.axial_inertia", "debris.spin_deg_s", "debris.tumble_axis_deg", "initial.offset_z",
+                "initial.tug_pitch_deg")
 #: each section's keys, in order (read once: a Scenario() per lookup cost most of value())
 _KEYS = {section: tuple(f.name for f in fields(getattr(Scenario(), section))) for section in SECTIONS}
 

@@ -4,13 +4,15 @@ a debris free in space, a probe that bends in two planes and twists, and the noz
 revolution.
 
 Start (docs/design.md, The spatial model): the debris centre at the origin, its axis along -x
-turned about z by ``initial.debris_attitude_deg``, at rest in translation and turning at
-(``debris.spin_deg_s``, 0, ``debris.angular_velocity_deg_s``) in its own frame (a spin about
-its axis and the paper's transverse rate: together a nutating tumble); the probe's tip on the
-exit plane at (``initial.offset``, ``initial.offset_z``) from the nozzle's axis; the tug and the
-straight probe along ``initial.tug_attitude_deg`` about z, translating at (``initial.speed``,
-``initial.lateral_speed``, 0). In the plane (``offset_z`` = 0, no spin) that is the planar
-model's start, and the motion stays in the plane.
+turned about z by ``initial.debris_attitude_deg``, at rest in translation and turning in its
+own frame at ``debris.spin_deg_s`` about its axis and at ``debris.angular_velocity_deg_s``
+about (0, -sin psi, cos psi), psi = ``debris.tumble_axis_deg`` (the paper's transverse rate
+about z for psi = 0; with a spin, a nutating tumble); the probe's tip on the exit plane at
+(``initial.offset``, ``initial.offset_z``) from the nozzle's axis; the tug and the straight
+probe along its axis R_z(``initial.tug_attitude_deg``) R_y(``initial.tug_pitch_deg``) e_x,
+translating at (``initial.speed``, ``initial.lateral_speed``, 0). In the plane (``offset_z``,
+the spin, psi and the pitch 0) that is the planar model's start, and the motion stays in the
+plane.
 
 The tug's angular acceleration is a vector: the summary gives the peak of its magnitude (the
 planar model's figure in the plane), of its roll component about the probe's axis, and of the
@@ -39,26 +41,38 @@ from .signals import low_pass_derivative
 SPATIAL_ROWS = Rows(TIP.start, slice(TIP.start + 1, TIP.stop), GAP, GAP_RATE, FORCE)
 
 
-def _quaternion(axis: np.ndarray, angle: float) -> np.ndarray:
-    return np.r_[math.cos(angle / 2), math.sin(angle / 2) * np.asarray(axis, float)]
+def _yaw(angle: float) -> tuple[np.ndarray, np.ndarray]:
+    """The rotation about z by ``angle`` [rad] and its quaternion (w, x, y, z)."""
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]), np.array([math.cos(angle / 2), 0, 0, math.sin(angle / 2)])
+
+
+def _pitch(angle: float) -> tuple[np.ndarray, np.ndarray]:
+    """The rotation about y by ``angle`` [rad] and its quaternion."""
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]), np.array([math.cos(angle / 2), 0, math.sin(angle / 2), 0])
+
+
+def _product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The quaternion product a (x) b."""
+    return np.r_[a[0] * b[0] - a[1:] @ b[1:], a[0] * b[1:] + b[0] * a[1:] + np.cross(a[1:], b[1:])]
 
 
 def spatial_initial_state(model: SpatialModel, scenario: Scenario) -> np.ndarray:
     """x0 of the spatial docking (module docstring)."""
-    ini, L = scenario.initial, model.layout
-    yaw_d, yaw_t = math.radians(ini.debris_attitude_deg), math.radians(ini.tug_attitude_deg)
-    c, s = math.cos(yaw_d), math.sin(yaw_d)
-    R_d = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    ini, debris, L = scenario.initial, scenario.debris, model.layout
+    R_d, q_d = _yaw(math.radians(ini.debris_attitude_deg))
     tip = R_d @ np.array([-scenario.nozzle.exit_distance, ini.offset, ini.offset_z])
-    axis = np.array([math.cos(yaw_t), math.sin(yaw_t), 0.0])
+    (R_yaw, q_yaw), (R_pitch, q_pitch) = _yaw(math.radians(ini.tug_attitude_deg)), _pitch(math.radians(ini.tug_pitch_deg))
+    R_t = R_yaw @ R_pitch
     x = np.zeros(L.size)
-    x[L.r_tug] = tip - (scenario.tug.probe_offset + scenario.probe.length) * axis
-    x[L.q_tug] = _quaternion([0.0, 0.0, 1.0], yaw_t)
-    x[L.q_debris] = _quaternion([0.0, 0.0, 1.0], yaw_d)
-    velocity = np.array([ini.speed, ini.lateral_speed, 0.0])
-    c, s = math.cos(yaw_t), math.sin(yaw_t)
-    x[L.v_tug] = [c * velocity[0] + s * velocity[1], -s * velocity[0] + c * velocity[1], 0.0]  # R_tug^T v
-    x[L.omega_debris] = np.radians([scenario.debris.spin_deg_s, 0.0, scenario.debris.angular_velocity_deg_s])
+    x[L.r_tug] = tip - (scenario.tug.probe_offset + scenario.probe.length) * R_t[:, 0]
+    x[L.q_tug] = _product(q_yaw, q_pitch)
+    x[L.q_debris] = q_d
+    x[L.v_tug] = R_t.T @ np.array([ini.speed, ini.lateral_speed, 0.0])
+    psi = math.radians(debris.tumble_axis_deg)
+    x[L.omega_debris] = np.radians([debris.spin_deg_s, -debris.angular_velocity_deg_s * math.sin(psi),
+                                    debris.angular_velocity_deg_s * math.cos(psi)])
     return x
 
 
