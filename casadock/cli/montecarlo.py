@@ -13,7 +13,7 @@ from ..parallel import BACKENDS
 from ..params import ParameterError, presets, read_scenario_file
 from ..progress import Progress
 from ..simulate import SimulationOptions
-from ..params.uncertainty import uncertainty_from
+from ..params.uncertainty import SPATIAL_QUANTITIES, uncertainty_from
 from ..report.montecarlo import csv_text, paired
 from ..studies.montecarlo import MC_OPTIONS, run_montecarlo
 from ..atomic import write_text
@@ -24,6 +24,9 @@ SECTION = "montecarlo"
 
 def register(ap) -> None:
     add_scenario_options(ap)
+    ap.add_argument("--model", choices=("planar", "spatial"), default="planar",
+                    help="planar, or spatial: also samples the offset out of the plane, the debris' spin and "
+                    "the direction of its tumble, the tug's pitch [%(default)s]")
     ap.add_argument("--compare", action="store_true",
                     help="run both probes (long and short) over the same samples")
     ap.add_argument("--samples", type=int, default=100, metavar="N", help="number of samples [%(default)s]")
@@ -57,7 +60,7 @@ def _split_inputs(args):
             mc_values[name[len(SECTION) + 1:]] = val
         else:
             scenario_values[name] = val
-    return scenario_values, uncertainty_from(mc_values)
+    return scenario_values, uncertainty_from(mc_values), mc_values
 
 
 def run(args) -> int:
@@ -70,8 +73,17 @@ def run(args) -> int:
     check_workers(args.workers)
     if not (args.time_limit > 0 and args.time_limit <= 1e4):
         raise ParameterError(f"--time-limit = {args.time_limit:g} s is out of range: must be > 0 and <= 10000 s")
-    values, uncertainty = _split_inputs(args)
-    planar_only(dict.fromkeys(values, "--set or the scenario file"))
+    values, uncertainty, distributions = _split_inputs(args)
+    spatial = args.model == "spatial"
+    if not spatial:
+        planar_only(dict.fromkeys(values, "--set or the scenario file"))
+        extra = [q for q, _, _ in SPATIAL_QUANTITIES if any(k == q or k.startswith(q + "_") for k in distributions)]
+        if extra:
+            raise ParameterError(f"montecarlo.{extra[0]} is sampled by the spatial model only: give --model spatial, "
+                                 "or leave it out")
+    if spatial and args.out is not None:
+        raise ParameterError("--out with --model spatial: the spatial batch's CSV and map are not written yet; "
+                             "use --json")
     cases = presets.CASES if args.compare else (args.case,)
     scenarios = {c: presets.case(c).with_values(values) for c in cases}
     options = SimulationOptions(**{**{f: getattr(MC_OPTIONS, f) for f in MC_OPTIONS.__dataclass_fields__},
@@ -82,7 +94,8 @@ def run(args) -> int:
         bar = Progress(f"montecarlo {c:5s}")
         try:
             results[c] = run_montecarlo(sc, args.samples, args.seed, uncertainty, options, workers=args.workers,
-                                        backend=args.backend, scheduler=args.scheduler, progress=bar)
+                                        backend=args.backend, scheduler=args.scheduler, progress=bar,
+                                        model=args.model)
         finally:
             bar.close()
         if out:
@@ -93,12 +106,13 @@ def run(args) -> int:
         plots.success_probability_map(results, out / "success_map.png")
     summaries = {c: r.summary() for c, r in results.items()}
     if args.json:
+        tagged = {c: ({"model": "spatial", **s.to_json()} if spatial else s.to_json()) for c, s in summaries.items()}
         if args.compare:
-            obj = {c: s.to_json() for c, s in summaries.items()}
+            obj = dict(tagged)
             obj["paired_long_vs_short"] = paired(results["long"], results["short"]).to_json()
             emit_json(obj)
         else:
-            emit_json(summaries[args.case].to_json())
+            emit_json(tagged[args.case])
         return 0
     for c, s in summaries.items():
         lo, hi = s.ci95

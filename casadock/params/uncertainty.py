@@ -102,7 +102,22 @@ QUANTITIES = (
     ("debris_attitude_deg", "initial.debris_attitude_deg", "deg"),
     ("debris_angular_velocity_deg_s", "debris.angular_velocity_deg_s", "deg/s"),
 )
-_NAMES = tuple(q for q, _, _ in QUANTITIES)
+#: The quantities only the spatial model samples (casadock.simulate.spatial_docking), drawn from
+#: a stream of their own so that a planar and a spatial batch of one seed share the planar six.
+SPATIAL_QUANTITIES = (
+    ("offset_z", "initial.offset_z", "m"),
+    ("spin_deg_s", "debris.spin_deg_s", "deg/s"),
+    ("tumble_axis_deg", "debris.tumble_axis_deg", "deg"),
+    ("tug_pitch_deg", "initial.tug_pitch_deg", "deg"),
+)
+_NAMES = tuple(q for q, _, _ in QUANTITIES + SPATIAL_QUANTITIES)
+#: Quantities whose draws may fall outside the nozzle (a "missed" sample, not an error).
+_OFFSETS = ("offset", "offset_z")
+
+
+def quantities(spatial: bool = False) -> tuple[tuple[str, str, str], ...]:
+    """The sampled quantities (name, scenario parameter, unit) of a planar or a spatial batch."""
+    return QUANTITIES + SPATIAL_QUANTITIES if spatial else QUANTITIES
 
 
 @dataclass(frozen=True)
@@ -116,13 +131,18 @@ class Uncertainty:
     tug_attitude_deg: Distribution = Normal(0.0, 2.0)  # deg: attitude control error
     debris_attitude_deg: Distribution = Uniform(-20.0, 20.0)  # deg: nozzle phase at arrival
     debris_angular_velocity_deg_s: Distribution = Uniform(-20.0, 20.0)  # deg/s: 2x Table 1, either sense
+    # the spatial model's (SPATIAL_QUANTITIES)
+    offset_z: Distribution = Normal(0.0, 0.6)  # m: the same guidance error out of the plane
+    spin_deg_s: Distribution = Uniform(-20.0, 20.0)  # deg/s: a spin as large as the tumble, either sense
+    tumble_axis_deg: Distribution = Uniform(-180.0, 180.0)  # deg: the tumble's axis, any direction about the debris' axis
+    tug_pitch_deg: Distribution = Normal(0.0, 2.0)  # deg: attitude control error, as the yaw's
 
     def __post_init__(self):
-        for name, param, unit in QUANTITIES:
+        for name, param, unit in QUANTITIES + SPATIAL_QUANTITIES:
             dist = getattr(self, name)
             if not isinstance(dist, (Fixed, Normal, Uniform)):
                 raise ParameterError(f"montecarlo.{name} must be a distribution, not {dist!r}")
-            if name == "offset":  # an offset outside the nozzle is a "missed" sample, not an error
+            if name in _OFFSETS:  # an offset outside the nozzle is a "missed" sample, not an error
                 continue
             meta = spec(param)
             if not all(in_range(meta, end) for end in dist.support()):
@@ -131,9 +151,9 @@ class Uncertainty:
                 raise ParameterError(f"montecarlo.{name} = {dist} {unit} reaches outside {param}'s valid range "
                                      f"({range_text(meta)} {unit})")
 
-    def describe(self) -> dict[str, str]:
-        """{quantity: "normal(0, 0.6) m", ...}"""
-        return {name: f"{getattr(self, name)} {unit}" for name, _, unit in QUANTITIES}
+    def describe(self, spatial: bool = False) -> dict[str, str]:
+        """{quantity: "normal(0, 0.6) m", ...} of a planar or a spatial batch"""
+        return {name: f"{getattr(self, name)} {unit}" for name, _, unit in quantities(spatial)}
 
 
 _SPEC = re.compile(r"^\s*(fixed|normal|uniform)\s*\(\s*([^,()]+?)\s*(?:,\s*([^,()]+?)\s*)?\)\s*$", re.I)
@@ -236,18 +256,25 @@ def uncertainty_from(values: dict[str, Any], base: Uncertainty | None = None) ->
     return current
 
 
-def draw_samples(uncertainty: Uncertainty, samples: int, seed: int) -> np.ndarray:
-    """(samples, 6) initial conditions, columns in :data:`QUANTITIES` order and units.
+def draw_samples(uncertainty: Uncertainty, samples: int, seed: int, spatial: bool = False) -> np.ndarray:
+    """(samples, 6) initial conditions, columns in :data:`QUANTITIES` order and units; spatial,
+    (samples, 10), :data:`SPATIAL_QUANTITIES` after them, drawn from a second stream
+    (``default_rng([seed, 1])``) so that the first six are the planar batch's.
 
     Row i depends only on (seed, i). A normal draw outside its parameter's valid range
-    (other than the offset) raises ParameterError: shrink that distribution."""
+    (other than the offsets) raises ParameterError: shrink that distribution."""
     check_count("samples", samples)
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ParameterError(f"seed must be an integer >= 0, not {seed!r}")
     u = np.random.default_rng(seed).random((samples, len(QUANTITIES)))
+    if spatial:
+        u = np.hstack([u, np.random.default_rng([seed, 1]).random((samples, len(SPATIAL_QUANTITIES)))])
     u = np.clip(u, 2.0**-54, 1 - 2.0**-53)  # inv_cdf needs 0 < u < 1
-    out = np.column_stack([getattr(uncertainty, q).ppf(u[:, j]) for j, q in enumerate(_NAMES)])
-    for j, (name, param, unit) in enumerate(QUANTITIES[1:], start=1):
+    drawn = quantities(spatial)
+    out = np.column_stack([getattr(uncertainty, q).ppf(u[:, j]) for j, (q, _, _) in enumerate(drawn)])
+    for j, (name, param, unit) in enumerate(drawn):
+        if name in _OFFSETS:
+            continue
         meta = spec(param)
         col = out[:, j]
         bad = ~in_range(meta, col)
@@ -265,6 +292,7 @@ def check_count(name: str, value) -> None:
 
 
 def sample_scenario(scenario: Scenario, row) -> Scenario:
-    """``scenario`` with one row of :func:`draw_samples` applied. Whether the tip starts inside
-    the nozzle is the caller's question (:func:`casadock.model.max_offset`)."""
-    return scenario.with_values({param: float(v) for (_, param, _), v in zip(QUANTITIES, row)})
+    """``scenario`` with one row of :func:`draw_samples` applied (planar or spatial, by its
+    length). Whether the tip starts inside the nozzle is the caller's question
+    (:func:`casadock.model.max_offset`)."""
+    return scenario.with_values({param: float(v) for (_, param, _), v in zip(QUANTITIES + SPATIAL_QUANTITIES, row)})

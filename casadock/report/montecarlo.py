@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..params.uncertainty import QUANTITIES
+from ..params.uncertainty import quantities
 from ..records import Record
 from ..studies.montecarlo import PEAK_FIELDS, MonteCarloResult
 
@@ -20,7 +20,7 @@ def csv_text(result: MonteCarloResult) -> str:
     """One row per sample: the sample, its outcome and peak loads; no timing, so the text is
     identical whatever the backend and worker count. Floats in repr (round-trip) form."""
     cols = (["index"] + [f"{name}_{_unit_tag(unit)}" if not name.endswith(("_deg", "_deg_s")) else name
-                         for name, _, unit in QUANTITIES]
+                         for name, _, unit in quantities(result.model == "spatial")]
             + ["outcome", "simulated_outcome", "t_event_s", "contacts", *PEAK_FIELDS, "tip_s_m", "tip_zeta_m"])
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")

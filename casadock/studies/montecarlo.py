@@ -16,20 +16,27 @@ quantity (name in ``[montecarlo]``)     scenario parameter               default
 ``tug_attitude_deg`` [deg]              ``initial.tug_attitude_deg``     normal(0, 2)
 ``debris_attitude_deg`` [deg]           ``initial.debris_attitude_deg``  uniform(-20, 20)
 ``debris_angular_velocity_deg_s``       ``debris.angular_velocity_deg_s`` uniform(-20, 20)
+spatial model only:
+``offset_z`` [m]                        ``initial.offset_z``             normal(0, 0.6)
+``spin_deg_s`` [deg/s]                  ``debris.spin_deg_s``            uniform(-20, 20)
+``tumble_axis_deg`` [deg]               ``debris.tumble_axis_deg``       uniform(-180, 180)
+``tug_pitch_deg`` [deg]                 ``initial.tug_pitch_deg``        normal(0, 2)
 ======================================  ===============================  ==================
 
 (docs/success.md justifies the defaults.) Reproducibility: the uniform variates of all
 samples are drawn up front, ``numpy.random.default_rng(seed).random((samples, 6))``, row by
 row in the order above, and mapped through each distribution's quantile function. Sample i
 therefore depends only on (seed, i) -- not on the number of samples, the backend or the
-worker count -- and changing one quantity's distribution leaves the others' draws alone.
+worker count -- and changing one quantity's distribution leaves the others' draws alone. The
+spatial quantities come from a second stream (``default_rng([seed, 1])``), so a spatial batch's
+samples are the planar batch's with the four added: the two models can be compared pair by pair.
 The long and the short probe see the same samples (common random numbers), so their
 outcomes can be compared pair by pair.
 
 Outcome of a sample (:func:`classify`):
 
-* ``missed``: the tip starts outside the nozzle (|offset| >= :func:`casadock.model.max_offset`; not
-  simulated), or it left a plane of the nozzle outside the wall (it went through the
+* ``missed``: the tip starts outside the nozzle (|offset|, spatial sqrt(offset^2 + offset_z^2),
+  >= :func:`casadock.model.max_offset`; not simulated), or it left a plane of the nozzle outside the wall (it went through the
   penalty wall, by more than :data:`WALL_TOLERANCE`), or it left through the exit plane
   without ever touching the wall;
 * ``docked``: the tip crossed the throat plane inside the throat;
@@ -53,11 +60,12 @@ import numpy as np
 
 from ..model import max_offset, wall_radius
 from ..parallel import run_tasks
-from ..params import Scenario
+from ..params import ParameterError, Scenario
 from ..params.uncertainty import Uncertainty, check_count, draw_samples, sample_scenario
 from ..records import Record
 from ..simulate import WALL_TOLERANCE, SimulationOptions, simulate_docking
-from ..simulate.functions import docking_functions
+from ..simulate.functions import MODELS, docking_functions
+from ..simulate.spatial_docking import simulate_spatial_docking
 
 OUTCOMES = ("docked", "exited", "missed", "timeout", "failed")
 
@@ -94,9 +102,10 @@ class SampleResult:
 
 
 def classify(scenario: Scenario, simulated_outcome: str, contacts: int, tip_s: float, tip_zeta: float) -> str:
-    """The outcome of a simulated sample (module docstring): ``simulate_docking``'s outcome,
-    the number of wall contacts, and the tip (s, zeta) [m] at the first output point past the
-    throat or exit plane (or at the time limit)."""
+    """The outcome of a simulated sample (module docstring): the simulation's outcome, the
+    number of wall contacts, and the tip (s, zeta) [m] at the first output point past the
+    throat or exit plane (or at the time limit); in the spatial model zeta is the tip's
+    distance from the nozzle's axis."""
     if simulated_outcome in ("timeout", "missed"):
         return simulated_outcome
     outside = abs(tip_zeta) > wall_radius(scenario, tip_s) + WALL_TOLERANCE
@@ -107,21 +116,26 @@ def classify(scenario: Scenario, simulated_outcome: str, contacts: int, tip_s: f
     raise ValueError(f"unknown simulated outcome {simulated_outcome!r}")
 
 
-def run_sample(scenario: Scenario, options: SimulationOptions, index: int, row: tuple[float, ...]) -> SampleResult:
-    """Simulate (or, if the tip starts outside the nozzle, classify as missed) one sample."""
+def run_sample(scenario: Scenario, options: SimulationOptions, index: int, row: tuple[float, ...],
+               model: str = "planar") -> SampleResult:
+    """Simulate (or, if the tip starts outside the nozzle, classify as missed) one sample, in
+    the planar or the spatial model (a spatial row holds the spatial quantities too)."""
     wall0 = time.perf_counter()
     row = tuple(float(v) for v in row)
     sc = sample_scenario(scenario, row)
-    if abs(row[0]) >= max_offset(sc):
+    spatial = model == "spatial"
+    offset = math.hypot(sc.initial.offset, sc.initial.offset_z) if spatial else abs(row[0])
+    if offset >= max_offset(sc):
         return SampleResult(index, row, "missed", None, None, 0, None, None, None, None, None, None,
                             time.perf_counter() - wall0)
     try:
-        r = simulate_docking(sc, options)
+        r = (simulate_spatial_docking if spatial else simulate_docking)(sc, options)
     except RuntimeError:
         return SampleResult(index, row, "failed", None, None, 0, None, None, None, None, None, None,
                             time.perf_counter() - wall0)
     s = r.summary
-    tip_s, tip_zeta = (float(v) for v in r.tip[-1])
+    tip = r.tip[-1]
+    tip_s, tip_zeta = float(tip[0]), math.hypot(*tip[1:]) if spatial else float(tip[1])
     return SampleResult(
         index, row, classify(sc, r.outcome, s.contacts, tip_s, tip_zeta), r.outcome,
         None if r.outcome == "timeout" else float(r.t_event), int(s.contacts),
@@ -130,8 +144,9 @@ def run_sample(scenario: Scenario, options: SimulationOptions, index: int, row: 
         time.perf_counter() - wall0)
 
 
-def _sample(scenario: Scenario, options: SimulationOptions, task: tuple[int, tuple[float, ...]]) -> SampleResult:
-    return run_sample(scenario, options, *task)
+def _sample(scenario: Scenario, options: SimulationOptions, model: str,
+            task: tuple[int, tuple[float, ...]]) -> SampleResult:
+    return run_sample(scenario, options, *task, model=model)
 
 
 @dataclass(frozen=True)
@@ -201,6 +216,7 @@ class MonteCarloResult:
     workers: int
     runs: tuple[SampleResult, ...]  # by sample index
     wall_s: float
+    model: str = "planar"
 
     @property
     def samples(self) -> int:
@@ -234,7 +250,7 @@ class MonteCarloResult:
             wall_s=self.wall_s,
             backend=self.backend,
             workers=self.workers,
-            distributions=self.uncertainty.describe(),
+            distributions=self.uncertainty.describe(self.model == "spatial"),
             options=BatchSettings(o.integrator, o.output_step, o.reltol, o.abstol, o.max_step, o.time_limit),
         )
 
@@ -273,9 +289,11 @@ def run_montecarlo(
     backend: str = "local",
     scheduler: str | None = None,
     progress: Callable[[float, float], None] | None = None,
+    model: str = "planar",
 ) -> MonteCarloResult:
-    """Run ``samples`` docking simulations of ``scenario`` with initial conditions drawn from
-    ``uncertainty`` (default :class:`Uncertainty`) by ``seed``.
+    """Run ``samples`` docking simulations of ``scenario`` in the planar or the spatial
+    ``model`` with initial conditions drawn from ``uncertainty`` (default :class:`Uncertainty`;
+    the spatial model samples its quantities too) by ``seed``.
 
     ``backend="local"``: in this process for ``workers=1``, else a pool of ``workers``
     processes. ``backend="dask"``: a ``dask.distributed`` cluster at ``scheduler`` (an
@@ -285,11 +303,13 @@ def run_montecarlo(
     """
     check_count("workers", workers)
     uncertainty = uncertainty or Uncertainty()
-    rows = draw_samples(uncertainty, samples, seed)
+    if model not in MODELS:
+        raise ParameterError(f"model must be one of {', '.join(MODELS)}, not {model!r}")
+    rows = draw_samples(uncertainty, samples, seed, spatial=model == "spatial")
     tasks = [(i, tuple(float(v) for v in row)) for i, row in enumerate(rows)]
     wall0 = time.perf_counter()
     if workers > 1 and backend == "local":
-        docking_functions(scenario.probe.links, options)  # built (compiled) once, before the fork
-    results = run_tasks(_sample, tasks, workers, backend, scheduler, progress, shared=(scenario, options))
+        docking_functions(scenario.probe.links, options, model)  # built (compiled) once, before the fork
+    results = run_tasks(_sample, tasks, workers, backend, scheduler, progress, shared=(scenario, options, model))
     return MonteCarloResult(scenario, uncertainty, options, seed, backend, workers, tuple(results),
-                            time.perf_counter() - wall0)
+                            time.perf_counter() - wall0, model)
