@@ -256,3 +256,36 @@ def test_batch_options_do_not_step_over_a_grazing_contact():
 def test_negative_seed_is_a_clear_error():
     with pytest.raises(ParameterError, match="seed must be an integer >= 0"):
         draw_samples(Uncertainty(), 3, -1)
+
+
+def test_a_spatial_batch_draws_the_planar_samples_and_four_more():
+    """The spatial quantities come from a stream of their own: the first six columns of a
+    spatial draw are the planar draw's, so the two models' batches pair sample by sample."""
+    planar = draw_samples(Uncertainty(), 50, 3)
+    spatial = draw_samples(Uncertainty(), 50, 3, spatial=True)
+    assert spatial.shape == (50, len(QUANTITIES) + 4)
+    assert np.array_equal(spatial[:, :len(QUANTITIES)], planar)
+    assert np.array_equal(draw_samples(Uncertainty(), 7, 3, spatial=True), spatial[:7])
+
+
+def test_a_spatial_batch_is_the_same_in_one_or_two_processes():
+    """Spatial samples simulated (n = 2): a start outside the nozzle by its radial offset is
+    missed unsimulated; the batch does not depend on the worker count."""
+    scenario = presets.paper_long().with_values({"probe.links": 2})
+    unc = Uncertainty(offset=Normal(0.0, 0.5), offset_z=Normal(0.0, 0.5))
+    one = run_montecarlo(scenario, 6, 2, unc, workers=1, model="spatial")
+    two = run_montecarlo(scenario, 6, 2, unc, workers=2, model="spatial")
+    assert one.runs == two.runs
+    for r in one.runs:
+        radial = math.hypot(r.values[0], r.values[len(QUANTITIES)])
+        assert (r.simulated_outcome is None) == (radial >= max_offset(scenario))
+    assert one.summary().distributions["offset_z"] == "normal(0, 0.5) m"
+
+
+@pytest.mark.parametrize("argv", [["--set", "montecarlo.offset_z=normal(0, 0.1)"],
+                                  ["--set", "montecarlo.spin_deg_s_high=5"],
+                                  ["--set", "initial.offset_z=0.2"]])
+def test_a_spatial_quantity_for_a_planar_batch_is_one_line(argv, capsys):
+    code = main(["montecarlo", "--samples", "2", *argv])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and "spatial" in err[0], err
