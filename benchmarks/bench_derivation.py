@@ -6,7 +6,7 @@ of an earlier revision measured in the same run.
     python benchmarks/bench_derivation.py --baseline-rev REV # another baseline revision
 
 The baseline is ``derivation/`` as committed at ``--baseline-rev`` (default: the last commit
-before the derivation speed-ups of issue 16), extracted with ``git show`` into a temporary
+before the derivation's speed-ups of docs/performance.md), extracted with ``git show`` into a temporary
 package. Each measurement runs in a fresh interpreter (cold SymPy cache, imports excluded),
 current and baseline alternating per n so that both see the same machine load; the ratio
 baseline / current is the figure to read, the seconds carry ``uptime``'s load beside them.
@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
-BASELINE_REV = "310037c"  # main before issue 16's derivation speed-ups
+BASELINE_REV = "310037c"  # main before the derivation's speed-ups (docs/performance.md)
 LINKS = (4, 8, 16, 32, 64)
 BASELINE_CAP = 180.0  # s per baseline measurement
 
