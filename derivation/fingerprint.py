@@ -20,10 +20,11 @@ BOUNDARY_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "boundary.py", "
 
 
 #: The derivation files that determine the spatial docking module's text.
-SPATIAL_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "spatial.py", "spatial_module.py")
+SPATIAL_SOURCES = ("symbols.py", "planar.py", "chain.py", "emit.py", "chain_module.py", "spatial.py", "spatial_module.py")
 
 #: The derivation files that determine the torsional boundary problem's module.
-TORSION_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "spatial.py", "torsion.py", "torsion_module.py")
+TORSION_SOURCES = ("symbols.py", "planar.py", "chain.py", "emit.py", "chain_module.py", "spatial.py", "torsion.py",
+                   "torsion_module.py")
 
 
 def inputs_hash(sources: tuple[str, ...], *extra: str) -> str:

@@ -38,6 +38,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from .chain import nozzle_wall  # the one cone: its parameters' symbols are the spatial ones too
 from .symbols import P, PARAMETERS, Parameter
 
 #: The parameters that only the spatial model has (SI units).
@@ -206,16 +207,6 @@ def joint_load(alpha: sp.Matrix, alpha_dot: sp.Matrix, h: sp.Symbol) -> JointLoa
 # ---------------------------------------------------------------------------------------------
 # Nozzle and contact
 # ---------------------------------------------------------------------------------------------
-
-def nozzle_wall(s) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
-    """The cone's radius R(s) at axial distance s from the debris centre, and cos, sin of its
-    half-angle (the planar model's definition, derivation/chain.py, restated over the spatial
-    symbols, which are the same for these names)."""
-    R_e, R_t = PS["nozzle.exit_radius"], PS["nozzle.throat_radius"]
-    d_e, d_t = PS["nozzle.exit_distance"], PS["nozzle.throat_distance"]
-    slant = sp.sqrt((d_e - d_t) ** 2 + (R_e - R_t) ** 2)
-    return R_t + (s - d_t) * (R_e - R_t) / (d_e - d_t), (d_e - d_t) / slant, (R_e - R_t) / slant
-
 
 @dataclass(frozen=True)
 class Gap:

@@ -14,6 +14,7 @@ import casadock
 from casadock.model import chain_model
 from casadock.model.spatial import TIP, spatial_model
 from casadock.simulate.docking import initial_state
+from spatial_linear import linearised_frequencies
 
 #: the spatial-only values these tests use (a thin aluminium tube of the long probe's EJ and mu:
 #: GJ = EJ / (1 + nu), iota = mu r^2 with r = 1.2 cm; a tug and a debris of distinct axial inertia)
@@ -158,10 +159,12 @@ def _drifts(model, X, p) -> tuple[float, float, float]:
 @pytest.mark.slow
 def test_free_motion_in_three_dimensions_conserves_momenta_and_energy():
     """The drifts are the integrator's: below 1e-9 at a tolerance of 1e-13, and they shrink
-    with the tolerance (a model that did not conserve would keep its drift)."""
+    with the tolerance (a model that did not conserve would keep its drift). The links' polar
+    inertia is 100 times the tube's: the torsion's link modes then stay within reach of the
+    integrator's step, and conservation does not depend on their frequency."""
     model = spatial_model(3)
     scenario = casadock.presets.paper_long().with_values({"probe.links": 3})
-    p = _parameters(model, scenario, **NO_WALL)
+    p = _parameters(model, scenario, **NO_WALL, **{"probe.polar_inertia_per_length": 1.5e-2})
     x0 = _tumbling_state(model, np.random.default_rng(7))
     coarse = _drifts(model, _integrate(model, x0, p, 0.2, 4, tol=1e-11), p)
     X = _integrate(model, x0, p, 0.2, 4, tol=1e-13)
@@ -228,19 +231,9 @@ def _spatial_bending(model, p, plane: str) -> np.ndarray:
     """Elastic frequencies of the spatial tug and probe (free tip) bending in the x-y plane
     (about z) or the x-z plane (about y), linearised at the straight state at rest."""
     L = model.layout
-    x = ca.SX.sym("x", L.size)
-    kinetic, elastic, _ = model.energy(x, p)
     bend, lateral, turn = {"xy": (2, 1, 2), "xz": (1, 2, 1)}[plane]
     rates = [L.v_tug.start + lateral, L.omega_tug.start + turn] + list(range(L.alpha_dot.start + bend, L.alpha_dot.stop, 3))
-    angles = list(range(L.alpha.start + bend, L.alpha.stop, 3))
-    x0 = np.zeros(L.size)
-    x0[L.q_tug.start] = x0[L.q_debris.start] = 1.0
-    x0[L.r_debris] = [1e3, 0.0, 0.0]
-    M = np.asarray(ca.Function("M", [x], [ca.hessian(kinetic, x)[0]])(x0))[np.ix_(rates, rates)]
-    K = np.zeros_like(M)
-    K[2:, 2:] = np.asarray(ca.Function("K", [x], [ca.hessian(elastic, x)[0]])(x0))[np.ix_(angles, angles)]
-    w2 = np.sort(np.linalg.eigvals(np.linalg.solve(M, K)).real)
-    return np.sqrt(w2[2:])  # past the two rigid modes (translation, rotation)
+    return linearised_frequencies(model, p, rates, list(range(L.alpha.start + bend, L.alpha.stop, 3)), 2)
 
 
 def _planar_bending(links: int, scenario) -> np.ndarray:

@@ -6,13 +6,13 @@ from __future__ import annotations
 
 import math
 
-import casadi as ca
 import numpy as np
 import pytest
 
 import casadock
 from casadock.analyse.torsion import torsion_roots, torsional_frequencies
 from casadock.model.spatial import spatial_model
+from spatial_linear import linearised_frequencies
 
 SPATIAL = {"tug.axial_inertia": 60.0, "probe.torsional_stiffness": 1460.0,
            "probe.polar_inertia_per_length": 1.5e-4, "debris.axial_inertia": 600.0}
@@ -72,23 +72,11 @@ def test_heavy_end_bodies_twist_against_each_other_on_the_shaft():
 
 def _chain_torsion(links: int, p: np.ndarray) -> np.ndarray:
     """The elastic torsional frequencies of the spatial chain (tug and probe, free tip)
-    linearised at the straight state at rest: its kinetic energy's Hessian in the tug's roll
-    rate and the joints' twist rates, and its elastic energy's in the twists."""
-    model = spatial_model(links)
-    L = model.layout
-    x = ca.SX.sym("x", L.size)
-    kinetic, elastic, _ = model.energy(x, p)
+    linearised at the straight state at rest: the tug's roll rate and the joints' twist rates,
+    the twists' springs."""
+    L = spatial_model(links).layout
     rates = [L.omega_tug.start] + list(range(L.alpha_dot.start, L.alpha_dot.stop, 3))
-    twists = list(range(L.alpha.start, L.alpha.stop, 3))
-    x0 = np.zeros(L.size)
-    x0[L.q_tug.start] = x0[L.q_debris.start] = 1.0
-    x0[L.r_debris] = [1e3, 0.0, 0.0]
-    M = np.asarray(ca.Function("M", [x], [ca.hessian(kinetic, x)[0]])(x0))[np.ix_(rates, rates)]
-    K = np.zeros_like(M)
-    K[1:, 1:] = np.asarray(ca.Function("K", [x], [ca.hessian(elastic, x)[0]])(x0))[np.ix_(twists, twists)]
-    w2 = np.sort(np.linalg.eigvals(np.linalg.solve(M, K)).real)
-    assert abs(w2[0]) <= 1e-9 * w2[1]  # the rigid roll
-    return np.sqrt(w2[1:])
+    return linearised_frequencies(spatial_model(links), p, rates, list(range(L.alpha.start, L.alpha.stop, 3)), 1)
 
 
 @pytest.mark.slow

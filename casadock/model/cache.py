@@ -231,61 +231,40 @@ def generated_module(configuration: str, links: int) -> ModuleType:
     return on_demand(name, f"the {configuration} model for {links} links", inputs_hash, target)
 
 
-@memo(1)
-def boundary_module() -> ModuleType:
-    """The generated module of the tip-mass boundary problem."""
-    module = _committed("boundary")
+def _single_module(name: str, what: str, hash_name: str, target_name: str) -> ModuleType:
+    """A generated module that does not depend on the link count: committed, or generated on
+    demand by ``derivation.generate.<target_name>()``, its inputs hashed by
+    ``derivation.fingerprint.<hash_name>()`` (both imported only then: they need SymPy's tree)."""
+    module = _committed(name)
     if module is not None:
         return module
 
     def inputs_hash():
-        from ..derivation.fingerprint import boundary_hash
+        from ..derivation import fingerprint
 
-        return boundary_hash()
+        return getattr(fingerprint, hash_name)()
 
     def target():
         from ..derivation import generate
 
-        return generate.boundary_target()
+        return getattr(generate, target_name)()
 
-    return on_demand("boundary", "the boundary-problem module", inputs_hash, target)
+    return on_demand(name, what, inputs_hash, target)
+
+
+@memo(1)
+def boundary_module() -> ModuleType:
+    """The generated module of the tip-mass boundary problem."""
+    return _single_module("boundary", "the boundary-problem module", "boundary_hash", "boundary_target")
 
 
 @memo(1)
 def spatial_module() -> ModuleType:
     """The generated module of the spatial docking model's pieces."""
-    module = _committed("spatial_docking")
-    if module is not None:
-        return module
-
-    def inputs_hash():
-        from ..derivation.fingerprint import spatial_hash
-
-        return spatial_hash()
-
-    def target():
-        from ..derivation import generate
-
-        return generate.spatial_target()
-
-    return on_demand("spatial_docking", "the spatial docking model", inputs_hash, target)
+    return _single_module("spatial_docking", "the spatial docking model", "spatial_hash", "spatial_target")
 
 
 @memo(1)
 def torsion_module() -> ModuleType:
     """The generated module of the probe's torsional boundary problem."""
-    module = _committed("torsion")
-    if module is not None:
-        return module
-
-    def inputs_hash():
-        from ..derivation.fingerprint import torsion_hash
-
-        return torsion_hash()
-
-    def target():
-        from ..derivation import generate
-
-        return generate.torsion_target()
-
-    return on_demand("torsion", "the torsional boundary problem", inputs_hash, target)
+    return _single_module("torsion", "the torsional boundary problem", "torsion_hash", "torsion_target")

@@ -294,6 +294,41 @@ def _failure(options: SimulationOptions, scenario: Scenario, t0: float, dt: floa
         "presets (casadock params) or --integrator cvodes")
 
 
+def summary_figures(scenario: Scenario, options: SimulationOptions, flight: Flight, episodes: list,
+                    alpha: np.ndarray, filtered: np.ndarray, root: np.ndarray) -> dict:
+    """The summary's figures of a run but its drifts and wall time, from its contacts and the
+    magnitudes, on its output grid, of the tug's angular acceleration, its filtered value and
+    the root's bending moment (rad/s^2, N m)."""
+    t, dt = flight.t, flight.dt
+    first = episodes[0] if episodes else None
+    if first is None:
+        first_phase_peak = 0.0
+    else:
+        window = (t >= first[0]) & (t <= first[0] + options.first_phase)
+        if not window.any():
+            window = t >= first[0] - dt
+        first_phase_peak = float(np.degrees(filtered[window].max()))
+    return {
+        "case_length_m": scenario.probe.length,
+        "links": scenario.probe.links,
+        "docked": flight.outcome == "docked",
+        "outcome": flight.outcome,
+        "t_first_contact_s": None if first is None else first[0],
+        "first_contact_duration_s": None if first is None else first[1] - first[0],
+        "shortest_contact_s": min((b - a for a, b, _ in episodes), default=None),
+        "t_dock_s": float(flight.t_event) if flight.outcome == "docked" else None,
+        "peak_tug_angular_acceleration_deg_s2": float(np.degrees(alpha.max())),
+        "peak_tug_angular_acceleration_filtered_deg_s2": float(np.degrees(filtered.max())),
+        "peak_first_phase_filtered_deg_s2": first_phase_peak,
+        "filter_hz": options.filter_hz,
+        "first_phase_s": options.first_phase,
+        "peak_contact_force_N": max((peak for _, _, peak in episodes), default=0.0),
+        # the probe's root: what sizes its section (stress = moment / section modulus)
+        "peak_root_bending_moment_N_m": float(root.max()),
+        "contacts": len(episodes),
+    }
+
+
 def _result(scenario, options, model: PlanarModel, functions: DockingFunctions, p, c, flight: Flight,
             wall0) -> DockingResult:
     t, X, Y, outcome, t_event, dt, log = (flight.t, flight.X, flight.Y, flight.outcome, flight.t_event, flight.dt,
@@ -312,36 +347,9 @@ def _result(scenario, options, model: PlanarModel, functions: DockingFunctions, 
     # The filtered angular acceleration from the tug's angular velocity, a state: exact at
     # any output step, where filtering the sampled acceleration would alias its kHz content.
     filtered = low_pass_derivative(X[:, nq + model.index("theta_tug")], dt, options.filter_hz)
-    first = episodes[0] if episodes else None
-    if first is None:
-        first_phase_peak = 0.0
-    else:
-        window = (t >= first[0]) & (t <= first[0] + options.first_phase)
-        if not window.any():
-            window = t >= first[0] - dt
-        first_phase_peak = float(np.degrees(np.abs(filtered[window]).max()))
     wall = time.perf_counter() - wall0
-    summary = {
-        "case_length_m": scenario.probe.length,
-        "links": scenario.probe.links,
-        "docked": outcome == "docked",
-        "outcome": outcome,
-        "t_first_contact_s": None if first is None else first[0],
-        "first_contact_duration_s": None if first is None else first[1] - first[0],
-        "shortest_contact_s": min((b - a for a, b, _ in episodes), default=None),
-        "t_dock_s": float(t_event) if outcome == "docked" else None,
-        "peak_tug_angular_acceleration_deg_s2": float(np.degrees(np.abs(alpha).max())),
-        "peak_tug_angular_acceleration_filtered_deg_s2": float(np.degrees(np.abs(filtered).max())),
-        "peak_first_phase_filtered_deg_s2": first_phase_peak,
-        "filter_hz": options.filter_hz,
-        "first_phase_s": options.first_phase,
-        "peak_contact_force_N": max((peak for _, _, peak in episodes), default=0.0),
-        # the probe's root: what sizes its section (stress = moment / section modulus)
-        "peak_root_bending_moment_N_m": float(np.abs(root).max()),
-        "contacts": len(episodes),
-        **checked.drifts(),
-        "wall_s": wall,
-    }
+    summary = summary_figures(scenario, options, flight, episodes, np.abs(alpha), np.abs(filtered), np.abs(root))
+    summary = {**summary, **checked.drifts(), "wall_s": wall}
     bad = [k for k, v in summary.items() if isinstance(v, float) and not math.isfinite(v)]
     if bad:
         raise NumericalError(f"the {options.integrator} integration gave a non-finite {bad[0]} "

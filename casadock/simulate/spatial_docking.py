@@ -33,7 +33,7 @@ from ..model import max_offset
 from ..model.spatial import ALPHA, FORCE, GAP, GAP_RATE, ROOT, TIP, SpatialModel, spatial_model
 from ..params import ParameterError, Scenario, validate
 from .conservation import Conservation, spatial_conservation
-from .docking import DockingSummary, Rows, fly
+from .docking import DockingSummary, Rows, fly, summary_figures
 from .functions import DockingFunctions, docking_functions
 from .options import SimulationOptions
 from .signals import low_pass_derivative
@@ -158,43 +158,16 @@ def _result(scenario: Scenario, options: SimulationOptions, model: SpatialModel,
     episodes = flight.log.episodes(t, X, normal)
     omega = X[:, model.layout.omega_tug]
     filtered = np.column_stack([low_pass_derivative(omega[:, k], dt, options.filter_hz) for k in range(3)])
-    magnitude = np.linalg.norm(filtered, axis=1)
-    first = episodes[0] if episodes else None
-    if first is None:
-        first_phase_peak = 0.0
-    else:
-        window = (t >= first[0]) & (t <= first[0] + options.first_phase)
-        if not window.any():
-            window = t >= first[0] - dt
-        first_phase_peak = float(np.degrees(magnitude[window].max()))
-    outcome, t_event = flight.outcome, flight.t_event
-    summary = {
-        "case_length_m": scenario.probe.length,
-        "links": scenario.probe.links,
-        "docked": outcome == "docked",
-        "outcome": outcome,
-        "t_first_contact_s": None if first is None else first[0],
-        "first_contact_duration_s": None if first is None else first[1] - first[0],
-        "shortest_contact_s": min((b - a for a, b, _ in episodes), default=None),
-        "t_dock_s": float(t_event) if outcome == "docked" else None,
-        "peak_tug_angular_acceleration_deg_s2": float(np.degrees(np.linalg.norm(alpha, axis=1).max())),
-        "peak_tug_angular_acceleration_filtered_deg_s2": float(np.degrees(magnitude.max())),
-        "peak_first_phase_filtered_deg_s2": first_phase_peak,
-        "filter_hz": options.filter_hz,
-        "first_phase_s": options.first_phase,
-        "peak_contact_force_N": max((peak for _, _, peak in episodes), default=0.0),
-        "peak_root_bending_moment_N_m": float(np.linalg.norm(root[:, 1:], axis=1).max()),
-        "contacts": len(episodes),
-        **checked.drifts(),
-        "wall_s": time.perf_counter() - wall0,
-        "peak_tug_roll_acceleration_deg_s2": float(np.degrees(np.abs(alpha[:, 0]).max())),
-        "peak_root_torsion_N_m": float(np.abs(root[:, 0]).max()),
-    }
+    summary = summary_figures(scenario, options, flight, episodes, np.linalg.norm(alpha, axis=1),
+                              np.linalg.norm(filtered, axis=1), np.linalg.norm(root[:, 1:], axis=1))
+    summary = {**summary, **checked.drifts(), "wall_s": time.perf_counter() - wall0,
+               "peak_tug_roll_acceleration_deg_s2": float(np.degrees(np.abs(alpha[:, 0]).max())),
+               "peak_root_torsion_N_m": float(np.abs(root[:, 0]).max())}
     bad = [k for k, v in summary.items() if isinstance(v, float) and not math.isfinite(v)]
     if bad:
         raise NumericalError(f"the {options.integrator} integration gave a non-finite {bad[0]} "
                              f"({summary[bad[0]]}) by t = {t[-1]:.6f} s: likely an extreme parameter (speed, "
                              "stiffness, mass); try values nearer the presets (casadock params)")
-    return SpatialDockingResult(scenario, options, outcome, t, X, alpha, filtered, normal[:, 0], tip, root,
-                                checked.t, checked.energy, checked.momentum, float(t_event),
+    return SpatialDockingResult(scenario, options, flight.outcome, t, X, alpha, filtered, normal[:, 0], tip, root,
+                                checked.t, checked.energy, checked.momentum, float(flight.t_event),
                                 summary["wall_s"], SpatialDockingSummary(**summary), tuple(episodes))
