@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -30,7 +31,10 @@ for argv in {commands!r}:
     seen[" ".join(argv)] = sorted(p for p in ("matplotlib", "casadi", "numpy", "scipy") if p in sys.modules)
 print(json.dumps(seen))
 """
-    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300)
+    # cwd outside the checkout: `python -c` puts cwd first on sys.path, where the source tree's
+    # casadock/ (without derivation/ and generated/ inside it) would shadow the installed one
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=300,
+                         cwd=Path(__file__).parent)
     assert out.returncode == 0, out.stderr[-2000:]
     return json.loads(out.stdout)
 

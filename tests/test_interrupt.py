@@ -11,6 +11,7 @@ import subprocess
 import sys
 import threading
 import time
+from pathlib import Path
 
 import casadi as ca
 import pytest
@@ -25,8 +26,10 @@ EXIT = {signal.SIGINT: (130, "casadock: interrupted"), signal.SIGTERM: (143, "ca
 def _signalled(argv: list[str], sig: int, first_line: str, delay: float) -> tuple[int, str, list[str]]:
     """Run ``casadock argv``, send ``sig`` ``delay`` s after its first stderr line that starts
     with ``first_line``: (exit status, stdout, stderr lines)."""
+    # cwd outside the checkout: `python -m` puts cwd first on sys.path, where the source tree's
+    # casadock/ (without derivation/ and generated/ inside it) would shadow the installed one
     proc = subprocess.Popen([sys.executable, "-m", "casadock", *argv], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, cwd=Path(__file__).parent)
     lines = []
     try:
         while not lines or not lines[-1].startswith(first_line):
