@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import casadock
+from casadock.model.spatial import SpatialLayout
 from casadock.params import ParameterError
 from casadock.simulate import SimulationOptions, simulate_docking
 from casadock.simulate.spatial_docking import check_spatial_start, simulate_spatial_docking
@@ -32,7 +33,7 @@ def _agree(planar, spatial, keys=COMPARED, rel=1e-6):
 
 
 def _stays_in_the_plane(result):
-    L = casadock.model.spatial.SpatialLayout(result.scenario.probe.links)
+    L = SpatialLayout(result.scenario.probe.links)
     out_of_plane = np.r_[result.x[:, L.alpha.start:L.alpha.stop:3].ravel(),
                          result.x[:, L.alpha.start + 1:L.alpha.stop:3].ravel(), result.tip[:, 2],
                          result.x[:, L.r_tug.start + 2], result.x[:, L.r_debris.start + 2]]

@@ -312,11 +312,12 @@ def spatial_model(links: int) -> SpatialModel:
     linear = linear + l_d
     angular = angular + ca.mtimes([R_d, I_d, w_d]) + ca.cross(x[layout.r_debris], l_d)
 
-    centre = 0
-    for R, o, I in zip(chain.rotations, chain.origins, chain.inertias):
-        centre = centre + I[3, 3] * o + ca.mtimes(R, ca.vertcat(I[2, 4], I[0, 5], I[1, 3]))  # m o + R (m c)
-    mass = sum(I[3, 3] for I in chain.inertias) + m_d
-    centre = (centre + m_d * x[layout.r_debris]) / mass
+    link_mass, link_centre, tug_mass = bodies[0], bodies[1], bodies[3]
+    moment = tug_mass * chain.origins[0] + m_d * x[layout.r_debris]  # sum of m r over the bodies
+    for R, o in zip(chain.rotations[1:], chain.origins[1:]):
+        moment = moment + link_mass * (o + ca.mtimes(R, link_centre))
+    mass = tug_mass + n * link_mass + m_d
+    centre = moment / mass
 
     c = ca.SX.sym("c", 0)
     rows = ca.vertcat(-tip_d[0], tip_d[1:], gap, gap_rate, normal_force, a_tug[:3], taus[0])

@@ -59,7 +59,7 @@ from ..records import Record
 from .conservation import Conservation, conservation
 from .contact_log import ContactLog
 from .evaluation import Evaluation
-from .functions import DockingFunctions, docking_functions
+from .functions import DockingFunctions, DockingModel, docking_functions
 from .options import INTEGRATORS, SimulationOptions, chunk_grid, intervals, steps_per_interval
 from .signals import low_pass_derivative
 
@@ -219,7 +219,7 @@ class Flight:
     log: ContactLog
 
 
-def fly(model, functions: DockingFunctions, x: np.ndarray, p: np.ndarray, c: np.ndarray, scenario: Scenario,
+def fly(model: DockingModel, functions: DockingFunctions, x: np.ndarray, p: np.ndarray, c: np.ndarray, scenario: Scenario,
         options: SimulationOptions, rows: Rows, progress: Callable[[float, float], None] | None) -> Flight:
     """Integrate chunk by chunk from ``x`` until the tip crosses the throat or the exit plane
     (module docstring) or the time limit, logging the contacts; the stage of any docking model

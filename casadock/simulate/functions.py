@@ -79,10 +79,8 @@ def docking_functions(links: int, options: SimulationOptions, model: str = "plan
     compiled = options.compiled
     if compiled is None:
         compiled = options.integrator == "erk" and compiler() is not None
-    key = (links, options.integrator, options.reltol, options.abstol, steps_per_interval(options),
+    key = (model, links, options.integrator, options.reltol, options.abstol, steps_per_interval(options),
            options.max_step, options.chunk, options.output_step, compiled, compiler() if compiled else None)
-    if model != "planar":  # the planar key as it was: its compiled library's name is unchanged
-        key = (model, *key)
     return _KEPT.get(key, lambda: _build(MODELS[model](links), options, compiled))
 
 
