@@ -41,8 +41,9 @@ import sympy as sp
 from .chain import nozzle_wall  # the one cone: its parameters' symbols are the spatial ones too
 from .symbols import P, PARAMETERS, Parameter
 
-#: The parameters that only the spatial model has (SI units).
-SPATIAL_ONLY = (
+#: The parameters the spatial model adds to the planar parameter vector (SI units; the runtime's
+#: casadock.params.SPATIAL_ONLY also counts its initial conditions).
+SPATIAL_ADDED = (
     Parameter("tug.axial_inertia", "J_tug_axial", "kg m^2"),
     Parameter("probe.torsional_stiffness", "GJ", "N m^2"),
     Parameter("probe.polar_inertia_per_length", "iota", "kg m"),
@@ -51,10 +52,10 @@ SPATIAL_ONLY = (
 
 #: Entries of the spatial modules' parameter vector ``p``, in order: the planar model's, then
 #: the spatial model's own.
-SPATIAL_PARAMETERS: tuple[Parameter, ...] = PARAMETERS + SPATIAL_ONLY
+SPATIAL_PARAMETERS: tuple[Parameter, ...] = PARAMETERS + SPATIAL_ADDED
 
 #: SymPy symbol of every spatial parameter, by vocabulary name.
-PS = {**P, **{par.name: sp.Symbol(par.symbol) for par in SPATIAL_ONLY}}
+PS = {**P, **{par.name: sp.Symbol(par.symbol) for par in SPATIAL_ADDED}}
 
 #: Below this radial distance from the nozzle's axis [m] the gap's normal is not defined; the
 #: radius is floored smoothly, rho = sqrt(y^2 + z^2 + RHO_FLOOR^2), which moves the gap of a tip

@@ -2,7 +2,7 @@
 # Derivation: derivation/spatial.py
 # Regenerate: casadock regenerate
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: bf2327627471a2ce6b6e68e667c951db54c941f8de453bb02f68518e5701d0d0
+# Derivation inputs sha256: fd146ecca76305047322be07067d2274b6d038ceac6f772de2bbdb1801492069
 """
 The spatial docking model's pieces (see derivation/spatial.py), independent of the number of
 links: casadock.model.spatial assembles them into the articulated-body algorithm.
@@ -15,7 +15,7 @@ import casadi as ca
 
 CONFIGURATION = 'spatial_docking'
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'), ('tug.axial_inertia', 'kg m^2'), ('probe.torsional_stiffness', 'N m^2'), ('probe.polar_inertia_per_length', 'kg m'), ('debris.axial_inertia', 'kg m^2'))
-INPUTS_SHA256 = 'bf2327627471a2ce6b6e68e667c951db54c941f8de453bb02f68518e5701d0d0'
+INPUTS_SHA256 = 'fd146ecca76305047322be07067d2274b6d038ceac6f772de2bbdb1801492069'
 FUNCTIONS = ('joint', 'attitude', 'bodies', 'joint_load', 'contact', 'nozzle_wall')
 
 
