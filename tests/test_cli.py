@@ -40,7 +40,6 @@ def _error(capsys, argv):
         (["montecarlo", "--set", "tug.axial_inertia=5"], ["tug.axial_inertia", "spatial model only"]),
         (["dock", "--model", "spatial", "--set", "initial.offset_z=1.0"], ["offset_z", "outside the nozzle"]),
         (["dock", "--model", "spatial", "--set", "probe.damping_ratio=0.01"], ["probe.damping_ratio", "spatial"]),
-        (["dock", "--model", "spatial", "--out", "/tmp/casadock-never"], ["--out", "--model spatial"]),
     ],
 )
 def test_bad_input_is_one_line_naming_the_parameter(capsys, argv, words):

@@ -160,3 +160,26 @@ def test_dock_out_writes_the_new_figures_and_animate_needs_out(tmp_path, capsys)
         assert im.n_frames > 1
     assert main(["dock", "--links", "2", "--animate"]) == 2
     assert "--out" in capsys.readouterr().err
+
+
+def test_spatial_dock_out_writes_its_history_and_scene_and_the_animation_has_frames(tmp_path, capsys):
+    """The history's header names every column of its rows; the scene is a picture; the probe
+    in it is the model's geometry: straight at the start, its root `reach` behind the tip."""
+    from casadock.report import scene3d
+    from casadock.simulate.spatial_docking import simulate_spatial_docking
+
+    out = tmp_path / "out"
+    assert main(["dock", "--model", "spatial", "--links", "2", "--time-limit", "0.15", "--set",
+                 "initial.offset_z=0.4", "--out", str(out)]) == 0
+    header, *rows = (out / "docking_long.csv").read_text().splitlines()
+    assert len(header.split(",")) == len(rows[0].split(",")) == 1 + (14 + 3 * 2) + (12 + 3 * 2) + 3 + 1 + 3 + 3
+    with Image.open(out / "scene_3d.png") as im:
+        assert im.size[0] > 800
+    scenario = presets.paper_long().with_values({"probe.links": 2, "initial.offset_z": 0.4})
+    result = simulate_spatial_docking(scenario, SimulationOptions(time_limit=0.1))
+    probe, _, _, tip = scene3d._geometry(result)
+    assert np.allclose(tip[0], [-2.5, 1.0, 0.4]) and np.allclose(probe[0][:, 0], tip[0] - [10.0, 0.0, 0.0])
+    gif = scene3d.spatial_animation(result, tmp_path / "a.gif", frames=4)
+    with Image.open(gif) as im:
+        assert im.n_frames == 4
+    assert not list(tmp_path.glob(".*.tmp*"))

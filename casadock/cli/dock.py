@@ -7,7 +7,7 @@ from ..params.presets import CASES
 from .. import progress
 from ..model import check_start
 from ..progress import Progress
-from ..report.histories import write_docking_history
+from ..report.histories import write_docking_history, write_spatial_docking_history
 from ..simulate import INTEGRATORS, SimulationOptions, simulate_docking
 from ..simulate.spatial_docking import check_spatial_start, simulate_spatial_docking
 from ..params import ParameterError
@@ -35,7 +35,8 @@ def register(ap) -> None:
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
     ap.add_argument("--out", type=path_arg, metavar="DIR",
                     help="write the time histories (CSV), Fig. 7, the system sketch and the probe-shape "
-                    "snapshots (PNG) here")
+                    "snapshots (PNG) here; with --model spatial, the history (every 10th output point and every "
+                    "point in contact) and the 3-D scene at first contact and at the end")
     ap.add_argument("--animate", action="store_true",
                     help="also write an animated GIF of each run into --out (a few hundred frames; "
                     "about 10 s each)")
@@ -45,9 +46,6 @@ def register(ap) -> None:
 def run(args) -> int:
     if args.animate and args.out is None:
         raise ParameterError("--animate writes a GIF into --out DIR: give --out")
-    if args.model == "spatial" and args.out is not None:
-        raise ParameterError("--out with --model spatial: the spatial docking's histories and figures are not "
-                             "written yet; use --json, or the Python API (simulate_spatial_docking)")
     cases = CASES if args.compare else (args.case,)
     check = check_spatial_start if args.model == "spatial" else check_start
     simulate = simulate_spatial_docking if args.model == "spatial" else simulate_docking
@@ -62,8 +60,21 @@ def run(args) -> int:
         finally:
             bar.close()
         if out:
-            write_docking_history(results[c], out / f"docking_{c}.csv")
-    if out:
+            if args.model == "spatial":  # its state is three times as wide: every 10th point, and in contact
+                write_spatial_docking_history(results[c], out / f"docking_{c}.csv", stride=10)
+            else:
+                write_docking_history(results[c], out / f"docking_{c}.csv")
+    if out and args.model == "spatial":
+        from ..report import scene3d  # matplotlib: only for a command that draws
+
+        for c, r in results.items():
+            suffix = f"_{c}" if args.compare else ""
+            with progress.stage(f"dock: the 3-D scene, {c} probe"):
+                scene3d.spatial_scene(r, out / f"scene_3d{suffix}.png")
+            if args.animate:
+                with progress.stage(f"dock: animation, {c} probe"):
+                    scene3d.spatial_animation(r, out / f"docking_3d{suffix}.gif")
+    elif out:
         from ..report import plots, sketch  # matplotlib: only for a command that draws
 
         with progress.stage("dock: figures"):

@@ -148,7 +148,9 @@ class SpatialModel:
     joint dampers are parameters); ``contact`` (x, p) -> (gap [m], gap rate [m/s], normal force
     [N]); ``energy`` (x, p) -> (kinetic, elastic, contact) [J]; ``momentum`` (x, p) -> (linear
     [kg m/s], angular about the inertial origin [kg m^2/s]); ``mass_properties`` (x, p) ->
-    (total mass [kg], centre of mass [m]), inertial coordinates."""
+    (total mass [kg], centre of mass [m]), inertial coordinates; ``geometry`` (x, p) -> (the
+    probe's points from its root to its tip, 3 x (n + 1) [m], the debris' rotation, body to
+    inertial), for pictures."""
 
     links: int
     layout: SpatialLayout
@@ -159,6 +161,7 @@ class SpatialModel:
     energy: ca.Function
     momentum: ca.Function
     mass_properties: ca.Function
+    geometry: ca.Function
 
     n_c = 0  # the ODE's damping input: none
 
@@ -334,4 +337,6 @@ def spatial_model(links: int) -> SpatialModel:
                            ["kinetic", "elastic", "contact"]),
         momentum=ca.Function("spatial_momentum", ps, [linear, angular], xs, ["linear", "angular"]),
         mass_properties=ca.Function("spatial_mass_properties", ps, [mass, centre], xs, ["mass", "centre"]),
+        geometry=ca.Function("spatial_geometry", ps, [ca.horzcat(*chain.origins[1:], tip), R_d], xs,
+                             ["probe", "debris_rotation"]),
     )

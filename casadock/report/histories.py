@@ -27,6 +27,32 @@ def write_docking_history(result: DockingResult, path, stride: int = 1) -> None:
         np.savetxt(tmp, data, delimiter=",", header=",".join(cols), comments="", fmt="%.10g")
 
 
+def write_spatial_docking_history(result, path, stride: int = 1) -> None:
+    """CSV of a spatial docking (casadock.simulate.spatial_docking): t, the state
+    (casadock.model.spatial.SpatialLayout's order, named), the tug's angular acceleration in its
+    frame, the normal force, the tip (s, y, z) in the debris frame and the root joint's moments
+    (twist, bend about y, bend about z); ``stride`` as :func:`write_docking_history`'s."""
+    n = result.scenario.probe.links
+    joints = [f"{name}_{i}" for i in range(1, n + 1) for name in ("twist", "bend_y", "bend_z")]
+    positions = ([f"r_tug_{a}_m" for a in "xyz"] + [f"q_tug_{a}" for a in "wxyz"] + [f"{j}_rad" for j in joints]
+                 + [f"r_debris_{a}_m" for a in "xyz"] + [f"q_debris_{a}" for a in "wxyz"])
+    velocities = ([f"omega_tug_{a}_rad_s" for a in "xyz"] + [f"v_tug_{a}_m_s" for a in "xyz"]
+                  + [f"{j}_rate_rad_s" for j in joints]
+                  + [f"omega_debris_{a}_rad_s" for a in "xyz"] + [f"v_debris_{a}_m_s" for a in "xyz"])
+    cols = (["t_s"] + positions + velocities + [f"tug_angular_acceleration_{a}_rad_s2" for a in "xyz"]
+            + ["normal_force_N", "tip_s_m", "tip_y_m", "tip_z_m", "root_twist_moment_N_m",
+               "root_bending_moment_y_N_m", "root_bending_moment_z_N_m"])
+    data = np.column_stack([result.t, result.x, result.tug_angular_acceleration, result.contact_force,
+                            result.tip, result.root_moment])
+    assert data.shape[1] == len(cols)
+    if stride > 1:
+        keep = (np.arange(len(result.t)) % stride == 0) | (result.contact_force > 0)
+        keep[-1] = True
+        data = data[keep]
+    with atomic_path(path) as tmp:
+        np.savetxt(tmp, data, delimiter=",", header=",".join(cols), comments="", fmt="%.10g")
+
+
 def write_retraction_history(result: RetractionResult, path, frequencies=None) -> None:
     """CSV of a retraction: t, l, l', l'', torque, E_vib, T + V, work, mid-probe transverse
     acceleration, actuator force, and (given ``frequencies_along``'s output) the first elastic
