@@ -34,3 +34,16 @@ def test_retraction_section_writes_its_table_and_figures(tmp_path):
             assert name in text  # the report shows every figure
     rows = [ln for ln in text.splitlines() if ln.startswith(("| constant rate", "| optimal", "| receding"))]
     assert len(rows) == 3 and "IPOPT" not in rows[1], rows
+
+
+@pytest.mark.slow
+def test_spatial_section_writes_its_table_scene_and_summaries(tmp_path):
+    import json
+
+    text = reproduce.spatial_section(tmp_path)
+    assert (tmp_path / "scene_3d.png").stat().st_size > 0 and "scene_3d.png" in text
+    summaries = json.loads((tmp_path / "spatial_docking_summary.json").read_text())
+    assert len(summaries) == 1 + len(reproduce.SPATIAL_STARTS)
+    rows = [ln for ln in text.splitlines() if ln.startswith("| the paper's") or ln.startswith(("| out of", "| nutating"))]
+    assert len(rows) == 3 and all("docked" in r for r in rows), rows
+    assert "contacts in both" in text  # the planar start: the planar model's contacts

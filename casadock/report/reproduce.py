@@ -296,7 +296,68 @@ Closed loop against the blind open-loop optimum, per plant: ![receding horizon](
 """
 
 
-SECTIONS = (docking_section, modes_section, retraction_section)
+#: the spatial section's starts beside the paper's planar one (docs/design.md, The spatial model)
+SPATIAL_STARTS = {"out of the plane (initial.offset_z = 0.5 m)": {"initial.offset_z": 0.5},
+                  "nutating debris (axial inertia 600 kg m², spin 20 deg/s)": {"debris.axial_inertia": 600.0,
+                                                                              "debris.spin_deg_s": 20.0}}
+
+
+def spatial_section(out: Path, full: bool = False) -> str:
+    """The long probe's docking in the spatial model (n = 5, or 10 with ``full``): from the
+    paper's start against the planar model, and from two starts out of the plane, with the 3-D
+    scene of the first of them."""
+    from ..simulate.spatial_docking import simulate_spatial_docking
+    from . import scene3d
+
+    links = 10 if full else 5
+    base = presets.paper_long().with_values({"probe.links": links})
+    runs = {}
+    for name, values in {"the paper's (planar)": {}, **SPATIAL_STARTS}.items():
+        bar = Progress(f"reproduce: spatial docking, {name.split(' (')[0]}")
+        try:
+            runs[name] = simulate_spatial_docking(base.with_values(values) if values else base, progress=bar)
+        finally:
+            bar.close()
+    planar = simulate_docking(base).summary
+    first_3d = next(iter(SPATIAL_STARTS))
+    with progress.stage("reproduce: the 3-D scene"):
+        scene3d.spatial_scene(runs[first_3d], out / "scene_3d.png")
+    write_text(out / "spatial_docking_summary.json",
+               json.dumps({n: r.summary.to_json() for n, r in runs.items()}, indent=2))
+    def row(name, r):
+        t = f" at {r.t_dock_s:.4f} s" if r.t_dock_s is not None else ""
+        return (f"| {name} | {r.outcome}{t} | {r.contacts} | {r.peak_tug_angular_acceleration_deg_s2:.2f} "
+                f"| {r.peak_tug_roll_acceleration_deg_s2:.3g} | {r.peak_root_torsion_N_m:.3g} |")
+
+    rows = "\n".join(row(n, r.summary) for n, r in runs.items())
+    paper = runs["the paper's (planar)"].summary
+    differences = {k: abs(getattr(paper, k) / getattr(planar, k) - 1) for k in
+                   ("t_dock_s", "peak_tug_angular_acceleration_deg_s2", "peak_contact_force_N") if getattr(planar, k)}
+    contacts = (f"{planar.contacts} contacts in both" if paper.contacts == planar.contacts else
+                f"{paper.contacts} contacts against the planar model's {planar.contacts}")
+    return f"""## Beyond the paper: docking in three dimensions
+
+The spatial model (`casadock dock --model spatial`; docs/design.md, "The spatial model"): the tug
+and the debris free in space with quaternion attitudes, the probe bending in two planes and
+twisting at every joint, the nozzle a cone of revolution. The long probe, n = {links}:
+
+| start | outcome | contacts | peak tug angular acceleration [deg/s²] | its roll component [deg/s²] | peak root torsion [N m] |
+|---|---|---|---|---|---|
+{rows}
+
+From the paper's planar start the motion stays in the plane and the planar model's docking is
+reproduced: {contacts}; relative differences {', '.join(f'{k} {v:.1e}' for k, v in differences.items())}
+at the default tolerance (1e-10): integration error, which shrinks with the tolerance (at n = 10
+and a tolerance of 1e-12, to 2e-9 on the docking time and 2e-8 on the peak:
+tests/test_spatial_docking.py). Summaries in `spatial_docking_summary.json`.
+
+The start out of the plane, at its first contact and docked (the tip's path in red):
+
+![the 3-D scene](scene_3d.png)
+"""
+
+
+SECTIONS = (docking_section, modes_section, retraction_section, spatial_section)
 
 
 def reproduce(out: Path, full: bool = False) -> Path:
