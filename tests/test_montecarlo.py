@@ -289,3 +289,17 @@ def test_a_spatial_quantity_for_a_planar_batch_is_one_line(argv, capsys):
     code = main(["montecarlo", "--samples", "2", *argv])
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and len(err) == 1 and "spatial" in err[0], err
+
+
+@pytest.mark.parametrize("values, status, words", [
+    (["--set", "probe.bending_stiffness=1e300", "--set", "montecarlo.offset=1.0"], 3, ["no run completed", "failed in 3 of 3"]),
+    (["--set", "montecarlo.offset=2.0"], 2, ["no run completed", "outside the nozzle"]),
+])
+def test_a_batch_with_no_completed_run_says_so_and_exits_non_zero(values, status, words, capsys):
+    """A success probability of 0 over failed runs is no answer: one line, exit 3 (failed) or 2
+    (every start outside the nozzle), and no JSON."""
+    code = main(["montecarlo", "--links", "2", "--samples", "3", "--json", *values])
+    captured = capsys.readouterr()
+    err = [ln for ln in captured.err.splitlines() if "error" in ln or "failure" in ln]
+    assert code == status and captured.out == "" and len(err) == 1, (code, captured)
+    assert all(w in err[0] for w in words), err

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 
 from ..parallel import BACKENDS
+from ..errors import NumericalError
 from ..params import ParameterError, presets, read_scenario_file
 from ..progress import Progress
 from ..simulate import SimulationOptions
@@ -63,6 +64,24 @@ def _split_inputs(args):
     return scenario_values, uncertainty_from(mc_values), mc_values
 
 
+def _check_completed(case: str, result) -> None:
+    """NumericalError (exit 3) when no sample's simulation completed and some failed: a success
+    probability of 0 over failed runs is no answer. A batch whose every start is outside the
+    nozzle completes no run either, and is bad input (exit 2)."""
+    counts = result.counts()
+    completed = sum(r.simulated_outcome is not None and r.outcome != "failed" for r in result.runs)
+    if completed:
+        return
+    if counts["failed"]:
+        rest = result.samples - counts["failed"]
+        others = f", and the other {rest} started outside the nozzle" if rest else ""
+        raise NumericalError(f"montecarlo {case} probe: no run completed: the integrator failed in {counts['failed']} "
+                             f"of {result.samples} samples{others}; likely an extreme parameter (casadock params); "
+                             "try values nearer the presets")
+    raise ParameterError(f"montecarlo {case} probe: no run completed: every one of the {result.samples} samples "
+                         "starts outside the nozzle; narrow montecarlo.offset (or offset_z) or widen nozzle.exit_radius")
+
+
 def run(args) -> int:
     if args.backend not in BACKENDS:
         raise ParameterError(f"--backend must be one of {', '.join(BACKENDS)}, not {args.backend!r}")
@@ -105,6 +124,8 @@ def run(args) -> int:
 
         plots.success_probability_map(results, out / "success_map.png")
     summaries = {c: r.summary() for c, r in results.items()}
+    for c, r in results.items():
+        _check_completed(c, r)
     if args.json:
         tagged = {c: ({"model": "spatial", **s.to_json()} if spatial else s.to_json()) for c, s in summaries.items()}
         if args.compare:
