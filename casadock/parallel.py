@@ -58,6 +58,8 @@ def run_tasks(fn: Callable, items: Sequence, workers: int = 1, backend: str = "l
     must pickle for the pools: a module-level function and plain data."""
     if backend not in BACKENDS:
         raise ParameterError(f"backend must be one of {', '.join(BACKENDS)}, not {backend!r}")
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ParameterError(f"workers must be an integer >= 1, not {workers!r}")
     if scheduler is not None and backend != "dask":
         raise ParameterError("--scheduler needs --backend dask")
     total = len(items)

@@ -426,3 +426,33 @@ def test_fuzz_distributions_parse_or_say_why(value):
     else:
         lo, hi = dist.support()
         assert not (np.isnan(lo) or np.isnan(hi))
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["retract", "--strategy", "mpc", "--seed", "-1", "--links", "2"], ["--seed", ">= 0"]),
+])
+def test_a_negative_seed_is_one_line_not_numpy_s_traceback(argv, words, capsys):
+    from casadock.cli import main
+
+    code = main(argv)
+    text = capsys.readouterr().err
+    err = [ln for ln in text.splitlines() if "error" in ln]  # after the stage lines, if any
+    assert code == 2 and len(err) == 1 and all(w in err[0] for w in words) and "Traceback" not in text, text
+
+
+def test_the_executor_refuses_no_workers_before_any_work():
+    """study_mpc(workers=0) and every other composition reach the one executor."""
+    from casadock.parallel import run_tasks
+    from casadock.params import ParameterError
+
+    for bad in (0, -1, 1.5, True):
+        with pytest.raises(ParameterError, match="workers must be an integer >= 1"):
+            run_tasks(abs, [1, 2], workers=bad)
+
+
+def test_a_closed_stdout_is_one_line_on_stderr(tmp_path):
+    """`casadock params --json >&-`: nowhere to print, exit 2, not an AttributeError."""
+    proc = subprocess.run([sys.executable, "-c", "import os, sys; os.close(1); sys.stdout = None; "
+                           "from casadock.cli import main; sys.exit(main(['params', '--json']))"],
+                          capture_output=True, text=True, timeout=60, cwd=tmp_path)
+    assert proc.returncode == 2 and "standard output is closed" in proc.stderr and "Traceback" not in proc.stderr

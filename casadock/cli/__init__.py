@@ -111,6 +111,9 @@ def _float_errors_quiet():
 
 def _main(argv: list[str]) -> int:
     command = argv[0] if argv else "casadock"
+    if sys.stdout is None:  # started with stdout closed (`>&-`): every command prints its answer there
+        print(f"casadock {command}: error: standard output is closed: nowhere to print the result", file=sys.stderr)
+        return 2
     try:
         if argv[:1] == ["regenerate"]:
             return regenerate.run(argv[1:])

@@ -327,6 +327,7 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: C
     problem and solver options). ``problem`` defaults to rate and torque."""
     problem = problem or ControlProblem(torque=True)
     require("plants", plants, "1", 1, 10000, integer=True, cli="--plants")
+    require("seed", seed, "1", 0, None, integer=True, cli="--seed")
     every, window = label("replan_every", "--replan-every"), label("horizon", "--horizon")
     per_interval = f"({field_label(Manoeuvre, 'duration')} / {field_label(Manoeuvre, 'intervals')})"
     m = replan_every / manoeuvre.dt
