@@ -236,3 +236,18 @@ def test_latched_optimum_is_measured_on_the_true_model():
     # undamped: the simulated optimum balances its energy with the actuator's work alone
     r = opt.optimal
     assert r.summary.energy_balance_error_J < 1e-5 * (r.energy[0] + np.abs(r.work).max())
+
+
+def test_cli_exits_3_with_one_line_when_ipopt_fails(capsys, monkeypatch):
+    """The exit-status table's 3, not an unlisted 1: the JSON still says how far IPOPT came."""
+    import functools
+
+    from casadock.cli import retract as retract_cli
+
+    monkeypatch.setattr(retract_cli, "SolverOptions", functools.partial(SolverOptions, max_iter=2, continuation=False))
+    argv = ["retract", "--start", "mode", "--links", "2", "--duration", "40", "--intervals", "20", "--json"]
+    assert main(argv) == 3
+    captured = capsys.readouterr()
+    assert json.loads(captured.out)["status"] == "Maximum_Iterations_Exceeded"
+    failure = [ln for ln in captured.err.splitlines() if "numerical failure" in ln]
+    assert len(failure) == 1 and "IPOPT" in failure[0] and "Maximum_Iterations_Exceeded" in failure[0], captured.err

@@ -126,7 +126,11 @@ def run(args) -> int:
         emit_json(summary.to_json())
     else:
         _print(summary)
-    return 0 if study.result is not None else 1
+    if study.result is None:  # the optimiser's failure: the summary above says how far it came
+        print(f"casadock retract: numerical failure: IPOPT did not solve the retraction's optimal control problem "
+              f"({summary.status}); try more --intervals, a longer --duration or looser bounds", file=sys.stderr)
+        return 3
+    return 0
 
 
 def _mpc(args, sc, manoeuvre, problem, solver) -> int:
