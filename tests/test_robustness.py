@@ -456,3 +456,28 @@ def test_a_closed_stdout_is_one_line_on_stderr(tmp_path):
                            "from casadock.cli import main; sys.exit(main(['params', '--json']))"],
                           capture_output=True, text=True, timeout=60, cwd=tmp_path)
     assert proc.returncode == 2 and "standard output is closed" in proc.stderr and "Traceback" not in proc.stderr
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["retract", "--strategy", "constant", "--torque", "50"], ["--torque", "--strategy"]),
+    (["dock", "--compare", "--case", "short"], ["--case", "--compare"]),
+    (["montecarlo", "--compare", "--case", "long", "--samples", "2"], ["--case", "--compare"]),
+    (["regenerate", "--configuration", "bogus", "--links", "2", "--check"], ["--configuration", "'bogus'", "docking"]),
+    (["dock", "--set", "probe.links=1e9"], ["probe.links", "integer", "<= 200"]),
+])
+def test_a_flag_that_would_be_ignored_or_a_bad_value_is_one_line(argv, words, capsys):
+    """Flags another one overrides are errors, not silently ignored; a wrong-typed value names
+    its valid range; regenerate's unknown configuration is one line, not a usage block."""
+    from casadock.cli import main
+
+    code = main(argv)
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and all(w in err[0] for w in words), err
+
+
+def test_a_scenario_file_with_a_byte_order_mark_is_read(tmp_path):
+    from casadock.params import load_scenario
+
+    path = tmp_path / "bom.toml"
+    path.write_bytes(b"\xef\xbb\xbf[probe]\nlength = 8\n")
+    assert load_scenario(path).probe.length == 8.0

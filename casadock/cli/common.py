@@ -35,9 +35,24 @@ def path_arg(text: str) -> Path:
     return Path(text)
 
 
+class _Given(argparse.Action):
+    """Store the value and note that it was given (``<dest>_given``), so that a flag that
+    another one overrides is an error rather than silently ignored."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        setattr(namespace, self.dest, values)
+        setattr(namespace, f"{self.dest}_given", True)
+
+
+def refuse_case_with_compare(args) -> None:
+    """--compare runs both probes: a --case beside it would be ignored."""
+    if args.compare and getattr(args, "case_given", False):
+        raise ParameterError(f"--case {args.case} and --compare: --compare runs both probes; give one of them")
+
+
 def add_scenario_options(ap: argparse.ArgumentParser, *, case: bool = True) -> None:
     if case:
-        ap.add_argument("--case", choices=presets.CASES, default="long",
+        ap.add_argument("--case", choices=presets.CASES, default="long", action=_Given,
                         help="the paper's probe: long flexible (10 m) or short stiff (5 m) [%(default)s]")
     ap.add_argument("--links", type=int, metavar="N", help="number of probe links (probe.links)")
     ap.add_argument("--scenario", type=path_arg, metavar="FILE.toml",

@@ -18,7 +18,7 @@ from ..params.uncertainty import SPATIAL_QUANTITIES, uncertainty_from
 from ..report.montecarlo import csv_text, paired
 from ..studies.montecarlo import MC_OPTIONS, run_montecarlo
 from ..atomic import write_text
-from .common import add_scenario_options, check_workers, emit_json, output_dir, path_arg, planar_only, set_values
+from .common import add_scenario_options, check_workers, emit_json, output_dir, path_arg, planar_only, refuse_case_with_compare, set_values
 
 SECTION = "montecarlo"
 
@@ -103,6 +103,7 @@ def run(args) -> int:
     if spatial and args.out is not None:
         raise ParameterError("--out with --model spatial: the spatial batch's CSV and map are not written yet; "
                              "use --json")
+    refuse_case_with_compare(args)
     cases = presets.CASES if args.compare else (args.case,)
     scenarios = {c: presets.case(c).with_values(values) for c in cases}
     options = SimulationOptions(**{**{f: getattr(MC_OPTIONS, f) for f in MC_OPTIONS.__dataclass_fields__},

@@ -37,6 +37,12 @@ def _check(argv: list[str]) -> None:
     ap.add_argument("--into", type=str)
     ap.add_argument("--check", action="store_true")
     args = ap.parse_args(argv)
+    if args.configuration:
+        from ..derivation.chain import CONFIGURATIONS  # SymPy: regenerating needs it anyway
+
+        bad = [c for c in args.configuration if c not in CONFIGURATIONS]
+        if bad:
+            raise ParameterError(f"--configuration {bad[0]!r} is not one of {', '.join(CONFIGURATIONS)}")
     hi = spec("probe.links")["high"]
     for n in args.links or ():
         if not 1 <= n <= hi:

@@ -75,6 +75,8 @@ def register(ap) -> None:
 
 @naming_flags
 def run(args) -> int:
+    if args.torque is not None and args.strategy == "constant":
+        raise ParameterError("--torque needs --strategy optimal or mpc: the constant rate flies no torque")
     for name, value, allowed in (("--strategy", args.strategy, STRATEGIES + ("mpc",)), ("--start", args.start, STARTS),
                                  ("--hessian", args.hessian, HESSIANS)):
         if value not in allowed:

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
-from .fields import ParameterError, check, param, unit_bracket
+from .fields import ParameterError, check, param, range_text, unit_bracket
 
 
 @dataclass(frozen=True)
@@ -177,7 +177,8 @@ def _coerce(name: str, value: Any):
             return int(value)
         return float(value)
     except (TypeError, ValueError, OverflowError):
-        raise ParameterError(f"{name} must be {kind}{unit_bracket(meta['unit'])}, not {value!r}") from None
+        raise ParameterError(f"{name} must be {kind}{unit_bracket(meta['unit'])} ({range_text(meta)}), "
+                             f"not {value!r}") from None
 
 
 def iter_parameters(scenario: Scenario):
@@ -214,7 +215,7 @@ def read_scenario_file(path: str | Path) -> dict[str, Any]:
     path = Path(path)
     where = f"scenario file {str(path)!r}"
     try:
-        text = path.read_bytes().decode("utf-8")
+        text = path.read_bytes().decode("utf-8-sig")  # a byte-order mark, as some editors write, is not TOML
         data = tomllib.loads(text)
     except FileNotFoundError:
         raise ParameterError(f"{where} does not exist") from None
