@@ -152,3 +152,24 @@ def test_generator_temporary_name_is_not_an_object_id(tmp_path):  # id() repeats
     path = write(target, tmp_path)
     assert path.read_text() == MODULE
     assert sorted(p.name for p in tmp_path.iterdir()) == ["fake_n3.py", f"fake_n3.tmp{id(target)}"]
+
+
+def test_a_lock_held_by_a_stopped_process_ends_in_one_sentence_not_a_hang(tmp_path):
+    """A process stopped with Ctrl-Z keeps its flock: the next one waits, says so after a few
+    seconds, and gives up with a CacheError naming the lock (here with a short timeout)."""
+    import fcntl
+
+    from casadock.errors import CacheError
+    from casadock.model.cache import entry_lock
+
+    entry = tmp_path / "entry.so"
+    holder = os.open(tmp_path / "entry.so.lock", os.O_RDWR | os.O_CREAT, 0o600)
+    fcntl.flock(holder, fcntl.LOCK_EX)  # another open file description: as another process's
+    try:
+        with pytest.raises(CacheError, match="entry.so.lock"):
+            with entry_lock(entry, timeout=0.3):
+                pass
+    finally:
+        os.close(holder)
+    with entry_lock(entry, timeout=0.3):  # released: taken at once
+        pass

@@ -32,6 +32,7 @@ import importlib
 import os
 import stat
 import sys
+import time
 from pathlib import Path
 from types import ModuleType
 
@@ -141,18 +142,43 @@ def store(path: Path, data: bytes) -> None:
 
 
 @contextlib.contextmanager
-def entry_lock(path: Path):
+def entry_lock(path: Path, timeout: float | None = None):
     """An exclusive lock on ``<entry>.lock`` beside ``path`` (fcntl.flock), held while the
-    entry is checked and built so that concurrent processes build it once."""
+    entry is checked and built so that concurrent processes build it once.
+
+    A process that dies releases its lock; one that is stopped (Ctrl-Z) keeps it. So the lock
+    is polled: after LOCK_NOTICE seconds one line says who is waiting for what, and after
+    ``timeout`` (LOCK_TIMEOUT: longer than the largest build takes) the wait ends in a
+    CacheError naming the lock file, never a silent hang."""
     if fcntl is None:
         yield
         return
-    fd = os.open(path.with_name(path.name + ".lock"), os.O_RDWR | os.O_CREAT, 0o600)
+    timeout = LOCK_TIMEOUT if timeout is None else timeout
+    lock = path.with_name(path.name + ".lock")
+    fd = os.open(lock, os.O_RDWR | os.O_CREAT, 0o600)
     try:
-        fcntl.flock(fd, fcntl.LOCK_EX)
+        waited, told = 0.0, False
+        while True:
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                break
+            except BlockingIOError:
+                if waited >= timeout:
+                    raise CacheError(f"another process has held the cache lock {str(lock)!r} for {waited:.0f} s: "
+                                     "if it is stopped (Ctrl-Z), resume or end it; or set CASADOCK_CACHE to another "
+                                     "folder") from None
+                if waited >= LOCK_NOTICE and not told:
+                    warn(f"waiting for another casadock process building {path.name} (lock {lock})")
+                    told = True
+                time.sleep(LOCK_POLL)
+                waited += LOCK_POLL
         yield
     finally:
         os.close(fd)  # releases the lock
+
+
+#: seconds between tries of a held cache lock, before its one-line notice, and before giving up
+LOCK_POLL, LOCK_NOTICE, LOCK_TIMEOUT = 0.1, 5.0, 1800.0
 
 
 def _from_source(data: bytes, path: Path, name: str) -> ModuleType:
