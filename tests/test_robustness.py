@@ -481,3 +481,26 @@ def test_a_scenario_file_with_a_byte_order_mark_is_read(tmp_path):
     path = tmp_path / "bom.toml"
     path.write_bytes(b"\xef\xbb\xbf[probe]\nlength = 8\n")
     assert load_scenario(path).probe.length == 8.0
+
+
+def test_integers_beyond_any_float_and_missing_arguments_are_parameter_errors(tmp_path, capsys):
+    """A 400-digit link count (by --set, in TOML, through with_values), a None scenario, a None
+    length: each a ParameterError naming what is wrong, never OverflowError or AttributeError."""
+    import casadock
+    from casadock.analyse import natural_frequencies
+    from casadock.cli import main
+    from casadock.params import ParameterError
+
+    huge = 10**400
+    with pytest.raises(ParameterError, match=r"probe.links = 10000000\.\.\. \(401 digits\) is out of range"):
+        casadock.presets.paper_long().with_values({"probe.links": huge})
+    (tmp_path / "big.toml").write_text(f"[probe]\nlinks = {huge}\n")
+    for argv in (["dock", "--set", f"probe.links={huge}"], ["dock", "--scenario", str(tmp_path / "big.toml")]):
+        assert main(argv) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and "401 digits" in err[0], err
+    for call in (lambda: casadock.simulate_docking(None), lambda: casadock.retract(None)):
+        with pytest.raises(ParameterError, match="scenario must be a casadock Scenario"):
+            call()
+    with pytest.raises(ParameterError, match="length must be a number"):
+        natural_frequencies(casadock.presets.paper_long(), None, 3)

@@ -46,7 +46,7 @@ import numpy as np
 from ..errors import NumericalError
 from ..model import boundary
 from ..model.boundary import parameter_names, parameter_vector
-from ..params import ParameterError, Scenario
+from ..params import ParameterError, Scenario, require
 
 CONVENTIONS = ("physical", "paper")
 
@@ -261,6 +261,8 @@ def spectra(params: Scenario, lengths, count: int, convention: str = "physical",
     All lengths are bracketed together (one vectorised evaluation per stage); see the module
     docstring for the verification.
     """
+    for L in np.atleast_1d(np.asarray(lengths, dtype=object)):
+        require("length", L, "m", 0, None, low_open=True)
     lengths = [float(L) for L in np.atleast_1d(lengths)]
     for L in lengths:
         _check(params, L, count, convention)

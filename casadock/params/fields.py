@@ -112,7 +112,10 @@ def in_range(meta: dict, value):
     """Whether ``value`` (a number, or elementwise an array) is finite and within the range
     ``meta`` declares."""
     if isinstance(value, Real):  # a number: no numpy, which `casadock params` need not start
-        v = float(value)
+        try:
+            v = float(value)
+        except OverflowError:  # an integer beyond any float: out of every finite range
+            v = math.inf if value > 0 else -math.inf
         ok = math.isfinite(v)
     else:
         import numpy as np
@@ -150,7 +153,15 @@ def check_value(name: str, value, meta: dict) -> None:
         # an infinity "within" a one-sided range is out of it too: say so
         one_sided = (meta["low"] is None) != (meta["high"] is None)
         finite = "finite and " if one_sided and not math.isfinite(value) else ""
-        raise ParameterError(f"{name} = {value!r}{unit} is out of range: must be {finite}{range_text(meta)}{unit}")
+        raise ParameterError(f"{name} = {_shown(value)}{unit} is out of range: must be {finite}{range_text(meta)}{unit}")
+
+
+def _shown(value) -> str:
+    """``value`` for a message: an integer of more than 20 digits by its head and its length."""
+    text = repr(value)
+    if isinstance(value, Integral) and len(text) > 20:
+        return f"{text[:8]}... ({len(text.lstrip('-'))} digits)"
+    return text
 
 
 def require(name: str, value, unit: str = "1", low=None, high=None, **declaration) -> None:

@@ -191,6 +191,9 @@ def iter_parameters(scenario: Scenario):
 
 def validate(scenario: Scenario) -> Scenario:
     """Check every range and the cross-parameter conditions; return the scenario."""
+    if not isinstance(scenario, Scenario):
+        raise ParameterError(f"scenario must be a casadock Scenario (casadock.presets.paper_long(), or "
+                             f"Scenario().with_values({{...}})), not {type(scenario).__name__}")
     for section in SECTIONS:
         check(getattr(scenario, section), f"{section}.")
     nz, c = scenario.nozzle, scenario.contact
