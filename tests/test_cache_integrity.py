@@ -9,6 +9,7 @@ loaded compiled libraries by name, wrote without a lock and named temporaries by
 from __future__ import annotations
 
 import multiprocessing
+import math
 import os
 import subprocess
 import sys
@@ -173,3 +174,44 @@ def test_a_lock_held_by_a_stopped_process_ends_in_one_sentence_not_a_hang(tmp_pa
         os.close(holder)
     with entry_lock(entry, timeout=0.3):  # released: taken at once
         pass
+
+
+def test_a_library_copied_onto_another_entry_is_rebuilt_not_loaded(tmp_path):
+    """An entry and its manifest copied together onto another entry's name: the manifest names
+    the entry it was written for, so the copy is discarded; with a manifest forged for the new
+    name, the loaded functions' signatures differ from the ones asked for, and it is rebuilt.
+    (Each step in a process of its own: a library a process has loaded must not change under it.)"""
+    import hashlib
+
+    env = {**os.environ, "CASADOCK_CACHE": str(tmp_path / "cache")}
+    script = textwrap.dedent("""
+        import sys, casadi as ca
+        from casadock.model.compiled import compile_functions
+        x1, x2 = ca.SX.sym("x", 1), ca.SX.sym("x", 2)
+        small = ca.Function("copied_f", [x1], [ca.sin(x1)])
+        large = ca.Function("copied_f", [x2], [ca.sin(x2) * 2])  # the same name, another signature
+        if sys.argv[1] == "both":
+            compile_functions([small], "-O0")
+        g, = compile_functions([large], "-O0")
+        assert g.size_in(0) == (2, 1), g
+        print(float(g([0.5, 1.0])[1]))
+    """)
+
+    def run(what):
+        proc = subprocess.run([sys.executable, "-c", script, what], env=env, capture_output=True, text=True,
+                              timeout=120, cwd=tmp_path)
+        assert proc.returncode == 0, proc.stderr
+        assert float(proc.stdout) == pytest.approx(2 * math.sin(1.0))
+        return proc.stderr
+
+    run("both")
+    folder = tmp_path / "cache" / "compiled"
+    small_lib, large_lib = sorted(folder.glob("*.so"), key=lambda p: p.stat().st_mtime)
+    for forge in (False, True):
+        large_lib.write_bytes(small_lib.read_bytes())
+        text = (folder / (small_lib.name + ".sha256")).read_text()
+        if forge:
+            text = f"{hashlib.sha256(large_lib.read_bytes()).hexdigest()} {large_lib.name}\n"
+        (folder / (large_lib.name + ".sha256")).write_text(text)
+        err = run("large")
+        assert ("other inputs or outputs" if forge else "its manifest names") in err, err

@@ -122,12 +122,15 @@ def verified_bytes(path: Path) -> bytes | None:
         if not _owned(st) or not _owned(os.lstat(side)):
             raise ValueError("owned by another user")
         data = path.read_bytes()
-        recorded = side.read_text(encoding="ascii").split()[0]
+        recorded, *named = side.read_text(encoding="ascii").split()
     except FileNotFoundError:
         discard(path, "no manifest: not written by this casadock")
         return None
     except (OSError, ValueError, IndexError, UnicodeDecodeError) as exc:
         discard(path, str(exc) or "unreadable manifest")
+        return None
+    if named != [path.name]:  # a manifest copied with its entry onto another entry's name
+        discard(path, f"its manifest names {named[0] if named else 'no entry'!r}, not {path.name!r}")
         return None
     if digest(data) != recorded:
         discard(path, "its SHA-256 does not match the one recorded when it was written: truncated or altered")
@@ -136,9 +139,10 @@ def verified_bytes(path: Path) -> bytes | None:
 
 
 def store(path: Path, data: bytes) -> None:
-    """Write the entry ``path`` and then its manifest, each atomically."""
+    """Write the entry ``path`` and then its manifest (the entry's SHA-256 and its name, so that a
+    manifest copied with its entry onto another name does not vouch for it), each atomically."""
     write_bytes(path, data, 0o600)
-    write_bytes(manifest(path), (digest(data) + "\n").encode("ascii"), 0o600)
+    write_bytes(manifest(path), f"{digest(data)} {path.name}\n".encode("ascii"), 0o600)
 
 
 @contextlib.contextmanager

@@ -19,6 +19,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import time
 from pathlib import Path
 
 import casadi as ca
@@ -77,9 +78,38 @@ def compile_functions(functions: list[ca.Function], optimisation: str = "-O2", l
             raise RuntimeError(f"compiling {names} with {cc} failed: "
                                f"{detail.splitlines()[-1] if detail else exc!r}") from None
         try:
-            return [ca.external(f.name(), str(lib)) for f in functions]
+            loaded = _external(functions, lib, fresh=attempt > 0)
         except RuntimeError as exc:
             if attempt:
                 raise RuntimeError(f"the compiled library {lib} does not load: {str(exc).splitlines()[-1]}") from None
             discard(lib, "it does not load")
+            continue
+        odd = next((f.name() for f, g in zip(functions, loaded) if not _same_signature(f, g)), None)
+        if odd is None:
+            return loaded
+        if attempt:
+            raise RuntimeError(f"the compiled library {lib} does not hold the functions it was built for ({odd})")
+        discard(lib, f"its {odd} has other inputs or outputs than the one it is loaded for")
     raise AssertionError("unreachable")
+
+
+def _external(functions: list[ca.Function], lib: Path, fresh: bool) -> list[ca.Function]:
+    """``functions`` loaded from ``lib``; ``fresh``: through a new name, since the dynamic loader
+    hands a process the library it already loaded from a path again, even after the file
+    under that path was discarded and rebuilt."""
+    if not fresh:
+        return [ca.external(f.name(), str(lib)) for f in functions]
+    alias = lib.with_name(f".{lib.stem}.{os.getpid()}.{time.monotonic_ns()}.so")
+    shutil.copyfile(lib, alias)
+    try:
+        return [ca.external(f.name(), str(alias)) for f in functions]
+    finally:
+        alias.unlink(missing_ok=True)  # the process keeps its mapping
+
+
+def _same_signature(f: ca.Function, g: ca.Function) -> bool:
+    """Whether ``g`` takes and gives what ``f`` does: the same number of inputs and outputs,
+    each of the same sparsity (a library under another entry's name would not)."""
+    return (f.n_in() == g.n_in() and f.n_out() == g.n_out()
+            and all(f.sparsity_in(i) == g.sparsity_in(i) for i in range(f.n_in()))
+            and all(f.sparsity_out(i) == g.sparsity_out(i) for i in range(f.n_out())))
