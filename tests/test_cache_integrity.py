@@ -215,3 +215,20 @@ def test_a_library_copied_onto_another_entry_is_rebuilt_not_loaded(tmp_path):
         (folder / (large_lib.name + ".sha256")).write_text(text)
         err = run("large")
         assert ("other inputs or outputs" if forge else "its manifest names") in err, err
+
+
+def test_a_module_whose_sums_nest_past_the_compiler_s_limit_loads():
+    """Generated modules of many links hold sums of thousands of terms, which Python's compiler
+    nests as deeply (5371 levels at n = 100): deep_compile gives it the stack they need, and the
+    recursion limit is the caller's again after."""
+    from casadock.model.cache import deep_compile
+
+    terms = 20000
+    source = ("value = " + " + ".join(f"x{i % 7}" for i in range(terms)) + "\n").encode()
+    limit = sys.getrecursionlimit()
+    with pytest.raises(RecursionError):
+        compile(source, "deep", "exec")
+    space = {f"x{k}": k for k in range(7)}
+    exec(deep_compile(source, "deep"), space)
+    assert space["value"] == sum(i % 7 for i in range(terms))
+    assert sys.getrecursionlimit() == limit

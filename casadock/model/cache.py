@@ -32,6 +32,7 @@ import importlib
 import os
 import stat
 import sys
+import threading
 import time
 from pathlib import Path
 from types import ModuleType
@@ -189,8 +190,44 @@ def _from_source(data: bytes, path: Path, name: str) -> ModuleType:
     """Execute verified module text (the bytes that were checked, not the file again)."""
     module = ModuleType(f"casadock_cache_{name}")
     module.__file__ = str(path)
-    exec(compile(data, str(path), "exec"), module.__dict__)
+    exec(deep_compile(data, str(path)), module.__dict__)
     return module
+
+
+#: the stack [bytes] and recursion limit that deep_compile gives Python's compiler
+COMPILE_STACK, COMPILE_RECURSION = 512 * 2**20, 1_000_000
+
+
+def deep_compile(source: bytes, filename: str):
+    """``compile(source, filename, "exec")`` in a thread of its own with a deep stack and a high
+    recursion limit: a generated module's long sums nest as deeply as they have terms (5371
+    levels at n = 100 links), past the compiler's limit at the default recursion limit; run
+    as bytecode they are a flat sequence of additions."""
+    result: dict = {}
+
+    def work():
+        try:
+            result["code"] = compile(source, filename, "exec")
+        except BaseException as exc:  # noqa: BLE001 - handed to the caller's thread
+            result["error"] = exc
+
+    previous_limit, previous_stack = sys.getrecursionlimit(), threading.stack_size()
+    with _COMPILE_LOCK:  # the recursion limit is the interpreter's, the stack size every new thread's
+        sys.setrecursionlimit(max(previous_limit, COMPILE_RECURSION))
+        threading.stack_size(COMPILE_STACK)
+        try:
+            worker = threading.Thread(target=work, name="casadock-compile")
+            worker.start()
+        finally:
+            threading.stack_size(previous_stack)
+        worker.join()
+        sys.setrecursionlimit(previous_limit)
+    if "error" in result:
+        raise result["error"]
+    return result["code"]
+
+
+_COMPILE_LOCK = threading.Lock()
 
 
 def _committed(name: str) -> ModuleType | None:
