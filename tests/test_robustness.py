@@ -504,3 +504,13 @@ def test_integers_beyond_any_float_and_missing_arguments_are_parameter_errors(tm
             call()
     with pytest.raises(ParameterError, match="length must be a number"):
         natural_frequencies(casadock.presets.paper_long(), None, 3)
+
+
+@pytest.mark.parametrize("argv, flag", [(["dock", "--time-limit", "0"], "--time-limit"),
+                                        (["montecarlo", "--seed", "-1", "--samples", "2"], "--seed")])
+def test_messages_name_the_flag_the_user_typed(argv, flag, capsys):
+    from casadock.cli import main
+
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and flag in err[0] and flag.lstrip("-").replace("-", "_") + " " not in err[0], err

@@ -11,7 +11,7 @@ from ..report.histories import write_docking_history, write_spatial_docking_hist
 from ..simulate import INTEGRATORS, SimulationOptions, simulate_docking
 from ..simulate.spatial_docking import check_spatial_start, simulate_spatial_docking
 from ..params import ParameterError
-from .common import add_scenario_options, emit_json, output_dir, path_arg, refuse_case_with_compare, scenario_from
+from .common import add_scenario_options, emit_json, naming_flags, output_dir, path_arg, refuse_case_with_compare, scenario_from
 
 
 #: the docking models: the planar one (the paper's) and the spatial one (docs/design.md)
@@ -43,6 +43,7 @@ def register(ap) -> None:
     ap.set_defaults(func=run)
 
 
+@naming_flags
 def run(args) -> int:
     if args.animate and args.out is None:
         raise ParameterError("--animate writes a GIF into --out DIR: give --out")

@@ -18,7 +18,7 @@ from ..params.uncertainty import SPATIAL_QUANTITIES, uncertainty_from
 from ..report.montecarlo import csv_text, paired
 from ..studies.montecarlo import MC_OPTIONS, run_montecarlo
 from ..atomic import write_text
-from .common import add_scenario_options, check_workers, emit_json, output_dir, path_arg, planar_only, refuse_case_with_compare, set_values
+from .common import add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg, planar_only, refuse_case_with_compare, set_values
 
 SECTION = "montecarlo"
 
@@ -82,6 +82,7 @@ def _check_completed(case: str, result) -> None:
                          "starts outside the nozzle; narrow montecarlo.offset (or offset_z) or widen nozzle.exit_radius")
 
 
+@naming_flags
 def run(args) -> int:
     if args.backend not in BACKENDS:
         raise ParameterError(f"--backend must be one of {', '.join(BACKENDS)}, not {args.backend!r}")
@@ -89,6 +90,8 @@ def run(args) -> int:
         raise ParameterError("--scheduler needs --backend dask")
     if args.samples < 1:
         raise ParameterError(f"--samples must be >= 1, not {args.samples}")
+    if args.seed < 0:  # before any stage line (draw_samples checks it too, for the API)
+        raise ParameterError(f"--seed must be an integer >= 0, not {args.seed}")
     check_workers(args.workers)
     if not (args.time_limit > 0 and args.time_limit <= 1e4):
         raise ParameterError(f"--time-limit = {args.time_limit:g} s is out of range: must be > 0 and <= 10000 s")

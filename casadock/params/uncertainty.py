@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from .fields import ParameterError, in_range, range_text
+from .fields import ParameterError, in_range, label, range_text, require
 from .scenario import Scenario, spec
 
 
@@ -263,9 +263,9 @@ def draw_samples(uncertainty: Uncertainty, samples: int, seed: int, spatial: boo
 
     Row i depends only on (seed, i). A normal draw outside its parameter's valid range
     (other than the offsets) raises ParameterError: shrink that distribution."""
-    check_count("samples", samples)
+    check_count("samples", samples, "--samples")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ParameterError(f"seed must be an integer >= 0, not {seed!r}")
+        raise ParameterError(f"{label('seed', '--seed')} must be an integer >= 0, not {seed!r}")
     u = np.random.default_rng(seed).random((samples, len(QUANTITIES)))
     if spatial:
         u = np.hstack([u, np.random.default_rng([seed, 1]).random((samples, len(SPATIAL_QUANTITIES)))])
@@ -285,10 +285,10 @@ def draw_samples(uncertainty: Uncertainty, samples: int, seed: int, spatial: boo
     return out
 
 
-def check_count(name: str, value) -> None:
-    """A count (of samples, of workers) must be an integer >= 1: ParameterError otherwise."""
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
-        raise ParameterError(f"{name} must be an integer >= 1, not {value!r}")
+def check_count(name: str, value, cli: str = "") -> None:
+    """A count (of samples, of workers) must be an integer >= 1: ParameterError otherwise,
+    naming the command-line flag ``cli`` on the command line."""
+    require(name, value, "1", 1, None, integer=True, cli=cli)
 
 
 def sample_scenario(scenario: Scenario, row) -> Scenario:

@@ -17,8 +17,8 @@ INTEGRATORS = METHODS
 class SimulationOptions:
     """Numerical settings of a docking simulation."""
 
-    integrator: str = param("erk", choices=INTEGRATORS)  # erk (RK45, adaptive) measured fastest
-    time_limit: float = param(4.0, "s", 0, 1e4, low_open=True)
+    integrator: str = param("erk", choices=INTEGRATORS, cli="--integrator")  # erk (RK45, adaptive) measured fastest
+    time_limit: float = param(4.0, "s", 0, 1e4, low_open=True, cli="--time-limit")
     # the grid on which outputs and accelerations are given
     output_step: float = param(1e-5, "s", 0, 1e-2, low_open=True)
     chunk: float = param(0.02, "s", 0, 10, low_open=True)  # integrated per call before the outcome is checked

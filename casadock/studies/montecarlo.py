@@ -301,7 +301,7 @@ def run_montecarlo(
     so every result but the timing, are the same whatever the backend and worker count.
     ``progress(done, samples)`` is called as runs complete.
     """
-    check_count("workers", workers)
+    check_count("workers", workers, "--workers")
     uncertainty = uncertainty or Uncertainty()
     if model not in MODELS:
         raise ParameterError(f"model must be one of {', '.join(MODELS)}, not {model!r}")
