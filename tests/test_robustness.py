@@ -11,6 +11,7 @@ import contextlib
 import io
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -513,4 +514,5 @@ def test_messages_name_the_flag_the_user_typed(argv, flag, capsys):
 
     assert main(argv) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and flag in err[0] and flag.lstrip("-").replace("-", "_") + " " not in err[0], err
+    internal = flag.lstrip("-").replace("-", "_")  # the option's name in the code: time_limit, seed
+    assert len(err) == 1 and flag in err[0] and not re.search(rf"(?<![-\w]){internal}\b", err[0]), err
