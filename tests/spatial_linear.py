@@ -1,10 +1,25 @@
-"""The spatial model linearised at the straight state at rest, for the tests of its modes: the
-Hessians of its kinetic energy in chosen rates and of its elastic energy in chosen coordinates."""
+"""Helpers of the spatial model's tests: its parameter vector with chosen values (some outside
+what a Scenario allows, as a wall switched off), and the model linearised at the straight state
+at rest (the Hessians of its kinetic energy in chosen rates and of its elastic energy in chosen
+coordinates)."""
 
 from __future__ import annotations
 
 import casadi as ca
 import numpy as np
+
+
+#: the spatial-only values the tests use (a thin aluminium tube of the long probe's EJ and mu:
+#: GJ = EJ / (1 + nu), iota = mu r^2 with r = 1.2 cm; a tug and a debris of distinct axial inertia)
+SPATIAL = {"tug.axial_inertia": 60.0, "probe.torsional_stiffness": 1460.0,
+           "probe.polar_inertia_per_length": 1.5e-4, "debris.axial_inertia": 600.0}
+
+
+def parameters(model, scenario, **values) -> np.ndarray:
+    """The model's parameter vector: ``values`` (dotted names), then :data:`SPATIAL`, then the
+    scenario's."""
+    merged = {**SPATIAL, **values}
+    return np.array([merged[k] if k in merged else float(scenario.value(k)) for k in model.parameter_names])
 
 
 def linearised_frequencies(model, p, rates: list[int], positions: list[int], rigid: int) -> np.ndarray:

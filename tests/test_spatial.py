@@ -14,21 +14,10 @@ import casadock
 from casadock.model import chain_model
 from casadock.model.spatial import TIP, spatial_model
 from casadock.simulate.docking import initial_state
-from spatial_linear import linearised_frequencies
-
-#: the spatial-only values these tests use (a thin aluminium tube of the long probe's EJ and mu:
-#: GJ = EJ / (1 + nu), iota = mu r^2 with r = 1.2 cm; a tug and a debris of distinct axial inertia)
-SPATIAL = {"tug.axial_inertia": 60.0, "probe.torsional_stiffness": 1460.0,
-           "probe.polar_inertia_per_length": 1.5e-4, "debris.axial_inertia": 600.0}
-
+from spatial_linear import SPATIAL, linearised_frequencies, parameters
 
 #: the spatial ODE's structural damping input: none
 NO_DAMPING = np.zeros(0)
-
-
-def _parameters(model, scenario, **values) -> np.ndarray:
-    merged = {**SPATIAL, **values}
-    return np.array([merged[k] if k in merged else float(scenario.value(k)) for k in model.parameter_names])
 
 
 def _yaw(angle: float) -> list[float]:
@@ -90,7 +79,7 @@ def test_in_the_plane_the_spatial_accelerations_are_the_planar_ones(links):
     scenario = casadock.presets.paper_long().with_values({"probe.links": links, "contact.friction": 0.3})
     planar, spatial = chain_model("docking", links), spatial_model(links)
     p_planar = planar.parameter_vector(scenario)
-    p_spatial = _parameters(spatial, scenario)
+    p_spatial = parameters(spatial, scenario)
     rng = np.random.default_rng(links)
     x0 = initial_state(planar, scenario)
     nq, layout = planar.nq, spatial.layout
@@ -164,7 +153,7 @@ def test_free_motion_in_three_dimensions_conserves_momenta_and_energy():
     integrator's step, and conservation does not depend on their frequency."""
     model = spatial_model(3)
     scenario = casadock.presets.paper_long().with_values({"probe.links": 3})
-    p = _parameters(model, scenario, **NO_WALL, **{"probe.polar_inertia_per_length": 1.5e-2})
+    p = parameters(model, scenario, **NO_WALL, **{"probe.polar_inertia_per_length": 1.5e-2})
     x0 = _tumbling_state(model, np.random.default_rng(7))
     coarse = _drifts(model, _integrate(model, x0, p, 0.2, 4, tol=1e-11), p)
     X = _integrate(model, x0, p, 0.2, 4, tol=1e-13)
@@ -185,7 +174,7 @@ def test_contact_off_the_plane_conserves_momenta_and_energy():
     model = spatial_model(3)
     L = model.layout
     scenario = casadock.presets.paper_long().with_values({"probe.links": 3})
-    p = _parameters(model, scenario)
+    p = parameters(model, scenario)
     x = _tumbling_state(model, np.random.default_rng(3))
     x[L.r_debris], x[L.omega_debris], x[L.v_debris] = 0.0, [0.05, 0.0, 0.17], 0.0
     # place the tug so that the tip sits 1 mm beyond the wall at s = 2 m, direction (0, 1, 1)/sqrt 2
@@ -210,7 +199,7 @@ def test_a_torque_free_axisymmetric_debris_nutates_at_the_body_frame_rate():
     model = spatial_model(1)
     L = model.layout
     scenario = casadock.presets.paper_long().with_values({"probe.links": 1})
-    p = _parameters(model, scenario, **NO_WALL)
+    p = parameters(model, scenario, **NO_WALL)
     x = _tumbling_state(model, np.random.default_rng(1))
     x[L.alpha], x[L.alpha_dot], x[L.omega_tug] = 0.0, 0.0, 0.0  # a quiet tug: large steps
     spin, transverse = 0.35, np.array([0.0, 0.17])
@@ -249,7 +238,7 @@ def _planar_bending(links: int, scenario) -> np.ndarray:
 def test_a_round_probe_bends_in_either_plane_at_the_planar_frequencies(links):
     scenario = casadock.presets.paper_long().with_values({"probe.links": links})
     model = spatial_model(links)
-    p = _parameters(model, scenario)
+    p = parameters(model, scenario)
     planar = _planar_bending(links, scenario)
     for plane in ("xy", "xz"):
         assert np.allclose(_spatial_bending(model, p, plane), planar, rtol=1e-10, atol=0), plane

@@ -12,17 +12,10 @@ import pytest
 import casadock
 from casadock.analyse.torsion import torsion_roots, torsional_frequencies
 from casadock.model.spatial import spatial_model
-from spatial_linear import linearised_frequencies
-
-SPATIAL = {"tug.axial_inertia": 60.0, "probe.torsional_stiffness": 1460.0,
-           "probe.polar_inertia_per_length": 1.5e-4, "debris.axial_inertia": 600.0}
-
+from spatial_linear import SPATIAL, linearised_frequencies, parameters
 
 def _parameters(**values) -> np.ndarray:
-    model = spatial_model(1)
-    scenario = casadock.presets.paper_long()
-    merged = {**SPATIAL, **values}
-    return np.array([merged[k] if k in merged else float(scenario.value(k)) for k in model.parameter_names])
+    return parameters(spatial_model(1), casadock.presets.paper_long(), **values)
 
 
 def _scale(p) -> float:

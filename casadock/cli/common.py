@@ -78,11 +78,12 @@ def set_values(sets: list[str], links: int | None = None) -> dict[str, str]:
     return values
 
 
-def scenario_from(args, case: str | None = None, model: str | None = None) -> Scenario:
-    """Case preset, then the scenario file, then --links and --set, all validated; for a
-    ``model`` of "planar", a parameter only the spatial model reads is an error, not ignored."""
-    base = presets.case(case or getattr(args, "case", "long"))
-    values = set_values(args.set, args.links)  # conflicts first: they need no file
+def scenario_from(args, case: str | None = None, model: str | None = None, base: Scenario | None = None) -> Scenario:
+    """``base`` (default: the case's preset), then the scenario file, then --links and --set,
+    all validated; for a ``model`` of "planar", a parameter only the spatial model reads is an
+    error, not ignored."""
+    base = base or presets.case(case or getattr(args, "case", "long"))
+    values = set_values(args.set, getattr(args, "links", None))  # conflicts first: they need no file
     given = dict.fromkeys(values, "--set")
     if args.scenario:
         from_file = read_scenario_file(args.scenario)

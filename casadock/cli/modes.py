@@ -6,8 +6,8 @@ import math
 
 from ..analyse import modes
 from ..errors import NumericalError
-from ..params import ParameterError, presets, read_scenario_file
-from .common import emit_json, output_dir, path_arg, planar_only, set_values
+from ..params import ParameterError, presets
+from .common import emit_json, output_dir, path_arg, scenario_from
 
 
 def register(ap) -> None:
@@ -61,16 +61,7 @@ def parse_lengths(text: str) -> list[float]:
 
 
 def scenario(args):
-    base = modes.classic(presets.paper_long())
-    values = set_values(args.set)
-    given = dict.fromkeys(values, "--set")
-    if args.scenario:
-        from_file = read_scenario_file(args.scenario)
-        given = {**dict.fromkeys(from_file, f"the scenario file {args.scenario}"), **given}
-        base = base.with_values(from_file)
-    if args.model == "planar":
-        planar_only(given)
-    return base.with_values(values) if values else base
+    return scenario_from(args, model=args.model, base=modes.classic(presets.paper_long()))
 
 
 def run(args) -> int:

@@ -45,8 +45,9 @@ class Conservation:
         return {name: getattr(self, name) for name in DIAGNOSTIC_FIELDS}
 
     @classmethod
-    def skipped(cls, t: np.ndarray) -> Conservation:
-        return cls(t[:0], np.zeros(0), np.zeros((0, 3)))
+    def skipped(cls, t: np.ndarray, components: int = 3) -> Conservation:
+        """No points: a run that skips its diagnostics (``components`` of the momenta: 6 in 3-D)."""
+        return cls(t[:0], np.zeros(0), np.zeros((0, components)))
 
 
 #: The summary's fields that come from energy and momenta (None without them).

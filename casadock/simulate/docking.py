@@ -329,6 +329,15 @@ def summary_figures(scenario: Scenario, options: SimulationOptions, flight: Flig
     }
 
 
+def check_finite(summary: dict, options: SimulationOptions, t: np.ndarray) -> None:
+    """NumericalError naming the first non-finite figure of a run's summary."""
+    bad = [k for k, v in summary.items() if isinstance(v, float) and not math.isfinite(v)]
+    if bad:
+        raise NumericalError(f"the {options.integrator} integration gave a non-finite {bad[0]} "
+                             f"({summary[bad[0]]}) by t = {t[-1]:.6f} s: likely an extreme parameter (speed, "
+                             "stiffness, mass); try values nearer the presets (casadock params)")
+
+
 def _result(scenario, options, model: PlanarModel, functions: DockingFunctions, p, c, flight: Flight,
             wall0) -> DockingResult:
     t, X, Y, outcome, t_event, dt, log = (flight.t, flight.X, flight.Y, flight.outcome, flight.t_event, flight.dt,
@@ -350,11 +359,7 @@ def _result(scenario, options, model: PlanarModel, functions: DockingFunctions, 
     wall = time.perf_counter() - wall0
     summary = summary_figures(scenario, options, flight, episodes, np.abs(alpha), np.abs(filtered), np.abs(root))
     summary = {**summary, **checked.drifts(), "wall_s": wall}
-    bad = [k for k, v in summary.items() if isinstance(v, float) and not math.isfinite(v)]
-    if bad:
-        raise NumericalError(f"the {options.integrator} integration gave a non-finite {bad[0]} "
-                             f"({summary[bad[0]]}) by t = {t[-1]:.6f} s: the state overflowed; likely an extreme "
-                             "parameter (speed, stiffness, mass); try values nearer the presets (casadock params)")
+    check_finite(summary, options, t)
     return DockingResult(scenario, options, outcome, t, X, model.coordinates, alpha, filtered, normal, tip,
                          checked.t, checked.energy, checked.momentum, float(t_event), wall, DockingSummary(**summary), tuple(episodes),
                          root)

@@ -28,12 +28,11 @@ from typing import Callable
 
 import numpy as np
 
-from ..errors import NumericalError
 from ..model import max_offset
 from ..model.spatial import ALPHA, FORCE, GAP, GAP_RATE, ROOT, TIP, SpatialModel, spatial_model
 from ..params import ParameterError, Scenario, validate
 from .conservation import Conservation, spatial_conservation
-from .docking import DockingSummary, Rows, fly, summary_figures
+from .docking import DockingSummary, Rows, check_finite, fly, summary_figures
 from .functions import DockingFunctions, docking_functions
 from .options import SimulationOptions
 from .signals import low_pass_derivative
@@ -154,7 +153,7 @@ def _result(scenario: Scenario, options: SimulationOptions, model: SpatialModel,
     t, X, Y, dt = flight.t, flight.X, flight.Y, flight.dt
     alpha, normal, tip, root = (np.ascontiguousarray(Y[:, k]) for k in (ALPHA, FORCE, TIP, ROOT))
     checked = (spatial_conservation(model, functions.conservation, p, t, X, normal) if options.diagnostics
-               else Conservation(t[:0], np.zeros(0), np.zeros((0, 6))))
+               else Conservation.skipped(t, components=6))
     episodes = flight.log.episodes(t, X, normal)
     omega = X[:, model.layout.omega_tug]
     filtered = np.column_stack([low_pass_derivative(omega[:, k], dt, options.filter_hz) for k in range(3)])
@@ -163,11 +162,7 @@ def _result(scenario: Scenario, options: SimulationOptions, model: SpatialModel,
     summary = {**summary, **checked.drifts(), "wall_s": time.perf_counter() - wall0,
                "peak_tug_roll_acceleration_deg_s2": float(np.degrees(np.abs(alpha[:, 0]).max())),
                "peak_root_torsion_N_m": float(np.abs(root[:, 0]).max())}
-    bad = [k for k, v in summary.items() if isinstance(v, float) and not math.isfinite(v)]
-    if bad:
-        raise NumericalError(f"the {options.integrator} integration gave a non-finite {bad[0]} "
-                             f"({summary[bad[0]]}) by t = {t[-1]:.6f} s: likely an extreme parameter (speed, "
-                             "stiffness, mass); try values nearer the presets (casadock params)")
+    check_finite(summary, options, t)
     return SpatialDockingResult(scenario, options, flight.outcome, t, X, alpha, filtered, normal[:, 0], tip, root,
                                 checked.t, checked.energy, checked.momentum, float(flight.t_event),
                                 summary["wall_s"], SpatialDockingSummary(**summary), tuple(episodes))
