@@ -207,3 +207,33 @@ def test_the_three_integrators_agree_on_a_retraction(small):
     for method in ("erk", "rosenbrock"):
         np.testing.assert_allclose(runs[method].x, runs["cvodes"].x, rtol=0, atol=1e-6)
         np.testing.assert_allclose(runs[method].work, runs["cvodes"].work, rtol=0, atol=1e-6)
+
+
+@pytest.mark.slow
+def test_peaks_come_from_the_dense_output_and_converge():
+    """The summary's peaks are the signals' own, not the output grid's: a brute-force sampling
+    at 25 us (the histories' MX functions, not the sweep's) finds the same peaks to its own
+    resolution, the default grid of 10 points per interval misses the mid-probe one by more
+    than 1 %, and a sweep four times finer changes no peak by more than 1e-6."""
+    from casadock.simulate.peaks import PEAK_STEP
+    from casadock.studies.latched import damped_from, initial_state
+
+    sc = presets.paper_long().with_values({"probe.links": 3})
+    man = Manoeuvre(10.0, 9.95, 1.0, intervals=10, ramp=0.2, bounds=Bounds(rate=0.2, acceleration=2.0, jerk=40.0))
+    m = retraction_model(3)
+    p = retraction_parameters(m, sc, damped_from(sc, man))
+    x0 = initial_state(sc, m, man, "latched", 1.0)
+    prof = constant_rate_profile(man)
+    run = simulate_retraction(m, p, x0, prof)
+    brute = simulate_retraction(m, p, x0, prof, substeps=4000)
+    finer = simulate_retraction(m, p, x0, prof, peak_step=PEAK_STEP / 4).summary
+    s = run.summary
+    for peak, samples in ((s.peak_mid_acceleration_m_s2, brute.mid_acceleration),
+                          (s.peak_actuator_force_N, brute.actuator_force),
+                          (s.peak_vibration_energy_J, brute.vibration_energy)):
+        assert abs(np.abs(samples).max() / peak - 1) < 1e-5, (peak, np.abs(samples).max())
+    assert np.abs(run.mid_acceleration).max() < 0.99 * s.peak_mid_acceleration_m_s2
+    t_brute = brute.t[np.abs(brute.mid_acceleration).argmax()]
+    assert abs(s.peak_mid_acceleration_time_s - t_brute) < 25e-6
+    for name in ("peak_mid_acceleration_m_s2", "peak_actuator_force_N", "peak_vibration_energy_J"):
+        assert math.isclose(getattr(finer, name), getattr(s, name), rel_tol=1e-6), name

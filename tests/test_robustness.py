@@ -281,7 +281,8 @@ def test_failed_ocp_predicts_nothing():
     from casadock.studies.retraction import RetractionStudy
 
     summary = RetractionSummary(initial_vibration_energy_J=1.0, final_vibration_energy_J=1.0, peak_vibration_energy_J=1.0,
-                                peak_mid_acceleration_m_s2=0.1, peak_actuator_force_N=1.0, peak_torque_N_m=0.0,
+                                peak_mid_acceleration_m_s2=0.1, peak_mid_acceleration_time_s=0.0,
+                                peak_actuator_force_N=1.0, peak_torque_N_m=0.0,
                                 final_length_m=5.0, actuator_work_J=0.0, dissipated_energy_J=0.0,
                                 energy_balance_error_J=0.0)
     baseline = types.SimpleNamespace(summary=summary, t=np.zeros(11))

@@ -52,7 +52,9 @@ class RetractionModel:
     damping's [W]; ``accelerations(x, u, p) -> (qdd, force)``, force the actuator's [N]. For
     the OCP's implicit transcription (SX): ``residual(q, qd, qdd, p, tau)``, the r-rows of
     M q'' - F - Q_d - tau e_theta (zero on the motion), ``vibration_energy(q, qd, p)`` [J] and
-    ``mid_acceleration(q, qd, qdd, p)`` (transverse, m/s^2).
+    ``mid_acceleration(q, qd, qdd, p)`` (transverse, m/s^2). For the peaks' sweep
+    (casadock.simulate.peaks, SX with the LDL unrolled, so that it compiles to plain C):
+    ``signals(x, u, p) -> (|a_mid|, |force|, E_vib)``.
     """
 
     chain: PlanarModel
@@ -61,6 +63,7 @@ class RetractionModel:
     residual: ca.Function
     vibration_energy: ca.Function
     mid_acceleration: ca.Function
+    signals: ca.Function
 
     @property
     def nq(self) -> int:
@@ -158,7 +161,21 @@ def retraction_model(links: int, configuration: str = "retraction") -> Retractio
                       ["q", "qd", "p"], ["E_vib"])
     mid = ca.Function("mid_acceleration", [q, qd, qdd_s, p], [_mid_transverse(chain, q, qd, qdd_s, p[:n_gen], links)],
                       ["q", "qd", "qdd", "p"], ["a_mid"])
-    return RetractionModel(chain, ode, accelerations, residual, vib, mid)
+    # The same accelerations in SX, the LDL unrolled: the peaks' sweep evaluates them at every
+    # point, compiled, where the MX linear solver's generic code would cost 60 us a point.
+    xs, us = ca.SX.sym("x", 2 * nq + 1), ca.SX.sym("u", 2)
+    qs, qds, acc_s = xs[:nq], xs[nq:2 * nq], xs[2 * nq]
+    Ms = chain["mass_matrix"](qs, p[:n_gen])
+    Fs, _ = forces(qs, qds, p)
+    Fs[ith] += us[1]
+    D, LT, perm = ca.ldl(Ms[r, r])
+    qdd_sig = ca.SX.zeros(nq)
+    qdd_sig[r] = ca.ldl_solve(Fs[r] - Ms[r, il] * acc_s, D, LT, perm)
+    qdd_sig[il] = acc_s
+    force_s = ca.mtimes(Ms[il, :], qdd_sig) - Fs[il]
+    rows = ca.vertcat(ca.fabs(mid(qs, qds, qdd_sig, p)), ca.fabs(force_s), vib(qs, qds, p))
+    signals = ca.Function("retraction_signals", [xs, us, p], [ca.cse(rows)], ["x", "u", "p"], ["signals"])
+    return RetractionModel(chain, ode, accelerations, residual, vib, mid, signals)
 
 
 def _vibration_energy(chain: PlanarModel, q, qd, p):

@@ -14,6 +14,7 @@ from ..model import RetractionModel
 from ..records import Record
 from ..drive import Profile
 from .integrators import integrator
+from .peaks import PEAK_STEP, Peaks, find_peaks
 
 
 @dataclass(frozen=True)
@@ -22,8 +23,9 @@ class RetractionSummary(Record):
 
     initial_vibration_energy_J: float
     final_vibration_energy_J: float
-    peak_vibration_energy_J: float
+    peak_vibration_energy_J: float  # the peaks from the integrator's dense output (casadock.simulate.peaks)
     peak_mid_acceleration_m_s2: float
+    peak_mid_acceleration_time_s: float
     peak_actuator_force_N: float
     peak_torque_N_m: float
     final_length_m: float
@@ -55,12 +57,14 @@ class RetractionResult:
 
 def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, profile: Profile, substeps: int = 10,
                         reltol: float = 1e-8, abstol: float = 1e-8, fractions=None,
-                        method: str = "cvodes") -> RetractionResult:
+                        method: str = "cvodes", peak_step: float = PEAK_STEP) -> RetractionResult:
     """Integrate the driven model over ``profile`` with ``method`` (casadock.simulate.integrators:
     CVODES Adams by default, or erk, rosenbrock), the actuator's work
     and the damping's dissipation as quadratures; ``p`` is the model's parameter vector
     (casadock.model.retraction_parameters). Output at ``substeps`` equal points per control
     interval, or at the given ``fractions`` of each interval (increasing, ending at 1). The
+    summary's peaks are not read on that grid but on the integrator's dense output, every
+    interval swept at ``peak_step`` [s] and zoomed in on (casadock.simulate.peaks). The
     energy balance T + V_el - (T + V_el)(0) = work - dissipated closes to the integrator's
     error (the summary's energy_balance_error_J)."""
     N, h = profile.intervals, profile.duration / profile.intervals
@@ -72,7 +76,9 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
     # length far above the tolerances.)
     step = _integrator(model, tuple(fr * h), reltol, abstol, method)
     xs, ws, x, w = [], [], np.asarray(x0, float), np.zeros(2)
+    starts = []
     for k in range(N):
+        starts.append(x)
         interrupt.check()
         try:
             out = step(x0=x, p=p, u=np.array([profile.jerk[k], profile.torque[k]]))
@@ -89,7 +95,8 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
     U = np.hstack([u[:, :1], u])  # the control held just before each output point
     if not np.all(np.isfinite(X)):
         raise RuntimeError("the retraction state became non-finite")
-    return _result(model, p, t, X, U, W)
+    peaks = find_peaks(model, p, np.array(starts), profile.jerk, profile.torque, h, reltol, abstol, method, peak_step)
+    return _result(model, p, t, X, U, W, peaks)
 
 
 def _integrator(model: RetractionModel, grid: tuple, reltol: float, abstol: float, method: str) -> ca.Function:
@@ -101,7 +108,7 @@ def _integrator(model: RetractionModel, grid: tuple, reltol: float, abstol: floa
     return integrator("retraction", method, dae, grid, reltol, abstol, 10**7, functional=True)
 
 
-def _result(model: RetractionModel, p, t, X, U, W) -> RetractionResult:
+def _result(model: RetractionModel, p, t, X, U, W, peaks: Peaks) -> RetractionResult:
     nq, il = model.nq, model.length_index
     q, qd = X[:, :nq].T, X[:, nq:2 * nq].T
     K = len(t)
@@ -114,9 +121,10 @@ def _result(model: RetractionModel, p, t, X, U, W) -> RetractionResult:
     summary = RetractionSummary(
         initial_vibration_energy_J=float(E_vib[0]),
         final_vibration_energy_J=float(E_vib[-1]),
-        peak_vibration_energy_J=float(E_vib.max()),
-        peak_mid_acceleration_m_s2=float(np.abs(a_mid).max()),
-        peak_actuator_force_N=float(np.abs(force).max()),
+        peak_vibration_energy_J=peaks.vibration_energy,
+        peak_mid_acceleration_m_s2=peaks.mid_acceleration,
+        peak_mid_acceleration_time_s=peaks.mid_acceleration_time,
+        peak_actuator_force_N=peaks.actuator_force,
         peak_torque_N_m=float(np.abs(U[1]).max()),
         final_length_m=float(X[-1, il]),
         actuator_work_J=float(W[0, -1]),

@@ -88,7 +88,8 @@ class RetractionStudySummary(Record):
     to_m: float
     initial_vibration_energy_J: float
     final_vibration_energy_J: float | None
-    peak_mid_acceleration_m_s2: float | None
+    peak_mid_acceleration_m_s2: float | None  # the peaks from the dense output (casadock.simulate.peaks)
+    peak_mid_acceleration_time_s: float | None
     peak_actuator_force_N: float | None
     peak_torque_N_m: float | None
     solve_s: float
@@ -101,7 +102,8 @@ class RetractionStudySummary(Record):
     # what the structural damping took out of the vibration over the retraction
     dissipated_energy_J: float | None
     constant_rate_dissipated_energy_J: float
-    # where the peaks were sampled (retract's samples, with the collocation points)
+    # the histories' points per control interval (retract's samples, with the collocation
+    # points); the peaks are not read on them
     output_points_per_interval: int
     optimisation: OptimisationSummary | None = merged()  # the optimal strategy only
     ensemble: EnsembleSummary | None = omitted()  # E_vib(T) from nearby starts
@@ -153,6 +155,7 @@ class RetractionStudy:
             initial_vibration_energy_J=base.initial_vibration_energy_J,
             final_vibration_energy_J=s.final_vibration_energy_J if s else None,
             peak_mid_acceleration_m_s2=s.peak_mid_acceleration_m_s2 if s else None,
+            peak_mid_acceleration_time_s=s.peak_mid_acceleration_time_s if s else None,
             peak_actuator_force_N=s.peak_actuator_force_N if s else None,
             peak_torque_N_m=s.peak_torque_N_m if s else None,
             solve_s=self.solution.solve_s if self.solution else 0.0,
@@ -177,9 +180,9 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     """Retract by ``strategy`` (constant or optimal) from the ``start`` state (latched or mode),
     for ``scenario.probe.links`` links; ``log(message)`` reports progress. A failed IPOPT solve
     gives a study whose ``optimal`` is None and whose status is IPOPT's. The simulations output
-    ``samples`` equal points per control interval (and the collocation points): the peak
-    mid-probe accelerations are the largest at those points, and as the link modes above the
-    grid's reach set them, they grow with ``samples`` (docs/retraction.md). ``tolerance`` is
+    ``samples`` equal points per control interval (and the collocation points); the peaks are
+    not read on those but on the integrator's dense output (casadock.simulate.peaks), since the
+    link modes that set them are far above the grid's reach. ``tolerance`` is
     CVODES' relative and absolute one: the mid-probe acceleration of the top link modes is
     at the noise level of 1e-8 from the first-mode start (docs/retraction.md).
 
