@@ -6,9 +6,11 @@ conditions that the Monte Carlo study samples (casadock.params.uncertainty)."""
 from . import presets
 from .fields import (ParameterError, check, check_value, field_label, flag_names, in_range, label, param, range_text,
                      require)
+from .profile import Material, ProbeProfile
 from .scenario import (SECTIONS, SPATIAL_ONLY, Contact, Debris, Initial, Nozzle, Probe, Scenario, Tug, iter_parameters,
                        load_scenario, parse_assignment, read_scenario_file, spec, validate)
 
-__all__ = ["presets", "SECTIONS", "SPATIAL_ONLY", "Contact", "Debris", "Initial", "Nozzle", "ParameterError", "Probe", "Scenario",
+__all__ = ["presets", "SECTIONS", "SPATIAL_ONLY", "Contact", "Debris", "Initial", "Material", "Nozzle", "ParameterError", "Probe",
+           "ProbeProfile", "Scenario",
            "Tug", "check", "check_value", "field_label", "flag_names", "in_range", "label", "iter_parameters", "load_scenario", "param",
            "parse_assignment", "range_text", "read_scenario_file", "require", "spec", "validate"]

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from .fields import ParameterError, check, param, range_text, unit_bracket
+from .profile import ProbeProfile, profile_from_tables
 
 
 @dataclass(frozen=True)
@@ -50,6 +51,9 @@ class Probe:
     polar_inertia_per_length: float | None = param(
         None, "kg m", 0, low_open=True, source="unset: 2 EJ rho/E, the same tube in aluminium (E/rho = 2.6e7 m^2/s^2)",
         doc="rho J_p, the probe's polar moment of inertia per length (spatial model)")
+    #: a probe of varying cross-section ([probe.profile], casadock.params.profile); None: the
+    #: uniform probe of the fields above. Not a declared number: it is read and checked whole.
+    profile: ProbeProfile | None = None
 
 
 @dataclass(frozen=True)
@@ -129,9 +133,15 @@ class Scenario:
         return getattr(getattr(self, section), key)
 
     def with_values(self, values: dict[str, Any]) -> "Scenario":
-        """A copy with some dotted parameters replaced, validated."""
+        """A copy with some dotted parameters replaced, validated. ``probe.profile`` takes a
+        :class:`ProbeProfile`, or the ``[probe.profile]`` table as a dict (with ``probe.material``
+        beside it for the tube form)."""
+        values = _with_profile(values)
         sections: dict[str, dict[str, Any]] = {}
         for name, val in values.items():
+            if name == "probe.profile":
+                sections.setdefault("probe", {})["profile"] = val
+                continue
             section, key = _split(name)
             sections.setdefault(section, {})[key] = _coerce(name, val)
         new = replace(self, **{s: replace(getattr(self, s), **kv) for s, kv in sections.items()})
@@ -146,6 +156,31 @@ SPATIAL_ONLY = ("tug.axial_inertia", "probe.torsional_stiffness", "probe.polar_i
                 "initial.tug_pitch_deg")
 #: each section's keys, in order (read once: a Scenario() per lookup cost most of value())
 _KEYS = {section: tuple(f.name for f in fields(getattr(Scenario(), section))) for section in SECTIONS}
+
+
+#: The uniform probe's properties that a profile replaces (given with one: an error).
+PROFILED = ("probe.bending_stiffness", "probe.mass_per_length", "probe.torsional_stiffness",
+            "probe.polar_inertia_per_length")
+
+
+def _with_profile(values: dict[str, Any]) -> dict[str, Any]:
+    """``values`` with a ``probe.profile`` table (and ``probe.material``) made a ProbeProfile;
+    a uniform property beside the profile is an error, not silently superseded."""
+    if "probe.material" in values and "probe.profile" not in values:
+        raise ParameterError("probe.material is given without probe.profile: the material is read by the "
+                             "profile's tube form (outer_diameter, wall_thickness) only")
+    if "probe.profile" not in values:
+        return values
+    values = dict(values)
+    table, material = values.pop("probe.profile"), values.pop("probe.material", None)
+    clash = [name for name in PROFILED if name in values]
+    if clash and table is not None:
+        raise ParameterError(f"{clash[0]} and probe.profile both give the probe's {clash[0].split('.')[1]}: "
+                             "with a profile, give it at the profile's stations")
+    if table is not None and not isinstance(table, ProbeProfile):
+        table = profile_from_tables(table, material, source="Scenario.with_values")
+    values["probe.profile"] = table
+    return values
 
 
 def _split(name: str) -> tuple[str, str]:
@@ -182,11 +217,13 @@ def _coerce(name: str, value: Any):
 
 
 def iter_parameters(scenario: Scenario):
-    """(name, value, metadata) for every parameter, in vocabulary order."""
+    """(name, value, metadata) for every declared number, in vocabulary order (the profile,
+    a table, is ``scenario.probe.profile``)."""
     for section in SECTIONS:
         obj = getattr(scenario, section)
         for f in fields(obj):
-            yield f"{section}.{f.name}", getattr(obj, f.name), f.metadata
+            if "kind" in f.metadata:
+                yield f"{section}.{f.name}", getattr(obj, f.name), f.metadata
 
 
 def validate(scenario: Scenario) -> Scenario:
@@ -196,6 +233,7 @@ def validate(scenario: Scenario) -> Scenario:
                              f"Scenario().with_values({{...}})), not {type(scenario).__name__}")
     for section in SECTIONS:
         check(getattr(scenario, section), f"{section}.")
+    _check_profile(scenario.probe)
     nz, c = scenario.nozzle, scenario.contact
     if nz.exit_radius <= nz.throat_radius:
         raise ParameterError(
@@ -208,6 +246,23 @@ def validate(scenario: Scenario) -> Scenario:
             f"contact.tip_radius = {c.tip_radius:g} m must be < nozzle.throat_radius = {nz.throat_radius:g} m "
             "(the tip must fit through the throat)")
     return scenario
+
+
+def _check_profile(probe: Probe) -> None:
+    """The profile is a ProbeProfile reaching the root, and no uniform torsion is set beside it."""
+    profile = probe.profile
+    if profile is None:
+        return
+    if not isinstance(profile, ProbeProfile):
+        raise ParameterError(f"probe.profile must be a casadock ProbeProfile or a [probe.profile] table, "
+                             f"not {type(profile).__name__}")
+    if profile.reach < probe.length:
+        raise ParameterError(f"probe.profile.distance_from_tip ends at {profile.reach:g} m: must reach the root, "
+                             f">= probe.length = {probe.length:g} m")
+    for name in ("torsional_stiffness", "polar_inertia_per_length"):
+        if getattr(probe, name) is not None:
+            raise ParameterError(f"probe.{name} and probe.profile both give the probe's {name}: "
+                                 "with a profile, give it at the profile's stations")
 
 
 def read_scenario_file(path: str | Path) -> dict[str, Any]:
@@ -239,6 +294,9 @@ def read_scenario_file(path: str | Path) -> dict[str, Any]:
                                  f"[section] table, one of {', '.join(SECTIONS)}")
         for key, val in table.items():
             values[f"{section}.{key}"] = val
+    if "probe.profile" in values:  # [probe.profile] and [probe.material]: one profile, from this file
+        values["probe.profile"] = profile_from_tables(values["probe.profile"], values.pop("probe.material", None),
+                                                      source=str(path))
     return values
 
 

@@ -9,12 +9,10 @@ material's). The values below are aluminium's (the paper names no material).
 
 from __future__ import annotations
 
+from .profile import POISSON, SPECIFIC_STIFFNESS, thin_tube_torsion
 from .scenario import Scenario
 
-#: Poisson's ratio of the probe's material [1]
-POISSON = 0.33
-#: its specific stiffness E/rho [m^2/s^2] (aluminium: 70 GPa / 2700 kg/m^3)
-SPECIFIC_STIFFNESS = 2.6e7
+__all__ = ["POISSON", "SPECIFIC_STIFFNESS", "spatial_value"]
 
 
 def spatial_value(scenario: Scenario, name: str) -> float:
@@ -23,9 +21,9 @@ def spatial_value(scenario: Scenario, name: str) -> float:
     value = scenario.value(name)
     if value is not None:
         return float(value)
-    EJ = scenario.probe.bending_stiffness
+    GJ, iota = thin_tube_torsion(scenario.probe.bending_stiffness)
     if name == "probe.torsional_stiffness":
-        return EJ / (1 + POISSON)
+        return GJ
     if name == "probe.polar_inertia_per_length":
-        return 2 * EJ / SPECIFIC_STIFFNESS
+        return iota
     raise ValueError(f"{name} has no value and no default rule")
