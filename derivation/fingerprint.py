@@ -26,6 +26,10 @@ SPATIAL_SOURCES = ("symbols.py", "planar.py", "chain.py", "emit.py", "chain_modu
 TORSION_SOURCES = ("symbols.py", "planar.py", "chain.py", "emit.py", "chain_module.py", "spatial.py", "torsion.py",
                    "torsion_module.py")
 
+#: The derivation files that determine the profiled probe's boundary-problem module.
+PROFILE_SOURCES = ("symbols.py", "planar.py", "chain.py", "emit.py", "chain_module.py", "boundary.py", "spatial.py",
+                   "profile.py", "profile_module.py")
+
 
 def inputs_hash(sources: tuple[str, ...], *extra: str) -> str:
     h = hashlib.sha256()
@@ -51,3 +55,7 @@ def spatial_hash() -> str:
 
 def torsion_hash() -> str:
     return inputs_hash(TORSION_SOURCES, "torsion")
+
+
+def profile_hash() -> str:
+    return inputs_hash(PROFILE_SOURCES, "profile")

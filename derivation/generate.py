@@ -9,7 +9,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
-from . import boundary_module, chain_module, spatial_module, torsion_module
+from . import boundary_module, chain_module, profile_module, spatial_module, torsion_module
 from .fingerprint import HERE
 
 #: generated/ beside derivation/ (repo) or casadock/generated beside casadock/derivation (installed).
@@ -45,10 +45,14 @@ def torsion_target() -> Target:
     return Target(torsion_module.MODULE, torsion_module.render)
 
 
+def profile_target() -> Target:
+    return Target(profile_module.MODULE, profile_module.render)
+
+
 def committed() -> list[Target]:
     """Every module that lives in the repository's generated/."""
     chains = [chain_target(c, n) for c in COMMITTED_CONFIGURATIONS for n in COMMITTED_LINKS]
-    return chains + [boundary_target(), spatial_target(), torsion_target()]
+    return chains + [boundary_target(), spatial_target(), torsion_target(), profile_target()]
 
 
 def write(target: Target, into: Path = DEFAULT_TARGET) -> Path:

@@ -147,6 +147,9 @@ def _expected_header(name: str) -> tuple[str, str, dict]:
     if name == "torsion":
         digest = fingerprint.torsion_hash()
         return "casadock regenerate", digest, {"INPUTS_SHA256": digest}
+    if name == "profile":
+        digest = fingerprint.profile_hash()
+        return "casadock regenerate", digest, {"INPUTS_SHA256": digest}
     if name == "spatial_docking":
         digest = fingerprint.spatial_hash()
         return "casadock regenerate", digest, {"INPUTS_SHA256": digest, "CONFIGURATION": name}

@@ -335,3 +335,9 @@ def spatial_module() -> ModuleType:
 def torsion_module() -> ModuleType:
     """The generated module of the probe's torsional boundary problem."""
     return _single_module("torsion", "the torsional boundary problem", "torsion_hash", "torsion_target")
+
+
+@memo(1)
+def profile_module() -> ModuleType:
+    """The generated module of the profiled probe's boundary problems."""
+    return _single_module("profile", "the profiled boundary problems", "profile_hash", "profile_target")
