@@ -6,6 +6,8 @@ links (casadock.model.links) converging to the continuum at its measured order."
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -128,3 +130,27 @@ def test_bad_input_is_a_parameter_error():
         profile_modes.natural_frequencies(sc, 10.0, 0)
     with pytest.raises(ParameterError, match="length = 12.0 m is out of range: must be > 0 and <= 10 m"):
         profile_modes.natural_frequencies(sc, 12.0, 3)
+
+
+def test_cli_modes_takes_the_profile_and_refuses_what_it_cannot_do(capsys):
+    """``casadock modes --scenario examples/tapered.toml``: the profiled continuum's frequencies
+    (the same as the API's); a paper convention, --out, or a length beyond the profiled probe
+    is a one-line error, exit 2."""
+    from pathlib import Path
+
+    from casadock.cli import main
+    from casadock.params import load_scenario
+
+    tapered = Path(__file__).resolve().parents[1] / "examples" / "tapered.toml"
+    assert main(["modes", "--scenario", str(tapered), "--lengths", "6:10:4", "--count", "3", "--json",
+                 "--model", "spatial"]) == 0
+    obj = json.loads(capsys.readouterr().out)
+    sc = modes.classic(load_scenario(tapered))
+    assert obj["profile"] == str(tapered) and [r["length_m"] for r in obj["rows"]] == [6.0, 10.0]
+    assert obj["rows"][1]["omega_rad_s"] == list(profile_modes.natural_frequencies(sc, 10.0, 3))
+    assert obj["rows"][0]["torsion_omega_rad_s"] == list(profile_modes.torsional_frequencies(sc, 6.0, 3))
+    for argv, word in ((["--convention", "paper"], "--convention"), (["--out", "somewhere"], "--out"),
+                       (["--lengths", "5:11:1"], "--lengths")):
+        assert main(["modes", "--scenario", str(tapered), *argv]) == 2
+        err = capsys.readouterr().err
+        assert word in err and err.count("\n") == 1

@@ -4,8 +4,8 @@ torsion, from the continuum (derivation/profile.py, generated into ``casadock.ge
 The deployed part of length l runs from the tug (xi = 0) to the debris (xi = l); at xi the
 profile's distance from the tip is s = l - xi. The beam is cut into spectral elements: the
 profile's linear pieces within the deployed part, each further halved until no element is
-longer than l / max(ELEMENTS, count) (the elements' degree is fixed, BUBBLES + 3; this keeps
-every mode asked for within a wave or so per element). Assembled with shared end values (w, w') at
+longer than l / max(ELEMENTS, count/2) (the elements' degree is fixed, BUBBLES + 3; the k-th
+mode has about k/2 waves along l, so each element holds about one wave at most). Assembled with shared end values (w, w') at
 the element boundaries, the tip bodies' mass matrix added at the ends, the generalised
 eigenproblem
 
@@ -31,9 +31,9 @@ from ..model.cache import profile_module
 from ..params import ParameterError, Scenario, require
 from ..params.tube import spatial_value
 
-#: The longest element is l / max(ELEMENTS, count) (each piece of the profile halved until it
-#: is not longer): the k-th mode has about k/2 waves along l, a few per element at most.
-ELEMENTS = 4
+#: The longest element is l / max(ELEMENTS, count/2) (each piece of the profile halved until
+#: it is not longer): uniform, 2 elements give 6 modes to 1e-12, 10 give 20 modes to 1e-10.
+ELEMENTS = 2
 
 
 @functools.lru_cache(maxsize=None)
@@ -68,7 +68,7 @@ def _pieces(scenario: Scenario, names: tuple[str, str], length: float,
         pieces = [(length - s1, length - s0, v1, v0, w1, w0) for (s0, s1, v0, v1), (_, _, w0, w1)
                   in zip(reversed(first), reversed(second))]
     out = []
-    longest = length / max(ELEMENTS, count)
+    longest = length / max(ELEMENTS, count / 2)
     for x0, x1, a0, a1, b0, b1 in pieces:
         parts = 1
         while (x1 - x0) / parts > longest * (1 + 1e-12):

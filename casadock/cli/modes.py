@@ -74,6 +74,8 @@ def run(args) -> int:
                              "printed boundary conditions have no torsion")
     lengths = parse_lengths(args.lengths)
     sc = scenario(args)
+    if sc.probe.profile is not None:
+        return run_profiled(args, sc, lengths)
     out = output_dir(args.out)
     vsc, conv = modes.variant(sc, args.convention)
     spectra = modes.spectra(vsc, lengths, args.count, conv)
@@ -115,4 +117,51 @@ def run(args) -> int:
             print(f"{i + 1:2d} " + "".join(f"{t[i]:11.4g}" for t in torsion))
     if out:
         print(f"wrote {out}/")
+    return 0
+
+
+def run_profiled(args, sc, lengths: list[float]) -> int:
+    """``casadock modes`` for a probe of varying cross-section (probe.profile): the deployed
+    length l is the part of the profile within l of the tip; the continuum's frequencies
+    (casadock.analyse.profile_modes), bending and, with --model spatial, torsion."""
+    from ..analyse import profile_modes
+
+    profile = sc.probe.profile
+    if args.convention != "physical":
+        raise ParameterError(f"--convention {args.convention} and probe.profile: the paper's printed boundary "
+                             "conditions are the uniform probe's; a profile takes --convention physical")
+    if args.out is not None:
+        raise ParameterError("--out and probe.profile: the figures (Figs. 8-12) draw the uniform probe's mode "
+                             "shapes; leave --out out for a profile (the table is printed, or --json)")
+    if lengths[-1] > sc.probe.length:
+        raise ParameterError(f"--lengths STOP = {lengths[-1]:g} m is out of range: with probe.profile, must be "
+                             f"<= probe.length = {sc.probe.length:g} m (the deployed part of the profiled probe)")
+    bending = [profile_modes.natural_frequencies(sc, L, args.count) for L in lengths]
+    torsion = ([profile_modes.torsional_frequencies(sc, L, args.count) for L in lengths]
+               if args.model == "spatial" else None)
+    for L, w in zip(lengths, bending + (torsion or [])):
+        if not all(math.isfinite(v) and v > 0 for v in w):
+            raise NumericalError(f"the profiled boundary problem gave omega = {', '.join(f'{v:g}' for v in w)} "
+                                 f"rad/s at l = {L:g} m: not positive and finite; likely an extreme parameter "
+                                 "(casadock params); try values nearer the presets")
+    if args.json:
+        rows = [{"length_m": L, "omega_rad_s": [float(v) for v in w]} for L, w in zip(lengths, bending)]
+        if torsion is not None:
+            for row, w in zip(rows, torsion):
+                row["torsion_omega_rad_s"] = [float(v) for v in w]
+        emit_json({**({"model": "spatial"} if torsion is not None else {}), "convention": "physical",
+                   "profile": profile.source, "rows": rows})
+        return 0
+    offsets = (sc.tug.probe_offset, sc.nozzle.throat_distance)
+    where = ("tip bodies' centres at the probe's ends" if offsets == (0.0, 0.0) else
+             f"tug centre {offsets[0]:g} m behind the root, debris centre {offsets[1]:g} m beyond the tip")
+    print(f"Natural frequencies omega_i [rad/s] of the profiled probe ({profile.source}), physical convention "
+          f"({where}); rigid-body modes excluded; l: the deployed part from the tip")
+    print(" i " + "".join(f"{f'l={L:g} m':>11s}" for L in lengths))
+    for i in range(args.count):
+        print(f"{i + 1:2d} " + "".join(f"{w[i]:11.4g}" for w in bending))
+    if torsion is not None:
+        print("Torsional frequencies [rad/s] (the probe between the tug's and the debris' axial inertias)")
+        for i in range(args.count):
+            print(f"{i + 1:2d} " + "".join(f"{w[i]:11.4g}" for w in torsion))
     return 0
