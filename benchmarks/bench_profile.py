@@ -96,6 +96,16 @@ def fem_table() -> None:
         print(f"  {name}")
         for g, r in zip(got, ref):
             print(f"    {g:.10g}  {r:.10g}  {g / r - 1:+.1e}")
+        if name == "uniform":
+            det = modes.natural_frequencies(_scenario(), 10.0, 4)
+            print("    against the determinant (casadock.analyse.modes): largest relative difference "
+                  f"{np.abs(got / det - 1).max():.1e}")
+        xi, (GJ, iota) = _stations_from_root(sc, 10.0, ("torsional_stiffness", "polar_inertia_per_length"))
+        tkw = dict(stations=xi, GJ=GJ, iota=iota, I1=60.0, I2=1000.0)
+        tref = fem_beam.richardson(*(fem_beam.torsion_frequencies(**tkw, elements=e) for e in (400, 200)), 2)
+        tgot = profile_modes.torsional_frequencies(sc, 10.0, 4)
+        print(f"    torsion against linear shaft elements (Richardson 200, 400): largest relative difference "
+              f"{np.abs(tgot / tref - 1).max():.1e}")
 
 
 def main() -> int:
