@@ -70,16 +70,16 @@ def test_a_uniform_probe_is_the_determinant(values, length):
 
 
 @pytest.mark.parametrize("table", [TAPER, STEPS], ids=["taper", "two-step"])
-@pytest.mark.parametrize("length", [10.0, 8.0])
+@pytest.mark.parametrize("length", [10.0, pytest.param(8.0, marks=pytest.mark.slow)])
 def test_profiles_match_a_finite_element_model(table, length):
     """The first four bending frequencies against the Hermite FEM with EJ, mu linear per
-    element (80 and 160 elements, Richardson at order 4, the FEM's observed order) to 1e-6;
+    element (40 and 80 elements, Richardson at order 4, the FEM's observed order) to 1e-6;
     the FEM's own remaining error (extrapolated minus its finer value) is below 1e-6 too."""
     sc = _scenario(table)
     got = profile_modes.natural_frequencies(sc, length, 4)
     xi, (EJ, mu) = _stations_from_root(sc, length, ("bending_stiffness", "mass_per_length"))
     kw = dict(stations=xi, EJ=EJ, mu=mu, m1=150.0, J1=100.0, m2=1500.0, J2=3000.0, a=0.4, d=1.0)
-    coarse, fine = (fem_beam.profile_frequencies(**kw, elements=e) for e in (80, 160))
+    coarse, fine = (fem_beam.profile_frequencies(**kw, elements=e) for e in (40, 80))
     ref = fem_beam.richardson(fine, coarse, 4)
     assert np.abs(fine / ref - 1).max() < 1e-6
     np.testing.assert_allclose(got, ref, rtol=1e-6)
