@@ -154,3 +154,21 @@ def test_cli_modes_takes_the_profile_and_refuses_what_it_cannot_do(capsys):
         assert main(["modes", "--scenario", str(tapered), *argv]) == 2
         err = capsys.readouterr().err
         assert word in err and err.count("\n") == 1
+
+
+def test_the_frozen_retraction_problem_follows_the_profile():
+    """frequencies_along (the frozen problem of the retraction study): the stowed part beyond l
+    from the tip rides on the tug with the profile's mass, (L - l)(mu(l) + mu(L))/2 for the
+    taper, and the frequencies are the profiled continuum's; the determinant refuses a profile
+    rather than read the uniform probe's values."""
+    from casadock.analyse import frequencies_along, frozen_scenario
+    from casadock.model.links import stowed_mass
+
+    sc = _scenario(TAPER)
+    mu6 = 0.7 + 0.6 * 6.0 / 10.0
+    assert abs(stowed_mass(sc, 6.0) - 4.0 * (mu6 + 1.3) / 2) < 1e-12
+    assert frozen_scenario(sc, 6.0).tug.mass == 150.0 + stowed_mass(sc, 6.0)
+    lengths, omegas = frequencies_along(sc, 6.0, 10.0, 2, 3)
+    assert np.array_equal(omegas[0], profile_modes.natural_frequencies(frozen_scenario(sc, 6.0), 6.0, 2))
+    with pytest.raises(ParameterError, match="probe.profile: this determinant is the uniform probe's"):
+        modes.natural_frequencies(sc, 10.0, 2)

@@ -46,6 +46,7 @@ import numpy as np
 from ..errors import NumericalError
 from ..model import boundary
 from ..model.boundary import parameter_names, parameter_vector
+from ..model.links import stowed_mass
 from ..params import ParameterError, Scenario, require
 
 CONVENTIONS = ("physical", "paper")
@@ -261,6 +262,9 @@ def spectra(params: Scenario, lengths, count: int, convention: str = "physical",
     All lengths are bracketed together (one vectorised evaluation per stage); see the module
     docstring for the verification.
     """
+    if params.probe.profile is not None:
+        raise ParameterError("probe.profile: this determinant is the uniform probe's; a profiled probe's "
+                             "frequencies are casadock.analyse.profile_modes.natural_frequencies")
     for L in np.atleast_1d(np.asarray(lengths, dtype=object)):
         require("length", L, "m", 0, None, low_open=True)
     lengths = [float(L) for L in np.atleast_1d(lengths)]
@@ -569,9 +573,10 @@ def frozen_scenario(scenario: Scenario, length: float) -> Scenario:
     """The fixed-length problem at deployed length ``length`` as the modes API sees it: a
     probe of that length on a tug that carries the stowed part mu (L - l) at the root. The
     tug and stowed mass are one rigid body: mass m1 + m_s, its centre m_s a / (m1 + m_s) towards
-    the root, inertia J1 + m1 m_s a^2 / (m1 + m_s), the root a m1 / (m1 + m_s) ahead of it."""
+    the root, inertia J1 + m1 m_s a^2 / (m1 + m_s), the root a m1 / (m1 + m_s) ahead of it. With
+    a profile, m_s is the profile's mass beyond l from the tip (casadock.model.links.stowed_mass)."""
     m1, J1, a = scenario.tug.mass, scenario.tug.inertia, scenario.tug.probe_offset
-    m_s = scenario.probe.mass_per_length * (scenario.probe.length - length)
+    m_s = stowed_mass(scenario, length)
     total = m1 + m_s
     return scenario.with_values({"probe.length": float(length), "tug.mass": total,
                                  "tug.inertia": J1 + m1 * m_s * a**2 / total, "tug.probe_offset": a * m1 / total})
@@ -583,4 +588,8 @@ def frequencies_along(scenario: Scenario, shortest: float, longest: float, count
     tug: :func:`frozen_scenario`) at ``samples`` deployed lengths from ``shortest`` to
     ``longest`` [m]: (lengths [m], omegas (samples, count))."""
     lengths = np.linspace(shortest, longest, samples)
+    if scenario.probe.profile is not None:  # no determinant: the profiled continuum
+        from .profile_modes import natural_frequencies as profiled
+
+        return lengths, np.array([profiled(frozen_scenario(scenario, L), L, count) for L in lengths])
     return lengths, np.array([natural_frequencies(frozen_scenario(scenario, L), L, count) for L in lengths])

@@ -78,6 +78,17 @@ def link_properties(scenario: Scenario, deployed_length: float, links: int) -> L
                           polar, _springs(profile, "torsional_stiffness", l, h, n))
 
 
+def stowed_mass(scenario: Scenario, deployed_length: float) -> float:
+    """The mass [kg] of the stowed part of the probe, s = distance_from_tip in
+    [``deployed_length``, probe.length]: mu (L - l) for the uniform probe, the profile's
+    integral otherwise (exact: mu is linear on each piece)."""
+    L = scenario.probe.length
+    profile = scenario.probe.profile
+    if profile is None:
+        return scenario.probe.mass_per_length * (L - deployed_length)
+    return sum((s1 - s0) * (v0 + v1) / 2 for s0, s1, v0, v1 in profile.pieces("mass_per_length", deployed_length, L))
+
+
 def _moments(pieces, origin: float) -> tuple[float, float, float]:
     """int v ds, int v x ds, int v x^2 ds with x = origin - s, over the linear pieces (exact;
     the moments are taken about the link's middle, where they cancel least)."""
