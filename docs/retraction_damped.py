@@ -14,6 +14,7 @@ when the peak mid-probe acceleration occurs and what it is after 1, 5 and 10 s.
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import time
 
@@ -24,6 +25,7 @@ from casadock.analyse import growth_rate, nearby_states, separation
 from casadock.model import chain_modes, mode_state, retraction_model, retraction_parameters
 from casadock.drive import Manoeuvre, Profile, constant_rate_profile
 from casadock.simulate import simulate_retraction
+from casadock.simulate.peaks import find_peaks
 from casadock.studies import initial_state
 
 
@@ -68,10 +70,18 @@ def main() -> None:
               f"{s.energy_balance_error_J:.2g} J, wall {time.perf_counter() - t0:.1f} s")
     rel = abs(runs[1e-8].summary.final_vibration_energy_J / runs[1e-12].summary.final_vibration_energy_J - 1)
     print(f"  E_vib(T) at 1e-8 against 1e-12: {rel:.2g} relative")
-    r = runs[1e-8]
-    a = np.abs(r.mid_acceleration)
-    print(f"(4) peak mid-probe acceleration {a.max():.4g} m/s^2 at t = {r.t[a.argmax()]:.2f} s; after 1 s "
-          f"{a[r.t > 1].max():.3g}, after 5 s {a[r.t > 5].max():.3g}, after 10 s {a[r.t > 10].max():.3g} m/s^2")
+    r, prof = runs[1e-8], constant_rate_profile(man)
+    starts = r.x[::(len(r.t) - 1) // man.intervals][:-1]  # the states at the intervals' starts
+
+    def after(t: float) -> float:  # the peak over the intervals from t on, from the dense output
+        k = math.ceil(t / man.dt)
+        return find_peaks(m, p, starts[k:], prof.jerk[k:], prof.torque[k:], man.dt, 1e-8, 1e-8).mid_acceleration
+
+    s = r.summary
+    print(f"(4) peak mid-probe acceleration (the integrator's dense output) {s.peak_mid_acceleration_m_s2:.4g} m/s^2 "
+          f"at t = {s.peak_mid_acceleration_time_s:.3f} s; after 1 s {after(1):.3g}, after 5 s {after(5):.3g}, "
+          f"after 10 s {after(10):.3g} m/s^2 (on the output grid alone: "
+          f"{np.abs(r.mid_acceleration).max():.4g} m/s^2)")
 
 
 if __name__ == "__main__":
