@@ -34,6 +34,8 @@ COMMANDS = {
               "(Table 2, Figs. 8-12)"),
     "retract": ("retract", "retraction stage: reel the latched probe in at constant rate or by the optimal "
                 "rate profile that damps its vibration (CasADi + IPOPT)"),
+    "sweep": ("sweep", "a trade study: dock, modes or retract over every combination of swept --set values "
+              "(e.g. --set probe.length=5:10:1), one row per point (CSV, JSON, figure)"),
 }
 
 

@@ -82,16 +82,32 @@ def scenario_from(args, case: str | None = None, model: str | None = None, base:
     """``base`` (default: the case's preset), then the scenario file, then --links and --set,
     all validated; for a ``model`` of "planar", a parameter only the spatial model reads is an
     error, not ignored."""
+    return scenario_and_sources(args, case, model, base)[0]
+
+
+def scenario_and_sources(args, case: str | None = None, model: str | None = None,
+                         base: Scenario | None = None) -> tuple[Scenario, dict[str, str]]:
+    """:func:`scenario_from`'s scenario and where each value that is not the base's came from:
+    {name: "--set", "--links" or the scenario file's path}."""
     base = base or presets.case(case or getattr(args, "case", "long"))
     values = set_values(args.set, getattr(args, "links", None))  # conflicts first: they need no file
-    given = dict.fromkeys(values, "--set")
+    given = {name: "--links" if name == "probe.links" and getattr(args, "links", None) is not None else "--set"
+             for name in values}
     if args.scenario:
         from_file = read_scenario_file(args.scenario)
-        given = {**dict.fromkeys(from_file, f"the scenario file {args.scenario}"), **given}
+        given = {**dict.fromkeys(from_file, str(args.scenario)), **given}
         base = base.with_values(from_file)
     if model == "planar":
         planar_only(given)
-    return base.with_values(values) if values else base
+    return (base.with_values(values) if values else base), given
+
+
+def run_names(scenarios: dict) -> dict:
+    """{case: the run's name}: the paper's probe it has, else its length and EJ
+    (casadock.params.presets.probe_name); a name two runs share gets its case appended."""
+    names = {c: presets.probe_name(sc) for c, sc in scenarios.items()}
+    taken = list(names.values())
+    return {c: n if taken.count(n) == 1 else f"{n}_{c}" for c, n in names.items()}
 
 
 def planar_only(given: dict[str, str]) -> None:
@@ -99,7 +115,9 @@ def planar_only(given: dict[str, str]) -> None:
     where it came from}) for a planar run, which would ignore it."""
     spatial = [name for name in given if name in SPATIAL_ONLY]
     if spatial:
-        raise ParameterError(f"{spatial[0]} (from {given[spatial[0]]}) is a parameter of the spatial model only: "
+        where = given[spatial[0]]
+        where = where if where.startswith("--") else f"the scenario file {where}"
+        raise ParameterError(f"{spatial[0]} (from {where}) is a parameter of the spatial model only: "
                              "give --model spatial, or leave it out")
 
 

@@ -3,15 +3,17 @@
 from __future__ import annotations
 
 
-from ..params.presets import CASES
+from ..params.presets import CASES, probe_label
 from .. import progress
 from ..model import check_start
 from ..progress import Progress
-from ..report.histories import write_docking_history, write_spatial_docking_history
+from ..report.histories import FORMATS, write_docking_history, write_spatial_docking_history
+from ..report.provenance import provenance, write_metadata
 from ..simulate import INTEGRATORS, SimulationOptions, simulate_docking
 from ..simulate.spatial_docking import check_spatial_start, simulate_spatial_docking
 from ..params import ParameterError
-from .common import add_scenario_options, emit_json, naming_flags, output_dir, path_arg, refuse_case_with_compare, scenario_from
+from .common import (add_scenario_options, emit_json, naming_flags, output_dir, path_arg, refuse_case_with_compare,
+                     run_names, scenario_and_sources)
 
 
 #: the docking models: the planar one (the paper's) and the spatial one (docs/design.md)
@@ -36,74 +38,103 @@ def register(ap) -> None:
     ap.add_argument("--out", type=path_arg, metavar="DIR",
                     help="write the time histories (CSV), Fig. 7, the system sketch and the probe-shape "
                     "snapshots (PNG) here; with --model spatial, the history (every 10th output point and every "
-                    "point in contact) and the 3-D scene at first contact and at the end")
+                    "point in contact) and the 3-D scene at first contact and at the end; metadata.json: the "
+                    "scenario, the options, the version and the generated model's hash")
+    ap.add_argument("--stride", type=int, default=None, metavar="K",
+                    help="--out's histories: every K-th output point (10 us apart) and every point in contact "
+                    "[planar 1, spatial 10]")
+    ap.add_argument("--format", choices=FORMATS, default="csv",
+                    help="--out's histories: CSV text, or numpy's compressed .npz (one array per column) [%(default)s]")
     ap.add_argument("--animate", action="store_true",
-                    help="also write an animated GIF of each run into --out (a few hundred frames; "
-                    "about 10 s each)")
+                    help="also write an animated GIF of each run into --out (a few hundred frames; about 30 s "
+                    "each on an idle machine, minutes under load)")
     ap.set_defaults(func=run)
+
+
+def options(args) -> SimulationOptions:
+    """The simulation's settings of ``casadock dock``'s flags (also ``casadock sweep dock``'s)."""
+    return SimulationOptions(integrator=args.integrator, time_limit=args.time_limit,
+                             compiled=True if args.compiled else None)
+
+
+def generated_names(model: str, scenarios) -> list[str]:
+    """The generated modules the docking runs of ``scenarios`` evaluate."""
+    if model == "spatial":
+        return ["spatial_docking"]
+    return sorted({f"docking_n{sc.probe.links}" for sc in scenarios})
 
 
 @naming_flags
 def run(args) -> int:
     if args.animate and args.out is None:
         raise ParameterError("--animate writes a GIF into --out DIR: give --out")
+    if args.stride is not None and not 1 <= args.stride <= 10**6:
+        raise ParameterError(f"--stride = {args.stride} is out of range: must be >= 1 and <= 1000000")
     refuse_case_with_compare(args)
     cases = CASES if args.compare else (args.case,)
     check = check_spatial_start if args.model == "spatial" else check_start
     simulate = simulate_spatial_docking if args.model == "spatial" else simulate_docking
-    scenarios = {c: check(scenario_from(args, c, args.model)) for c in cases}  # before any stage line
-    options = SimulationOptions(integrator=args.integrator, time_limit=args.time_limit, compiled=True if args.compiled else None)
+    built = {c: scenario_and_sources(args, c, args.model) for c in cases}
+    scenarios = {c: check(sc) for c, (sc, _) in built.items()}  # before any stage line
+    names = run_names(scenarios)
+    opts = options(args)
     out = output_dir(args.out)
-    results = {}
+    stride = args.stride or (10 if args.model == "spatial" else 1)  # spatial: its state is three times as wide
+    write = write_spatial_docking_history if args.model == "spatial" else write_docking_history
+    results, files = {}, []
     for c, sc in scenarios.items():
-        bar = Progress(f"dock: {c} probe, {sc.probe.links} links" + (", spatial" if args.model == "spatial" else ""))
+        name = names[c]
+        bar = Progress(f"dock: {probe_label(sc)}, {sc.probe.links} links" + (", spatial" if args.model == "spatial" else ""))
         try:
-            results[c] = simulate(sc, options, progress=bar)
+            results[name] = simulate(sc, opts, progress=bar)
         finally:
             bar.close()
         if out:
-            if args.model == "spatial":  # its state is three times as wide: every 10th point, and in contact
-                write_spatial_docking_history(results[c], out / f"docking_{c}.csv", stride=10)
-            else:
-                write_docking_history(results[c], out / f"docking_{c}.csv")
+            files.append(f"docking_{name}.{args.format}")
+            write(results[name], out / files[-1], stride=stride, fmt=args.format)
+    prov = provenance("dock", args, {names[c]: sc for c, sc in scenarios.items()} if args.compare else scenarios[args.case],
+                      {names[c]: src for c, (_, src) in built.items()} if args.compare else built[args.case][1],
+                      generated_names(args.model, scenarios.values()))
     if out and args.model == "spatial":
         from ..report import scene3d  # matplotlib: only for a command that draws
 
-        for c, r in results.items():
-            suffix = f"_{c}" if args.compare else ""
-            with progress.stage(f"dock: the 3-D scene, {c} probe"):
-                scene3d.spatial_scene(r, out / f"scene_3d{suffix}.png")
+        for name, r in results.items():
+            suffix = f"_{name}" if args.compare else ""
+            with progress.stage(f"dock: the 3-D scene, {probe_label(r.scenario)}"):
+                files.append(f"scene_3d{suffix}.png")
+                scene3d.spatial_scene(r, out / files[-1])
             if args.animate:
-                with progress.stage(f"dock: animation, {c} probe"):
-                    scene3d.spatial_animation(r, out / f"docking_3d{suffix}.gif")
+                with progress.stage(f"dock: animation, {probe_label(r.scenario)}"):
+                    files.append(f"docking_3d{suffix}.gif")
+                    scene3d.spatial_animation(r, out / files[-1])
     elif out:
         from ..report import plots, sketch  # matplotlib: only for a command that draws
 
         with progress.stage("dock: figures"):
-            plots.tug_angular_acceleration(results, out / "fig7_tug_angular_acceleration.png")
-            for c, r in results.items():
-                suffix = f"_{c}" if args.compare else ""
-                sketch.system_sketch(r.scenario, out / f"system_sketch{suffix}.png")
-                sketch.docking_snapshots(r, out / f"docking_snapshots{suffix}.png")
+            files.append("fig7_tug_angular_acceleration.png")
+            plots.tug_angular_acceleration(results, out / files[-1])
+            for name, r in results.items():
+                suffix = f"_{name}" if args.compare else ""
+                files += [f"system_sketch{suffix}.png", f"docking_snapshots{suffix}.png"]
+                sketch.system_sketch(r.scenario, out / files[-2])
+                sketch.docking_snapshots(r, out / files[-1])
         if args.animate:
-            for c, r in results.items():
-                with progress.stage(f"dock: animation, {c} probe"):
-                    sketch.docking_animation(r, out / f"docking{f'_{c}' if args.compare else ''}.gif")
+            for name, r in results.items():
+                with progress.stage(f"dock: animation, {probe_label(r.scenario)}"):
+                    files.append(f"docking{f'_{name}' if args.compare else ''}.gif")
+                    sketch.docking_animation(r, out / files[-1])
+    if out:
+        write_metadata(out, {**prov, "summary": _json(args, results)}, files)
     progress.summary(write=True, extra="; ".join(
-        f"{c}: {r.summary.outcome}, peak {r.summary.peak_tug_angular_acceleration_deg_s2:.0f} deg/s^2"
-        for c, r in results.items()))
+        f"{name}: {r.summary.outcome}, peak {r.summary.peak_tug_angular_acceleration_deg_s2:.0f} deg/s^2"
+        for name, r in results.items()))
     if args.json:
-        if args.compare:
-            obj = {c: r.summary.to_json() for c, r in results.items()}
-            peak = {c: r.summary.peak_tug_angular_acceleration_deg_s2 for c, r in results.items()}
-            obj["peak_ratio_short_to_long"] = peak["short"] / peak["long"] if peak["long"] > 0 else None
-            emit_json(obj)
-        else:
-            emit_json(results[args.case].summary.to_json())
+        emit_json({**_json(args, results), "provenance": prov})
         return 0
-    for c, r in results.items():
+    for name, r in results.items():
         s = r.summary
-        print(f"{c:5s} probe: {s.outcome}"
+        label = f"{name:5s} probe" if name in CASES else probe_label(r.scenario)
+        print(f"{label}: {s.outcome}"
               + (f" at t = {s.t_dock_s:.4f} s" if s.docked else "")
               + f"; peak tug angular acceleration {s.peak_tug_angular_acceleration_deg_s2:.1f} deg/s^2; "
               f"peak contact force {s.peak_contact_force_N:.0f} N over {s.contacts} contacts "
@@ -111,3 +142,16 @@ def run(args) -> int:
     if out:
         print(f"wrote {out}/")
     return 0
+
+
+def _json(args, results: dict) -> dict:
+    """The summary object of ``--json``: one run's summary, or with --compare each run's under
+    its name and the ratio of the second's peak to the first's (``peak_ratio_short_to_long``
+    for the paper's probes)."""
+    if not args.compare:
+        return next(iter(results.values())).summary.to_json()
+    obj = {name: r.summary.to_json() for name, r in results.items()}
+    (a, ra), (b, rb) = results.items()
+    peak_a, peak_b = ra.summary.peak_tug_angular_acceleration_deg_s2, rb.summary.peak_tug_angular_acceleration_deg_s2
+    obj[f"peak_ratio_{b}_to_{a}"] = peak_b / peak_a if peak_a > 0 else None
+    return obj

@@ -7,7 +7,8 @@ import math
 from ..analyse import modes
 from ..errors import NumericalError
 from ..params import ParameterError, presets
-from .common import emit_json, output_dir, path_arg, scenario_from
+from ..report.provenance import provenance, write_metadata
+from .common import emit_json, output_dir, path_arg, scenario_and_sources
 
 
 def register(ap) -> None:
@@ -60,11 +61,24 @@ def parse_lengths(text: str) -> list[float]:
     return [round(start + i * step, 12) for i in range(n)]
 
 
+#: the source of the values modes sets over the long probe's preset (modes.classic)
+CLASSIC_SOURCE = "casadock modes: the tip bodies' centres at the probe's ends (Section 3.2)"
+
+
 def scenario(args):
-    return scenario_from(args, model=args.model, base=modes.classic(presets.paper_long()))
+    """The scenario ``casadock modes`` computes (the long probe with the tip bodies' centres at
+    the probe's ends, then --scenario and --set) and the sources of the values it sets."""
+    sc, given = scenario_and_sources(args, model=args.model, base=modes.classic(presets.paper_long()))
+    return sc, {**dict.fromkeys(("nozzle.throat_distance", "tug.probe_offset"), CLASSIC_SOURCE), **given}
 
 
-def run(args) -> int:
+def generated_names(model: str) -> list[str]:
+    """The generated modules ``casadock modes`` evaluates."""
+    return ["boundary", "torsion"] if model == "spatial" else ["boundary"]
+
+
+def check_options(args) -> None:
+    """--convention, --count and --model together (also ``casadock sweep modes``')."""
     if args.convention not in modes.VARIANTS:
         raise ParameterError(f"--convention must be one of {', '.join(modes.VARIANTS)}, not {args.convention!r}")
     if args.count < 1:
@@ -72,8 +86,12 @@ def run(args) -> int:
     if args.model == "spatial" and args.convention != "physical":
         raise ParameterError(f"--model spatial takes --convention physical, not {args.convention!r}: the paper's "
                              "printed boundary conditions have no torsion")
+
+
+def run(args) -> int:
+    check_options(args)
     lengths = parse_lengths(args.lengths)
-    sc = scenario(args)
+    sc, sources = scenario(args)
     out = output_dir(args.out)
     vsc, conv = modes.variant(sc, args.convention)
     spectra = modes.spectra(vsc, lengths, args.count, conv)
@@ -86,7 +104,10 @@ def run(args) -> int:
     if out:
         from ..report.reproduce import write_modes_outputs  # matplotlib: only for a command that draws
 
-        write_modes_outputs(out, sc, spectra, args.count, args.convention)
+        files = write_modes_outputs(out, sc, spectra, args.count, args.convention)
+    prov = provenance("modes", args, sc, sources, generated_names(args.model))
+    if out:
+        write_metadata(out, prov, files)
     torsion = None
     if args.model == "spatial":
         from ..analyse.torsion import torsional_frequencies
@@ -99,20 +120,21 @@ def run(args) -> int:
             for row, t in zip(rows, torsion):
                 row["torsion_omega_rad_s"] = [float(w) for w in t]
             obj = {"model": "spatial", **obj}
-        emit_json(obj)
+        emit_json({**obj, "provenance": prov})
         return 0
     offsets = (sc.tug.probe_offset, sc.nozzle.throat_distance)
     where = ("tip bodies' centres at the probe's ends" if offsets == (0.0, 0.0) else
              f"tug centre {offsets[0]:g} m behind the root, debris centre {offsets[1]:g} m beyond the tip")
     print(f"Natural frequencies omega_i [rad/s], {args.convention} convention ({where}); "
           f"rigid-body modes excluded")
-    print(" i " + "".join(f"{f'l={s.length:g} m':>11s}" for s in spectra))
+    # seven significant digits: 1.000135 rad/s is not "1"
+    print(" i " + "".join(f"{f'l={s.length:g} m':>12s}" for s in spectra))
     for i in range(args.count):
-        print(f"{i + 1:2d} " + "".join(f"{s.omega[i]:11.4g}" for s in spectra))
+        print(f"{i + 1:2d} " + "".join(f"{s.omega[i]:12.7g}" for s in spectra))
     if torsion is not None:
         print("Torsional frequencies [rad/s] (the probe between the tug's and the debris' axial inertias)")
         for i in range(args.count):
-            print(f"{i + 1:2d} " + "".join(f"{t[i]:11.4g}" for t in torsion))
+            print(f"{i + 1:2d} " + "".join(f"{t[i]:12.7g}" for t in torsion))
     if out:
         print(f"wrote {out}/")
     return 0

@@ -18,7 +18,8 @@ from ..params.uncertainty import SPATIAL_QUANTITIES, uncertainty_from
 from ..report.montecarlo import csv_text, paired
 from ..studies.montecarlo import MC_OPTIONS, run_montecarlo
 from ..atomic import write_text
-from .common import add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg, planar_only, refuse_case_with_compare, set_values
+from ..report.provenance import provenance, write_metadata
+from .common import run_names, add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg, planar_only, refuse_case_with_compare, set_values
 
 SECTION = "montecarlo"
 
@@ -47,21 +48,24 @@ def register(ap) -> None:
 
 
 def _split_inputs(args):
-    """Scenario values and Monte Carlo distributions from --scenario and --set, kept apart."""
+    """Scenario values and Monte Carlo distributions from --scenario and --set, kept apart, and
+    the source of each scenario value (the file's path, --set or --links)."""
     scenario_values: dict = {}
     mc_values: dict = {}
+    sources: dict = {}
     if args.scenario:
         for name, val in read_scenario_file(args.scenario).items():
             if name.startswith(SECTION + "."):
                 mc_values[name[len(SECTION) + 1:]] = val
             else:
-                scenario_values[name] = val
+                scenario_values[name], sources[name] = val, str(args.scenario)
     for name, val in set_values(args.set, args.links).items():
         if name.startswith(SECTION + "."):
             mc_values[name[len(SECTION) + 1:]] = val
         else:
             scenario_values[name] = val
-    return scenario_values, uncertainty_from(mc_values), mc_values
+            sources[name] = "--links" if name == "probe.links" and args.links is not None else "--set"
+    return scenario_values, uncertainty_from(mc_values), mc_values, sources
 
 
 def _check_completed(case: str, result) -> None:
@@ -95,7 +99,7 @@ def run(args) -> int:
     check_workers(args.workers)
     if not (args.time_limit > 0 and args.time_limit <= 1e4):
         raise ParameterError(f"--time-limit = {args.time_limit:g} s is out of range: must be > 0 and <= 10000 s")
-    values, uncertainty, distributions = _split_inputs(args)
+    values, uncertainty, distributions, sources = _split_inputs(args)
     spatial = args.model == "spatial"
     if not spatial:
         planar_only(dict.fromkeys(values, "--set or the scenario file"))
@@ -109,12 +113,14 @@ def run(args) -> int:
     refuse_case_with_compare(args)
     cases = presets.CASES if args.compare else (args.case,)
     scenarios = {c: presets.case(c).with_values(values) for c in cases}
+    names = run_names(scenarios)
+    scenarios = {names[c]: sc for c, sc in scenarios.items()}
     options = SimulationOptions(**{**{f: getattr(MC_OPTIONS, f) for f in MC_OPTIONS.__dataclass_fields__},
                                    "time_limit": args.time_limit})
     out = output_dir(args.out)
     results = {}
     for c, sc in scenarios.items():
-        bar = Progress(f"montecarlo {c:5s}")
+        bar = Progress(f"montecarlo {c:5s}" if c in presets.CASES else f"montecarlo, {presets.probe_label(sc)}")
         try:
             results[c] = run_montecarlo(sc, args.samples, args.seed, uncertainty, options, workers=args.workers,
                                         backend=args.backend, scheduler=args.scheduler, progress=bar,
@@ -128,25 +134,34 @@ def run(args) -> int:
 
         plots.success_probability_map(results, out / "success_map.png")
     summaries = {c: r.summary() for c, r in results.items()}
+    models = ["spatial_docking"] if spatial else sorted({f"docking_n{sc.probe.links}" for sc in scenarios.values()})
+    prov = provenance("montecarlo", args, scenarios if args.compare else scenarios[next(iter(scenarios))],
+                      dict.fromkeys(scenarios, sources) if args.compare else sources, models)
+    prov["distributions"] = uncertainty.describe(spatial)
+    if out:
+        write_metadata(out, prov, [f"montecarlo_{c}.csv" for c in results] + ["success_map.png"])
     for c, r in results.items():
         _check_completed(c, r)
     if args.json:
         tagged = {c: ({"model": "spatial", **s.to_json()} if spatial else s.to_json()) for c, s in summaries.items()}
         if args.compare:
             obj = dict(tagged)
-            obj["paired_long_vs_short"] = paired(results["long"], results["short"]).to_json()
-            emit_json(obj)
+            (a, ra), (b, rb) = results.items()
+            obj[f"paired_{a}_vs_{b}"] = paired(ra, rb).to_json()
         else:
-            emit_json(tagged[args.case])
+            obj = next(iter(tagged.values()))
+        emit_json({**obj, "provenance": prov})
         return 0
     for c, s in summaries.items():
         lo, hi = s.ci95
         counts = ", ".join(f"{k} {v}" for k, v in s.outcomes.items())
-        print(f"{c:5s} probe: P(docked) = {s.success_probability:.3f} (95 % CI {lo:.3f}-{hi:.3f}) over "
+        label = f"{c:5s} probe" if c in presets.CASES else presets.probe_label(scenarios[c])
+        print(f"{label}: P(docked) = {s.success_probability:.3f} (95 % CI {lo:.3f}-{hi:.3f}) over "
               f"{s.samples} samples [{counts}]; {s.runs_per_second:.2f} runs/s")
     if args.compare:
-        pr = paired(results["long"], results["short"])
-        print(f"paired: only long docked {pr.first_only}, only short docked {pr.second_only} "
+        (a, ra), (b, rb) = results.items()
+        pr = paired(ra, rb)
+        print(f"paired: only {a} docked {pr.first_only}, only {b} docked {pr.second_only} "
               f"(McNemar p = {pr.mcnemar_p:.3g})")
     if out:
         print(f"wrote {out}/")

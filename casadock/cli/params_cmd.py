@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 from ..params import iter_parameters, range_text
-from .common import add_scenario_options, emit_json, scenario_from
+from ..report.provenance import provenance
+from .common import add_scenario_options, emit_json, scenario_and_sources
 
 
 def register(ap) -> None:
@@ -13,12 +14,15 @@ def register(ap) -> None:
 
 
 def run(args) -> int:
-    scenario = scenario_from(args)
+    scenario, sources = scenario_and_sources(args)
+    # a value set by the scenario file, --set or --links names it as its source
     rows = [dict(name=name, value=value, unit=meta["unit"], range=range_text(meta),
-                 source=meta["source"], description=meta["doc"])
+                 source=sources.get(name, meta["source"]), description=meta["doc"])
             for name, value, meta in iter_parameters(scenario)]
     if args.json:
-        emit_json({"case": args.case, "parameters": rows})
+        prov = provenance("params", args, scenario, sources)
+        emit_json({"case": args.case, "parameters": rows,
+                   "provenance": {k: v for k, v in prov.items() if k != "scenario"}})  # the rows above are it
         return 0
     w = max(len(r["name"]) for r in rows)
     print(f"# case: {args.case}")

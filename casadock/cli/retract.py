@@ -15,7 +15,9 @@ from ..drive import Bounds, Manoeuvre
 from ..progress import Progress
 from ..studies import STARTS, STRATEGIES, TOLERANCE, RetractionStudySummary, retract
 from ..studies.mpc import HORIZON, study_mpc
-from .common import add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg, scenario_from
+from ..report.histories import FORMATS
+from ..report.provenance import provenance, write_metadata
+from .common import add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg, scenario_and_sources
 
 
 
@@ -69,12 +71,23 @@ def register(ap) -> None:
     add_scenario_options(ap, case=False)
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
     ap.add_argument("--out", type=path_arg, metavar="DIR",
-                    help="write the histories (CSV) and the comparison plot (PNG), constant vs optimal")
+                    help="write the histories (CSV) and the comparison plot (PNG), constant vs optimal; "
+                    "metadata.json: the scenario, the options, the version and the generated models' hashes")
+    ap.add_argument("--format", choices=FORMATS, default="csv",
+                    help="--out's histories: CSV text, or numpy's compressed .npz (one array per column) [%(default)s]")
     ap.set_defaults(func=run)
 
 
-@naming_flags
-def run(args) -> int:
+def generated_names(args, links: int) -> list[str]:
+    """The generated modules a retraction study evaluates: the retraction model, and from the
+    latched start the docking model too."""
+    return [f"retraction_n{links}"] + ([f"docking_n{links}"] if args.start == "latched" else [])
+
+
+def study_settings(args):
+    """The checked settings of ``casadock retract``'s flags (also ``casadock sweep retract``'s):
+    the scenario, the sources of its values, and the keywords of casadock.studies.retract
+    after the scenario."""
     if args.torque is not None and args.strategy == "constant":
         raise ParameterError("--torque needs --strategy optimal or mpc: the constant rate flies no torque")
     for name, value, allowed in (("--strategy", args.strategy, STRATEGIES + ("mpc",)), ("--start", args.start, STARTS),
@@ -94,20 +107,27 @@ def run(args) -> int:
         raise ParameterError(f"--workers {args.workers} needs --ensemble K or --strategy mpc: only the ensemble's "
                              "and the plants' runs are parallel")
     check_workers(args.workers)
-    sc = scenario_from(args, "long", model="planar")
+    sc, sources = scenario_and_sources(args, "long", model="planar")
     bounds = Bounds(rate=args.max_rate, acceleration=args.max_acceleration, jerk=args.max_jerk,
                     torque=args.torque if args.torque is not None else Bounds.torque, torque_rate=args.torque_rate)
     manoeuvre = Manoeuvre(args.initial, args.final, args.duration, args.intervals, bounds=bounds)
     problem = ControlProblem(extension=args.extension, torque=args.torque is not None, jerk_weight=args.jerk_weight)
-    solver = SolverOptions(hessian=args.hessian)
+    kwargs = dict(manoeuvre=manoeuvre, strategy=args.strategy, start=args.start, problem=problem,
+                  solver=SolverOptions(hessian=args.hessian), mode_energy=args.mode_energy, samples=args.samples,
+                  tolerance=args.tolerance)
+    return sc, sources, kwargs
+
+
+@naming_flags
+def run(args) -> int:
+    sc, sources, kwargs = study_settings(args)
     out = output_dir(args.out)
+    prov = provenance("retract", args, sc, sources, generated_names(args, sc.probe.links))
     if args.strategy == "mpc":
-        return _mpc(args, sc, manoeuvre, problem, solver)
+        return _mpc(args, sc, kwargs["manoeuvre"], kwargs["problem"], kwargs["solver"], prov)
     try:
-        study = retract(sc, manoeuvre, args.strategy, args.start, problem, solver, args.mode_energy,
-                        log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr, flush=True),
-                        samples=args.samples, tolerance=args.tolerance, ensemble=args.ensemble, spread=args.spread,
-                        workers=args.workers)
+        study = retract(sc, **kwargs, log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr, flush=True),
+                        ensemble=args.ensemble, spread=args.spread, workers=args.workers)
     except RuntimeError as exc:
         interrupt.check()  # a signal that the solver turned into its failure
         if isinstance(exc, NumericalError):
@@ -120,12 +140,15 @@ def run(args) -> int:
     if out:
         from ..report.plots import retraction_figure
 
-        write_retraction_history(study.baseline, out / "retraction_constant.csv", study.frequencies)
+        files = [f"retraction_constant.{args.format}", "retraction.png"]
+        write_retraction_history(study.baseline, out / files[0], study.frequencies, fmt=args.format)
         if study.optimal is not None:
-            write_retraction_history(study.optimal, out / "retraction_optimal.csv", study.frequencies)
+            files.append(f"retraction_optimal.{args.format}")
+            write_retraction_history(study.optimal, out / files[-1], study.frequencies, fmt=args.format)
         retraction_figure(study, out / "retraction.png")
+        write_metadata(out, {**prov, "summary": summary.to_json()}, files)
     if args.json:
-        emit_json(summary.to_json())
+        emit_json({**summary.to_json(), "provenance": prov})
     else:
         _print(summary)
     if study.result is None:  # the optimiser's failure: the summary above says how far it came
@@ -135,7 +158,7 @@ def run(args) -> int:
     return 0
 
 
-def _mpc(args, sc, manoeuvre, problem, solver) -> int:
+def _mpc(args, sc, manoeuvre, problem, solver, prov) -> int:
     bar = Progress("retract: plants")
     study = study_mpc(sc, manoeuvre, problem, solver, args.replan_every, args.plants, args.seed, workers=args.workers,
                       horizon=args.horizon or None,
@@ -144,7 +167,7 @@ def _mpc(args, sc, manoeuvre, problem, solver) -> int:
     bar.close()
     summary = study.summary()
     if args.json:
-        emit_json(summary.to_json())
+        emit_json({**summary.to_json(), "provenance": prov})
         return 0
     print(f"Retraction {summary.from_m:g} -> {summary.to_m:g} m in {summary.duration_s:g} s, receding-horizon "
           f"control on {summary.plants} plants (seed {summary.seed}), re-planning every "

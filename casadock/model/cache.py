@@ -335,3 +335,14 @@ def spatial_module() -> ModuleType:
 def torsion_module() -> ModuleType:
     """The generated module of the probe's torsional boundary problem."""
     return _single_module("torsion", "the torsional boundary problem", "torsion_hash", "torsion_target")
+
+
+def fingerprint(name: str) -> str:
+    """The derivation-input hash (``INPUTS_SHA256``, the one its header carries) of the
+    generated module ``name``: ``docking_n10``, ``retraction_n5``, ``boundary``,
+    ``spatial_docking`` or ``torsion``; the module is loaded (committed or cached) if it was not."""
+    singles = {"boundary": boundary_module, "spatial_docking": spatial_module, "torsion": torsion_module}
+    if name in singles:
+        return singles[name]().INPUTS_SHA256
+    configuration, _, links = name.rpartition("_n")
+    return generated_module(configuration, int(links)).INPUTS_SHA256

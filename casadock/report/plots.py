@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..model import max_offset  # noqa: E402
+from ..params.presets import CASES, paper_case, probe_name  # noqa: E402
 
 
 _STYLE = {"long": dict(color="tab:blue", ls="--"), "short": dict(color="tab:red", ls="-")}
@@ -33,14 +34,22 @@ def _title(ax, text: str, fontsize: float = 9) -> None:
     ax.set_title("\n".join(textwrap.wrap(text, per_line, break_on_hyphens=False)), fontsize=fontsize)
 
 
+def _probe_word(sc) -> str:
+    """"long probe" or "short probe" for the paper's probes, else "custom probe" (its length and
+    EJ follow in the titles)."""
+    name = probe_name(sc)
+    return f"{name} probe" if name in CASES else "custom probe"
+
+
 #: The paper's Fig. 7 (Section 4.2): the long probe's tug angular acceleration stays below
 #: 50 deg/s^2 ("less than"), the short probe's reaches 520 deg/s^2.
 PAPER_FIG7_DEG_S2 = {"long": ("below", 50.0), "short": ("peak", 520.0)}
 
 
 def tug_angular_acceleration(results: dict, path: Path) -> Path:
-    """Fig. 7: the tug's angular acceleration [deg/s^2] against time, one panel per probe (each
-    on its own scale), raw and low-pass filtered, with the paper's value as reference lines."""
+    """Fig. 7: the tug's angular acceleration [deg/s^2] against time, one panel per run (each
+    on its own scale), raw and low-pass filtered; the paper's value as reference lines on the
+    paper's scenarios only (casadock.params.presets.paper_case)."""
     names = list(results)
     fig, axes = plt.subplots(len(names), 1, figsize=(8, 3.3 * len(names) + 0.4), squeeze=False, sharex=True)
     for ax, name in zip(axes[:, 0], names):
@@ -53,7 +62,7 @@ def tug_angular_acceleration(results: dict, path: Path) -> Path:
         ax.plot(r.t, np.degrees(r.tug_angular_acceleration_filtered), lw=1.8, color=colour,
                 label=f"casadock, {s.filter_hz:g} Hz low-pass: peak "
                       f"{s.peak_tug_angular_acceleration_filtered_deg_s2:.0f} deg/s$^2$")
-        kind, value = PAPER_FIG7_DEG_S2.get(name, (None, None))
+        kind, value = PAPER_FIG7_DEG_S2.get(paper_case(sc), (None, None))
         if kind == "below":
             ax.axhspan(-value, value, color="tab:green", alpha=0.12, lw=0,
                        label=f"paper Fig. 7: |α| < {value:g} deg/s$^2$")
@@ -63,13 +72,16 @@ def tug_angular_acceleration(results: dict, path: Path) -> Path:
             for k, v in enumerate((-value, value)):
                 ax.axhline(v, color="k", lw=1.0, ls="--", label=f"paper Fig. 7: {value:g} deg/s$^2$" if k else None)
         ax.set_ylabel("α$_{tug}$ [deg/s$^2$]")
-        _title(ax, f"{name} probe: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$, "
-                   f"n = {sc.probe.links}; {s.outcome}" + (f" at {s.t_dock_s:.3f} s" if s.docked else ""),
+        where = "" if paper_case(sc) else " (not the paper's scenario)"
+        _title(ax, f"{_probe_word(sc)}{where}: l = {sc.probe.length:g} m, "
+                   f"EJ = {sc.probe.bending_stiffness:g} N m$^2$, n = {sc.probe.links}; {s.outcome}" + (f" at {s.t_dock_s:.3f} s" if s.docked else ""),
                fontsize=10)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="best", framealpha=0.85)
     axes[-1, 0].set_xlabel("time [s]")
-    fig.suptitle("Docking: the tug's angular acceleration (paper Fig. 7), each probe on its own scale", fontsize=11)
+    paper = all(paper_case(r.scenario) for r in results.values())
+    fig.suptitle("Docking: the tug's angular acceleration" + (" (paper Fig. 7)" if paper else "")
+                 + ", each run on its own scale", fontsize=11)
     return _save(fig, path)
 
 
@@ -123,7 +135,7 @@ def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (
         ax.set_xlim(x_edges[0], x_edges[-1])
         ax.set_ylim(y_edges[0], y_edges[-1])
         lo, hi = s.ci95
-        ax.set_title(f"{name}: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$\n"
+        ax.set_title(f"{_probe_word(sc)}: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$\n"
                      f"P(docked) = {s.success_probability:.3f} [{lo:.3f}, {hi:.3f}], n = {s.samples}",
                      fontsize=9)
         ax.set_xlabel("initial offset of the tip from the nozzle axis [m]")
@@ -260,4 +272,30 @@ def mpc_figure(study, path: Path) -> Path:
     bx.set_xticks(x)
     bx.legend(loc="lower right", fontsize=8)
     bx.grid(alpha=0.3, axis="y")
+    return _save(fig, path)
+
+
+def sweep_figure(axes, rows: list[dict], result: str, unit: str, path: Path) -> Path:
+    """A trade study's figure: ``result`` [unit] against the first swept input, one line per
+    combination of the others (``axes``: casadock.studies.sweep.Axis; ``rows``: the points'
+    flat {"inputs": {...}, "results": {...}}); a point whose run failed is left out."""
+    x_axis, others = axes[0], axes[1:]
+    groups: dict[tuple, list] = {}
+    for row in rows:
+        key = tuple(row["inputs"][a.name] for a in others)
+        value = row["results"].get(result)
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            groups.setdefault(key, []).append((row["inputs"][x_axis.name], float(value)))
+    fig, ax = plt.subplots(figsize=(7.5, 4.6))
+    for key, points in groups.items():
+        xs, ys = zip(*sorted(points))
+        label = ", ".join(f"{a.name} = {v:g}{'' if a.unit == '1' else ' ' + a.unit}" for a, v in zip(others, key))
+        ax.plot(xs, ys, "o-", ms=4, label=label or None)
+    x_unit = "" if x_axis.unit == "1" else f" [{x_axis.unit}]"
+    ax.set_xlabel(f"{x_axis.name}{x_unit}")
+    ax.set_ylabel(f"{result}" + ("" if unit == "1" else f" [{unit}]"))
+    _title(ax, f"{result} against {x_axis.name} ({len(rows)} points)", fontsize=10)
+    ax.grid(alpha=0.3)
+    if others:
+        ax.legend(fontsize=8)
     return _save(fig, path)

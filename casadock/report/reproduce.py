@@ -103,8 +103,8 @@ peak, which converges with n, gives the more robust comparison.
 """
 
 
-def write_modes_outputs(out: Path, sc: Scenario, spectra, count: int, convention: str) -> None:
-    """The modes table (CSV) and Figs. 8-12 into ``out``; ``convention`` is one of
+def write_modes_outputs(out: Path, sc: Scenario, spectra, count: int, convention: str) -> list[str]:
+    """The modes table (CSV) and Figs. 8-12 into ``out``, and their names; ``convention`` is one of
     ``modes.VARIANTS`` (applied to ``sc`` here); the initial condition of Figs. 10-12 is
     ``modes.InitialBow()``, a half-sine bow with its rigid-body part removed, at rest."""
     buf = io.StringIO()
@@ -136,6 +136,8 @@ def write_modes_outputs(out: Path, sc: Scenario, spectra, count: int, convention
     plots.mid_acceleration_vs_length_figure(fine, peaks, out / "fig12_mid_probe_acceleration.png",
                                             f"Fig. 12: peak mid-probe acceleration ({name} convention); "
                                             f"initial half-sine bow {initial.amplitude:g} m")
+    return ["modes_frequencies.csv", "fig8_mode_shapes_l10.png", "fig9_mode_shapes_l5.png", "fig10_mid_probe_l10.png",
+            "fig11_mid_probe_l5.png", "fig12_mid_probe_acceleration.png"]
 
 
 #: The rows of the report's Table 2: label -> the ``casadock modes --convention`` variant.
