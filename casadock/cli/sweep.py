@@ -19,15 +19,18 @@ import csv
 import importlib
 import io
 import json
+import math
 import re
 import sys
+from dataclasses import dataclass
 
 from ..atomic import write_text
+from ..errors import NumericalError
 from ..parallel import BACKENDS
-from ..params import ParameterError, iter_parameters, parse_assignment
+from ..params import ParameterError, Scenario, iter_parameters, parse_assignment
 from ..progress import Progress
 from ..report.provenance import provenance, write_metadata
-from ..studies.sweep import DockPoint, ModesPoint, RetractPoint, flatten, grid, parse_axis, run_sweep
+from ..studies.sweep import flatten, grid, parse_axis, run_sweep
 from .common import check_workers, emit_json, json_text, naming_flags, output_dir, path_arg, planar_only, set_values
 
 TARGETS = {
@@ -47,6 +50,69 @@ REFUSED = {
     "stride": ("--stride", "a sweep writes no histories"),
     "ensemble": ("--ensemble", "a sweep runs each point once"),
 }
+
+
+# --- the points: each target's figures of one scenario, as the single command computes them ---
+
+@dataclass(frozen=True)
+class DockPoint:
+    """One docking simulation: ``casadock dock --json``'s summary (with ``model`` spatial, the
+    spatial model's)."""
+
+    options: object  # casadock.simulate.SimulationOptions
+    model: str = "planar"
+
+    def __call__(self, scenario: Scenario) -> dict:
+        if self.model == "spatial":
+            from ..simulate.spatial_docking import simulate_spatial_docking
+
+            return simulate_spatial_docking(scenario, self.options).summary.to_json()
+        from ..simulate import simulate_docking
+
+        return simulate_docking(scenario, self.options).summary.to_json()
+
+
+@dataclass(frozen=True)
+class ModesPoint:
+    """The first ``count`` elastic frequencies at the scenario's probe length, as ``casadock
+    modes --convention <convention>`` gives them (``omega_rad_s``; with ``model`` spatial also
+    ``torsion_omega_rad_s``)."""
+
+    convention: str
+    count: int
+    model: str = "planar"
+
+    def __call__(self, scenario: Scenario) -> dict:
+        from ..analyse import modes
+
+        vsc, conv = modes.variant(scenario, self.convention)
+        (spectrum,) = modes.spectra(vsc, [scenario.probe.length], self.count, conv)
+        omega = [float(w) for w in spectrum.omega]
+        if not all(math.isfinite(w) and w > 0 for w in omega):  # as casadock modes checks
+            raise NumericalError(f"the boundary problem's root finding gave omega = {omega} rad/s: not positive "
+                                 "and finite")
+        row = {"length_m": spectrum.length, "omega_rad_s": omega}
+        if self.model == "spatial":
+            from ..analyse.torsion import torsional_frequencies
+
+            row["torsion_omega_rad_s"] = [float(w) for w in torsional_frequencies(scenario, spectrum.length,
+                                                                                   self.count)]
+        return row
+
+
+@dataclass(frozen=True)
+class RetractPoint:
+    """One retraction study (``casadock retract --json``'s summary): ``kwargs`` are
+    :func:`casadock.studies.retract`'s after the scenario (manoeuvre, strategy, start, problem,
+    solver, mode_energy, samples, tolerance)."""
+
+    kwargs: dict
+
+    def __call__(self, scenario: Scenario) -> dict:
+        from ..studies import retract
+
+        return retract(scenario, **self.kwargs).summary().to_json()
+
 
 
 def register(ap) -> None:
@@ -166,6 +232,24 @@ def _csv(axes, rows: list[dict]) -> str:
     return buf.getvalue()
 
 
+def _results_named(args) -> list[str]:
+    """The (flattened) result keys a point of the target gives: --plot is checked against them
+    before any point runs."""
+    from dataclasses import fields
+
+    if args.target == "dock":
+        from ..simulate.docking import DockingSummary
+        from ..simulate.spatial_docking import SpatialDockingSummary
+
+        return [f.name for f in fields(SpatialDockingSummary if args.model == "spatial" else DockingSummary)]
+    if args.target == "modes":
+        families = ["omega_rad_s"] + (["torsion_omega_rad_s"] if args.model == "spatial" else [])
+        return ["length_m"] + [f"{f}.{k + 1}" for f in families for k in range(args.count)]
+    from ..studies.retraction import OptimisationSummary, RetractionStudySummary
+
+    return [f.name for cls in (RetractionStudySummary, OptimisationSummary) for f in fields(cls)]
+
+
 def _check_plot(args, sample: dict) -> str:
     """The --plot result's unit; ParameterError if the results have no such number."""
     flat = flatten(sample)
@@ -190,6 +274,11 @@ def run(args) -> int:
             raise ParameterError(f"{a.name} is swept and also fixed by {how}: give it once")
     points = grid(axes)
     base, sources, point, check, models = _settings(args, fixed)
+    if args.target == "retract" and args.strategy == "constant" and args.plot == DEFAULT_PLOT["retract"]:
+        args.plot = "constant_rate_final_vibration_energy_J"  # the constant strategy's own figure
+    known = _results_named(args)
+    if args.plot not in known:
+        raise ParameterError(f"--plot {args.plot!r} is not a result of sweep {args.target}: one of {', '.join(known)}")
     if getattr(args, "model", "planar") == "planar":
         planar_only(dict.fromkeys((a.name for a in axes), "--set"))
     scenarios = []
@@ -210,8 +299,6 @@ def run(args) -> int:
              "scenario": {name: value for name, value, _ in iter_parameters(sc)}, "_scenario": sc}
             for i, (values, res, sc) in enumerate(zip(points, results, scenarios))]
     ok = [r for r in rows if "failure" not in r["results"]]
-    if args.target == "retract" and args.strategy == "constant" and args.plot == DEFAULT_PLOT["retract"]:
-        args.plot = "constant_rate_final_vibration_energy_J"  # the constant strategy's own figure
     unit = _check_plot(args, ok[0]["results"]) if ok else "1"
     swept = {a.name: "swept (--set)" for a in axes}
     prov = provenance(f"sweep {args.target}", args, base, {**sources, **swept},

@@ -50,6 +50,8 @@ def options(args) -> dict:
 
 def generated_models(names) -> dict[str, str]:
     """{module: its derivation-input hash} of the generated modules ``names``."""
+    if not names:
+        return {}
     from ..model.cache import fingerprint  # CasADi: only for a command that ran a model
 
     return {name: fingerprint(name) for name in names}

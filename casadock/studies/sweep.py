@@ -9,10 +9,9 @@ a negative STEP runs downwards) or a list ``A,B,C``::
 
 :func:`grid` gives the points (the first axis varies slowest), :func:`run_sweep` runs a
 point function over their scenarios on the executor (casadock.parallel: this process, a
-local pool or Dask, the results in the points' order whatever the workers). The point
-functions (:class:`DockPoint`, :class:`ModesPoint`, :class:`RetractPoint`) return the
-flat figures of the command they stand for: ``casadock dock --json``'s summary, ``casadock
-modes``' frequencies at the point's length, ``casadock retract --json``'s summary.
+local pool or Dask, the results in the points' order whatever the workers) with a point
+function of the scenario that returns the point's figures as JSON (the command line's:
+casadock.cli.sweep).
 """
 
 from __future__ import annotations
@@ -118,66 +117,6 @@ def flatten(obj: dict, prefix: str = "") -> dict:
         else:
             out[name] = value
     return out
-
-
-@dataclass(frozen=True)
-class DockPoint:
-    """One docking simulation: ``casadock dock --json``'s summary (with ``model`` spatial, the
-    spatial model's)."""
-
-    options: object  # casadock.simulate.SimulationOptions
-    model: str = "planar"
-
-    def __call__(self, scenario: Scenario) -> dict:
-        if self.model == "spatial":
-            from ..simulate.spatial_docking import simulate_spatial_docking
-
-            return simulate_spatial_docking(scenario, self.options).summary.to_json()
-        from ..simulate import simulate_docking
-
-        return simulate_docking(scenario, self.options).summary.to_json()
-
-
-@dataclass(frozen=True)
-class ModesPoint:
-    """The first ``count`` elastic frequencies at the scenario's probe length, as ``casadock
-    modes --convention <convention>`` gives them (``omega_rad_s``; with ``model`` spatial also
-    ``torsion_omega_rad_s``)."""
-
-    convention: str
-    count: int
-    model: str = "planar"
-
-    def __call__(self, scenario: Scenario) -> dict:
-        from ..analyse import modes
-
-        vsc, conv = modes.variant(scenario, self.convention)
-        (spectrum,) = modes.spectra(vsc, [scenario.probe.length], self.count, conv)
-        omega = [float(w) for w in spectrum.omega]
-        if not all(math.isfinite(w) and w > 0 for w in omega):
-            raise NumericalError(f"the boundary problem's root finding gave omega = {omega} rad/s: not positive "
-                                 "and finite")
-        row = {"length_m": spectrum.length, "omega_rad_s": omega}
-        if self.model == "spatial":
-            from ..analyse.torsion import torsional_frequencies
-
-            row["torsion_omega_rad_s"] = [float(w) for w in torsional_frequencies(scenario, spectrum.length,
-                                                                                   self.count)]
-        return row
-
-
-@dataclass(frozen=True)
-class RetractPoint:
-    """One retraction study (``casadock retract --json``'s summary): ``kwargs`` are
-    :func:`casadock.studies.retract`'s after the scenario (manoeuvre, strategy, start, problem,
-    solver, mode_energy, samples, tolerance)."""
-
-    kwargs: dict
-
-    def __call__(self, scenario: Scenario) -> dict:
-        from .retraction import retract
-
-        return retract(scenario, **self.kwargs).summary().to_json()
 
 
 def _run_point(point, scenario: Scenario) -> dict:
