@@ -19,8 +19,9 @@ from casadock.params import load_scenario, presets
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = sorted((ROOT / "examples").glob("*.py"))
 DOC_SCRIPTS = sorted((ROOT / "docs").glob("*.py"))
-#: examples whose quick mode still takes seconds (an OCP solve): the slow tier's
-SLOW_EXAMPLES = {"retract.py"}
+#: examples whose quick mode still takes seconds (an OCP solve; replot.py's own run and two
+#: processes, its reading tested in-process by test_provenance): the slow tier's
+SLOW_EXAMPLES = {"retract.py", "replot.py"}
 
 
 def _run(args, **env):
