@@ -30,7 +30,9 @@ Where it writes (the logging-style opt-in):
   turns it off again.
 
 :func:`summary` gives (and with ``write=True`` prints) one closing line, the stages closed
-since :func:`enable` (or :func:`reset`) and their wall times.
+since :func:`enable` (or :func:`reset`) and their wall times: the outermost stages only (a
+stage that ran within another is part of that one's time, not added to it), so that their
+times add up to at most the total.
 
 Python API, for a run of your own: pass ``progress=Progress("my run", enabled=True)`` (or
 any ``callable(done, total)``) to ``simulate_docking``, ``run_montecarlo`` and the ensemble
@@ -142,7 +144,7 @@ class Progress:
         self.wall = self.elapsed()
         if ok:
             self.fraction = 1.0
-        _state["stages"].append((self.label, self.wall, ok))
+        _state["stages"].append((self.label, self.wall, ok, self.t0))
         if not self.enabled:
             return
         if self.tty:
@@ -174,11 +176,21 @@ def stage(label: str, enabled: bool | None = None, stream: TextIO | None = None)
     bar.close(ok=True)
 
 
+def _outermost(stages: list) -> list[tuple[str, float, bool]]:
+    """(label, wall, ok) of the stages (closed in order, with their start times) that did not
+    run within another: a stage closed after this one that started before it contains it."""
+    out = []
+    for i, (label, wall, ok, start) in enumerate(stages):
+        if not any(s2 <= start and s2 + w2 >= start + wall for _, w2, _, s2 in stages[i + 1:]):
+            out.append((label, wall, ok))
+    return out
+
+
 def summary(write: bool = False, stream: TextIO | None = None, extra: str = "") -> str:
     """One line: the stages closed since :func:`enable` / :func:`reset`, each with its wall
     time, and the total; ``extra`` is appended (the key numbers of the run). Written to the
     progress stream when ``write`` and progress is enabled (or ``stream`` is given)."""
-    stages = _state["stages"]
+    stages = _outermost(_state["stages"])
     t0 = _state["t0"]
     total = (time.perf_counter() - t0) if t0 is not None else sum(w for _, w, _ in stages)
     parts = ", ".join(f"{label} {w:.1f} s" + ("" if ok else " (failed)") for label, w, ok in stages)

@@ -89,6 +89,26 @@ def test_modes_figures_titles_fit(tmp_path):
         sc, reproduce.PAPER_TABLE2_LENGTHS, 3)}, reproduce.PAPER_TABLE2, tmp_path / "t2.png"))
 
 
+def test_progress_summary_adds_up_the_outermost_stages_only():
+    """A stage run within another (reproduce's docking within its docking section) is part of
+    the outer one's time: the closing line lists and counts the outer stages only."""
+    out = io.StringIO()
+    progress.enable(out)
+    try:
+        with progress.stage("section"):
+            with progress.stage("inner run"):
+                pass
+            with progress.stage("inner figures"):
+                pass
+        with progress.stage("next section"):
+            pass
+        line = progress.summary()
+    finally:
+        progress.disable()
+    assert line.startswith("casadock: 2 stages in") and "section" in line and "next section" in line
+    assert "inner" not in line
+
+
 def test_progress_prints_stage_lines_off_a_terminal_and_reaches_100():
     out = io.StringIO()
     progress.enable(out)
