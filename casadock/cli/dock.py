@@ -46,8 +46,8 @@ def register(ap) -> None:
     ap.add_argument("--format", choices=FORMATS, default="csv",
                     help="--out's histories: CSV text, or numpy's compressed .npz (one array per column) [%(default)s]")
     ap.add_argument("--animate", action="store_true",
-                    help="also write an animated GIF of each run into --out (a few hundred frames; about 30 s "
-                    "each on an idle machine, minutes under load)")
+                    help="also write an animated GIF of each run into --out (a few hundred frames; the long "
+                    "probe's took 34 s at a load of 3, longer on a busier machine)")
     ap.set_defaults(func=run)
 
 

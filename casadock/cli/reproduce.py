@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..params import presets
+from ..report.provenance import provenance, write_metadata
 from ..report.reproduce import reproduce
 from .common import path_arg, output_dir
 
@@ -18,6 +20,11 @@ def register(ap) -> None:
 
 
 def run(args) -> int:
-    report = reproduce(output_dir(args.out), full=args.full)
+    out = output_dir(args.out)
+    report = reproduce(out, full=args.full)
+    links = 10 if args.full else 5  # the retraction's and the spatial section's (report.reproduce)
+    models = ["boundary", "docking_n10", f"docking_n{links}", f"retraction_n{links}", "spatial_docking"]
+    prov = provenance("reproduce", args, {c: presets.case(c) for c in presets.CASES}, models=sorted(set(models)))
+    write_metadata(out, prov, [p.name for p in out.iterdir() if p.is_file() and p.name != "metadata.json"])
     print(f"wrote {report}")
     return 0

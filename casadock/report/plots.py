@@ -291,6 +291,9 @@ def sweep_figure(axes, rows: list[dict], result: str, unit: str, path: Path) -> 
         xs, ys = zip(*sorted(points))
         label = ", ".join(f"{a.name} = {v:g}{'' if a.unit == '1' else ' ' + a.unit}" for a, v in zip(others, key))
         ax.plot(xs, ys, "o-", ms=4, label=label or None)
+    values = [y for points in groups.values() for _, y in points]
+    if values and min(values) > 0 and max(values) > 30 * min(values):
+        ax.set_yscale("log")  # results over decades: each line legible
     x_unit = "" if x_axis.unit == "1" else f" [{x_axis.unit}]"
     ax.set_xlabel(f"{x_axis.name}{x_unit}")
     ax.set_ylabel(f"{result}" + ("" if unit == "1" else f" [{unit}]"))
