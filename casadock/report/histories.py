@@ -3,7 +3,8 @@
 
 Two formats (:data:`FORMATS`): ``csv``, a header line of the column names and the rows; ``npz``,
 numpy's compressed archive with one array per column under the same names
-(``numpy.load(path)["t_s"]``), a fifth of the size and read without parsing text.
+(``numpy.load(path)["t_s"]``), every double in full, read without parsing text, and under half
+the size (the long probe's docking: 16 MB against 36 MB).
 """
 
 from __future__ import annotations
