@@ -151,7 +151,7 @@ def test_cli_json(capsys, tmp_path):
     assert obj["strategy"] == "constant" and obj["ipopt_iterations"] == 0
     # the simulation's energy balance closes (its error reported, 1.6e-8 J on 1 J of vibration)
     assert obj["energy_balance_error_J"] == obj["constant_rate_energy_balance_error_J"] < 1e-6
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["retraction.png", "retraction_constant.csv"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["metadata.json", "retraction.png", "retraction_constant.csv"]
     lines = (tmp_path / "retraction_constant.csv").read_text().splitlines()
     header = lines[0].split(",")
     assert header[:2] == ["t_s", "length_m"] and "omega1_rad_s" in header
