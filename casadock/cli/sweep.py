@@ -115,6 +115,11 @@ class RetractPoint:
 
 
 
+#: the options the sweep's help leaves out: refused (REFUSED, --format, modes' --lengths), or the
+#: ensemble's and the controller's, which a sweep's constant or optimal retraction does not read
+HIDDEN = set(REFUSED) | {"format", "lengths", "spread", "plants", "seed", "replan_every", "horizon"}
+
+
 def register(ap) -> None:
     from . import _Parser  # the command line's parser: one-line errors, status 2
 
@@ -125,6 +130,9 @@ def register(ap) -> None:
                            description=f"casadock sweep {name}: {help_line}; --set NAME=START:STOP:STEP or "
                            "NAME=A,B,C sweeps NAME (the cartesian product of every swept NAME)")
         importlib.import_module(f"{__package__}.{name}").register(p)
+        for action in p._actions:  # the single command's options a sweep refuses or ignores: not in its help
+            if action.dest in HIDDEN:
+                action.help = argparse.SUPPRESS
         p.add_argument("--workers", type=int, default=1, metavar="K",
                        help="worker processes (local) or LocalCluster workers (dask) for the points [%(default)s]")
         p.add_argument("--backend", default="local", metavar="{" + ",".join(BACKENDS) + "}",
