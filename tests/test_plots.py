@@ -41,6 +41,47 @@ def test_fig7_has_one_panel_per_probe(runs, tmp_path):
     _png(tmp_path / "fig7.png", 8 * 130, round((3.3 * 2 + 0.4) * 130))
 
 
+def test_loads_figure_has_a_column_per_run(runs, tmp_path, monkeypatch):
+    figures = []
+    monkeypatch.setattr(plots, "_save", lambda fig, path: figures.append(fig) or path)
+    plots.docking_loads(runs, tmp_path / "loads.png")
+    labels = [ax.get_ylabel() for ax in figures[0].axes]
+    assert labels == ["contact force [N]"] * len(runs) + ["root bending moment [N m]"] * len(runs)
+
+
+def test_retraction_figure_draws_the_torque_when_a_run_flies_one(tmp_path, monkeypatch):
+    figures = []
+    monkeypatch.setattr(plots, "_save", lambda fig, path: figures.append(fig) or path)
+    t = np.linspace(0.0, 60.0, 61)
+
+    def run(torque):
+        return SimpleNamespace(t=t, length=10 - t / 12, rate=np.full_like(t, -1 / 12), vibration_energy=np.exp(-t / 30),
+                               mid_acceleration=np.cos(t), torque=torque)
+
+    manoeuvre = SimpleNamespace(initial_length=10.0, final_length=5.0, duration=60.0)
+    constant = SimpleNamespace(baseline=run(np.zeros_like(t)), optimal=None, manoeuvre=manoeuvre, start="latched")
+    plots.retraction_figure(constant, tmp_path / "c.png")
+    torque = SimpleNamespace(baseline=run(np.zeros_like(t)), optimal=run(np.sin(t / 10)), manoeuvre=manoeuvre,
+                             start="latched")
+    plots.retraction_figure(torque, tmp_path / "t.png")
+    assert len(figures[0].axes) == 4  # the constant rate flies no torque
+    assert len(figures[1].axes) == 5 and figures[1].axes[4].get_ylabel() == "tug torque [N m]"
+
+
+def test_a_response_of_many_cycles_is_drawn_as_its_envelope_and_a_window(tmp_path, monkeypatch):
+    """Fig. 11's 5 m response has about 150 cycles in the panel: drawn line by line it is a
+    solid block; its envelope and the first tenth of the span show it."""
+    figures = []
+    monkeypatch.setattr(plots, "_save", lambda fig, path: figures.append(fig) or path)
+    t = np.linspace(0.0, 3.0, 3000)
+    plots.mid_probe_history_figure(t, 0.1 * np.sin(2 * np.pi * 50 * t), tmp_path / "dense.png", "dense")
+    plots.mid_probe_history_figure(t, 0.1 * np.sin(2 * np.pi * t), tmp_path / "slow.png", "slow")
+    dense, slow = figures
+    assert len(dense.axes) == 2 and "envelope (150 cycles)" in [x.get_text() for x in dense.axes[0].get_legend().get_texts()]
+    assert dense.axes[1].get_xlim()[1] < 0.35  # the window: the first tenth of 3 s
+    assert len(slow.axes) == 1 and slow.axes[0].get_legend() is None
+
+
 def test_system_sketch(tmp_path):
     for case in presets.CASES:
         sc = presets.case(case).with_values({"probe.links": 3})

@@ -36,8 +36,8 @@ def register(ap) -> None:
                     "the same numbers)")
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
     ap.add_argument("--out", type=path_arg, metavar="DIR",
-                    help="write the time histories (CSV), Fig. 7, the system sketch and the probe-shape "
-                    "snapshots (PNG) here; with --model spatial, the history (every 10th output point and every "
+                    help="write the time histories (CSV), Fig. 7, the loads (contact force and root bending "
+                    "moment), the system sketch and the probe-shape snapshots (PNG) here; with --model spatial, the history (every 10th output point and every "
                     "point in contact) and the 3-D scene at first contact and at the end; metadata.json: the "
                     "scenario, the options, the version and the generated model's hash")
     ap.add_argument("--stride", type=int, default=None, metavar="K",
@@ -111,8 +111,9 @@ def run(args) -> int:
         from ..report import plots, sketch  # matplotlib: only for a command that draws
 
         with progress.stage("dock: figures"):
-            files.append("fig7_tug_angular_acceleration.png")
-            plots.tug_angular_acceleration(results, out / files[-1])
+            files += ["fig7_tug_angular_acceleration.png", "docking_loads.png"]
+            plots.tug_angular_acceleration(results, out / files[-2])
+            plots.docking_loads(results, out / files[-1])
             for name, r in results.items():
                 suffix = f"_{name}" if args.compare else ""
                 files += [f"system_sketch{suffix}.png", f"docking_snapshots{suffix}.png"]

@@ -158,6 +158,12 @@ def run(args) -> int:
         label = f"{c:5s} probe" if c in presets.CASES else presets.probe_label(scenarios[c])
         print(f"{label}: P(docked) = {s.success_probability:.3f} (95 % CI {lo:.3f}-{hi:.3f}) over "
               f"{s.samples} samples [{counts}]; {s.runs_per_second:.2f} runs/s")
+        loads = s.peaks_docked
+        if loads.peak_contact_force_N is not None:
+            a, f = loads.peak_tug_angular_acceleration_deg_s2, loads.peak_contact_force_N
+            print(f"      peak loads over the {s.outcomes.get('docked', 0)} docked runs (median / 95th percentile / "
+                  f"largest): tug angular acceleration {a.median:.0f} / {a.p95:.0f} / {a.max:.0f} deg/s^2, "
+                  f"contact force {f.median:.0f} / {f.p95:.0f} / {f.max:.0f} N")
     if args.compare:
         (a, ra), (b, rb) = results.items()
         pr = paired(ra, rb)

@@ -85,6 +85,33 @@ def tug_angular_acceleration(results: dict, path: Path) -> Path:
     return _save(fig, path)
 
 
+def docking_loads(results: dict, path: Path) -> Path:
+    """The loads of each docking run against time: the nozzle wall's normal force on the tip [N]
+    (upper and lower wall) and the bending moment at the probe's root [N m], one column per run,
+    each on its own scale."""
+    names = list(results)
+    fig, axes = plt.subplots(2, len(names), figsize=(5.2 * len(names) + 1.0, 6.2), squeeze=False, sharex="col")
+    for k, name in enumerate(names):
+        r = results[name]
+        sc, s = r.scenario, r.summary
+        colour = _STYLE.get(name, {}).get("color", "k")
+        force, moment = axes[0, k], axes[1, k]
+        for j, (wall, ls) in enumerate((("upper wall", "-"), ("lower wall", ":"))):
+            force.plot(r.t, np.asarray(r.contact_force)[:, j], ls, lw=0.8, color=colour, label=wall)
+        force.set_ylabel("contact force [N]")
+        force.legend(fontsize=8, loc="upper left")
+        _title(force, f"{_probe_word(sc)}: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$, "
+                      f"n = {sc.probe.links}; peak {s.peak_contact_force_N:.0f} N over {s.contacts} contacts")
+        moment.plot(r.t, r.root_bending_moment, lw=0.8, color=colour)
+        moment.set_ylabel("root bending moment [N m]")
+        moment.set_xlabel("time [s]")
+        _title(moment, f"root bending moment: peak {s.peak_root_bending_moment_N_m:.0f} N m")
+        for ax in (force, moment):
+            ax.grid(alpha=0.3)
+    fig.suptitle("Docking: the loads on the probe", fontsize=11)
+    return _save(fig, path)
+
+
 def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (10, 8)) -> Path:
     """Docking success probability over (initial offset [m], debris angular velocity [deg/s]),
     one panel per probe: the fraction of the Monte Carlo samples in each cell that docked
@@ -172,9 +199,29 @@ def mode_shapes_figure(modes, path: Path, title: str, paper_omega=None) -> Path:
 
 def mid_probe_history_figure(t, deflection, path: Path, title: str, period=None) -> Path:
     """Figs. 10-11: deflection of the probe's middle [m] against time [s]; ``period``: the
-    first elastic mode's period [s], marked on the time axis."""
-    fig, ax = plt.subplots(figsize=(7, 4.2))
-    ax.plot(t, deflection, lw=0.9)
+    first elastic mode's period [s], marked on the time axis. A response of more cycles than
+    the panel can show (the 5 m probe's: about 150) is drawn as its envelope (the least and
+    largest deflection in each of 300 bins), with a second panel showing the first tenth of
+    the span as it is."""
+    t, deflection = np.asarray(t), np.asarray(deflection)
+    crossings = int(np.count_nonzero(np.diff(np.signbit(deflection - deflection.mean()))))
+    dense = crossings > 80  # 40 cycles: more is a solid block at this width
+    fig, axes = plt.subplots(2 if dense else 1, 1, figsize=(7, 6.6 if dense else 4.2), squeeze=False)
+    ax = axes[0, 0]
+    if dense:
+        bins = np.array_split(np.arange(len(t)), 300)
+        tb = [t[b].mean() for b in bins]
+        ax.fill_between(tb, [deflection[b].min() for b in bins], [deflection[b].max() for b in bins],
+                        color="C0", alpha=0.45, lw=0, label=f"envelope ({crossings // 2} cycles)")
+        ax.legend(fontsize=8, loc="upper right")
+        window = t <= t[0] + 0.1 * (t[-1] - t[0])
+        zoom = axes[1, 0]
+        zoom.plot(t[window], deflection[window], lw=0.9)
+        zoom.set_xlabel("time [s] (the first tenth of the span above)")
+        zoom.set_ylabel("$\\eta(l/2, t)$ [m]")
+        zoom.grid(alpha=0.3)
+    else:
+        ax.plot(t, deflection, lw=0.9)
     ax.set_xlabel("time [s]")
     if period:
         for k in range(1, int(t[-1] / period + 1e-9) + 1):
@@ -227,16 +274,20 @@ def retraction_figure(study, path: Path) -> Path:
     runs = [("constant rate", study.baseline, dict(color="tab:gray", ls="--"))]
     if study.optimal is not None:
         runs.append(("optimal", study.optimal, dict(color="tab:blue", ls="-")))
-    fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
+    torque = any(np.any(np.asarray(r.torque) != 0) for _, r, _ in runs)
+    labels = ["deployed length [m]", "rate dl/dt [m/s]", "vibration energy [J]",
+              "mid-probe transverse\nacceleration [m/s$^2$]"] + (["tug torque [N m]"] if torque else [])
+    fig, axes = plt.subplots(len(labels), 1, figsize=(8, 2.25 * len(labels)), sharex=True)
     for label, r, style in runs:
         axes[0].plot(r.t, r.length, label=label, **style)
         axes[1].plot(r.t, r.rate, **style)
         axes[2].plot(r.t, r.vibration_energy, label=f"{label}: {r.vibration_energy[-1]:.3g} J at the end", **style)
         axes[3].plot(r.t, r.mid_acceleration, lw=0.7, **style)
+        if torque:  # held over each interval: a step
+            axes[4].step(r.t, r.torque, where="pre", lw=0.9, **style)
     # the latch leaves the link modes ringing at first: a linear scale would hide the rest
     axes[3].set_yscale("symlog", linthresh=1.0)
-    for ax, ylabel in zip(axes, ("deployed length [m]", "rate dl/dt [m/s]", "vibration energy [J]",
-                                 "mid-probe transverse\nacceleration [m/s$^2$]")):
+    for ax, ylabel in zip(axes, labels):
         ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3)
     axes[0].legend()

@@ -56,6 +56,7 @@ def docking_section(out: Path, options: SimulationOptions = SimulationOptions(),
         write_docking_history(results[case], out / f"docking_{case}.csv", stride=1 if full else 20)
     with progress.stage("reproduce: docking figures"):
         plots.tug_angular_acceleration(results, out / "fig7_tug_angular_acceleration.png")
+        plots.docking_loads(results, out / "docking_loads.png")
         sketch.system_sketch(presets.paper_long(), out / "system_sketch.png")
         for case, r in results.items():
             sketch.docking_snapshots(r, out / f"docking_snapshots_{case}.png")
@@ -81,6 +82,11 @@ The system and its coordinates (lengths of the long-probe case to scale, angles 
 | probe | paper peak [deg/s²] | casadock peak [deg/s²] | first-phase 20 Hz peak [deg/s²] | outcome | peak contact force [N] | contacts | peak root bending moment [N m] |
 |---|---|---|---|---|---|---|---|
 {rows}
+
+The loads on the probe (beyond the paper): the nozzle wall's force on the tip and the bending
+moment at the probe's root, against time:
+
+![docking loads](docking_loads.png)
 
 Peak ratio short/long: **{ratio:.1f}** (paper: about 10); on the first contact phase, filtered:
 {ratio_first:.1f}. n = {results['long'].scenario.probe.links} links; histories in `docking_long.csv`,
