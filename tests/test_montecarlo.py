@@ -222,6 +222,11 @@ def test_cli_json_and_out(tmp_path, capsys):
     lines = (tmp_path / "o" / "montecarlo_long.csv").read_text().splitlines()
     assert len(lines) == 4 and lines[0].startswith("index,offset_m,speed_m_s,")
     assert (tmp_path / "o" / "success_map.png").stat().st_size > 1000
+    assert (tmp_path / "o" / "montecarlo_loads.png").stat().st_size > 1000
+    meta = json.loads((tmp_path / "o" / "metadata.json").read_text())
+    assert meta["files"] == ["montecarlo_loads.png", "montecarlo_long.csv", "success_map.png"]
+    sources = {r["name"]: r["source"] for r in meta["scenario"]}
+    assert sources["probe.links"] == str(toml) and meta["distributions"]["speed"] == "fixed(2) m/s"
 
 
 @pytest.mark.parametrize("argv, match", [

@@ -43,7 +43,8 @@ def register(ap) -> None:
                     help="simulated time before a run is a timeout [%(default)s]")
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
     ap.add_argument("--out", type=path_arg, metavar="DIR",
-                    help="write the samples and outcomes (CSV) and the success-probability map (PNG) here")
+                    help="write the samples and outcomes (CSV), the success-probability map and the docked runs' "
+                    "peak loads (PNG) here")
     ap.set_defaults(func=run)
 
 
@@ -133,13 +134,14 @@ def run(args) -> int:
         from ..report import plots  # matplotlib: only for a command that draws
 
         plots.success_probability_map(results, out / "success_map.png")
+        plots.montecarlo_loads(results, out / "montecarlo_loads.png")
     summaries = {c: r.summary() for c, r in results.items()}
     models = ["spatial_docking"] if spatial else sorted({f"docking_n{sc.probe.links}" for sc in scenarios.values()})
     prov = provenance("montecarlo", args, scenarios if args.compare else scenarios[next(iter(scenarios))],
                       dict.fromkeys(scenarios, sources) if args.compare else sources, models)
     prov["distributions"] = uncertainty.describe(spatial)
     if out:
-        write_metadata(out, prov, [f"montecarlo_{c}.csv" for c in results] + ["success_map.png"])
+        write_metadata(out, prov, [f"montecarlo_{c}.csv" for c in results] + ["success_map.png", "montecarlo_loads.png"])
     for c, r in results.items():
         _check_completed(c, r)
     if args.json:

@@ -175,6 +175,34 @@ def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (
     return path
 
 
+def montecarlo_loads(results: dict, path: Path) -> Path:
+    """What differs between the probes of a Monte Carlo batch beyond the success map: the
+    distribution of each docked run's peak tug angular acceleration [deg/s^2] and peak contact
+    force [N], one step histogram per probe on a logarithmic axis."""
+    quantities = (("peak_tug_angular_acceleration_deg_s2", "peak tug angular acceleration [deg/s$^2$]"),
+                  ("peak_contact_force_N", "peak contact force [N]"))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, (key, xlabel) in zip(axes, quantities):
+        columns = {name: np.array([getattr(r, key) for r in result.runs if r.outcome == "docked"], dtype=float)
+                   for name, result in results.items()}
+        positive = np.concatenate([v[v > 0] for v in columns.values()])
+        lo, hi = (positive.min(), positive.max()) if positive.size else (1.0, 1.0)
+        edges = np.geomspace(lo, hi * (1 + 1e-9), 31) if hi > lo else np.array([0.9 * lo, 1.1 * lo])
+        for name, v in columns.items():
+            style = _STYLE.get(name, {})
+            sc = results[name].scenario
+            ax.hist(v[v > 0], bins=edges, histtype="step", lw=1.5, color=style.get("color"),
+                    label=f"{_probe_word(sc)} (l = {sc.probe.length:g} m): {len(v)} docked, median "
+                          f"{np.median(v) if len(v) else float('nan'):.3g}")
+        ax.set_xscale("log")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("docked runs")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle("Monte Carlo: the peak loads of the docked runs", fontsize=11)
+    return _save(fig, path)
+
+
 # --- Modes of the probe with tip bodies (Section 3.2, Figs. 8-12) -----------------------------
 
 def mode_shapes_figure(modes, path: Path, title: str, paper_omega=None) -> Path:
