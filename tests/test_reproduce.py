@@ -1,9 +1,11 @@
 """casadock reproduce: the modes section against the paper's printed Table 2."""
 
+import json
 import re
 
 import pytest
 
+from casadock.params import presets
 from casadock.report import reproduce
 
 
@@ -47,3 +49,21 @@ def test_spatial_section_writes_its_table_scene_and_summaries(tmp_path):
     rows = [ln for ln in text.splitlines() if ln.startswith("| the paper's") or ln.startswith(("| out of", "| nutating"))]
     assert len(rows) == 3 and all("docked" in r for r in rows), rows
     assert "contacts in both" in text  # the planar start: the planar model's contacts
+
+
+def test_spin_sense_section_docks_both_senses(tmp_path):
+    """The second sense is the first one's scenario with omega0 negated, nothing else."""
+    from casadock.simulate import SimulationOptions, simulate_docking
+
+    options = SimulationOptions(time_limit=0.3)
+    results = {c: simulate_docking(presets.case(c).with_values({"probe.links": 2}), options) for c in presets.CASES}
+    text = reproduce.spin_sense_section(tmp_path, results, options)
+    table = [ln for ln in text.splitlines() if ln.startswith("| +10 ") or ln.startswith("| -10 ")]
+    assert len(table) == 2
+    saved = json.loads((tmp_path / "docking_spin_sense.json").read_text())
+    assert set(saved) == {"omega0_+10_deg_s", "omega0_-10_deg_s"}
+    assert saved["omega0_+10_deg_s"]["long"] == results["long"].summary.to_json()
+    opposite = simulate_docking(presets.paper_long().with_values({"probe.links": 2, "debris.angular_velocity_deg_s": -10}),
+                                options).summary.to_json()
+    assert {k: v for k, v in saved["omega0_-10_deg_s"]["long"].items() if k != "wall_s"} == \
+        {k: v for k, v in opposite.items() if k != "wall_s"}

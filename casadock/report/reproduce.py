@@ -62,6 +62,7 @@ def docking_section(out: Path, options: SimulationOptions = SimulationOptions(),
             sketch.docking_snapshots(r, out / f"docking_snapshots_{case}.png")
     write_text(out / "docking_summary.json",
                json.dumps({c: r.summary.to_json() for c, r in results.items()}, indent=2))
+    spin = spin_sense_section(out, results, options)
     s = {c: r.summary for c, r in results.items()}
     ratio = s["short"].peak_tug_angular_acceleration_deg_s2 / s["long"].peak_tug_angular_acceleration_deg_s2
     ratio_first = s["short"].peak_first_phase_filtered_deg_s2 / s["long"].peak_first_phase_filtered_deg_s2
@@ -92,6 +93,8 @@ Peak ratio short/long: **{ratio:.1f}** (paper: about 10); on the first contact p
 {ratio_first:.1f}. n = {results['long'].scenario.probe.links} links; histories in `docking_long.csv`,
 `docking_short.csv`; summaries in `docking_summary.json`.
 
+{spin}
+
 The docking itself, in the debris frame (probe shapes, the tip's path in the cone, contacts;
 `casadock dock --animate --out DIR` writes it as a GIF):
 
@@ -106,6 +109,61 @@ the sense of the debris' spin, and that late phase depends on both; it is also a
 sequence of bounces whose peak moves by about ±10 % under micrometre changes of the initial
 offset, and it grows with the number of links (docs/docking.md). The filtered first-phase
 peak, which converges with n, gives the more robust comparison.
+"""
+
+
+def spin_sense_section(out: Path, results: dict, options: SimulationOptions) -> str:
+    """The paper leaves the debris's spin sense open (Table 1: omega0 = 10 deg/s, Fig. 6): both
+    probes docked again with the opposite sense, the table of both, and what the paper's
+    figures say about it. ``results``: the presets' runs {case: DockingResult}."""
+    runs = {}
+    for case, r in results.items():
+        omega = r.scenario.debris.angular_velocity_deg_s
+        bar = Progress(f"reproduce: docking, {case} probe, omega0 = {-omega:g} deg/s")
+        try:
+            runs[case] = simulate_docking(r.scenario.with_values({"debris.angular_velocity_deg_s": -omega}), options,
+                                          progress=bar)
+        finally:
+            bar.close()
+    both = {"+": {c: r.summary for c, r in results.items()}, "-": {c: r.summary for c, r in runs.items()}}
+    write_text(out / "docking_spin_sense.json", json.dumps(
+        {f"omega0_{sign}{abs(results['long'].scenario.debris.angular_velocity_deg_s):g}_deg_s":
+         {c: v.to_json() for c, v in sums.items()} for sign, sums in both.items()}, indent=2))
+    omega = results["long"].scenario.debris.angular_velocity_deg_s
+    lines = ["| ω0 [deg/s] | first contact [s] | long: peak α [deg/s²] | short: peak α [deg/s²] | ratio short/long "
+             "| first-phase 20 Hz peaks, long / short [deg/s²] | their ratio |", "|---|---|---|---|---|---|---|"]
+    for sign, sums in both.items():
+        lo, sh = sums["long"], sums["short"]
+        lines.append(f"| {omega if sign == '+' else -omega:+g} | {lo.t_first_contact_s:.3f} "
+                     f"| {lo.peak_tug_angular_acceleration_deg_s2:.1f} | {sh.peak_tug_angular_acceleration_deg_s2:.1f} "
+                     f"| {sh.peak_tug_angular_acceleration_deg_s2 / lo.peak_tug_angular_acceleration_deg_s2:.1f} "
+                     f"| {lo.peak_first_phase_filtered_deg_s2:.1f} / {sh.peak_first_phase_filtered_deg_s2:.1f} "
+                     f"| {sh.peak_first_phase_filtered_deg_s2 / lo.peak_first_phase_filtered_deg_s2:.1f} |")
+    name = {"+": f"the default sense ({omega:+g} deg/s)", "-": f"the opposite sense ({-omega:+g} deg/s)"}
+    peak = {k: {c: v.peak_tug_angular_acceleration_deg_s2 for c, v in sums.items()} for k, sums in both.items()}
+    ratio = {k: p["short"] / p["long"] for k, p in peak.items()}
+    first = {k: sums["short"].peak_first_phase_filtered_deg_s2 / sums["long"].peak_first_phase_filtered_deg_s2
+             for k, sums in both.items()}
+    below = [k for k in both if peak[k]["long"] < 50.0]
+    nearer = min(both, key=lambda k: abs(ratio[k] - 10.0))
+    shorts = sorted(p["short"] for p in peak.values())
+    between = "between" if shorts[0] < 520.0 < shorts[1] else "outside"
+    below_text = (f"only in {name[below[0]]}" if len(below) == 1 else "in both senses" if below else "in neither sense")
+    return f"""**The debris's spin sense.** The paper gives ω0 = {omega:g} deg/s (Table 1, Fig. 6) but not its
+sense, and it changes the comparison more than any other choice here; casadock's default is
+counter-clockwise positive (`debris.angular_velocity_deg_s = {omega:g}`). Both senses
+(`casadock dock --compare --set debris.angular_velocity_deg_s={-omega:g}` for the second row; summaries in
+`docking_spin_sense.json`):
+
+{chr(10).join(lines)}
+
+What the paper's figures say: its long probe stays below 50 deg/s², and its short one reaches
+520 deg/s², about 10 times as much. Over the whole docking the long probe stays below 50 deg/s²
+{below_text}, and the ratio is nearer 10 in {name[nearer]}: {ratio[nearer]:.1f}, against
+{ratio['-' if nearer == '+' else '+']:.1f}; the paper's 520 deg/s² lies {between} the two senses' short-probe peaks. Its Fig. 7 is "during the first contact", and there the
+filtered first-phase ratios are {first['+']:.1f} and {first['-']:.1f}: both about 10. The figures
+lean to {name[nearer]} without settling it; the first contact, at {both['+']['long'].t_first_contact_s:.3f} s
+against {both['-']['long'].t_first_contact_s:.3f} s, is what a reading of Fig. 7's time axis would decide.
 """
 
 
