@@ -57,6 +57,11 @@ def options(args) -> SimulationOptions:
                              compiled=True if args.compiled else None)
 
 
+def simulation(model: str):
+    """The docking simulation of ``model``: simulate_docking (planar) or simulate_spatial_docking."""
+    return simulate_spatial_docking if model == "spatial" else simulate_docking
+
+
 def generated_names(model: str, scenarios) -> list[str]:
     """The generated modules the docking runs of ``scenarios`` evaluate."""
     if model == "spatial":
@@ -73,7 +78,7 @@ def run(args) -> int:
     refuse_case_with_compare(args)
     cases = CASES if args.compare else (args.case,)
     check = check_spatial_start if args.model == "spatial" else check_start
-    simulate = simulate_spatial_docking if args.model == "spatial" else simulate_docking
+    simulate = simulation(args.model)
     built = {c: scenario_and_sources(args, c, args.model) for c in cases}
     scenarios = {c: check(sc) for c, (sc, _) in built.items()}  # before any stage line
     names = run_names(scenarios)

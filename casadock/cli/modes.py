@@ -77,6 +77,15 @@ def generated_names(model: str) -> list[str]:
     return ["boundary", "torsion"] if model == "spatial" else ["boundary"]
 
 
+def check_spectrum(s) -> None:
+    """NumericalError unless every frequency of the spectrum ``s`` is positive and finite."""
+    if not all(math.isfinite(w) and w > 0 for w in s.omega):
+        raise NumericalError(f"the boundary problem's root finding gave omega = "
+                             f"{', '.join(f'{w:g}' for w in s.omega)} rad/s at l = {s.length:g} m: not positive "
+                             "and finite; likely an extreme parameter (casadock params); try values nearer the "
+                             "presets")
+
+
 def check_options(args) -> None:
     """--convention, --count and --model together (also ``casadock sweep modes``')."""
     if args.convention not in modes.VARIANTS:
@@ -96,11 +105,7 @@ def run(args) -> int:
     vsc, conv = modes.variant(sc, args.convention)
     spectra = modes.spectra(vsc, lengths, args.count, conv)
     for s in spectra:
-        if not all(math.isfinite(w) and w > 0 for w in s.omega):
-            raise NumericalError(f"the boundary problem's root finding gave omega = "
-                                 f"{', '.join(f'{w:g}' for w in s.omega)} rad/s at l = {s.length:g} m: not positive "
-                                 "and finite; likely an extreme parameter (casadock params); try values nearer the "
-                                 "presets")
+        check_spectrum(s)
     if out:
         from ..report.reproduce import write_modes_outputs  # matplotlib: only for a command that draws
 

@@ -19,13 +19,11 @@ import csv
 import importlib
 import io
 import json
-import math
 import re
 import sys
 from dataclasses import dataclass
 
 from ..atomic import write_text
-from ..errors import NumericalError
 from ..parallel import BACKENDS
 from ..params import ParameterError, Scenario, iter_parameters, parse_assignment
 from ..progress import Progress
@@ -63,13 +61,9 @@ class DockPoint:
     model: str = "planar"
 
     def __call__(self, scenario: Scenario) -> dict:
-        if self.model == "spatial":
-            from ..simulate.spatial_docking import simulate_spatial_docking
+        from .dock import simulation
 
-            return simulate_spatial_docking(scenario, self.options).summary.to_json()
-        from ..simulate import simulate_docking
-
-        return simulate_docking(scenario, self.options).summary.to_json()
+        return simulation(self.model)(scenario, self.options).summary.to_json()
 
 
 @dataclass(frozen=True)
@@ -84,14 +78,12 @@ class ModesPoint:
 
     def __call__(self, scenario: Scenario) -> dict:
         from ..analyse import modes
+        from .modes import check_spectrum
 
         vsc, conv = modes.variant(scenario, self.convention)
         (spectrum,) = modes.spectra(vsc, [scenario.probe.length], self.count, conv)
-        omega = [float(w) for w in spectrum.omega]
-        if not all(math.isfinite(w) and w > 0 for w in omega):  # as casadock modes checks
-            raise NumericalError(f"the boundary problem's root finding gave omega = {omega} rad/s: not positive "
-                                 "and finite")
-        row = {"length_m": spectrum.length, "omega_rad_s": omega}
+        check_spectrum(spectrum)
+        row = {"length_m": spectrum.length, "omega_rad_s": [float(w) for w in spectrum.omega]}
         if self.model == "spatial":
             from ..analyse.torsion import torsional_frequencies
 
@@ -104,15 +96,19 @@ class ModesPoint:
 class RetractPoint:
     """One retraction study (``casadock retract --json``'s summary): ``kwargs`` are
     :func:`casadock.studies.retract`'s after the scenario (manoeuvre, strategy, start, problem,
-    solver, mode_energy, samples, tolerance)."""
+    solver, mode_energy, samples, tolerance). IPOPT's failure, status 3 for ``casadock
+    retract``, is the point's ``failure`` beside the summary that says how far it came."""
 
     kwargs: dict
 
     def __call__(self, scenario: Scenario) -> dict:
         from ..studies import retract
 
-        return retract(scenario, **self.kwargs).summary().to_json()
-
+        study = retract(scenario, **self.kwargs)
+        row = study.summary().to_json()
+        if study.result is None:
+            row["failure"] = f"IPOPT did not solve the retraction's optimal control problem ({row['status']})"
+        return row
 
 
 #: the options the sweep's help leaves out: refused (REFUSED, --format, modes' --lengths), or the
