@@ -139,3 +139,25 @@ def test_a_point_outside_the_valid_range_is_named_before_any_is_run(capsys):
 def test_parse_axis_api_raises_parameter_error():
     with pytest.raises(ParameterError, match="STEP is 0"):
         parse_axis("probe.length", "1:2:0")
+
+
+def test_a_point_that_fails_is_recorded_and_the_others_run_on(capsys, monkeypatch):
+    from casadock.cli import dock
+    from casadock.errors import NumericalError
+
+    real = dock.simulation("planar")
+
+    def fails_at_6_m(scenario, options):
+        if scenario.probe.length == 6:
+            raise NumericalError("the integrator failed at t = 0.1 s")
+        return real(scenario, options)
+
+    monkeypatch.setattr(dock, "simulation", lambda model: fails_at_6_m)
+    code = main(["sweep", "dock", *DOCK, "--set", "probe.length=5,6", "--json"])
+    captured = capsys.readouterr()
+    rows = json.loads(captured.out)["rows"]
+    assert code == 3
+    assert "failure" not in rows[0]["results"] and rows[0]["results"]["outcome"] == "timeout"
+    assert rows[1]["results"] == {"failure": "the integrator failed at t = 0.1 s"}
+    assert captured.err.strip().splitlines()[-1] == ("casadock sweep: numerical failure: 1 of 2 points failed "
+                                                     "(first, point 1: the integrator failed at t = 0.1 s)")
