@@ -186,6 +186,20 @@ def _outermost(stages: list) -> list[tuple[str, float, bool]]:
     return out
 
 
+def note(message: str, stream: TextIO | None = None) -> None:
+    """One plain line, ``casadock: message``, where progress is shown (:func:`enable`, or a
+    terminal stderr): for work whose steps are events rather than a fraction done (an IPOPT
+    solve's stages)."""
+    out = _stream(stream)
+    if stream is None and not _state["enabled"] and not _isatty(out):
+        return
+    try:
+        out.write(f"{PREFIX}{message}\n")
+        out.flush()
+    except (OSError, ValueError):
+        pass
+
+
 def summary(write: bool = False, stream: TextIO | None = None, extra: str = "") -> str:
     """One line: the stages closed since :func:`enable` / :func:`reset`, each with its wall
     time, and the total; ``extra`` is appended (the key numbers of the run). Written to the

@@ -150,6 +150,17 @@ def test_progress_summary_adds_up_the_outermost_stages_only():
     assert "inner" not in line
 
 
+def test_progress_note_writes_a_line_only_where_progress_is_shown():
+    out = io.StringIO()
+    progress.note("IPOPT on 200 intervals: Solve_Succeeded", stream=None)  # disabled, not a terminal: nothing
+    progress.enable(out)
+    try:
+        progress.note("reproduce: retraction: IPOPT on 200 intervals: Solve_Succeeded")
+    finally:
+        progress.disable()
+    assert out.getvalue() == "casadock: reproduce: retraction: IPOPT on 200 intervals: Solve_Succeeded\n"
+
+
 def test_progress_prints_stage_lines_off_a_terminal_and_reaches_100():
     out = io.StringIO()
     progress.enable(out)

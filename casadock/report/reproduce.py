@@ -453,7 +453,10 @@ def reproduce(out: Path, full: bool = False) -> Path:
     parts = []
     for section in SECTIONS:
         with progress.stage(f"reproduce: {section.__name__.removesuffix('_section')} section"):
-            parts.append(section(out, full=full) if section is not modes_section else section(out))
+            if section is retraction_section:  # IPOPT's stages: its longest work, a line each
+                parts.append(section(out, full=full, log=lambda msg: progress.note(f"reproduce: retraction: {msg}")))
+            else:
+                parts.append(section(out, full=full) if section is not modes_section else section(out))
     report = out / "report.md"
     write_text(report, "# casadock: the paper's results, reproduced\n\n"
                       "Aslanov & Yudintsev, *Docking of a space tug with upper stage debris object using "
