@@ -18,7 +18,8 @@ from ..params.uncertainty import SPATIAL_QUANTITIES, uncertainty_from
 from ..report.montecarlo import csv_text, paired
 from ..studies.montecarlo import MC_OPTIONS, run_montecarlo
 from ..atomic import write_text
-from .common import add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg, planar_only, refuse_case_with_compare, set_values
+from ..report.provenance import provenance, write_metadata
+from .common import run_names, add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg, planar_only, refuse_case_with_compare, set_values
 
 SECTION = "montecarlo"
 
@@ -42,26 +43,30 @@ def register(ap) -> None:
                     help="simulated time before a run is a timeout [%(default)s]")
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object")
     ap.add_argument("--out", type=path_arg, metavar="DIR",
-                    help="write the samples and outcomes (CSV) and the success-probability map (PNG) here")
+                    help="write the samples and outcomes (CSV), the success-probability map and the docked runs' "
+                    "peak loads (PNG) here")
     ap.set_defaults(func=run)
 
 
 def _split_inputs(args):
-    """Scenario values and Monte Carlo distributions from --scenario and --set, kept apart."""
+    """Scenario values and Monte Carlo distributions from --scenario and --set, kept apart, and
+    the source of each scenario value (the file's path, --set or --links)."""
     scenario_values: dict = {}
     mc_values: dict = {}
+    sources: dict = {}
     if args.scenario:
         for name, val in read_scenario_file(args.scenario).items():
             if name.startswith(SECTION + "."):
                 mc_values[name[len(SECTION) + 1:]] = val
             else:
-                scenario_values[name] = val
+                scenario_values[name], sources[name] = val, str(args.scenario)
     for name, val in set_values(args.set, args.links).items():
         if name.startswith(SECTION + "."):
             mc_values[name[len(SECTION) + 1:]] = val
         else:
             scenario_values[name] = val
-    return scenario_values, uncertainty_from(mc_values), mc_values
+            sources[name] = "--links" if name == "probe.links" and args.links is not None else "--set"
+    return scenario_values, uncertainty_from(mc_values), mc_values, sources
 
 
 def _check_completed(case: str, result) -> None:
@@ -95,7 +100,7 @@ def run(args) -> int:
     check_workers(args.workers)
     if not (args.time_limit > 0 and args.time_limit <= 1e4):
         raise ParameterError(f"--time-limit = {args.time_limit:g} s is out of range: must be > 0 and <= 10000 s")
-    values, uncertainty, distributions = _split_inputs(args)
+    values, uncertainty, distributions, sources = _split_inputs(args)
     spatial = args.model == "spatial"
     if not spatial:
         planar_only(dict.fromkeys(values, "--set or the scenario file"))
@@ -109,12 +114,14 @@ def run(args) -> int:
     refuse_case_with_compare(args)
     cases = presets.CASES if args.compare else (args.case,)
     scenarios = {c: presets.case(c).with_values(values) for c in cases}
+    names = run_names(scenarios)
+    scenarios = {names[c]: sc for c, sc in scenarios.items()}
     options = SimulationOptions(**{**{f: getattr(MC_OPTIONS, f) for f in MC_OPTIONS.__dataclass_fields__},
                                    "time_limit": args.time_limit})
     out = output_dir(args.out)
     results = {}
     for c, sc in scenarios.items():
-        bar = Progress(f"montecarlo {c:5s}")
+        bar = Progress(f"montecarlo {c:5s}" if c in presets.CASES else f"montecarlo, {presets.probe_label(sc)}")
         try:
             results[c] = run_montecarlo(sc, args.samples, args.seed, uncertainty, options, workers=args.workers,
                                         backend=args.backend, scheduler=args.scheduler, progress=bar,
@@ -127,26 +134,42 @@ def run(args) -> int:
         from ..report import plots  # matplotlib: only for a command that draws
 
         plots.success_probability_map(results, out / "success_map.png")
+        plots.montecarlo_loads(results, out / "montecarlo_loads.png")
     summaries = {c: r.summary() for c, r in results.items()}
+    models = ["spatial_docking"] if spatial else sorted({f"docking_n{sc.probe.links}" for sc in scenarios.values()})
+    prov = provenance("montecarlo", args, scenarios if args.compare else scenarios[next(iter(scenarios))],
+                      dict.fromkeys(scenarios, sources) if args.compare else sources, models)
+    prov["distributions"] = uncertainty.describe(spatial)
+    if out:
+        write_metadata(out, prov, [f"montecarlo_{c}.csv" for c in results] + ["success_map.png", "montecarlo_loads.png"])
     for c, r in results.items():
         _check_completed(c, r)
     if args.json:
         tagged = {c: ({"model": "spatial", **s.to_json()} if spatial else s.to_json()) for c, s in summaries.items()}
         if args.compare:
             obj = dict(tagged)
-            obj["paired_long_vs_short"] = paired(results["long"], results["short"]).to_json()
-            emit_json(obj)
+            (a, ra), (b, rb) = results.items()
+            obj[f"paired_{a}_vs_{b}"] = paired(ra, rb).to_json()
         else:
-            emit_json(tagged[args.case])
+            obj = next(iter(tagged.values()))
+        emit_json({**obj, "provenance": prov})
         return 0
     for c, s in summaries.items():
         lo, hi = s.ci95
         counts = ", ".join(f"{k} {v}" for k, v in s.outcomes.items())
-        print(f"{c:5s} probe: P(docked) = {s.success_probability:.3f} (95 % CI {lo:.3f}-{hi:.3f}) over "
+        label = f"{c:5s} probe" if c in presets.CASES else presets.probe_label(scenarios[c])
+        print(f"{label}: P(docked) = {s.success_probability:.3f} (95 % CI {lo:.3f}-{hi:.3f}) over "
               f"{s.samples} samples [{counts}]; {s.runs_per_second:.2f} runs/s")
+        loads = s.peaks_docked
+        if loads.peak_contact_force_N is not None:
+            a, f = loads.peak_tug_angular_acceleration_deg_s2, loads.peak_contact_force_N
+            print(f"      peak loads over the {s.outcomes.get('docked', 0)} docked runs (median / 95th percentile / "
+                  f"largest): tug angular acceleration {a.median:.0f} / {a.p95:.0f} / {a.max:.0f} deg/s^2, "
+                  f"contact force {f.median:.0f} / {f.p95:.0f} / {f.max:.0f} N")
     if args.compare:
-        pr = paired(results["long"], results["short"])
-        print(f"paired: only long docked {pr.first_only}, only short docked {pr.second_only} "
+        (a, ra), (b, rb) = results.items()
+        pr = paired(ra, rb)
+        print(f"paired: only {a} docked {pr.first_only}, only {b} docked {pr.second_only} "
               f"(McNemar p = {pr.mcnemar_p:.3g})")
     if out:
         print(f"wrote {out}/")

@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 from ..params import iter_parameters, range_text
-from ..params.profile import PROPERTIES, TUBE
+from ..params.profile import PROPERTIES, TUBE, profile_json
 from ..params.scenario import PROFILED
-from .common import add_scenario_options, emit_json, scenario_from
+from ..report.provenance import provenance
+from .common import add_scenario_options, emit_json, scenario_and_sources
 
 
 def register(ap) -> None:
@@ -15,13 +16,16 @@ def register(ap) -> None:
 
 
 def run(args) -> int:
-    scenario = scenario_from(args)
+    scenario, sources = scenario_and_sources(args)
+    # a value set by the scenario file, --set or --links names it as its source
     rows = [dict(name=name, value=value, unit=meta["unit"], range=range_text(meta),
-                 source=meta["source"], description=meta["doc"])
+                 source=sources.get(name, meta["source"]), description=meta["doc"])
             for name, value, meta in iter_parameters(scenario)]
     profile = scenario.probe.profile
     if args.json:
-        out = {"case": args.case, "parameters": rows}
+        prov = provenance("params", args, scenario, sources)
+        out = {"case": args.case, "parameters": rows,
+               "provenance": {k: v for k, v in prov.items() if k != "scenario"}}  # the rows above are it
         if profile is not None:
             out["profile"] = profile_json(profile)
         emit_json(out)
@@ -37,20 +41,6 @@ def run(args) -> int:
     if profile is not None:
         print_profile(profile)
     return 0
-
-
-def profile_json(profile) -> dict:
-    """The profile's stations and their properties, with units and sources, as JSON."""
-    out = {"source": profile.source, "form": profile.form, "torsion_source": profile.torsion_source,
-           "units": {"distance_from_tip": "m", **{k: u for k, u, _ in PROPERTIES + (TUBE if profile.form == "tube" else ())}},
-           "distance_from_tip": list(profile.distance_from_tip),
-           **{k: list(getattr(profile, k)) for k, _, _ in PROPERTIES}}
-    if profile.form == "tube":
-        out.update({k: list(getattr(profile, k)) for k, _, _ in TUBE})
-        m = profile.material
-        out["material"] = {"youngs_modulus": m.youngs_modulus, "shear_modulus": m.shear_modulus, "density": m.density}
-        out["units"]["material"] = {"youngs_modulus": "Pa", "shear_modulus": "Pa", "density": "kg/m^3"}
-    return out
 
 
 def print_profile(profile) -> None:

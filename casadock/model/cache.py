@@ -341,3 +341,15 @@ def torsion_module() -> ModuleType:
 def profile_module() -> ModuleType:
     """The generated module of the profiled probe's boundary problems."""
     return _single_module("profile", "the profiled boundary problems", "profile_hash", "profile_target")
+
+
+def fingerprint(name: str) -> str:
+    """The derivation-input hash (``INPUTS_SHA256``, the one its header carries) of the
+    generated module ``name``: ``docking_n10``, ``retraction_n5``, ``boundary``,
+    ``spatial_docking``, ``torsion`` or ``profile``; the module is loaded (committed or cached) if it was not."""
+    singles = {"boundary": boundary_module, "spatial_docking": spatial_module, "torsion": torsion_module,
+               "profile": profile_module}
+    if name in singles:
+        return singles[name]().INPUTS_SHA256
+    configuration, _, links = name.rpartition("_n")
+    return generated_module(configuration, int(links)).INPUTS_SHA256

@@ -249,3 +249,17 @@ def _tube_profile(profile: dict, material: dict | None, s, source: str) -> Probe
     values = {key: tuple(sec[key] for sec in sections) for key, _, _ in PROPERTIES}
     return ProbeProfile(distance_from_tip=s, **values, form="tube", outer_diameter=D, wall_thickness=t,
                         material=mat, source=source, torsion_source="the tube's section and material")
+
+
+def profile_json(profile) -> dict:
+    """The profile's stations and their properties, with units and sources, as JSON."""
+    out = {"source": profile.source, "form": profile.form, "torsion_source": profile.torsion_source,
+           "units": {"distance_from_tip": "m", **{k: u for k, u, _ in PROPERTIES + (TUBE if profile.form == "tube" else ())}},
+           "distance_from_tip": list(profile.distance_from_tip),
+           **{k: list(getattr(profile, k)) for k, _, _ in PROPERTIES}}
+    if profile.form == "tube":
+        out.update({k: list(getattr(profile, k)) for k, _, _ in TUBE})
+        m = profile.material
+        out["material"] = {"youngs_modulus": m.youngs_modulus, "shear_modulus": m.shear_modulus, "density": m.density}
+        out["units"]["material"] = {"youngs_modulus": "Pa", "shear_modulus": "Pa", "density": "kg/m^3"}
+    return out

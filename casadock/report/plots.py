@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..model import max_offset  # noqa: E402
+from ..params.presets import CASES, paper_case, probe_name  # noqa: E402
 
 
 _STYLE = {"long": dict(color="tab:blue", ls="--"), "short": dict(color="tab:red", ls="-")}
@@ -33,14 +34,22 @@ def _title(ax, text: str, fontsize: float = 9) -> None:
     ax.set_title("\n".join(textwrap.wrap(text, per_line, break_on_hyphens=False)), fontsize=fontsize)
 
 
+def _probe_word(sc) -> str:
+    """"long probe" or "short probe" for the paper's probes, else "custom probe" (its length and
+    EJ follow in the titles)."""
+    name = probe_name(sc)
+    return f"{name} probe" if name in CASES else "custom probe"
+
+
 #: The paper's Fig. 7 (Section 4.2): the long probe's tug angular acceleration stays below
 #: 50 deg/s^2 ("less than"), the short probe's reaches 520 deg/s^2.
 PAPER_FIG7_DEG_S2 = {"long": ("below", 50.0), "short": ("peak", 520.0)}
 
 
 def tug_angular_acceleration(results: dict, path: Path) -> Path:
-    """Fig. 7: the tug's angular acceleration [deg/s^2] against time, one panel per probe (each
-    on its own scale), raw and low-pass filtered, with the paper's value as reference lines."""
+    """Fig. 7: the tug's angular acceleration [deg/s^2] against time, one panel per run (each
+    on its own scale), raw and low-pass filtered; the paper's value as reference lines on the
+    paper's scenarios only (casadock.params.presets.paper_case)."""
     names = list(results)
     fig, axes = plt.subplots(len(names), 1, figsize=(8, 3.3 * len(names) + 0.4), squeeze=False, sharex=True)
     for ax, name in zip(axes[:, 0], names):
@@ -53,7 +62,7 @@ def tug_angular_acceleration(results: dict, path: Path) -> Path:
         ax.plot(r.t, np.degrees(r.tug_angular_acceleration_filtered), lw=1.8, color=colour,
                 label=f"casadock, {s.filter_hz:g} Hz low-pass: peak "
                       f"{s.peak_tug_angular_acceleration_filtered_deg_s2:.0f} deg/s$^2$")
-        kind, value = PAPER_FIG7_DEG_S2.get(name, (None, None))
+        kind, value = PAPER_FIG7_DEG_S2.get(paper_case(sc), (None, None))
         if kind == "below":
             ax.axhspan(-value, value, color="tab:green", alpha=0.12, lw=0,
                        label=f"paper Fig. 7: |α| < {value:g} deg/s$^2$")
@@ -63,13 +72,43 @@ def tug_angular_acceleration(results: dict, path: Path) -> Path:
             for k, v in enumerate((-value, value)):
                 ax.axhline(v, color="k", lw=1.0, ls="--", label=f"paper Fig. 7: {value:g} deg/s$^2$" if k else None)
         ax.set_ylabel("α$_{tug}$ [deg/s$^2$]")
-        _title(ax, f"{name} probe: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$, "
-                   f"n = {sc.probe.links}; {s.outcome}" + (f" at {s.t_dock_s:.3f} s" if s.docked else ""),
+        where = "" if paper_case(sc) else " (not the paper's scenario)"
+        _title(ax, f"{_probe_word(sc)}{where}: l = {sc.probe.length:g} m, "
+                   f"EJ = {sc.probe.bending_stiffness:g} N m$^2$, n = {sc.probe.links}; {s.outcome}" + (f" at {s.t_dock_s:.3f} s" if s.docked else ""),
                fontsize=10)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="best", framealpha=0.85)
     axes[-1, 0].set_xlabel("time [s]")
-    fig.suptitle("Docking: the tug's angular acceleration (paper Fig. 7), each probe on its own scale", fontsize=11)
+    paper = all(paper_case(r.scenario) for r in results.values())
+    fig.suptitle("Docking: the tug's angular acceleration" + (" (paper Fig. 7)" if paper else "")
+                 + ", each run on its own scale", fontsize=11)
+    return _save(fig, path)
+
+
+def docking_loads(results: dict, path: Path) -> Path:
+    """The loads of each docking run against time: the nozzle wall's normal force on the tip [N]
+    (upper and lower wall) and the bending moment at the probe's root [N m], one column per run,
+    each on its own scale."""
+    names = list(results)
+    fig, axes = plt.subplots(2, len(names), figsize=(5.2 * len(names) + 1.0, 6.2), squeeze=False, sharex="col")
+    for k, name in enumerate(names):
+        r = results[name]
+        sc, s = r.scenario, r.summary
+        colour = _STYLE.get(name, {}).get("color", "k")
+        force, moment = axes[0, k], axes[1, k]
+        for j, (wall, ls) in enumerate((("upper wall", "-"), ("lower wall", ":"))):
+            force.plot(r.t, np.asarray(r.contact_force)[:, j], ls, lw=0.8, color=colour, label=wall)
+        force.set_ylabel("contact force [N]")
+        force.legend(fontsize=8, loc="upper left")
+        _title(force, f"{_probe_word(sc)}: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$, "
+                      f"n = {sc.probe.links}; peak {s.peak_contact_force_N:.0f} N over {s.contacts} contacts")
+        moment.plot(r.t, r.root_bending_moment, lw=0.8, color=colour)
+        moment.set_ylabel("root bending moment [N m]")
+        moment.set_xlabel("time [s]")
+        _title(moment, f"root bending moment: peak {s.peak_root_bending_moment_N_m:.0f} N m")
+        for ax in (force, moment):
+            ax.grid(alpha=0.3)
+    fig.suptitle("Docking: the loads on the probe", fontsize=11)
     return _save(fig, path)
 
 
@@ -123,7 +162,7 @@ def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (
         ax.set_xlim(x_edges[0], x_edges[-1])
         ax.set_ylim(y_edges[0], y_edges[-1])
         lo, hi = s.ci95
-        ax.set_title(f"{name}: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$\n"
+        ax.set_title(f"{_probe_word(sc)}: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$\n"
                      f"P(docked) = {s.success_probability:.3f} [{lo:.3f}, {hi:.3f}], n = {s.samples}",
                      fontsize=9)
         ax.set_xlabel("initial offset of the tip from the nozzle axis [m]")
@@ -134,6 +173,34 @@ def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (
     fig.savefig(path, dpi=130, bbox_inches="tight")
     plt.close(fig)
     return path
+
+
+def montecarlo_loads(results: dict, path: Path) -> Path:
+    """What differs between the probes of a Monte Carlo batch beyond the success map: the
+    distribution of each docked run's peak tug angular acceleration [deg/s^2] and peak contact
+    force [N], one step histogram per probe on a logarithmic axis."""
+    quantities = (("peak_tug_angular_acceleration_deg_s2", "peak tug angular acceleration [deg/s$^2$]"),
+                  ("peak_contact_force_N", "peak contact force [N]"))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    for ax, (key, xlabel) in zip(axes, quantities):
+        columns = {name: np.array([getattr(r, key) for r in result.runs if r.outcome == "docked"], dtype=float)
+                   for name, result in results.items()}
+        positive = np.concatenate([v[v > 0] for v in columns.values()])
+        lo, hi = (positive.min(), positive.max()) if positive.size else (1.0, 1.0)
+        edges = np.geomspace(lo, hi * (1 + 1e-9), 31) if hi > lo else np.array([0.9 * lo, 1.1 * lo])
+        for name, v in columns.items():
+            style = _STYLE.get(name, {})
+            sc = results[name].scenario
+            ax.hist(v[v > 0], bins=edges, histtype="step", lw=1.5, color=style.get("color"),
+                    label=f"{_probe_word(sc)} (l = {sc.probe.length:g} m): {len(v)} docked, median "
+                          f"{np.median(v) if len(v) else float('nan'):.3g}")
+        ax.set_xscale("log")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("docked runs")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle("Monte Carlo: the peak loads of the docked runs", fontsize=11)
+    return _save(fig, path)
 
 
 # --- Modes of the probe with tip bodies (Section 3.2, Figs. 8-12) -----------------------------
@@ -160,9 +227,29 @@ def mode_shapes_figure(modes, path: Path, title: str, paper_omega=None) -> Path:
 
 def mid_probe_history_figure(t, deflection, path: Path, title: str, period=None) -> Path:
     """Figs. 10-11: deflection of the probe's middle [m] against time [s]; ``period``: the
-    first elastic mode's period [s], marked on the time axis."""
-    fig, ax = plt.subplots(figsize=(7, 4.2))
-    ax.plot(t, deflection, lw=0.9)
+    first elastic mode's period [s], marked on the time axis. A response of more cycles than
+    the panel can show (the 5 m probe's: about 150) is drawn as its envelope (the least and
+    largest deflection in each of 300 bins), with a second panel showing the first tenth of
+    the span as it is."""
+    t, deflection = np.asarray(t), np.asarray(deflection)
+    crossings = int(np.count_nonzero(np.diff(np.signbit(deflection - deflection.mean()))))
+    dense = crossings > 80  # 40 cycles: more is a solid block at this width
+    fig, axes = plt.subplots(2 if dense else 1, 1, figsize=(7, 6.6 if dense else 4.2), squeeze=False)
+    ax = axes[0, 0]
+    if dense:
+        bins = np.array_split(np.arange(len(t)), 300)
+        tb = [t[b].mean() for b in bins]
+        ax.fill_between(tb, [deflection[b].min() for b in bins], [deflection[b].max() for b in bins],
+                        color="C0", alpha=0.45, lw=0, label=f"envelope ({crossings // 2} cycles)")
+        ax.legend(fontsize=8, loc="upper right")
+        window = t <= t[0] + 0.1 * (t[-1] - t[0])
+        zoom = axes[1, 0]
+        zoom.plot(t[window], deflection[window], lw=0.9)
+        zoom.set_xlabel("time [s] (the first tenth of the span above)")
+        zoom.set_ylabel("$\\eta(l/2, t)$ [m]")
+        zoom.grid(alpha=0.3)
+    else:
+        ax.plot(t, deflection, lw=0.9)
     ax.set_xlabel("time [s]")
     if period:
         for k in range(1, int(t[-1] / period + 1e-9) + 1):
@@ -215,16 +302,20 @@ def retraction_figure(study, path: Path) -> Path:
     runs = [("constant rate", study.baseline, dict(color="tab:gray", ls="--"))]
     if study.optimal is not None:
         runs.append(("optimal", study.optimal, dict(color="tab:blue", ls="-")))
-    fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
+    torque = any(np.any(np.asarray(r.torque) != 0) for _, r, _ in runs)
+    labels = ["deployed length [m]", "rate dl/dt [m/s]", "vibration energy [J]",
+              "mid-probe transverse\nacceleration [m/s$^2$]"] + (["tug torque [N m]"] if torque else [])
+    fig, axes = plt.subplots(len(labels), 1, figsize=(8, 2.25 * len(labels)), sharex=True)
     for label, r, style in runs:
         axes[0].plot(r.t, r.length, label=label, **style)
         axes[1].plot(r.t, r.rate, **style)
         axes[2].plot(r.t, r.vibration_energy, label=f"{label}: {r.vibration_energy[-1]:.3g} J at the end", **style)
         axes[3].plot(r.t, r.mid_acceleration, lw=0.7, **style)
+        if torque:  # held over each interval: a step
+            axes[4].step(r.t, r.torque, where="pre", lw=0.9, **style)
     # the latch leaves the link modes ringing at first: a linear scale would hide the rest
     axes[3].set_yscale("symlog", linthresh=1.0)
-    for ax, ylabel in zip(axes, ("deployed length [m]", "rate dl/dt [m/s]", "vibration energy [J]",
-                                 "mid-probe transverse\nacceleration [m/s$^2$]")):
+    for ax, ylabel in zip(axes, labels):
         ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3)
     axes[0].legend()
@@ -260,4 +351,33 @@ def mpc_figure(study, path: Path) -> Path:
     bx.set_xticks(x)
     bx.legend(loc="lower right", fontsize=8)
     bx.grid(alpha=0.3, axis="y")
+    return _save(fig, path)
+
+
+def sweep_figure(axes, rows: list[dict], result: str, unit: str, path: Path) -> Path:
+    """A trade study's figure: ``result`` [unit] against the first swept input, one line per
+    combination of the others (``axes``: casadock.studies.sweep.Axis; ``rows``: the points'
+    flat {"inputs": {...}, "results": {...}}); a point whose run failed is left out."""
+    x_axis, others = axes[0], axes[1:]
+    groups: dict[tuple, list] = {}
+    for row in rows:
+        key = tuple(row["inputs"][a.name] for a in others)
+        value = row["results"].get(result)
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            groups.setdefault(key, []).append((row["inputs"][x_axis.name], float(value)))
+    fig, ax = plt.subplots(figsize=(7.5, 4.6))
+    for key, points in groups.items():
+        xs, ys = zip(*sorted(points))
+        label = ", ".join(f"{a.name} = {v:g}{'' if a.unit == '1' else ' ' + a.unit}" for a, v in zip(others, key))
+        ax.plot(xs, ys, "o-", ms=4, label=label or None)
+    values = [y for points in groups.values() for _, y in points]
+    if values and min(values) > 0 and max(values) > 30 * min(values):
+        ax.set_yscale("log")  # results over decades: each line legible
+    x_unit = "" if x_axis.unit == "1" else f" [{x_axis.unit}]"
+    ax.set_xlabel(f"{x_axis.name}{x_unit}")
+    ax.set_ylabel(f"{result}" + ("" if unit == "1" else f" [{unit}]"))
+    _title(ax, f"{result} against {x_axis.name} ({len(rows)} points)", fontsize=10)
+    ax.grid(alpha=0.3)
+    if others:
+        ax.legend(fontsize=8)
     return _save(fig, path)

@@ -56,11 +56,13 @@ def docking_section(out: Path, options: SimulationOptions = SimulationOptions(),
         write_docking_history(results[case], out / f"docking_{case}.csv", stride=1 if full else 20)
     with progress.stage("reproduce: docking figures"):
         plots.tug_angular_acceleration(results, out / "fig7_tug_angular_acceleration.png")
+        plots.docking_loads(results, out / "docking_loads.png")
         sketch.system_sketch(presets.paper_long(), out / "system_sketch.png")
         for case, r in results.items():
             sketch.docking_snapshots(r, out / f"docking_snapshots_{case}.png")
     write_text(out / "docking_summary.json",
                json.dumps({c: r.summary.to_json() for c, r in results.items()}, indent=2))
+    spin = spin_sense_section(out, results, options)
     s = {c: r.summary for c, r in results.items()}
     ratio = s["short"].peak_tug_angular_acceleration_deg_s2 / s["long"].peak_tug_angular_acceleration_deg_s2
     ratio_first = s["short"].peak_first_phase_filtered_deg_s2 / s["long"].peak_first_phase_filtered_deg_s2
@@ -82,9 +84,16 @@ The system and its coordinates (lengths of the long-probe case to scale, angles 
 |---|---|---|---|---|---|---|---|
 {rows}
 
+The loads on the probe (beyond the paper): the nozzle wall's force on the tip and the bending
+moment at the probe's root, against time:
+
+![docking loads](docking_loads.png)
+
 Peak ratio short/long: **{ratio:.1f}** (paper: about 10); on the first contact phase, filtered:
 {ratio_first:.1f}. n = {results['long'].scenario.probe.links} links; histories in `docking_long.csv`,
 `docking_short.csv`; summaries in `docking_summary.json`.
+
+{spin}
 
 The docking itself, in the debris frame (probe shapes, the tip's path in the cone, contacts;
 `casadock dock --animate --out DIR` writes it as a GIF):
@@ -103,8 +112,63 @@ peak, which converges with n, gives the more robust comparison.
 """
 
 
-def write_modes_outputs(out: Path, sc: Scenario, spectra, count: int, convention: str) -> None:
-    """The modes table (CSV) and Figs. 8-12 into ``out``; ``convention`` is one of
+def spin_sense_section(out: Path, results: dict, options: SimulationOptions) -> str:
+    """The paper leaves the debris's spin sense open (Table 1: omega0 = 10 deg/s, Fig. 6): both
+    probes docked again with the opposite sense, the table of both, and what the paper's
+    figures say about it. ``results``: the presets' runs {case: DockingResult}."""
+    runs = {}
+    for case, r in results.items():
+        omega = r.scenario.debris.angular_velocity_deg_s
+        bar = Progress(f"reproduce: docking, {case} probe, omega0 = {-omega:g} deg/s")
+        try:
+            runs[case] = simulate_docking(r.scenario.with_values({"debris.angular_velocity_deg_s": -omega}), options,
+                                          progress=bar)
+        finally:
+            bar.close()
+    both = {"+": {c: r.summary for c, r in results.items()}, "-": {c: r.summary for c, r in runs.items()}}
+    write_text(out / "docking_spin_sense.json", json.dumps(
+        {f"omega0_{sign}{abs(results['long'].scenario.debris.angular_velocity_deg_s):g}_deg_s":
+         {c: v.to_json() for c, v in sums.items()} for sign, sums in both.items()}, indent=2))
+    omega = results["long"].scenario.debris.angular_velocity_deg_s
+    lines = ["| ω0 [deg/s] | first contact [s] | long: peak α [deg/s²] | short: peak α [deg/s²] | ratio short/long "
+             "| first-phase 20 Hz peaks, long / short [deg/s²] | their ratio |", "|---|---|---|---|---|---|---|"]
+    for sign, sums in both.items():
+        lo, sh = sums["long"], sums["short"]
+        lines.append(f"| {omega if sign == '+' else -omega:+g} | {lo.t_first_contact_s:.3f} "
+                     f"| {lo.peak_tug_angular_acceleration_deg_s2:.1f} | {sh.peak_tug_angular_acceleration_deg_s2:.1f} "
+                     f"| {sh.peak_tug_angular_acceleration_deg_s2 / lo.peak_tug_angular_acceleration_deg_s2:.1f} "
+                     f"| {lo.peak_first_phase_filtered_deg_s2:.1f} / {sh.peak_first_phase_filtered_deg_s2:.1f} "
+                     f"| {sh.peak_first_phase_filtered_deg_s2 / lo.peak_first_phase_filtered_deg_s2:.1f} |")
+    name = {"+": f"the default sense ({omega:+g} deg/s)", "-": f"the opposite sense ({-omega:+g} deg/s)"}
+    peak = {k: {c: v.peak_tug_angular_acceleration_deg_s2 for c, v in sums.items()} for k, sums in both.items()}
+    ratio = {k: p["short"] / p["long"] for k, p in peak.items()}
+    first = {k: sums["short"].peak_first_phase_filtered_deg_s2 / sums["long"].peak_first_phase_filtered_deg_s2
+             for k, sums in both.items()}
+    below = [k for k in both if peak[k]["long"] < 50.0]
+    nearer = min(both, key=lambda k: abs(ratio[k] - 10.0))
+    shorts = sorted(p["short"] for p in peak.values())
+    between = "between" if shorts[0] < 520.0 < shorts[1] else "outside"
+    below_text = (f"only in {name[below[0]]}" if len(below) == 1 else "in both senses" if below else "in neither sense")
+    return f"""**The debris's spin sense.** The paper gives ω0 = {omega:g} deg/s (Table 1, Fig. 6) but not its
+sense, and it changes the comparison more than any other choice here; casadock's default is
+counter-clockwise positive (`debris.angular_velocity_deg_s = {omega:g}`). Both senses
+(`casadock dock --compare --set debris.angular_velocity_deg_s={-omega:g}` for the second row; summaries in
+`docking_spin_sense.json`):
+
+{chr(10).join(lines)}
+
+What the paper's figures say: its long probe stays below 50 deg/s², and its short one reaches
+520 deg/s², about 10 times as much. Over the whole docking the long probe stays below 50 deg/s²
+{below_text}, and the ratio is nearer 10 in {name[nearer]}: {ratio[nearer]:.1f}, against
+{ratio['-' if nearer == '+' else '+']:.1f}; the paper's 520 deg/s² lies {between} the two senses' short-probe peaks. Its Fig. 7 is "during the first contact", and there the
+filtered first-phase ratios are {first['+']:.1f} and {first['-']:.1f}: both about 10. The figures
+lean to {name[nearer]} without settling it; the first contact, at {both['+']['long'].t_first_contact_s:.3f} s
+against {both['-']['long'].t_first_contact_s:.3f} s, is what a reading of Fig. 7's time axis would decide.
+"""
+
+
+def write_modes_outputs(out: Path, sc: Scenario, spectra, count: int, convention: str) -> list[str]:
+    """The modes table (CSV) and Figs. 8-12 into ``out``, and their names; ``convention`` is one of
     ``modes.VARIANTS`` (applied to ``sc`` here); the initial condition of Figs. 10-12 is
     ``modes.InitialBow()``, a half-sine bow with its rigid-body part removed, at rest."""
     buf = io.StringIO()
@@ -136,6 +200,8 @@ def write_modes_outputs(out: Path, sc: Scenario, spectra, count: int, convention
     plots.mid_acceleration_vs_length_figure(fine, peaks, out / "fig12_mid_probe_acceleration.png",
                                             f"Fig. 12: peak mid-probe acceleration ({name} convention); "
                                             f"initial half-sine bow {initial.amplitude:g} m")
+    return ["modes_frequencies.csv", "fig8_mode_shapes_l10.png", "fig9_mode_shapes_l5.png", "fig10_mid_probe_l10.png",
+            "fig11_mid_probe_l5.png", "fig12_mid_probe_acceleration.png"]
 
 
 #: The rows of the report's Table 2: label -> the ``casadock modes --convention`` variant.
@@ -359,6 +425,25 @@ The start out of the plane, at its first contact and docked (the tip's path in r
 
 SECTIONS = (docking_section, modes_section, retraction_section, spatial_section)
 
+#: the report's reading guide: the terms its tables use
+HOW_TO_READ = """**How to read this report.** Each section puts casadock's figures beside the paper's where the
+paper has them, then says where and why they differ. Terms:
+
+- *peak α*: the largest tug angular acceleration over the whole docking; *first-phase 20 Hz
+  peak*: its largest value after a 20 Hz low-pass filter within 0.2 s of the first contact, the
+  figure that converges with the number of links (docs/docking.md).
+- *paper-printed convention*: the boundary problem with the paper's equations as printed (eqs.
+  5-6, and eq. 13's extra 1/EJ), which reproduces its Table 2; *physical*: as derived from
+  Hamilton's principle (docs/modes.md).
+- *E_vib(T) / constant rate*: the probe's vibration energy at the end of the retraction, over
+  that of the constant-rate retraction of the same duration: below 1 is better.
+- *latched start*: the retraction starts from the state the docking simulation ends in; *mode
+  start*: from a pure first elastic mode of 1 J.
+- *blind open-loop optimum*: the rate and torque profile optimised on the nominal model, flown
+  unchanged on perturbed plants, against the receding-horizon controller that re-plans.
+
+"""
+
 
 def reproduce(out: Path, full: bool = False) -> Path:
     """Run every section into ``out`` and write ``out/report.md``; returns its path. ``full``
@@ -368,12 +453,15 @@ def reproduce(out: Path, full: bool = False) -> Path:
     parts = []
     for section in SECTIONS:
         with progress.stage(f"reproduce: {section.__name__.removesuffix('_section')} section"):
-            parts.append(section(out, full=full) if section is not modes_section else section(out))
+            if section is retraction_section:  # IPOPT's stages: its longest work, a line each
+                parts.append(section(out, full=full, log=lambda msg: progress.note(f"reproduce: retraction: {msg}")))
+            else:
+                parts.append(section(out, full=full) if section is not modes_section else section(out))
     report = out / "report.md"
     write_text(report, "# casadock: the paper's results, reproduced\n\n"
                       "Aslanov & Yudintsev, *Docking of a space tug with upper stage debris object using "
                       "deployable flexible beam*. Regenerated by `casadock reproduce --out DIR"
                       f"{' --full' if full else ''}` "
-                      f"in {time.perf_counter() - t0:.0f} s.\n\n" + "\n".join(parts))
+                      f"in {time.perf_counter() - t0:.0f} s.\n\n" + HOW_TO_READ + "\n".join(parts))
     progress.summary(write=True, extra=f"wrote {report}")
     return report
