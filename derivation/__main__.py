@@ -8,7 +8,6 @@ import time
 from pathlib import Path
 
 from . import generate
-from .chain import CONFIGURATIONS
 
 
 def main(argv: list[str] | None = None, prog: str = "casadock regenerate") -> int:
@@ -17,7 +16,7 @@ def main(argv: list[str] | None = None, prog: str = "casadock regenerate") -> in
         "every module committed in generated/.")
     ap.add_argument("--links", type=int, action="append", metavar="N",
                     help="chain modules for N probe links (repeatable)")
-    ap.add_argument("--configuration", choices=CONFIGURATIONS, action="append",
+    ap.add_argument("--configuration", choices=generate.CONFIGURATIONS, action="append",
                     help="with --links: which chain configurations (default: "
                     + ", ".join(generate.COMMITTED_CONFIGURATIONS) + ")")
     ap.add_argument("--into", type=Path, default=generate.DEFAULT_TARGET,

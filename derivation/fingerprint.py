@@ -14,6 +14,13 @@ HERE = Path(__file__).resolve().parent
 #: The derivation files that determine the chain modules' text.
 CHAIN_SOURCES = ("symbols.py", "planar.py", "chain.py", "emit.py", "chain_module.py")
 
+#: The profiled docking chain's configuration (derivation/profiled.py), named here so that the
+#: runtime can tell its modules' hash without SymPy.
+PROFILED_CONFIGURATION = "docking_profiled"
+
+#: The derivation files that determine the profiled docking chain's modules.
+PROFILED_SOURCES = CHAIN_SOURCES + ("profiled.py", "profiled_module.py")
+
 #: The derivation files that determine the boundary-problem module's text (chain_module.py
 #: supplies its header and parameter argument).
 BOUNDARY_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "boundary.py", "boundary_module.py")
@@ -39,6 +46,17 @@ def inputs_hash(sources: tuple[str, ...], *extra: str) -> str:
 
 def chain_hash(configuration: str, links: int) -> str:
     return inputs_hash(CHAIN_SOURCES, configuration, str(links))
+
+
+def profiled_hash(links: int) -> str:
+    return inputs_hash(PROFILED_SOURCES, PROFILED_CONFIGURATION, str(links))
+
+
+def module_hash(configuration: str, links: int) -> str:
+    """The inputs hash of the chain module of ``configuration`` (chain.py's or the profiled one)."""
+    if configuration == PROFILED_CONFIGURATION:
+        return profiled_hash(links)
+    return chain_hash(configuration, links)
 
 
 def boundary_hash() -> str:

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
-from . import boundary_module, chain_module, spatial_module, torsion_module
+from . import boundary_module, chain, chain_module, profiled, profiled_module, spatial_module, torsion_module
 from .fingerprint import HERE
 
 #: generated/ beside derivation/ (repo) or casadock/generated beside casadock/derivation (installed).
@@ -18,6 +18,10 @@ DEFAULT_TARGET = HERE.parent / "generated"
 #: Link counts whose chain modules are committed: the reference n and the small n of the tests.
 COMMITTED_LINKS = (1, 2, 3, 10)
 COMMITTED_CONFIGURATIONS = ("docking", "retraction")
+#: Every configuration a chain module is generated for: derivation/chain.py's and the profiled one.
+CONFIGURATIONS = chain.CONFIGURATIONS + (profiled.CONFIGURATION,)
+#: Link counts whose profiled docking modules are committed: the reference n and the tests' n.
+COMMITTED_PROFILED_LINKS = (3, 10)
 
 
 @dataclass(frozen=True)
@@ -29,6 +33,10 @@ class Target:
 
 
 def chain_target(configuration: str, links: int) -> Target:
+    """The chain module of one configuration (derivation/chain.py's, or the profiled docking
+    chain, derivation/profiled.py) and link count."""
+    if configuration == profiled.CONFIGURATION:
+        return Target(profiled_module.name(links), lambda: profiled_module.render(links))
     return Target(chain_module.module_name(configuration, links),
                   lambda: chain_module.render(configuration, links))
 
@@ -48,6 +56,7 @@ def torsion_target() -> Target:
 def committed() -> list[Target]:
     """Every module that lives in the repository's generated/."""
     chains = [chain_target(c, n) for c in COMMITTED_CONFIGURATIONS for n in COMMITTED_LINKS]
+    chains += [chain_target(profiled.CONFIGURATION, n) for n in COMMITTED_PROFILED_LINKS]
     return chains + [boundary_target(), spatial_target(), torsion_target()]
 
 

@@ -151,7 +151,7 @@ def _expected_header(name: str) -> tuple[str, str, dict]:
         digest = fingerprint.spatial_hash()
         return "casadock regenerate", digest, {"INPUTS_SHA256": digest, "CONFIGURATION": name}
     configuration, links = _parse_name(name)
-    digest = fingerprint.chain_hash(configuration, links)
+    digest = fingerprint.module_hash(configuration, links)
     return (f"casadock regenerate --links {links} --configuration {configuration}", digest,
             {"INPUTS_SHA256": digest, "CONFIGURATION": configuration, "LINKS": links})
 
@@ -208,6 +208,28 @@ def test_the_inputs_hash_follows_the_derivation_sources(tmp_path, monkeypatch):
         original = (tmp_path / name).read_bytes()
         (tmp_path / name).write_bytes(original + b"\n")
         assert fingerprint.chain_hash("docking", 1) != h, name
+        (tmp_path / name).write_bytes(original)
+
+
+def test_the_profiled_hash_follows_its_own_sources_and_leaves_the_uniform_ones(tmp_path, monkeypatch):
+    """The profiled chain's digest covers the uniform chain's sources and its own two; the uniform
+    chain's digest (in the planar headers) does not cover the profiled chain's files. The runtime
+    names the profiled configuration as the derivation does."""
+    from casadock.model.chain import PROFILED
+
+    assert PROFILED == fingerprint.PROFILED_CONFIGURATION
+    assert set(fingerprint.CHAIN_SOURCES) < set(fingerprint.PROFILED_SOURCES)
+    h, uniform = fingerprint.profiled_hash(3), fingerprint.chain_hash("docking", 3)
+    assert h != fingerprint.profiled_hash(10) and h != uniform
+    assert fingerprint.module_hash(PROFILED, 3) == h and fingerprint.module_hash("docking", 3) == uniform
+    for name in fingerprint.PROFILED_SOURCES:
+        shutil.copy(fingerprint.HERE / name, tmp_path / name)
+    monkeypatch.setattr(fingerprint, "HERE", tmp_path)
+    for name in ("profiled.py", "profiled_module.py"):
+        original = (tmp_path / name).read_bytes()
+        (tmp_path / name).write_bytes(original + b"\n")
+        assert fingerprint.profiled_hash(3) != h, name
+        assert fingerprint.chain_hash("docking", 3) == uniform, name
         (tmp_path / name).write_bytes(original)
 
 

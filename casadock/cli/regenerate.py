@@ -38,7 +38,7 @@ def _check(argv: list[str]) -> None:
     ap.add_argument("--check", action="store_true")
     args = ap.parse_args(argv)
     if args.configuration:
-        from ..derivation.chain import CONFIGURATIONS  # SymPy: regenerating needs it anyway
+        from ..derivation.generate import CONFIGURATIONS  # SymPy: regenerating needs it anyway
 
         bad = [c for c in args.configuration if c not in CONFIGURATIONS]
         if bad:

@@ -279,16 +279,17 @@ def on_demand(name: str, what: str, inputs_hash, target) -> ModuleType:
 
 @memo(64)
 def generated_module(configuration: str, links: int) -> ModuleType:
-    """The generated chain module for a configuration and link count."""
+    """The generated chain module for a configuration (derivation/chain.py's, or the profiled
+    docking chain's, derivation/profiled.py) and link count."""
     name = f"{configuration}_n{links}"
     module = _committed(name)
     if module is not None:
         return module
 
     def inputs_hash():
-        from ..derivation.fingerprint import chain_hash
+        from ..derivation.fingerprint import module_hash
 
-        return chain_hash(configuration, links)
+        return module_hash(configuration, links)
 
     def target():
         from ..derivation import generate

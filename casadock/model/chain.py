@@ -12,6 +12,12 @@ from ..memo import memo
 from ..params import Scenario
 from .cache import generated_module
 from .damping import damping_function, joint_damping, triangle, upper
+from .links import LinkProperties, link_properties
+
+#: The profiled docking chain's configuration (derivation/profiled.py; derivation/fingerprint.py
+#: names it too, for the cache): per-link masses, centres and inertias and per-joint springs and
+#: dampers as parameters.
+PROFILED = "docking_profiled"
 
 
 @dataclass(frozen=True)
@@ -71,9 +77,20 @@ class PlanarModel:
     def index(self, coordinate: str) -> int:
         return self.coordinates.index(coordinate)
 
-    def parameter_vector(self, scenario: Scenario) -> np.ndarray:
-        """``p`` in the generated order, from a scenario (SI units throughout)."""
-        return np.array([float(scenario.value(name)) for name in self.parameter_names])
+    def parameter_vector(self, scenario: Scenario, links: LinkProperties | None = None) -> np.ndarray:
+        """``p`` in the generated order, from a scenario (SI units throughout). The profiled
+        configuration's per-link and per-joint entries come from ``links`` (default: the
+        scenario's probe cut into this model's links, casadock.model.links), its joint dampers
+        D/h each, D = ``probe.joint_damping``: the uniform chain's rule (docs/design.md)."""
+        if self.configuration != PROFILED:
+            return np.array([float(scenario.value(name)) for name in self.parameter_names])
+        links = links or link_properties(scenario, scenario.probe.length, self.links)
+        damping = np.full(self.links, scenario.probe.joint_damping / links.length)
+        per = {"link_{}.mass": links.mass, "link_{}.centre": links.centre, "link_{}.inertia": links.inertia,
+               "joint_{}.stiffness": links.joint_stiffness, "joint_{}.damping": damping}
+        values = {name.format(i + 1): float(v[i]) for name, v in per.items() for i in range(self.links)}
+        return np.array([values[name] if name in values else float(scenario.value(name))
+                         for name in self.parameter_names])
 
     def __getitem__(self, name: str) -> ca.Function:
         return self.functions[name]

@@ -52,7 +52,8 @@ import numpy as np
 from .. import interrupt
 from ..errors import NumericalError
 from ..model import PlanarModel, chain_model, check_start, wall_radius
-from ..model.chain import ALPHA, FORCE, GAP, GAP_RATE, ROOT, TIP
+from ..model.chain import ALPHA, FORCE, GAP, GAP_RATE, PROFILED, ROOT, TIP
+from ..model.links import LinkProperties
 from ..model.damping import damping_ratio, symmetric
 from ..params import Scenario, validate
 from ..records import Record
@@ -178,10 +179,18 @@ def simulate_docking(
     ``progress(t, time_limit)`` is called after each chunk.
     """
     check_start(validate(scenario))
+    return planar_docking(scenario, options, progress, profiled=scenario.probe.profile is not None)
+
+
+def planar_docking(scenario: Scenario, options: SimulationOptions, progress: Callable[[float, float], None] | None,
+                   profiled: bool, links: LinkProperties | None = None) -> DockingResult:
+    """:func:`simulate_docking` of a checked ``scenario`` in the uniform chain or, if
+    ``profiled``, in the profiled one (derivation/profiled.py), its links and joints ``links``
+    (default: the scenario's probe cut into ``probe.links`` links, casadock.model.links)."""
     wall0 = time.perf_counter()
-    model = chain_model("docking", scenario.probe.links)
-    functions = docking_functions(scenario.probe.links, options)
-    p = model.parameter_vector(scenario)
+    model = chain_model(PROFILED if profiled else "docking", scenario.probe.links)
+    functions = docking_functions(scenario.probe.links, options, "profiled" if profiled else "planar")
+    p = model.parameter_vector(scenario, links) if profiled else model.parameter_vector(scenario)
     nq = model.nq
     x = initial_state(model, scenario)
     c = model.damping_input(p, x[:nq], damping_ratio(scenario, "docking"))

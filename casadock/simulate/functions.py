@@ -20,6 +20,7 @@ import numpy as np
 
 from ..memo import Memo
 from ..model import chain_model
+from ..model.chain import PROFILED
 from ..model.spatial import spatial_model
 from ..model.compiled import compile_functions, compiler
 from .contact_log import REFINE_POINTS, hermite_basis, longest_refined
@@ -63,10 +64,12 @@ class DockingFunctions:
 _KEPT: Memo[DockingFunctions] = Memo(32)
 
 
-#: The docking models by name: the planar chain and the spatial one (casadock.model.spatial).
-#: Each gives the state's size ``nx``, the damping input's ``n_c``, ``ode`` and ``outputs`` of
-#: (x, p, c), ``contact_rows`` and ``invariants`` of a matrix of states.
-MODELS = {"planar": lambda links: chain_model("docking", links), "spatial": spatial_model}
+#: The docking models by name: the planar chain, the planar chain with a profile (per-link and
+#: per-joint parameters: casadock.model.chain.PROFILED) and the spatial one
+#: (casadock.model.spatial). Each gives the state's size ``nx``, the damping input's ``n_c``,
+#: ``ode`` and ``outputs`` of (x, p, c), ``contact_rows`` and ``invariants`` of a matrix of states.
+MODELS = {"planar": lambda links: chain_model("docking", links),
+          "profiled": lambda links: chain_model(PROFILED, links), "spatial": spatial_model}
 
 
 def docking_functions(links: int, options: SimulationOptions, model: str = "planar") -> DockingFunctions:
