@@ -9,8 +9,10 @@ right-hand side:
   angular velocity, the velocity-product term of that map; a free body's attitude from its
   quaternion and the quaternion's rate;
 * inertia: a probe link, the tug and the debris as rigid bodies (mass, centre, inertia tensor);
+  each link's own values are arguments (:class:`Link`), so that one module serves the uniform
+  probe and a probe of varying cross-section alike;
 * springs and damping: the joint's elastic potential and the moments of its springs and
-  dampers;
+  dampers, each joint's values arguments too;
 * nozzle: the conical wall in three dimensions, the gap along its normal;
 * contact: the penalty law on that gap, and regularised Coulomb friction along the wall.
 
@@ -25,8 +27,8 @@ singular only at alpha_y = +-90 deg, a joint folded square over one link, far ou
 Euler-Bernoulli beam the chain stands for (the runtime refuses a start near it); the two
 free bodies, which tumble through every attitude, carry quaternions instead.
 
-Each link's frame has its origin at its inner joint and x along the link; its centre is at
-(h/2, 0, 0), h = l/n. The tug's frame has its origin at its centre of mass and x along the
+Each link's frame has its origin at its inner joint and x along the link, of length h = l/n;
+its centre is at (c, 0, 0) (h/2 for a uniform probe). The tug's frame has its origin at its centre of mass and x along the
 probe's axis (the root joint at (a, 0, 0)). The debris' frame has its origin at its centre and
 x along its axis, the nozzle at negative x: the exit plane at x = -d_exit, the throat at
 x = -d_throat.
@@ -159,12 +161,33 @@ class RigidBody:
     inertia: sp.Matrix
 
 
-def link_body(h: sp.Symbol) -> RigidBody:
-    """A probe link of length h: mass mu h at its middle; transverse inertia mu h^3/12, as the
-    planar chain (no rotary inertia of the section); polar inertia iota h, iota the polar
-    inertia per length (rho J_p)."""
-    mu, iota = PS["probe.mass_per_length"], PS["probe.polar_inertia_per_length"]
-    return RigidBody(mu * h, sp.Matrix([h / 2, 0, 0]), sp.diag(iota * h, mu * h**3 / 12, mu * h**3 / 12))
+@dataclass(frozen=True)
+class Link:
+    """A probe link's own values, the symbols of the link arguments of the generated functions
+    (the runtime integrates the probe's profile over each link: casadock.model.links): mass [kg],
+    the centre's distance from the link's root-side joint [m], the bending inertia about the
+    centre [kg m^2] and the polar inertia [kg m^2]; the springs of the joint at its root side,
+    bending [N m/rad] (both planes) and torsion [N m/rad], and its bending damper [N m s/rad]."""
+
+    mass: sp.Symbol
+    centre: sp.Symbol
+    inertia: sp.Symbol
+    polar_inertia: sp.Symbol
+    bending_stiffness: sp.Symbol
+    torsional_stiffness: sp.Symbol
+    damping: sp.Symbol
+
+
+def link_symbols() -> Link:
+    return Link(*sp.symbols("m_link c_link J_link Jp_link k_bend k_twist d_bend", real=True))
+
+
+def link_body(link: Link) -> RigidBody:
+    """A probe link: its mass at (c, 0, 0), the polar inertia about its axis x and the bending
+    inertia about both transverse axes (a round section's; for a uniform probe mu h at h/2,
+    mu h^3/12 and iota h: no rotary inertia of the section, as the planar chain)."""
+    J = link.inertia
+    return RigidBody(link.mass, sp.Matrix([link.centre, 0, 0]), sp.diag(link.polar_inertia, J, J))
 
 
 def tug_body() -> RigidBody:
@@ -192,16 +215,16 @@ class JointLoad:
     potential: sp.Expr
 
 
-def joint_load(alpha: sp.Matrix, alpha_dot: sp.Matrix, h: sp.Symbol) -> JointLoad:
-    """Bending springs EJ/h in both planes and a torsional spring GJ/h, as the planar chain's
-    EJ/h per joint (root joint included); the Kelvin-Voigt damper D/h acts on both bends
-    (torsion has none in the docking stage):
+def joint_load(alpha: sp.Matrix, alpha_dot: sp.Matrix, link: Link) -> JointLoad:
+    """The joint's bending springs k in both planes and torsional spring k_t, and its
+    Kelvin-Voigt damper d on both bends (torsion has none in the docking stage); for a uniform
+    probe k = EJ/h, k_t = GJ/h, d = D/h, as the planar chain (root joint included):
 
-        V = EJ/(2h) (alpha_y^2 + alpha_z^2) + GJ/(2h) alpha_x^2,   tau = -dV/d(alpha) - D/h (0, alpha_y', alpha_z')."""
-    EJ, GJ, D = PS["probe.bending_stiffness"], PS["probe.torsional_stiffness"], PS["probe.joint_damping"]
+        V = k/2 (alpha_y^2 + alpha_z^2) + k_t/2 alpha_x^2,   tau = -dV/d(alpha) - d (0, alpha_y', alpha_z')."""
+    k, k_t, d = link.bending_stiffness, link.torsional_stiffness, link.damping
     ax, ay, az = alpha
-    V = EJ / (2 * h) * (ay**2 + az**2) + GJ / (2 * h) * ax**2
-    damper = sp.Matrix([0, alpha_dot[1], alpha_dot[2]]) * D / h
+    V = k / 2 * (ay**2 + az**2) + k_t / 2 * ax**2
+    damper = sp.Matrix([0, alpha_dot[1], alpha_dot[2]]) * d
     return JointLoad(-sp.Matrix([sp.diff(V, a) for a in alpha]) - damper, V)
 
 
@@ -282,7 +305,7 @@ class SpatialPieces:
 
     joint: JointKinematics
     attitude: Attitude
-    h: sp.Symbol
+    link_values: Link
     link: RigidBody
     tug: RigidBody
     debris: RigidBody
@@ -299,7 +322,7 @@ def spatial_docking() -> SpatialPieces:
     """The docking configuration in three dimensions: tug and debris free, the probe's tip
     against the nozzle's cone."""
     joint = joint_kinematics()
-    h = sp.Symbol("h_link", positive=True)
+    link = link_symbols()
     tip, tip_velocity = vector("tip"), vector("tip_dot")
     gap = cone_gap(tip)
     s = sp.Symbol("s_axial")
@@ -307,11 +330,11 @@ def spatial_docking() -> SpatialPieces:
     return SpatialPieces(
         joint=joint,
         attitude=attitude(),
-        h=h,
-        link=link_body(h),
+        link_values=link,
+        link=link_body(link),
         tug=tug_body(),
         debris=debris_body(),
-        load=joint_load(joint.alpha, joint.alpha_dot, h),
+        load=joint_load(joint.alpha, joint.alpha_dot, link),
         tip=tip,
         tip_velocity=tip_velocity,
         gap=gap,

@@ -23,7 +23,12 @@ def render() -> str:
     p = Argument("p", tuple(sd.parameter_vector()), "parameters, see PARAMETERS")
     alpha = Argument("alpha", tuple(j.alpha), "joint coordinates (twist about x, bend about y, bend about z) [rad]")
     alpha_dot = Argument("alpha_dot", tuple(j.alpha_dot), "their rates [rad/s]")
-    h = Argument("h", (m.h,), "link length [m]")
+    v = m.link_values
+    link = Argument("link", (v.mass, v.centre, v.inertia, v.polar_inertia),
+                    "a link's mass [kg], its centre's distance from its root-side joint [m], bending and polar "
+                    "inertia [kg m^2]")
+    joint_values = Argument("joint", (v.bending_stiffness, v.torsional_stiffness, v.damping),
+                            "a joint's bending and torsion springs [N m/rad], bending damper [N m s/rad]")
     quat = Argument("quaternion", tuple(att.quaternion), "attitude quaternion (w, x, y, z) [1]")
     omega = Argument("omega", tuple(att.omega), "body-frame angular velocity [rad/s]")
     tip = Argument("tip", tuple(m.tip), "the tip's centre in the debris frame [m]")
@@ -39,19 +44,21 @@ def render() -> str:
         FunctionSpec("attitude", "A free body's rotation body -> inertial from its quaternion (normalised) [1],\n"
                      "and the quaternion's rate q' = q (x) (0, omega) / 2 [1/s].",
                      (quat, omega), (Output("rotation", att.rotation, "1"), Output("rate", att.rate, "1/s"))),
-        FunctionSpec("bodies", "Mass [kg], centre in the body frame [m] and inertia tensor about the centre\n"
-                     f"[kg m^2] of a probe link of length h, the tug and the debris.\n\n{order}",
-                     (h, p), (Output("link_mass", _column(m.link.mass), "kg"),
-                              Output("link_centre", m.link.centre, "m"),
-                              Output("link_inertia", m.link.inertia, "kg m^2"),
-                              Output("tug_mass", _column(m.tug.mass), "kg"),
-                              Output("tug_inertia", m.tug.inertia, "kg m^2"),
-                              Output("debris_mass", _column(m.debris.mass), "kg"),
-                              Output("debris_inertia", m.debris.inertia, "kg m^2"))),
+        FunctionSpec("link_body", "A probe link's mass [kg], centre in its frame [m] and inertia tensor about\n"
+                     "the centre [kg m^2], from its own values.",
+                     (link,), (Output("mass", _column(m.link.mass), "kg"),
+                               Output("centre", m.link.centre, "m"),
+                               Output("inertia", m.link.inertia, "kg m^2"))),
+        FunctionSpec("bodies", "Mass [kg] and inertia tensor about the centre [kg m^2] of the tug and the\n"
+                     f"debris.\n\n{order}",
+                     (p,), (Output("tug_mass", _column(m.tug.mass), "kg"),
+                            Output("tug_inertia", m.tug.inertia, "kg m^2"),
+                            Output("debris_mass", _column(m.debris.mass), "kg"),
+                            Output("debris_inertia", m.debris.inertia, "kg m^2"))),
         FunctionSpec("joint_load", "A joint's spring and damper moments on the outer link, conjugate to alpha\n"
-                     "[N m], and the springs' potential [J], for links of length h.",
-                     (alpha, alpha_dot, h, p), (Output("moments", m.load.moments, "N m"),
-                                                Output("potential", _column(m.load.potential), "J"))),
+                     "[N m], and the springs' potential [J], from the joint's own values.",
+                     (alpha, alpha_dot, joint_values), (Output("moments", m.load.moments, "N m"),
+                                                        Output("potential", _column(m.load.potential), "J"))),
         FunctionSpec("contact", "The nozzle wall on the tip, debris frame: gap along the wall's normal [m]\n"
                      "(negative when penetrating), its rate [m/s], the normal force [N], the force on\n"
                      "the tip [N] and the penalty energy [J].",

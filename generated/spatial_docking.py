@@ -2,7 +2,7 @@
 # Derivation: derivation/spatial.py
 # Regenerate: casadock regenerate
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: fd146ecca76305047322be07067d2274b6d038ceac6f772de2bbdb1801492069
+# Derivation inputs sha256: 8ee793841ca4fbd8c98369a3c7a430cf3c281064b62fd848697b6e69a8ef756e
 """
 The spatial docking model's pieces (see derivation/spatial.py), independent of the number of
 links: casadock.model.spatial assembles them into the articulated-body algorithm.
@@ -15,8 +15,8 @@ import casadi as ca
 
 CONFIGURATION = 'spatial_docking'
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'), ('tug.axial_inertia', 'kg m^2'), ('probe.torsional_stiffness', 'N m^2'), ('probe.polar_inertia_per_length', 'kg m'), ('debris.axial_inertia', 'kg m^2'))
-INPUTS_SHA256 = 'fd146ecca76305047322be07067d2274b6d038ceac6f772de2bbdb1801492069'
-FUNCTIONS = ('joint', 'attitude', 'bodies', 'joint_load', 'contact', 'nozzle_wall')
+INPUTS_SHA256 = '8ee793841ca4fbd8c98369a3c7a430cf3c281064b62fd848697b6e69a8ef756e'
+FUNCTIONS = ('joint', 'attitude', 'link_body', 'bodies', 'joint_load', 'contact', 'nozzle_wall')
 
 
 def joint():
@@ -104,29 +104,36 @@ def attitude():
     return ca.Function("attitude", [quaternion, omega], [out_rotation, out_rate], ["quaternion", "omega"], ["rotation", "rate"])
 
 
+def link_body():
+    """
+    A probe link's mass [kg], centre in its frame [m] and inertia tensor about
+    the centre [kg m^2], from its own values.
+    """
+    link = ca.SX.sym("link", 4)
+    m_link, c_link, J_link, Jp_link = ca.vertsplit(link)
+    out_mass = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
+        m_link,
+    ))
+    out_centre = ca.SX(ca.Sparsity.triplet(3, 1, [0], [0]), ca.vertcat(
+        c_link,
+    ))
+    out_inertia = ca.SX(ca.Sparsity.triplet(3, 3, [0, 1, 2], [0, 1, 2]), ca.vertcat(
+        Jp_link,
+        J_link,
+        J_link,
+    ))
+    return ca.Function("link_body", [link], [out_mass, out_centre, out_inertia], ["link"], ["mass", "centre", "inertia"])
+
+
 def bodies():
     """
-    Mass [kg], centre in the body frame [m] and inertia tensor about the centre
-    [kg m^2] of a probe link of length h, the tug and the debris.
+    Mass [kg] and inertia tensor about the centre [kg m^2] of the tug and the
+    debris.
 
     p = (tug.mass [kg], tug.inertia [kg m^2], tug.probe_offset [m], probe.length [m], probe.bending_stiffness [N m^2], probe.mass_per_length [kg/m], probe.joint_damping [N m^2 s], debris.mass [kg], debris.inertia [kg m^2], nozzle.exit_radius [m], nozzle.throat_radius [m], nozzle.exit_distance [m], nozzle.throat_distance [m], contact.stiffness [N/m], contact.damping [N s/m], contact.friction [1], contact.friction_velocity [m/s], contact.tip_radius [m], tug.axial_inertia [kg m^2], probe.torsional_stiffness [N m^2], probe.polar_inertia_per_length [kg m], debris.axial_inertia [kg m^2])
     """
-    h = ca.SX.sym("h", 1)
-    h_link = h[0]
     p = ca.SX.sym("p", 22)
     m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip, J_tug_axial, GJ, iota, J_debris_axial = ca.vertsplit(p)
-    w0 = (1/12)*mu*(h_link**3)
-    out_link_mass = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        mu*h_link,
-    ))
-    out_link_centre = ca.SX(ca.Sparsity.triplet(3, 1, [0], [0]), ca.vertcat(
-        (1/2)*h_link,
-    ))
-    out_link_inertia = ca.SX(ca.Sparsity.triplet(3, 3, [0, 1, 2], [0, 1, 2]), ca.vertcat(
-        iota*h_link,
-        w0,
-        w0,
-    ))
     out_tug_mass = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
         m_tug,
     ))
@@ -143,32 +150,29 @@ def bodies():
         J_debris,
         J_debris,
     ))
-    return ca.Function("bodies", [h, p], [out_link_mass, out_link_centre, out_link_inertia, out_tug_mass, out_tug_inertia, out_debris_mass, out_debris_inertia], ["h", "p"], ["link_mass", "link_centre", "link_inertia", "tug_mass", "tug_inertia", "debris_mass", "debris_inertia"])
+    return ca.Function("bodies", [p], [out_tug_mass, out_tug_inertia, out_debris_mass, out_debris_inertia], ["p"], ["tug_mass", "tug_inertia", "debris_mass", "debris_inertia"])
 
 
 def joint_load():
     """
     A joint's spring and damper moments on the outer link, conjugate to alpha
-    [N m], and the springs' potential [J], for links of length h.
+    [N m], and the springs' potential [J], from the joint's own values.
     """
     alpha = ca.SX.sym("alpha", 3)
     alpha_x, alpha_y, alpha_z = ca.vertsplit(alpha)
     alpha_dot = ca.SX.sym("alpha_dot", 3)
     alpha_dot_x, alpha_dot_y, alpha_dot_z = ca.vertsplit(alpha_dot)
-    h = ca.SX.sym("h", 1)
-    h_link = h[0]
-    p = ca.SX.sym("p", 22)
-    m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip, J_tug_axial, GJ, iota, J_debris_axial = ca.vertsplit(p)
-    w0 = 1/h_link
+    joint = ca.SX.sym("joint", 3)
+    k_bend, k_twist, d_bend = ca.vertsplit(joint)
     out_moments = ca.SX(ca.Sparsity.triplet(3, 1, [0, 1, 2], [0, 0, 0]), ca.vertcat(
-        -GJ*alpha_x*w0,
-        -D_bend*alpha_dot_y*w0 - EJ*alpha_y*w0,
-        -D_bend*alpha_dot_z*w0 - EJ*alpha_z*w0,
+        -alpha_x*k_twist,
+        -alpha_dot_y*d_bend - alpha_y*k_bend,
+        -alpha_dot_z*d_bend - alpha_z*k_bend,
     ))
     out_potential = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        (1/2)*EJ*w0*(alpha_y**2 + alpha_z**2) + (1/2)*GJ*(alpha_x**2)*w0,
+        (1/2)*k_bend*(alpha_y**2 + alpha_z**2) + (1/2)*k_twist*(alpha_x**2),
     ))
-    return ca.Function("joint_load", [alpha, alpha_dot, h, p], [out_moments, out_potential], ["alpha", "alpha_dot", "h", "p"], ["moments", "potential"])
+    return ca.Function("joint_load", [alpha, alpha_dot, joint], [out_moments, out_potential], ["alpha", "alpha_dot", "joint"], ["moments", "potential"])
 
 
 def contact():

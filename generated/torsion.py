@@ -2,7 +2,7 @@
 # Derivation: derivation/torsion.py
 # Regenerate: casadock regenerate
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 680722faa014ac9ecc21250724da17186ca4cc6a1d2dd05bb286d7a3f202ed60
+# Derivation inputs sha256: 2592507b76f47577ce180fbbfc2fe73a17bef7a66a4b31a53f62f1add68acd7c
 """
 The probe's torsion between the tug and the debris (see derivation/torsion.py): the reduced
 determinant of the continuum boundary problem.
@@ -14,7 +14,7 @@ p = (tug.mass [kg], tug.inertia [kg m^2], tug.probe_offset [m], probe.length [m]
 import casadi as ca
 
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'), ('tug.axial_inertia', 'kg m^2'), ('probe.torsional_stiffness', 'N m^2'), ('probe.polar_inertia_per_length', 'kg m'), ('debris.axial_inertia', 'kg m^2'))
-INPUTS_SHA256 = '680722faa014ac9ecc21250724da17186ca4cc6a1d2dd05bb286d7a3f202ed60'
+INPUTS_SHA256 = '2592507b76f47577ce180fbbfc2fe73a17bef7a66a4b31a53f62f1add68acd7c'
 FUNCTIONS = ('torsion_determinant', 'torsion_frequency_scale', 'torsion_end_inertias')
 
 

@@ -8,6 +8,8 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 
+from casadock.model.cache import spatial_module
+
 
 #: the spatial-only values the tests use (a thin aluminium tube of the long probe's EJ and mu:
 #: GJ = EJ / (1 + nu), iota = mu r^2 with r = 1.2 cm; a tug and a debris of distinct axial inertia)
@@ -17,9 +19,17 @@ SPATIAL = {"tug.axial_inertia": 60.0, "probe.torsional_stiffness": 1460.0,
 
 def parameters(model, scenario, **values) -> np.ndarray:
     """The model's parameter vector: ``values`` (dotted names), then :data:`SPATIAL`, then the
-    scenario's."""
+    scenario's; the links and joints those of the uniform probe, written out here: mass mu h at
+    h/2, bending inertia mu h^3/12, polar inertia iota h, springs EJ/h and GJ/h, damper D/h."""
     merged = {**SPATIAL, **values}
-    return np.array([merged[k] if k in merged else float(scenario.value(k)) for k in model.parameter_names])
+    value = {k: merged[k] if k in merged else float(scenario.value(k)) for k, _ in spatial_module().PARAMETERS}
+    h = value["probe.length"] / model.links
+    mu, EJ, GJ = value["probe.mass_per_length"], value["probe.bending_stiffness"], value["probe.torsional_stiffness"]
+    per = {"link_{}.mass": mu * h, "link_{}.centre": h / 2, "link_{}.inertia": mu * h**3 / 12,
+           "link_{}.polar_inertia": value["probe.polar_inertia_per_length"] * h, "joint_{}.stiffness": EJ / h,
+           "joint_{}.torsional_stiffness": GJ / h, "joint_{}.damping": value["probe.joint_damping"] / h}
+    value.update({name.format(i + 1): v for name, v in per.items() for i in range(model.links)})
+    return np.array([value[k] for k in model.parameter_names])
 
 
 def linearised_frequencies(model, p, rates: list[int], positions: list[int], rigid: int) -> np.ndarray:

@@ -12,6 +12,7 @@ import pytest
 
 import casadock
 from casadock.model import chain_model
+from casadock.model.chain import PROFILED
 from casadock.model.spatial import TIP, spatial_model
 from casadock.simulate.docking import initial_state
 from spatial_linear import SPATIAL, linearised_frequencies, parameters
@@ -100,6 +101,34 @@ def test_in_the_plane_the_spatial_accelerations_are_the_planar_ones(links):
                              xdot[layout.omega_tug][:2], xdot[layout.v_tug][2],
                              xdot[layout.omega_debris][:2], xdot[layout.v_debris][2]]
         assert np.all(out_of_plane == 0.0)
+
+
+def test_in_the_plane_a_profiled_spatial_probe_is_the_profiled_planar_chain():
+    """A tapered and stepped probe (the links all different): at planar states, free and pressed
+    on a wall, the spatial model's accelerations (the articulated-body algorithm over its links'
+    values) equal those of the planar chain with a profile (Lagrange's equations,
+    derivation/profiled.py), both from the scenario's links (casadock.model.links)."""
+    profile = {"distance_from_tip": [0.0, 4.0, 4.0, 10.0], "bending_stiffness": [700.0, 1200.0, 2500.0, 3000.0],
+               "mass_per_length": [0.5, 0.7, 1.2, 1.4]}
+    links = 3
+    scenario = casadock.presets.paper_long().with_values({"probe.links": links, "contact.friction": 0.3,
+                                                          "probe.joint_damping": 4.0, "probe.profile": profile})
+    planar, spatial = chain_model(PROFILED, links), spatial_model(links)
+    p_planar, p_spatial = planar.parameter_vector(scenario), spatial.parameter_vector(scenario)
+    rng = np.random.default_rng(7)
+    x0 = initial_state(planar, scenario)
+    nq, layout = planar.nq, spatial.layout
+    c = np.zeros(links * (links + 1) // 2)
+    for side in (0, 1):
+        x = x0.copy()
+        x[3:3 + links] += 0.02 * rng.standard_normal(links)
+        x[nq:] += 0.2 * rng.standard_normal(nq)
+        if side:
+            x = _in_contact(planar, x, p_planar, side)
+        expected = np.asarray(planar.accelerations(x, p_planar, c)).ravel()
+        xs = _planar_to_spatial(layout, x, nq, links)
+        got = _planar_accelerations(layout, xs, np.asarray(spatial.ode(xs, p_spatial, NO_DAMPING)).ravel(), links)
+        assert np.abs(got - expected).max() <= 1e-11 * np.abs(expected).max(), (side, got - expected)
 
 
 def _integrate(model, x0, p, duration: float, steps: int, tol: float = 1e-11) -> np.ndarray:

@@ -11,11 +11,13 @@ import pytest
 
 import casadock
 from casadock.analyse.torsion import torsion_roots, torsional_frequencies
+from casadock.model.cache import spatial_module
 from casadock.model.spatial import spatial_model
 from spatial_linear import SPATIAL, linearised_frequencies, parameters
 
 def _parameters(**values) -> np.ndarray:
-    return parameters(spatial_model(1), casadock.presets.paper_long(), **values)
+    """The torsion module's parameter vector (the spatial model's generated part)."""
+    return parameters(spatial_model(1), casadock.presets.paper_long(), **values)[:len(spatial_module().PARAMETERS)]
 
 
 def _scale(p) -> float:
@@ -63,13 +65,15 @@ def test_heavy_end_bodies_twist_against_each_other_on_the_shaft():
     assert np.allclose(omega[1:] / _scale(p), np.pi * np.arange(1, 4), rtol=2 / b)
 
 
-def _chain_torsion(links: int, p: np.ndarray) -> np.ndarray:
+def _chain_torsion(links: int, **values) -> np.ndarray:
     """The elastic torsional frequencies of the spatial chain (tug and probe, free tip)
     linearised at the straight state at rest: the tug's roll rate and the joints' twist rates,
     the twists' springs."""
-    L = spatial_model(links).layout
+    model = spatial_model(links)
+    L = model.layout
     rates = [L.omega_tug.start] + list(range(L.alpha_dot.start, L.alpha_dot.stop, 3))
-    return linearised_frequencies(spatial_model(links), p, rates, list(range(L.alpha.start, L.alpha.stop, 3)), 1)
+    p = parameters(model, casadock.presets.paper_long(), **values)
+    return linearised_frequencies(model, p, rates, list(range(L.alpha.start, L.alpha.stop, 3)), 1)
 
 
 @pytest.mark.slow
@@ -80,9 +84,9 @@ def test_the_chain_converges_to_the_continuum_at_first_order(tug_inertia):
     link from the tug to link 1's centre, where the continuum's stiffness there is GJ/(h/2).
     Between n = 20 and 40 the first two modes' observed order lies in (0.9, 1.2), and a
     Richardson step of order 1 removes more than 90 % of their error."""
-    p = _parameters(**{"tug.axial_inertia": tug_inertia, "debris.axial_inertia": 0.0})
-    exact = torsion_roots(p, 3)
-    chains = np.array([_chain_torsion(n, p)[:3] for n in (5, 10, 20, 40)])
+    values = {"tug.axial_inertia": tug_inertia, "debris.axial_inertia": 0.0}
+    exact = torsion_roots(_parameters(**values), 3)
+    chains = np.array([_chain_torsion(n, **values)[:3] for n in (5, 10, 20, 40)])
     errors = chains / exact - 1
     assert np.abs(errors[-1]).max() <= 0.02
     order = np.log2(np.abs(errors[-2, :2] / errors[-1, :2]))

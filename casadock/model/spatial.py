@@ -33,6 +33,7 @@ from ..memo import memo
 from ..params import Scenario
 from ..params.tube import spatial_value
 from .cache import spatial_module
+from .links import LinkProperties, link_properties
 
 
 @dataclass(frozen=True)
@@ -130,6 +131,13 @@ def _spatial_inertia(mass, centre, inertia):
 # The model
 # ---------------------------------------------------------------------------------------------
 
+#: The links' and joints' values that follow the generated module's parameters in p, a block of
+#: n each ({} the 1-based link or joint, joint 1 the root): the arguments of the generated
+#: ``link_body`` and ``joint_load`` (derivation/spatial.py, Link), for links of varying section.
+LINK_VALUES = ("link_{}.mass", "link_{}.centre", "link_{}.inertia", "link_{}.polar_inertia", "joint_{}.stiffness",
+               "joint_{}.torsional_stiffness", "joint_{}.damping")
+
+
 #: The rows of SpatialModel.outputs: the tip (s, y, z) in the debris frame (s = -x, the axial
 #: distance from the debris centre towards the exit), the gap, its rate and the normal force at
 #: the cone's wall, the tug's angular acceleration in its frame, the root joint's moments on
@@ -169,10 +177,18 @@ class SpatialModel:
     def nx(self) -> int:
         return self.layout.size
 
-    def parameter_vector(self, scenario: Scenario) -> np.ndarray:
-        """``p`` in the generated order, from a scenario (SI units; the probe's torsion, where
-        unset, that of a thin-walled round tube: casadock.params.torsion)."""
-        return np.array([float(spatial_value(scenario, name)) for name in self.parameter_names])
+    def parameter_vector(self, scenario: Scenario, links: LinkProperties | None = None) -> np.ndarray:
+        """``p``: the generated module's parameters from a scenario (SI units; the probe's
+        torsion, where unset, that of a thin-walled round tube: casadock.params.tube), then the
+        links' and joints' values (:data:`LINK_VALUES`) from ``links`` (default: the scenario's
+        probe, uniform or profiled, cut into this model's links: casadock.model.links), each
+        joint's bending damper D/h, D = ``probe.joint_damping``, as the planar chain's."""
+        n = self.links
+        links = links or link_properties(scenario, scenario.probe.length, n)
+        scalars = [float(spatial_value(scenario, name)) for name in self.parameter_names[:-len(LINK_VALUES) * n]]
+        damping = np.full(n, scenario.probe.joint_damping / links.length)
+        return np.concatenate([scalars, links.mass, links.centre, links.inertia, links.polar_inertia,
+                               links.joint_stiffness, links.torsional_stiffness, damping])
 
     def contact_rows(self, X, p) -> list:
         """The gap, gap rate and normal force rows of the states X (columns)."""
@@ -198,13 +214,12 @@ class _Chain:
     inertias: list  # spatial inertias about each frame's origin
 
 
-def _chain(fns: dict, x, p, h, a_root, layout: SpatialLayout) -> _Chain:
+def _chain(fns: dict, x, p, links: list, h, a_root, layout: SpatialLayout) -> _Chain:
+    """``links``: each link's (mass, centre, inertia tensor), from its generated ``link_body``."""
     n = layout.links
-    bodies = fns["bodies"](h, p)
-    link_mass, link_centre, link_inertia, tug_mass, tug_inertia = (bodies[k] for k in range(5))
+    tug_mass, tug_inertia = fns["bodies"](p)[:2]  # p: the generated module's parameters
     R_tug, _ = fns["attitude"](x[layout.q_tug], x[layout.omega_tug])
     v0 = ca.vertcat(x[layout.omega_tug], x[layout.v_tug])
-    I_link = _spatial_inertia(link_mass, link_centre, link_inertia)
     chain = _Chain([R_tug], [x[layout.r_tug]], [], [], [v0], [], [_spatial_inertia(tug_mass, ca.SX.zeros(3), tug_inertia)])
     alpha, alpha_dot = x[layout.alpha], x[layout.alpha_dot]
     for i in range(n):
@@ -221,7 +236,7 @@ def _chain(fns: dict, x, p, h, a_root, layout: SpatialLayout) -> _Chain:
         chain.subspaces.append(S)
         chain.velocities.append(v)
         chain.biases.append(_cross_motion(v, v_joint) + ca.vertcat(bias_j, 0, 0, 0))
-        chain.inertias.append(I_link)
+        chain.inertias.append(_spatial_inertia(*links[i]))
     return chain
 
 
@@ -260,18 +275,21 @@ def spatial_model(links: int) -> SpatialModel:
     """The spatial docking model with ``links`` links (SX functions, interpreted)."""
     g = spatial_module()
     fns = {name: getattr(g, name)() for name in g.FUNCTIONS}
-    names = tuple(name for name, _ in g.PARAMETERS)
-    layout = SpatialLayout(links)
     n = links
+    names = tuple(name for name, _ in g.PARAMETERS) + tuple(v.format(i + 1) for v in LINK_VALUES for i in range(n))
+    layout = SpatialLayout(links)
     x = ca.SX.sym("x", layout.size)
     p = ca.SX.sym("p", len(names))
     h = p[names.index("probe.length")] / n
-    chain = _chain(fns, x, p, h, p[names.index("tug.probe_offset")], layout)
+    per = ca.reshape(p[len(g.PARAMETERS):], n, len(LINK_VALUES))  # a row per link, a column per value
+    bodies = [fns["link_body"](per[i, :4].T) for i in range(n)]
+    generated = p[:len(g.PARAMETERS)]  # the generated functions' p
+    chain = _chain(fns, x, generated, bodies, h, p[names.index("tug.probe_offset")], layout)
 
     taus, elastic = [], 0
     alpha, alpha_dot = x[layout.alpha], x[layout.alpha_dot]
     for i in range(n):
-        moments, potential = fns["joint_load"](alpha[3 * i:3 * i + 3], alpha_dot[3 * i:3 * i + 3], h, p)
+        moments, potential = fns["joint_load"](alpha[3 * i:3 * i + 3], alpha_dot[3 * i:3 * i + 3], per[i, 4:].T)
         taus.append(moments)
         elastic = elastic + potential
 
@@ -284,14 +302,13 @@ def spatial_model(links: int) -> SpatialModel:
     w_d, v_d = x[layout.omega_debris], x[layout.v_debris]
     tip_d = ca.mtimes(R_d.T, tip - x[layout.r_debris])
     tip_d_rate = ca.mtimes(R_d.T, tip_velocity) - v_d - ca.cross(w_d, tip_d)
-    gap, gap_rate, normal_force, force_d, contact_energy = fns["contact"](tip_d, tip_d_rate, p)
+    gap, gap_rate, normal_force, force_d, contact_energy = fns["contact"](tip_d, tip_d_rate, generated)
     f_link = ca.mtimes([R_n.T, R_d, force_d])
     tip_force = ca.vertcat(ca.cross(reach, f_link), f_link)
 
     a_tug, alpha_ddot = _articulated(chain, taus, tip_force)
 
-    bodies = fns["bodies"](h, p)
-    m_d, I_d = bodies[5], bodies[6]
+    tug_mass, _, m_d, I_d = fns["bodies"](generated)
     torque_d = ca.cross(tip_d, -force_d)
     w_d_dot = ca.solve(I_d, torque_d - ca.cross(w_d, ca.mtimes(I_d, w_d)))
     v_d_dot = -force_d / m_d - ca.cross(w_d, v_d)
@@ -315,11 +332,11 @@ def spatial_model(links: int) -> SpatialModel:
     linear = linear + l_d
     angular = angular + ca.mtimes([R_d, I_d, w_d]) + ca.cross(x[layout.r_debris], l_d)
 
-    link_mass, link_centre, tug_mass = bodies[0], bodies[1], bodies[3]
     moment = tug_mass * chain.origins[0] + m_d * x[layout.r_debris]  # sum of m r over the bodies
-    for R, o in zip(chain.rotations[1:], chain.origins[1:]):
+    mass = tug_mass + m_d
+    for R, o, (link_mass, link_centre, _) in zip(chain.rotations[1:], chain.origins[1:], bodies):
         moment = moment + link_mass * (o + ca.mtimes(R, link_centre))
-    mass = tug_mass + n * link_mass + m_d
+        mass = mass + link_mass
     centre = moment / mass
 
     c = ca.SX.sym("c", 0)
