@@ -4,6 +4,9 @@ links' masses, centres, inertias and springs enter where a hand derivation puts 
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -11,6 +14,7 @@ from casadock import presets
 from casadock.model import chain_model
 from casadock.model.chain import PROFILED
 from casadock.model.links import link_properties
+from casadock.params import load_scenario
 from casadock.simulate import SimulationOptions, simulate_docking
 from casadock.simulate.contact_log import CONTACT_RESOLUTION
 from casadock.simulate.docking import planar_docking
@@ -117,3 +121,56 @@ def test_the_links_enter_where_a_hand_derivation_puts_them():
             bent[model.index(name)] = 0.01  # joint j + 1 bent by 0.01 rad, the others straight
         assert float(model["energy"](bent, np.zeros(model.nq), p)[1]) == pytest.approx(
             links.joint_stiffness[j] * 0.01**2 / 2, rel=1e-12)
+
+
+# ---- every docking stage takes the profile; the retraction refuses it ----------------------
+
+TAPERED_TOML = Path(__file__).resolve().parents[1] / "examples" / "tapered.toml"
+
+
+@pytest.mark.parametrize("model", ["planar", "spatial"])
+def test_dock_reads_the_profile_from_the_scenario_file(model, capsys):
+    """``casadock dock --scenario tapered.toml`` runs the file's profile (the figures of the same
+    run through the API, and not the uniform probe's: the first contact differs)."""
+    from casadock.cli import main
+    from casadock.simulate.spatial_docking import simulate_spatial_docking
+
+    options = SimulationOptions(time_limit=0.2)
+    argv = ["dock", "--scenario", str(TAPERED_TOML), "--links", "3", "--time-limit", "0.2", "--json", "--model", model]
+    assert main(argv) == 0
+    got = json.loads(capsys.readouterr().out)
+    simulate = simulate_spatial_docking if model == "spatial" else simulate_docking
+    tapered = load_scenario(TAPERED_TOML).with_values({"probe.links": 3})
+    assert tapered.probe.profile is not None
+    want = simulate(tapered, options).summary
+    uniform = simulate(presets.paper_long().with_values({"probe.links": 3}), options).summary
+    assert got["contacts"] == want.contacts >= 1
+    assert got["peak_contact_force_N"] == want.peak_contact_force_N != uniform.peak_contact_force_N
+    assert got["peak_tug_angular_acceleration_deg_s2"] == want.peak_tug_angular_acceleration_deg_s2
+
+
+@pytest.mark.parametrize("extra", [[], ["--strategy", "constant"], ["--strategy", "mpc"]])
+def test_retract_refuses_a_profile_in_one_line(extra, capsys):
+    from casadock.cli import main
+
+    assert main(["retract", "--scenario", str(TAPERED_TOML), *extra]) == 2
+    captured = capsys.readouterr()
+    lines = captured.err.strip().splitlines()
+    assert len(lines) == 1 and "probe.profile" in lines[0] and "retraction does not take" in lines[0], captured.err
+    assert captured.out == ""
+
+
+@pytest.mark.slow
+def test_the_monte_carlo_samples_dock_the_profiled_probe():
+    """A Monte Carlo batch of a profiled scenario runs each sample's docking with the profile
+    (a sample is simulate_docking of its scenario), and its summary gives no single EJ."""
+    from casadock.params.uncertainty import sample_scenario
+    from casadock.studies.montecarlo import MC_OPTIONS, run_montecarlo
+
+    sc = _tapered()
+    batch = run_montecarlo(sc, 2, 3, workers=1)
+    assert batch.summary().probe_bending_stiffness_N_m2 is None
+    run = next(r for r in batch.runs if r.simulated_outcome is not None)
+    alone = simulate_docking(sample_scenario(sc, run.values), MC_OPTIONS).summary
+    assert alone.peak_tug_angular_acceleration_deg_s2 == run.peak_tug_angular_acceleration_deg_s2
+    assert alone.contacts == run.contacts

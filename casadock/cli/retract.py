@@ -14,6 +14,7 @@ from ..report.histories import write_retraction_history
 from ..drive import Bounds, Manoeuvre
 from ..progress import Progress
 from ..studies import STARTS, STRATEGIES, TOLERANCE, RetractionStudySummary, retract
+from ..studies.latched import check_uniform
 from ..studies.mpc import HORIZON, study_mpc
 from .common import add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg, scenario_from
 
@@ -95,6 +96,7 @@ def run(args) -> int:
                              "and the plants' runs are parallel")
     check_workers(args.workers)
     sc = scenario_from(args, "long", model="planar")
+    check_uniform(sc)  # before any stage line
     bounds = Bounds(rate=args.max_rate, acceleration=args.max_acceleration, jerk=args.max_jerk,
                     torque=args.torque if args.torque is not None else Bounds.torque, torque_rate=args.torque_rate)
     manoeuvre = Manoeuvre(args.initial, args.final, args.duration, args.intervals, bounds=bounds)

@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..model import max_offset  # noqa: E402
+from . import labels  # noqa: E402
 
 
 _STYLE = {"long": dict(color="tab:blue", ls="--"), "short": dict(color="tab:red", ls="-")}
@@ -63,7 +64,7 @@ def tug_angular_acceleration(results: dict, path: Path) -> Path:
             for k, v in enumerate((-value, value)):
                 ax.axhline(v, color="k", lw=1.0, ls="--", label=f"paper Fig. 7: {value:g} deg/s$^2$" if k else None)
         ax.set_ylabel("α$_{tug}$ [deg/s$^2$]")
-        _title(ax, f"{name} probe: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$, "
+        _title(ax, f"{name} probe: l = {sc.probe.length:g} m, {labels.bending_stiffness(sc)}, "
                    f"n = {sc.probe.links}; {s.outcome}" + (f" at {s.t_dock_s:.3f} s" if s.docked else ""),
                fontsize=10)
         ax.grid(alpha=0.3)
@@ -123,7 +124,7 @@ def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (
         ax.set_xlim(x_edges[0], x_edges[-1])
         ax.set_ylim(y_edges[0], y_edges[-1])
         lo, hi = s.ci95
-        ax.set_title(f"{name}: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$\n"
+        ax.set_title(f"{name}: l = {sc.probe.length:g} m, {labels.bending_stiffness(sc)}\n"
                      f"P(docked) = {s.success_probability:.3f} [{lo:.3f}, {hi:.3f}], n = {s.samples}",
                      fontsize=9)
         ax.set_xlabel("initial offset of the tip from the nozzle axis [m]")

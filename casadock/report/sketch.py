@@ -24,6 +24,7 @@ import numpy as np  # noqa: E402
 from matplotlib.patches import Arc, FancyArrowPatch, Polygon  # noqa: E402
 
 from ..params import Scenario  # noqa: E402
+from . import labels  # noqa: E402
 
 _TUG = "tab:blue"
 _PROBE = "tab:orange"
@@ -252,7 +253,7 @@ def system_sketch(scenario: Scenario, path: Path, tilt_deg: float = -10.0, bend_
         _spring(ax, j, spring_size, "0.2")
     if n > 1:
         j = joints[max(1, n // 2 - 1)]
-        ax.annotate(f"joint springs $c = EJ/h$\n(EJ = {sc.probe.bending_stiffness:g} N m$^2$, "
+        ax.annotate(f"joint springs $c = EJ/h$\n({labels.bending_stiffness(sc)}, "
                     f"h = l/n = {h:.3g} m)", xy=j, xytext=(j[0] + 0.4, j[1] - 1.6), fontsize=8,
                     arrowprops=dict(arrowstyle="->", lw=0.7, color="0.3"), va="top")
     labelled = sorted({0, n - 1})
@@ -279,7 +280,7 @@ def system_sketch(scenario: Scenario, path: Path, tilt_deg: float = -10.0, bend_
     ax.set_xlabel("x [m] (line of approach)")
     ax.set_ylabel("y [m]")
     ax.set_title("The docking system and its coordinates: q = (x_tug, y_tug, θ_tug, φ_1..φ_n, x_debris, y_debris, "
-                 f"θ_debris)\nl = {l:g} m, EJ = {sc.probe.bending_stiffness:g} N m², y0 = {ini.offset:g} m, "
+                 f"θ_debris)\nl = {l:g} m, {labels.bending_stiffness(sc)}, y0 = {ini.offset:g} m, "
                  "lengths to scale; the angles θ_tug, φ_i are drawn exaggerated (the run starts straight)",
                  fontsize=10)
     ax.grid(alpha=0.15)
@@ -337,7 +338,7 @@ def docking_snapshots(result, path: Path, count: int = 8) -> Path:
     ax0.set_xlabel("s: along the nozzle axis from the debris centre [m]")
     ax0.set_ylabel("ζ [m]")
     ax0.set_title(f"Probe shapes in the debris frame: l = {sc.probe.length:g} m, "
-                  f"EJ = {sc.probe.bending_stiffness:g} N m², n = {sc.probe.links}; {result.outcome} at "
+                  f"{labels.bending_stiffness(sc)}, n = {sc.probe.links}; {result.outcome} at "
                   f"t = {result.t[-1]:.3f} s (debris outline schematic)", fontsize=10)
     ax0.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
     ax0.grid(alpha=0.2)
@@ -432,7 +433,7 @@ def docking_animation(result, path: Path, frames: int = 120, fps: int = 15, dpi:
     (wall_l,) = ax.plot([], [], color=_NOZZLE, lw=2.2)
     (trail,) = ax.plot([], [], color="k", lw=0.5, alpha=0.5)
     label = ax.text(0.01, 0.97, "", transform=ax.transAxes, va="top", fontsize=9)
-    ax.set_title(f"Docking: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m², "
+    ax.set_title(f"Docking: l = {sc.probe.length:g} m, {labels.bending_stiffness(sc)}, "
                  f"n = {sc.probe.links}, ω0 = {sc.debris.angular_velocity_deg_s:g} deg/s; {result.outcome}",
                  fontsize=10)
     tips = pts[:, -1, :]

@@ -60,7 +60,7 @@ from ..records import Record
 from .conservation import Conservation, conservation
 from .contact_log import ContactLog
 from .evaluation import Evaluation
-from .functions import DockingFunctions, DockingModel, docking_functions
+from .functions import DockingFunctions, DockingModel, docking_functions, model_name
 from .options import INTEGRATORS, SimulationOptions, chunk_grid, intervals, steps_per_interval
 from .signals import low_pass_derivative
 
@@ -179,7 +179,7 @@ def simulate_docking(
     ``progress(t, time_limit)`` is called after each chunk.
     """
     check_start(validate(scenario))
-    return planar_docking(scenario, options, progress, profiled=scenario.probe.profile is not None)
+    return planar_docking(scenario, options, progress, profiled=model_name(scenario) == "profiled")
 
 
 def planar_docking(scenario: Scenario, options: SimulationOptions, progress: Callable[[float, float], None] | None,
@@ -298,8 +298,9 @@ def _failure(options: SimulationOptions, scenario: Scenario, t0: float, dt: floa
         f"the {options.integrator} integrator could not advance between t = {t0:.6f} s and "
         f"{t0 + options.chunk:.6f} s (its budget of {steps_per_interval(options)} steps per {dt:g} s output "
         f"interval ran out, or the equations gave a non-finite value{': ' + detail if detail else ''}); "
-        f"likely cause: a model too stiff or extreme for it (probe.bending_stiffness = {pr.bending_stiffness:g} "
-        f"N m^2, contact.stiffness = {scenario.contact.stiffness:g} N/m, {pr.links} links); try values nearer the "
+        "likely cause: a model too stiff or extreme for it ("
+        + ("probe.profile" if pr.profile is not None else f"probe.bending_stiffness = {pr.bending_stiffness:g} N m^2")
+        + f", contact.stiffness = {scenario.contact.stiffness:g} N/m, {pr.links} links); try values nearer the "
         "presets (casadock params) or --integrator cvodes")
 
 

@@ -71,6 +71,16 @@ _KEPT: Memo[DockingFunctions] = Memo(32)
 MODELS = {"planar": lambda links: chain_model("docking", links),
           "profiled": lambda links: chain_model(PROFILED, links), "spatial": spatial_model}
 
+#: The docking models a caller chooses between; a planar docking of a probe with a profile runs
+#: the "profiled" one (:func:`model_name`).
+CHOICES = ("planar", "spatial")
+
+
+def model_name(scenario, model: str = "planar") -> str:
+    """The :data:`MODELS` entry a docking of ``scenario`` in ``model`` (one of :data:`CHOICES`)
+    runs: the profiled chain for a planar docking of a probe with a profile."""
+    return "profiled" if model == "planar" and scenario.probe.profile is not None else model
+
 
 def docking_functions(links: int, options: SimulationOptions, model: str = "planar") -> DockingFunctions:
     """The functions that ``options`` simulate a docking of ``links`` links with, in the

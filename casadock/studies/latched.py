@@ -33,8 +33,16 @@ def initial_state(scenario: Scenario, model: RetractionModel, manoeuvre: Manoeuv
     return latched_state(model, p, docking.x[-1])
 
 
+def check_uniform(scenario: Scenario) -> None:
+    """ParameterError for a probe with a profile: the retraction stage's chain is the uniform one."""
+    if scenario.probe.profile is not None:
+        raise ParameterError("probe.profile: the retraction does not take a probe profile yet (the docking "
+                             "stages do); leave [probe.profile] out of a retraction's scenario")
+
+
 def check_start(scenario: Scenario, manoeuvre: Manoeuvre, start: str, mode_energy: float = 1.0) -> None:
-    """ParameterError unless ``start`` can begin ``manoeuvre``."""
+    """ParameterError unless ``start`` can begin ``manoeuvre`` on the scenario's probe."""
+    check_uniform(scenario)
     require("start", start, choices=STARTS)
     if start == "mode":
         require("mode_energy", mode_energy, "J", 0, low_open=True, cli="--mode-energy")

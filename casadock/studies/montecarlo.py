@@ -64,7 +64,7 @@ from ..params import ParameterError, Scenario
 from ..params.uncertainty import Uncertainty, check_count, draw_samples, sample_scenario
 from ..records import Record
 from ..simulate import WALL_TOLERANCE, SimulationOptions, simulate_docking
-from ..simulate.functions import MODELS, docking_functions
+from ..simulate.functions import CHOICES, docking_functions, model_name
 from ..simulate.spatial_docking import simulate_spatial_docking
 
 OUTCOMES = ("docked", "exited", "missed", "timeout", "failed")
@@ -185,7 +185,7 @@ class MonteCarloSummary(Record):
     """A batch's figures (:meth:`MonteCarloResult.summary`)."""
 
     probe_length_m: float
-    probe_bending_stiffness_N_m2: float
+    probe_bending_stiffness_N_m2: float | None  # None: the probe has a profile ([probe.profile])
     links: int
     samples: int
     seed: int
@@ -235,7 +235,8 @@ class MonteCarloResult:
         o = self.options
         return MonteCarloSummary(
             probe_length_m=self.scenario.probe.length,
-            probe_bending_stiffness_N_m2=self.scenario.probe.bending_stiffness,
+            probe_bending_stiffness_N_m2=(None if self.scenario.probe.profile is not None
+                                          else self.scenario.probe.bending_stiffness),
             links=self.scenario.probe.links,
             samples=n,
             seed=self.seed,
@@ -303,13 +304,14 @@ def run_montecarlo(
     """
     check_count("workers", workers, "--workers")
     uncertainty = uncertainty or Uncertainty()
-    if model not in MODELS:
-        raise ParameterError(f"model must be one of {', '.join(MODELS)}, not {model!r}")
+    if model not in CHOICES:
+        raise ParameterError(f"model must be one of {', '.join(CHOICES)}, not {model!r}")
     rows = draw_samples(uncertainty, samples, seed, spatial=model == "spatial")
     tasks = [(i, tuple(float(v) for v in row)) for i, row in enumerate(rows)]
     wall0 = time.perf_counter()
     if workers > 1 and backend == "local":
-        docking_functions(scenario.probe.links, options, model)  # built (compiled) once, before the fork
+        # built (compiled) once, before the fork
+        docking_functions(scenario.probe.links, options, model_name(scenario, model))
     results = run_tasks(_sample, tasks, workers, backend, scheduler, progress, shared=(scenario, options, model))
     return MonteCarloResult(scenario, uncertainty, options, seed, backend, workers, tuple(results),
                             time.perf_counter() - wall0, model)

@@ -41,7 +41,7 @@ from ..records import Record
 from ..params import ParameterError, Scenario, check, field_label, label, param, require
 from ..drive import Manoeuvre, Profile, constant_rate_profile
 from ..simulate import simulate_retraction
-from .latched import damped_from, initial_state, optimal_plan, optimisation_start
+from .latched import check_uniform, damped_from, initial_state, optimal_plan, optimisation_start
 
 #: the fewest intervals a re-plan solves (a Manoeuvre's minimum)
 SHORTEST_REPLAN = 10
@@ -326,6 +326,7 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: C
     solved (a successful casadock.retract's ``solution`` for the same scenario, manoeuvre,
     problem and solver options). ``problem`` defaults to rate and torque."""
     problem = problem or ControlProblem(torque=True)
+    check_uniform(scenario)
     require("plants", plants, "1", 1, 10000, integer=True, cli="--plants")
     require("seed", seed, "1", 0, None, integer=True, cli="--seed")
     every, window = label("replan_every", "--replan-every"), label("horizon", "--horizon")
