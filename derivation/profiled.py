@@ -116,8 +116,8 @@ def derive(links: int) -> ChainModel:
     gap, gap_rate, normal, V_c, Q_c = _nozzle_contact(sys, s, zeta, grad_s, grad_zeta)
     Q = [a_ + b_ for a_, b_ in zip(Q, Q_c)]
 
-    M = sys.mass_matrix()
-    b = sys.velocity_product_forces()
+    M = sys.mass_matrix().applyfunc(_factored)
+    b = sys.velocity_product_forces().applyfunc(_factored)
     px, py, H = sys.momentum()
     mid_v = sys.velocity(mid)
     wall_radius, wall_cos, _ = nozzle_wall(S_AXIAL)
@@ -142,3 +142,34 @@ def derive(links: int) -> ChainModel:
         mid_point=sp.Matrix([*mid.components(), *mid_v.components()]),
         nozzle_wall=sp.Matrix([wall_radius, wall_radius - P["contact.tip_radius"] / wall_cos]),
     )
+
+
+def _factored(entry: sp.Expr) -> sp.Expr:
+    """``entry`` (a sum of coefficient * trigonometric factor terms) with each coefficient's
+    common factor taken out (:func:`_common_factor`).
+
+    The coefficients are sums over the links outboard of a joint (its first moment
+    m_j c_j + h sum_{k>j} m_k and the like), multiplied out by rates and lever arms; factored,
+    each sum is one subexpression, which the generated code's common subexpressions share
+    across the entries, as the uniform chain's single numbers are (a third fewer operations in
+    the forces at n = 10)."""
+    if entry.is_Add:
+        return sp.Add(*[_factored(term) for term in entry.args])
+    if entry.is_Mul:
+        return sp.Mul(*[_common_factor(f) if f.is_Add else f for f in entry.args])
+    return entry
+
+
+def _common_factor(total: sp.Add) -> sp.Expr:
+    """A sum of monomials as the symbols' powers common to every term times the rest's sum, its
+    sign taken out so that a sum and its negative meet as one subexpression (what
+    sympy.factor_terms does to such a sum but its rational content, at a small part of its
+    cost; the content stays in: SymPy would multiply a lone rational back into the sum)."""
+    powers = [term.as_coeff_Mul()[1].as_powers_dict() for term in total.args]
+    common = {base: min(p.get(base, 0) for p in powers) for base in powers[0]
+              if base.is_Symbol and all(p.get(base, 0) > 0 for p in powers)}
+    factor = sp.Mul(*[base**exponent for base, exponent in common.items()])
+    rest = sp.Add(*[term / factor for term in total.args]) if common else total
+    if rest.could_extract_minus_sign():
+        return sp.Mul(sp.S.NegativeOne, factor, -rest, evaluate=False)
+    return factor * rest

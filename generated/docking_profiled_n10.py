@@ -2,7 +2,7 @@
 # Derivation: derivation/profiled.py
 # Regenerate: casadock regenerate --links 10 --configuration docking_profiled
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: d6afddf84810db888c8e680f1c935bd3020166a7af92fdd47836a1c9b83035fc
+# Derivation inputs sha256: 78e6ccbf0fe1030b276675a310ac1e7270b0a8a033498d334f6c744be152cd57
 """
 Tug + 10-link profiled probe + debris, docking configuration (see derivation/profiled.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'docking_profiled'
 LINKS = 10
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('phi_3', 'rad'), ('phi_4', 'rad'), ('phi_5', 'rad'), ('phi_6', 'rad'), ('phi_7', 'rad'), ('phi_8', 'rad'), ('phi_9', 'rad'), ('phi_10', 'rad'), ('x_debris', 'm'), ('y_debris', 'm'), ('theta_debris', 'rad'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'), ('link_1.mass', 'kg'), ('link_2.mass', 'kg'), ('link_3.mass', 'kg'), ('link_4.mass', 'kg'), ('link_5.mass', 'kg'), ('link_6.mass', 'kg'), ('link_7.mass', 'kg'), ('link_8.mass', 'kg'), ('link_9.mass', 'kg'), ('link_10.mass', 'kg'), ('link_1.centre', 'm'), ('link_2.centre', 'm'), ('link_3.centre', 'm'), ('link_4.centre', 'm'), ('link_5.centre', 'm'), ('link_6.centre', 'm'), ('link_7.centre', 'm'), ('link_8.centre', 'm'), ('link_9.centre', 'm'), ('link_10.centre', 'm'), ('link_1.inertia', 'kg m^2'), ('link_2.inertia', 'kg m^2'), ('link_3.inertia', 'kg m^2'), ('link_4.inertia', 'kg m^2'), ('link_5.inertia', 'kg m^2'), ('link_6.inertia', 'kg m^2'), ('link_7.inertia', 'kg m^2'), ('link_8.inertia', 'kg m^2'), ('link_9.inertia', 'kg m^2'), ('link_10.inertia', 'kg m^2'), ('joint_1.stiffness', 'N m/rad'), ('joint_2.stiffness', 'N m/rad'), ('joint_3.stiffness', 'N m/rad'), ('joint_4.stiffness', 'N m/rad'), ('joint_5.stiffness', 'N m/rad'), ('joint_6.stiffness', 'N m/rad'), ('joint_7.stiffness', 'N m/rad'), ('joint_8.stiffness', 'N m/rad'), ('joint_9.stiffness', 'N m/rad'), ('joint_10.stiffness', 'N m/rad'), ('joint_1.damping', 'N m s/rad'), ('joint_2.damping', 'N m s/rad'), ('joint_3.damping', 'N m s/rad'), ('joint_4.damping', 'N m s/rad'), ('joint_5.damping', 'N m s/rad'), ('joint_6.damping', 'N m s/rad'), ('joint_7.damping', 'N m s/rad'), ('joint_8.damping', 'N m s/rad'), ('joint_9.damping', 'N m s/rad'), ('joint_10.damping', 'N m s/rad'))
-INPUTS_SHA256 = 'd6afddf84810db888c8e680f1c935bd3020166a7af92fdd47836a1c9b83035fc'
+INPUTS_SHA256 = '78e6ccbf0fe1030b276675a310ac1e7270b0a8a033498d334f6c744be152cd57'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point', 'contact', 'nozzle_wall')
 
 
@@ -33,8 +33,8 @@ def mass_matrix():
     p = ca.SX.sym("p", 65)
     m_tug, J_tug, a_root, l_probe, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip, m_link_1, m_link_2, m_link_3, m_link_4, m_link_5, m_link_6, m_link_7, m_link_8, m_link_9, m_link_10, c_link_1, c_link_2, c_link_3, c_link_4, c_link_5, c_link_6, c_link_7, c_link_8, c_link_9, c_link_10, J_link_1, J_link_2, J_link_3, J_link_4, J_link_5, J_link_6, J_link_7, J_link_8, J_link_9, J_link_10, k_joint_1, k_joint_2, k_joint_3, k_joint_4, k_joint_5, k_joint_6, k_joint_7, k_joint_8, k_joint_9, k_joint_10, d_joint_1, d_joint_2, d_joint_3, d_joint_4, d_joint_5, d_joint_6, d_joint_7, d_joint_8, d_joint_9, d_joint_10 = ca.vertsplit(p)
     w0 = m_link_1 + m_link_10 + m_link_2 + m_link_3 + m_link_4 + m_link_5 + m_link_6 + m_link_7 + m_link_8 + m_link_9 + m_tug
-    w1 = a_root*m_link_1 + a_root*m_link_10 + a_root*m_link_2 + a_root*m_link_3 + a_root*m_link_4 + a_root*m_link_5 + a_root*m_link_6 + a_root*m_link_7 + a_root*m_link_8 + a_root*m_link_9
-    w2 = -w1*ca.sin(theta_tug)
+    w1 = m_link_1 + m_link_10 + m_link_2 + m_link_3 + m_link_4 + m_link_5 + m_link_6 + m_link_7 + m_link_8 + m_link_9
+    w2 = -a_root*w1*ca.sin(theta_tug)
     w3 = (1/10)*l_probe*m_link_10
     w4 = (1/10)*l_probe*m_link_3
     w5 = (1/10)*l_probe*m_link_4
@@ -62,7 +62,7 @@ def mass_matrix():
     w27 = c_link_9*m_link_9 + w3
     w28 = -w27*ca.sin(phi_9)
     w29 = -c_link_10*m_link_10*ca.sin(phi_10)
-    w30 = w1*ca.cos(theta_tug)
+    w30 = a_root*w1*ca.cos(theta_tug)
     w31 = w11*ca.cos(phi_1)
     w32 = w13*ca.cos(phi_2)
     w33 = w15*ca.cos(phi_3)
@@ -74,94 +74,93 @@ def mass_matrix():
     w39 = w27*ca.cos(phi_9)
     w40 = c_link_10*m_link_10*ca.cos(phi_10)
     w41 = a_root**2
-    w42 = (1/10)*a_root*l_probe*m_link_10
-    w43 = (1/10)*a_root*l_probe*m_link_3
-    w44 = (1/10)*a_root*l_probe*m_link_4
-    w45 = (1/10)*a_root*l_probe*m_link_5
-    w46 = (1/10)*a_root*l_probe*m_link_6
-    w47 = (1/10)*a_root*l_probe*m_link_7
-    w48 = (1/10)*a_root*l_probe*m_link_8
-    w49 = (1/10)*a_root*l_probe*m_link_9
-    w50 = -theta_tug
-    w51 = (a_root*c_link_1*m_link_1 + w42 + (1/10)*a_root*l_probe*m_link_2 + w43 + w44 + w45 + w46 + w47 + w48 + w49)*ca.cos(phi_1 + w50)
-    w52 = (a_root*c_link_2*m_link_2 + w42 + w43 + w44 + w45 + w46 + w47 + w48 + w49)*ca.cos(phi_2 + w50)
-    w53 = (a_root*c_link_3*m_link_3 + w42 + w44 + w45 + w46 + w47 + w48 + w49)*ca.cos(phi_3 + w50)
-    w54 = (a_root*c_link_4*m_link_4 + w42 + w45 + w46 + w47 + w48 + w49)*ca.cos(phi_4 + w50)
-    w55 = (a_root*c_link_5*m_link_5 + w42 + w46 + w47 + w48 + w49)*ca.cos(phi_5 + w50)
-    w56 = (a_root*c_link_6*m_link_6 + w42 + w47 + w48 + w49)*ca.cos(phi_6 + w50)
-    w57 = (a_root*c_link_7*m_link_7 + w42 + w48 + w49)*ca.cos(phi_7 + w50)
-    w58 = (a_root*c_link_8*m_link_8 + w42 + w49)*ca.cos(phi_8 + w50)
-    w59 = (a_root*c_link_9*m_link_9 + w42)*ca.cos(phi_9 + w50)
-    w60 = a_root*c_link_10*m_link_10*ca.cos(phi_10 + w50)
-    w61 = l_probe**2
-    w62 = (1/100)*m_link_10*w61
-    w63 = (1/100)*m_link_3*w61
-    w64 = (1/100)*m_link_4*w61
-    w65 = (1/100)*m_link_5*w61
-    w66 = (1/100)*m_link_6*w61
-    w67 = (1/100)*m_link_7*w61
-    w68 = (1/100)*m_link_8*w61
-    w69 = (1/100)*m_link_9*w61
-    w70 = -phi_2
-    w71 = (w62 + w63 + w64 + w65 + w66 + w67 + w68 + w69 + (1/10)*c_link_2*l_probe*m_link_2)*ca.cos(phi_1 + w70)
-    w72 = w62 + w64 + w65 + w66 + w67 + w68 + w69 + (1/10)*c_link_3*l_probe*m_link_3
-    w73 = -phi_3
-    w74 = w72*ca.cos(phi_1 + w73)
-    w75 = w62 + w65 + w66 + w67 + w68 + w69 + (1/10)*c_link_4*l_probe*m_link_4
-    w76 = -phi_4
-    w77 = w75*ca.cos(phi_1 + w76)
-    w78 = w62 + w66 + w67 + w68 + w69 + (1/10)*c_link_5*l_probe*m_link_5
-    w79 = -phi_5
-    w80 = w78*ca.cos(phi_1 + w79)
-    w81 = w62 + w67 + w68 + w69 + (1/10)*c_link_6*l_probe*m_link_6
-    w82 = -phi_6
-    w83 = w81*ca.cos(phi_1 + w82)
-    w84 = w62 + w68 + w69 + (1/10)*c_link_7*l_probe*m_link_7
-    w85 = -phi_7
-    w86 = w84*ca.cos(phi_1 + w85)
-    w87 = w62 + w69 + (1/10)*c_link_8*l_probe*m_link_8
-    w88 = -phi_8
-    w89 = w87*ca.cos(phi_1 + w88)
-    w90 = w62 + (1/10)*c_link_9*l_probe*m_link_9
-    w91 = -phi_9
-    w92 = w90*ca.cos(phi_1 + w91)
-    w93 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_1 - phi_10)
-    w94 = w72*ca.cos(phi_2 + w73)
-    w95 = w75*ca.cos(phi_2 + w76)
-    w96 = w78*ca.cos(phi_2 + w79)
-    w97 = w81*ca.cos(phi_2 + w82)
-    w98 = w84*ca.cos(phi_2 + w85)
-    w99 = w87*ca.cos(phi_2 + w88)
-    w100 = w90*ca.cos(phi_2 + w91)
-    w101 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w70)
-    w102 = w75*ca.cos(phi_3 + w76)
-    w103 = w78*ca.cos(phi_3 + w79)
-    w104 = w81*ca.cos(phi_3 + w82)
-    w105 = w84*ca.cos(phi_3 + w85)
-    w106 = w87*ca.cos(phi_3 + w88)
-    w107 = w90*ca.cos(phi_3 + w91)
-    w108 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w73)
-    w109 = w78*ca.cos(phi_4 + w79)
-    w110 = w81*ca.cos(phi_4 + w82)
-    w111 = w84*ca.cos(phi_4 + w85)
-    w112 = w87*ca.cos(phi_4 + w88)
-    w113 = w90*ca.cos(phi_4 + w91)
-    w114 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w76)
-    w115 = w81*ca.cos(phi_5 + w82)
-    w116 = w84*ca.cos(phi_5 + w85)
-    w117 = w87*ca.cos(phi_5 + w88)
-    w118 = w90*ca.cos(phi_5 + w91)
-    w119 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w79)
-    w120 = w84*ca.cos(phi_6 + w85)
-    w121 = w87*ca.cos(phi_6 + w88)
-    w122 = w90*ca.cos(phi_6 + w91)
-    w123 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w82)
-    w124 = w87*ca.cos(phi_7 + w88)
-    w125 = w90*ca.cos(phi_7 + w91)
-    w126 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w85)
-    w127 = w90*ca.cos(phi_8 + w91)
-    w128 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w88)
-    w129 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w91)
+    w42 = -theta_tug
+    w43 = a_root*w11*ca.cos(phi_1 + w42)
+    w44 = a_root*w13*ca.cos(phi_2 + w42)
+    w45 = a_root*w15*ca.cos(phi_3 + w42)
+    w46 = a_root*w17*ca.cos(phi_4 + w42)
+    w47 = a_root*w19*ca.cos(phi_5 + w42)
+    w48 = a_root*w21*ca.cos(phi_6 + w42)
+    w49 = a_root*w23*ca.cos(phi_7 + w42)
+    w50 = a_root*w25*ca.cos(phi_8 + w42)
+    w51 = a_root*w27*ca.cos(phi_9 + w42)
+    w52 = a_root*c_link_10*m_link_10*ca.cos(phi_10 + w42)
+    w53 = l_probe**2
+    w54 = (1/100)*m_link_10*w53
+    w55 = (1/100)*m_link_3*w53
+    w56 = (1/100)*m_link_4*w53
+    w57 = (1/100)*m_link_5*w53
+    w58 = (1/100)*m_link_6*w53
+    w59 = (1/100)*m_link_7*w53
+    w60 = (1/100)*m_link_8*w53
+    w61 = (1/100)*m_link_9*w53
+    w62 = (1/100)*l_probe*m_link_10
+    w63 = (1/100)*l_probe*m_link_4
+    w64 = (1/100)*l_probe*m_link_5
+    w65 = (1/100)*l_probe*m_link_6
+    w66 = (1/100)*l_probe*m_link_7
+    w67 = (1/100)*l_probe*m_link_8
+    w68 = (1/100)*l_probe*m_link_9
+    w69 = -phi_2
+    w70 = l_probe*((1/10)*c_link_2*m_link_2 + w62 + (1/100)*l_probe*m_link_3 + w63 + w64 + w65 + w66 + w67 + w68)*ca.cos(phi_1 + w69)
+    w71 = (1/10)*c_link_3*m_link_3 + w62 + w63 + w64 + w65 + w66 + w67 + w68
+    w72 = -phi_3
+    w73 = l_probe*w71*ca.cos(phi_1 + w72)
+    w74 = (1/10)*c_link_4*m_link_4 + w62 + w64 + w65 + w66 + w67 + w68
+    w75 = -phi_4
+    w76 = l_probe*w74*ca.cos(phi_1 + w75)
+    w77 = (1/10)*c_link_5*m_link_5 + w62 + w65 + w66 + w67 + w68
+    w78 = -phi_5
+    w79 = l_probe*w77*ca.cos(phi_1 + w78)
+    w80 = (1/10)*c_link_6*m_link_6 + w62 + w66 + w67 + w68
+    w81 = -phi_6
+    w82 = l_probe*w80*ca.cos(phi_1 + w81)
+    w83 = (1/10)*c_link_7*m_link_7 + w62 + w67 + w68
+    w84 = -phi_7
+    w85 = l_probe*w83*ca.cos(phi_1 + w84)
+    w86 = (1/10)*c_link_8*m_link_8 + w62 + w68
+    w87 = -phi_8
+    w88 = l_probe*w86*ca.cos(phi_1 + w87)
+    w89 = (1/10)*c_link_9*m_link_9 + w62
+    w90 = -phi_9
+    w91 = l_probe*w89*ca.cos(phi_1 + w90)
+    w92 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_1 - phi_10)
+    w93 = l_probe*w71*ca.cos(phi_2 + w72)
+    w94 = l_probe*w74*ca.cos(phi_2 + w75)
+    w95 = l_probe*w77*ca.cos(phi_2 + w78)
+    w96 = l_probe*w80*ca.cos(phi_2 + w81)
+    w97 = l_probe*w83*ca.cos(phi_2 + w84)
+    w98 = l_probe*w86*ca.cos(phi_2 + w87)
+    w99 = l_probe*w89*ca.cos(phi_2 + w90)
+    w100 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w69)
+    w101 = l_probe*w74*ca.cos(phi_3 + w75)
+    w102 = l_probe*w77*ca.cos(phi_3 + w78)
+    w103 = l_probe*w80*ca.cos(phi_3 + w81)
+    w104 = l_probe*w83*ca.cos(phi_3 + w84)
+    w105 = l_probe*w86*ca.cos(phi_3 + w87)
+    w106 = l_probe*w89*ca.cos(phi_3 + w90)
+    w107 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w72)
+    w108 = l_probe*w77*ca.cos(phi_4 + w78)
+    w109 = l_probe*w80*ca.cos(phi_4 + w81)
+    w110 = l_probe*w83*ca.cos(phi_4 + w84)
+    w111 = l_probe*w86*ca.cos(phi_4 + w87)
+    w112 = l_probe*w89*ca.cos(phi_4 + w90)
+    w113 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w75)
+    w114 = l_probe*w80*ca.cos(phi_5 + w81)
+    w115 = l_probe*w83*ca.cos(phi_5 + w84)
+    w116 = l_probe*w86*ca.cos(phi_5 + w87)
+    w117 = l_probe*w89*ca.cos(phi_5 + w90)
+    w118 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w78)
+    w119 = l_probe*w83*ca.cos(phi_6 + w84)
+    w120 = l_probe*w86*ca.cos(phi_6 + w87)
+    w121 = l_probe*w89*ca.cos(phi_6 + w90)
+    w122 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w81)
+    w123 = l_probe*w86*ca.cos(phi_7 + w87)
+    w124 = l_probe*w89*ca.cos(phi_7 + w90)
+    w125 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w84)
+    w126 = l_probe*w89*ca.cos(phi_8 + w90)
+    w127 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w87)
+    w128 = (1/10)*c_link_10*l_probe*m_link_10*ca.cos(phi_10 + w90)
     out_M = ca.SX(ca.Sparsity.triplet(16, 16, [0, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15], [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 13, 14, 15]), ca.vertcat(
         w0,
         w2,
@@ -190,34 +189,35 @@ def mass_matrix():
         w2,
         w30,
         J_tug + m_link_1*w41 + m_link_10*w41 + m_link_2*w41 + m_link_3*w41 + m_link_4*w41 + m_link_5*w41 + m_link_6*w41 + m_link_7*w41 + m_link_8*w41 + m_link_9*w41,
+        w43,
+        w44,
+        w45,
+        w46,
+        w47,
+        w48,
+        w49,
+        w50,
         w51,
         w52,
-        w53,
-        w54,
-        w55,
-        w56,
-        w57,
-        w58,
-        w59,
-        w60,
         w12,
         w31,
-        w51,
-        J_link_1 + m_link_1*(c_link_1**2) + w62 + (1/100)*m_link_2*w61 + w63 + w64 + w65 + w66 + w67 + w68 + w69,
-        w71,
-        w74,
-        w77,
-        w80,
-        w83,
-        w86,
-        w89,
+        w43,
+        J_link_1 + m_link_1*(c_link_1**2) + w54 + (1/100)*m_link_2*w53 + w55 + w56 + w57 + w58 + w59 + w60 + w61,
+        w70,
+        w73,
+        w76,
+        w79,
+        w82,
+        w85,
+        w88,
+        w91,
         w92,
-        w93,
         w14,
         w32,
-        w52,
-        w71,
-        J_link_2 + m_link_2*(c_link_2**2) + w62 + w63 + w64 + w65 + w66 + w67 + w68 + w69,
+        w44,
+        w70,
+        J_link_2 + m_link_2*(c_link_2**2) + w54 + w55 + w56 + w57 + w58 + w59 + w60 + w61,
+        w93,
         w94,
         w95,
         w96,
@@ -225,88 +225,100 @@ def mass_matrix():
         w98,
         w99,
         w100,
-        w101,
         w16,
         w33,
-        w53,
-        w74,
-        w94,
-        J_link_3 + m_link_3*(c_link_3**2) + w62 + w64 + w65 + w66 + w67 + w68 + w69,
+        w45,
+        w73,
+        w93,
+        J_link_3 + m_link_3*(c_link_3**2) + w54 + w56 + w57 + w58 + w59 + w60 + w61,
+        w101,
         w102,
         w103,
         w104,
         w105,
         w106,
         w107,
-        w108,
         w18,
         w34,
-        w54,
-        w77,
-        w95,
-        w102,
-        J_link_4 + m_link_4*(c_link_4**2) + w62 + w65 + w66 + w67 + w68 + w69,
+        w46,
+        w76,
+        w94,
+        w101,
+        J_link_4 + m_link_4*(c_link_4**2) + w54 + w57 + w58 + w59 + w60 + w61,
+        w108,
         w109,
         w110,
         w111,
         w112,
         w113,
-        w114,
         w20,
         w35,
-        w55,
-        w80,
-        w96,
-        w103,
-        w109,
-        J_link_5 + m_link_5*(c_link_5**2) + w62 + w66 + w67 + w68 + w69,
+        w47,
+        w79,
+        w95,
+        w102,
+        w108,
+        J_link_5 + m_link_5*(c_link_5**2) + w54 + w58 + w59 + w60 + w61,
+        w114,
         w115,
         w116,
         w117,
         w118,
-        w119,
         w22,
         w36,
-        w56,
-        w83,
+        w48,
+        w82,
+        w96,
+        w103,
+        w109,
+        w114,
+        J_link_6 + m_link_6*(c_link_6**2) + w54 + w59 + w60 + w61,
+        w119,
+        w120,
+        w121,
+        w122,
+        w24,
+        w37,
+        w49,
+        w85,
         w97,
         w104,
         w110,
         w115,
-        J_link_6 + m_link_6*(c_link_6**2) + w62 + w67 + w68 + w69,
-        w120,
-        w121,
-        w122,
+        w119,
+        J_link_7 + m_link_7*(c_link_7**2) + w54 + w60 + w61,
         w123,
-        w24,
-        w37,
-        w57,
-        w86,
+        w124,
+        w125,
+        w26,
+        w38,
+        w50,
+        w88,
         w98,
         w105,
         w111,
         w116,
         w120,
-        J_link_7 + m_link_7*(c_link_7**2) + w62 + w68 + w69,
-        w124,
-        w125,
+        w123,
+        J_link_8 + m_link_8*(c_link_8**2) + w54 + w61,
         w126,
-        w26,
-        w38,
-        w58,
-        w89,
+        w127,
+        w28,
+        w39,
+        w51,
+        w91,
         w99,
         w106,
         w112,
         w117,
         w121,
         w124,
-        J_link_8 + m_link_8*(c_link_8**2) + w62 + w69,
-        w127,
+        w126,
+        J_link_9 + m_link_9*(c_link_9**2) + w54,
         w128,
-        w28,
-        w39,
-        w59,
+        w29,
+        w40,
+        w52,
         w92,
         w100,
         w107,
@@ -315,20 +327,7 @@ def mass_matrix():
         w122,
         w125,
         w127,
-        J_link_9 + m_link_9*(c_link_9**2) + w62,
-        w129,
-        w29,
-        w40,
-        w60,
-        w93,
-        w101,
-        w108,
-        w114,
-        w119,
-        w123,
-        w126,
         w128,
-        w129,
         J_link_10 + m_link_10*(c_link_10**2),
         m_debris,
         m_debris,
@@ -479,200 +478,189 @@ def forces():
     w128 = w105 + w108
     w129 = w107 + w104
     w130 = ca.if_else((r_tip - w3*w2*w114 > 0), ca.fmax(0, -c_N*(w61 + w3*w2*w114) - k_N*(phi_10_dot*w115 + phi_1_dot*w116 + phi_2_dot*w117 + phi_3_dot*w118 + phi_4_dot*w119 + phi_5_dot*w120 + phi_6_dot*w121 + phi_7_dot*w122 + phi_8_dot*w123 + phi_9_dot*w124 + theta_debris_dot*w125 + theta_tug_dot*w126 + x_debris_dot*w127 + x_tug_dot*w113 + y_debris_dot*w128 + y_tug_dot*w129))*w111, 0)
-    w131 = phi_9_dot**2
-    w132 = phi_8_dot**2
-    w133 = phi_7_dot**2
-    w134 = phi_6_dot**2
-    w135 = phi_5_dot**2
-    w136 = phi_4_dot**2
-    w137 = phi_3_dot**2
-    w138 = phi_2_dot**2
-    w139 = theta_tug_dot**2
-    w140 = phi_1_dot**2
-    w141 = phi_10_dot**2
-    w142 = 1/v_slip
-    w143 = -(1/10)*l_probe*w3*w2*w18
-    w144 = -(1/10)*l_probe*w3*w0*w41 + w143
-    w145 = -(1/10)*l_probe*w3*w2*w16
-    w146 = -(1/10)*l_probe*w3*w0*w39 + w145
-    w147 = -(1/10)*l_probe*w3*w2*w20
-    w148 = -(1/10)*l_probe*w3*w0*w43 + w147
-    w149 = -(1/10)*l_probe*w3*w2*w22
-    w150 = -(1/10)*l_probe*w3*w0*w45 + w149
-    w151 = -(1/10)*l_probe*w3*w2*w24
-    w152 = -(1/10)*l_probe*w3*w0*w47 + w151
-    w153 = -(1/10)*l_probe*w3*w2*w26
-    w154 = -(1/10)*l_probe*w3*w0*w49 + w153
-    w155 = -(1/10)*l_probe*w3*w2*w28
-    w156 = -(1/10)*l_probe*w3*w0*w51 + w155
-    w157 = -(1/10)*l_probe*w3*w2*w30
-    w158 = -(1/10)*l_probe*w3*w0*w53 + w157
-    w159 = -(1/10)*l_probe*w3*w2*w32
-    w160 = -(1/10)*l_probe*w3*w0*w55 + w159
-    w161 = -(1/10)*l_probe*w3*w2*w34
-    w162 = -(1/10)*l_probe*w3*w0*w57 + w161
-    w163 = w3*w2*w95
-    w164 = w163 - w3*w0*w97
-    w165 = a_root*w3*w2*w11
-    w166 = w165 - a_root*w3*w0*w35
-    w167 = ca.tanh(w142*(phi_10_dot*w144 + phi_1_dot*w146 + phi_2_dot*w148 + phi_3_dot*w150 + phi_4_dot*w152 + phi_5_dot*w154 + phi_6_dot*w156 + phi_7_dot*w158 + phi_8_dot*w160 + phi_9_dot*w162 + theta_debris_dot*w164 + theta_tug_dot*w166 + x_debris_dot*w128 + x_tug_dot*w129 + y_debris_dot*w113 + y_tug_dot*w127))
-    w168 = w143 + (1/10)*l_probe*w3*w0*w41
-    w169 = w145 + (1/10)*l_probe*w3*w0*w39
-    w170 = w147 + (1/10)*l_probe*w3*w0*w43
-    w171 = w149 + (1/10)*l_probe*w3*w0*w45
-    w172 = w151 + (1/10)*l_probe*w3*w0*w47
-    w173 = w153 + (1/10)*l_probe*w3*w0*w49
-    w174 = w155 + (1/10)*l_probe*w3*w0*w51
-    w175 = w157 + (1/10)*l_probe*w3*w0*w53
-    w176 = w159 + (1/10)*l_probe*w3*w0*w55
-    w177 = w161 + (1/10)*l_probe*w3*w0*w57
-    w178 = w3*w0*w97 + w163
-    w179 = a_root*w3*w0*w35 + w165
-    w180 = ca.tanh(w142*(phi_10_dot*w168 + phi_1_dot*w169 + phi_2_dot*w170 + phi_3_dot*w171 + phi_4_dot*w172 + phi_5_dot*w173 + phi_6_dot*w174 + phi_7_dot*w175 + phi_8_dot*w176 + phi_9_dot*w177 + theta_debris_dot*w178 + theta_tug_dot*w179 + x_debris_dot*w109 + x_tug_dot*w106 + y_debris_dot*w103 + y_tug_dot*w8))
-    w181 = phi_1_dot - theta_tug_dot
-    w182 = phi_1 + w9
-    w183 = ca.sin(phi_9 + w9)
-    w184 = ca.sin(phi_8 + w9)
-    w185 = ca.sin(phi_7 + w9)
-    w186 = ca.sin(phi_6 + w9)
-    w187 = ca.sin(phi_5 + w9)
-    w188 = ca.sin(phi_4 + w9)
-    w189 = ca.sin(phi_3 + w9)
-    w190 = ca.sin(phi_2 + w9)
-    w191 = ca.sin(w182)
-    w192 = ca.sin(phi_10 + w9)
-    w193 = phi_2_dot - phi_1_dot
-    w194 = phi_2 - phi_1
-    w195 = l_probe**2
-    w196 = (1/100)*m_link_10*w195*w131 + (1/10)*c_link_9*l_probe*m_link_9*w131
-    w197 = -phi_9
-    w198 = ca.sin(phi_1 + w197)
-    w199 = (1/100)*m_link_10*w195*w132 + (1/100)*m_link_9*w195*w132 + (1/10)*c_link_8*l_probe*m_link_8*w132
-    w200 = -phi_8
-    w201 = ca.sin(phi_1 + w200)
-    w202 = (1/100)*m_link_10*w195*w133 + (1/100)*m_link_8*w195*w133 + (1/100)*m_link_9*w195*w133 + (1/10)*c_link_7*l_probe*m_link_7*w133
-    w203 = -phi_7
-    w204 = ca.sin(phi_1 + w203)
-    w205 = (1/100)*m_link_10*w195*w134 + (1/100)*m_link_7*w195*w134 + (1/100)*m_link_8*w195*w134 + (1/100)*m_link_9*w195*w134 + (1/10)*c_link_6*l_probe*m_link_6*w134
-    w206 = -phi_6
-    w207 = ca.sin(phi_1 + w206)
-    w208 = (1/100)*m_link_10*w195*w135 + (1/100)*m_link_6*w195*w135 + (1/100)*m_link_7*w195*w135 + (1/100)*m_link_8*w195*w135 + (1/100)*m_link_9*w195*w135 + (1/10)*c_link_5*l_probe*m_link_5*w135
-    w209 = -phi_5
-    w210 = ca.sin(phi_1 + w209)
-    w211 = (1/100)*m_link_10*w195*w136 + (1/100)*m_link_5*w195*w136 + (1/100)*m_link_6*w195*w136 + (1/100)*m_link_7*w195*w136 + (1/100)*m_link_8*w195*w136 + (1/100)*m_link_9*w195*w136 + (1/10)*c_link_4*l_probe*m_link_4*w136
-    w212 = -phi_4
-    w213 = ca.sin(phi_1 + w212)
-    w214 = (1/100)*m_link_10*w195*w137 + (1/100)*m_link_4*w195*w137 + (1/100)*m_link_5*w195*w137 + (1/100)*m_link_6*w195*w137 + (1/100)*m_link_7*w195*w137 + (1/100)*m_link_8*w195*w137 + (1/100)*m_link_9*w195*w137 + (1/10)*c_link_3*l_probe*m_link_3*w137
-    w215 = -phi_3
-    w216 = ca.sin(phi_1 + w215)
-    w217 = -phi_2
-    w218 = ca.sin(phi_1 + w217)
-    w219 = (1/10)*a_root*l_probe*m_link_10*w139
-    w220 = (1/10)*a_root*l_probe*m_link_3*w139
-    w221 = (1/10)*a_root*l_probe*m_link_4*w139
-    w222 = (1/10)*a_root*l_probe*m_link_5*w139
-    w223 = (1/10)*a_root*l_probe*m_link_6*w139
-    w224 = (1/10)*a_root*l_probe*m_link_7*w139
-    w225 = (1/10)*a_root*l_probe*m_link_8*w139
-    w226 = (1/10)*a_root*l_probe*m_link_9*w139
-    w227 = ca.sin(phi_1 - phi_10)
-    w228 = phi_3_dot - phi_2_dot
-    w229 = phi_3 + w217
-    w230 = ca.sin(phi_2 + w197)
-    w231 = ca.sin(phi_2 + w200)
-    w232 = ca.sin(phi_2 + w203)
-    w233 = ca.sin(phi_2 + w206)
-    w234 = ca.sin(phi_2 + w209)
-    w235 = ca.sin(phi_2 + w212)
-    w236 = ca.sin(phi_2 + w215)
-    w237 = -(1/100)*m_link_10*w195*w140
-    w238 = -(1/100)*m_link_4*w195*w140
-    w239 = -(1/100)*m_link_5*w195*w140
-    w240 = -(1/100)*m_link_6*w195*w140
-    w241 = -(1/100)*m_link_7*w195*w140
-    w242 = -(1/100)*m_link_8*w195*w140
-    w243 = -(1/100)*m_link_9*w195*w140
-    w244 = ca.sin(phi_10 + w217)
-    w245 = phi_4_dot - phi_3_dot
-    w246 = phi_4 + w215
-    w247 = ca.sin(phi_3 + w197)
-    w248 = ca.sin(phi_3 + w200)
-    w249 = ca.sin(phi_3 + w203)
-    w250 = ca.sin(phi_3 + w206)
-    w251 = ca.sin(phi_3 + w209)
-    w252 = ca.sin(phi_3 + w212)
-    w253 = -(1/100)*m_link_10*w195*w138
-    w254 = -(1/100)*m_link_5*w195*w138
-    w255 = -(1/100)*m_link_6*w195*w138
-    w256 = -(1/100)*m_link_7*w195*w138
-    w257 = -(1/100)*m_link_8*w195*w138
-    w258 = -(1/100)*m_link_9*w195*w138
-    w259 = ca.sin(phi_10 + w215)
-    w260 = phi_5_dot - phi_4_dot
-    w261 = phi_5 + w212
-    w262 = ca.sin(phi_4 + w197)
-    w263 = ca.sin(phi_4 + w200)
-    w264 = ca.sin(phi_4 + w203)
-    w265 = ca.sin(phi_4 + w206)
-    w266 = ca.sin(phi_4 + w209)
-    w267 = -(1/100)*m_link_10*w195*w137
-    w268 = -(1/100)*m_link_6*w195*w137
-    w269 = -(1/100)*m_link_7*w195*w137
-    w270 = -(1/100)*m_link_8*w195*w137
-    w271 = -(1/100)*m_link_9*w195*w137
-    w272 = ca.sin(phi_10 + w212)
-    w273 = phi_6_dot - phi_5_dot
-    w274 = phi_6 + w209
-    w275 = ca.sin(phi_5 + w197)
-    w276 = ca.sin(phi_5 + w200)
-    w277 = ca.sin(phi_5 + w203)
-    w278 = ca.sin(phi_5 + w206)
-    w279 = -(1/100)*m_link_10*w195*w136
-    w280 = -(1/100)*m_link_7*w195*w136
-    w281 = -(1/100)*m_link_8*w195*w136
-    w282 = -(1/100)*m_link_9*w195*w136
-    w283 = ca.sin(phi_10 + w209)
-    w284 = phi_7_dot - phi_6_dot
-    w285 = phi_7 + w206
-    w286 = ca.sin(phi_6 + w197)
-    w287 = ca.sin(phi_6 + w200)
-    w288 = ca.sin(phi_6 + w203)
-    w289 = -(1/100)*m_link_10*w195*w135
-    w290 = -(1/100)*m_link_8*w195*w135
-    w291 = -(1/100)*m_link_9*w195*w135
-    w292 = ca.sin(phi_10 + w206)
-    w293 = phi_8_dot - phi_7_dot
-    w294 = phi_8 + w203
-    w295 = ca.sin(phi_7 + w197)
-    w296 = ca.sin(phi_7 + w200)
-    w297 = -(1/100)*m_link_10*w195*w134
-    w298 = -(1/100)*m_link_9*w195*w134
-    w299 = ca.sin(phi_10 + w203)
-    w300 = phi_9_dot - phi_8_dot
-    w301 = phi_9 + w200
-    w302 = ca.sin(phi_8 + w197)
-    w303 = -(1/100)*m_link_10*w195*w133
-    w304 = ca.sin(phi_10 + w200)
-    w305 = phi_10_dot - phi_9_dot
-    w306 = phi_10 + w197
-    w307 = ca.sin(w306)
+    w131 = phi_1_dot**2
+    w132 = (1/10)*l_probe*m_link_10
+    w133 = (1/10)*l_probe*m_link_3
+    w134 = (1/10)*l_probe*m_link_4
+    w135 = (1/10)*l_probe*m_link_5
+    w136 = (1/10)*l_probe*m_link_6
+    w137 = (1/10)*l_probe*m_link_7
+    w138 = (1/10)*l_probe*m_link_8
+    w139 = (1/10)*l_probe*m_link_9
+    w140 = c_link_1*m_link_1 + w132 + (1/10)*l_probe*m_link_2 + w133 + w134 + w135 + w136 + w137 + w138 + w139
+    w141 = phi_2_dot**2
+    w142 = c_link_2*m_link_2 + w132 + w133 + w134 + w135 + w136 + w137 + w138 + w139
+    w143 = phi_3_dot**2
+    w144 = c_link_3*m_link_3 + w132 + w134 + w135 + w136 + w137 + w138 + w139
+    w145 = phi_4_dot**2
+    w146 = c_link_4*m_link_4 + w132 + w135 + w136 + w137 + w138 + w139
+    w147 = phi_5_dot**2
+    w148 = c_link_5*m_link_5 + w132 + w136 + w137 + w138 + w139
+    w149 = phi_6_dot**2
+    w150 = c_link_6*m_link_6 + w132 + w137 + w138 + w139
+    w151 = phi_7_dot**2
+    w152 = c_link_7*m_link_7 + w132 + w138 + w139
+    w153 = phi_8_dot**2
+    w154 = c_link_8*m_link_8 + w132 + w139
+    w155 = phi_9_dot**2
+    w156 = c_link_9*m_link_9 + w132
+    w157 = theta_tug_dot**2
+    w158 = m_link_1 + m_link_10 + m_link_2 + m_link_3 + m_link_4 + m_link_5 + m_link_6 + m_link_7 + m_link_8 + m_link_9
+    w159 = phi_10_dot**2
+    w160 = 1/v_slip
+    w161 = -(1/10)*l_probe*w3*w2*w18
+    w162 = -(1/10)*l_probe*w3*w0*w41 + w161
+    w163 = -(1/10)*l_probe*w3*w2*w16
+    w164 = -(1/10)*l_probe*w3*w0*w39 + w163
+    w165 = -(1/10)*l_probe*w3*w2*w20
+    w166 = -(1/10)*l_probe*w3*w0*w43 + w165
+    w167 = -(1/10)*l_probe*w3*w2*w22
+    w168 = -(1/10)*l_probe*w3*w0*w45 + w167
+    w169 = -(1/10)*l_probe*w3*w2*w24
+    w170 = -(1/10)*l_probe*w3*w0*w47 + w169
+    w171 = -(1/10)*l_probe*w3*w2*w26
+    w172 = -(1/10)*l_probe*w3*w0*w49 + w171
+    w173 = -(1/10)*l_probe*w3*w2*w28
+    w174 = -(1/10)*l_probe*w3*w0*w51 + w173
+    w175 = -(1/10)*l_probe*w3*w2*w30
+    w176 = -(1/10)*l_probe*w3*w0*w53 + w175
+    w177 = -(1/10)*l_probe*w3*w2*w32
+    w178 = -(1/10)*l_probe*w3*w0*w55 + w177
+    w179 = -(1/10)*l_probe*w3*w2*w34
+    w180 = -(1/10)*l_probe*w3*w0*w57 + w179
+    w181 = w3*w2*w95
+    w182 = w181 - w3*w0*w97
+    w183 = a_root*w3*w2*w11
+    w184 = w183 - a_root*w3*w0*w35
+    w185 = ca.tanh(w160*(phi_10_dot*w162 + phi_1_dot*w164 + phi_2_dot*w166 + phi_3_dot*w168 + phi_4_dot*w170 + phi_5_dot*w172 + phi_6_dot*w174 + phi_7_dot*w176 + phi_8_dot*w178 + phi_9_dot*w180 + theta_debris_dot*w182 + theta_tug_dot*w184 + x_debris_dot*w128 + x_tug_dot*w129 + y_debris_dot*w113 + y_tug_dot*w127))
+    w186 = w161 + (1/10)*l_probe*w3*w0*w41
+    w187 = w163 + (1/10)*l_probe*w3*w0*w39
+    w188 = w165 + (1/10)*l_probe*w3*w0*w43
+    w189 = w167 + (1/10)*l_probe*w3*w0*w45
+    w190 = w169 + (1/10)*l_probe*w3*w0*w47
+    w191 = w171 + (1/10)*l_probe*w3*w0*w49
+    w192 = w173 + (1/10)*l_probe*w3*w0*w51
+    w193 = w175 + (1/10)*l_probe*w3*w0*w53
+    w194 = w177 + (1/10)*l_probe*w3*w0*w55
+    w195 = w179 + (1/10)*l_probe*w3*w0*w57
+    w196 = w3*w0*w97 + w181
+    w197 = a_root*w3*w0*w35 + w183
+    w198 = ca.tanh(w160*(phi_10_dot*w186 + phi_1_dot*w187 + phi_2_dot*w188 + phi_3_dot*w189 + phi_4_dot*w190 + phi_5_dot*w191 + phi_6_dot*w192 + phi_7_dot*w193 + phi_8_dot*w194 + phi_9_dot*w195 + theta_debris_dot*w196 + theta_tug_dot*w197 + x_debris_dot*w109 + x_tug_dot*w106 + y_debris_dot*w103 + y_tug_dot*w8))
+    w199 = phi_1_dot - theta_tug_dot
+    w200 = phi_1 + w9
+    w201 = ca.sin(w200)
+    w202 = ca.sin(phi_2 + w9)
+    w203 = ca.sin(phi_3 + w9)
+    w204 = ca.sin(phi_4 + w9)
+    w205 = ca.sin(phi_5 + w9)
+    w206 = ca.sin(phi_6 + w9)
+    w207 = ca.sin(phi_7 + w9)
+    w208 = ca.sin(phi_8 + w9)
+    w209 = ca.sin(phi_9 + w9)
+    w210 = ca.sin(phi_10 + w9)
+    w211 = phi_2_dot - phi_1_dot
+    w212 = phi_2 - phi_1
+    w213 = (1/100)*l_probe*m_link_10
+    w214 = (1/100)*l_probe*m_link_4
+    w215 = (1/100)*l_probe*m_link_5
+    w216 = (1/100)*l_probe*m_link_6
+    w217 = (1/100)*l_probe*m_link_7
+    w218 = (1/100)*l_probe*m_link_8
+    w219 = (1/100)*l_probe*m_link_9
+    w220 = (1/10)*c_link_2*m_link_2 + w213 + (1/100)*l_probe*m_link_3 + w214 + w215 + w216 + w217 + w218 + w219
+    w221 = -phi_2
+    w222 = ca.sin(phi_1 + w221)
+    w223 = (1/10)*c_link_3*m_link_3 + w213 + w214 + w215 + w216 + w217 + w218 + w219
+    w224 = -phi_3
+    w225 = ca.sin(phi_1 + w224)
+    w226 = (1/10)*c_link_4*m_link_4 + w213 + w215 + w216 + w217 + w218 + w219
+    w227 = -phi_4
+    w228 = ca.sin(phi_1 + w227)
+    w229 = (1/10)*c_link_5*m_link_5 + w213 + w216 + w217 + w218 + w219
+    w230 = -phi_5
+    w231 = ca.sin(phi_1 + w230)
+    w232 = (1/10)*c_link_6*m_link_6 + w213 + w217 + w218 + w219
+    w233 = -phi_6
+    w234 = ca.sin(phi_1 + w233)
+    w235 = (1/10)*c_link_7*m_link_7 + w213 + w218 + w219
+    w236 = -phi_7
+    w237 = ca.sin(phi_1 + w236)
+    w238 = (1/10)*c_link_8*m_link_8 + w213 + w219
+    w239 = -phi_8
+    w240 = ca.sin(phi_1 + w239)
+    w241 = (1/10)*c_link_9*m_link_9 + w213
+    w242 = -phi_9
+    w243 = ca.sin(phi_1 + w242)
+    w244 = ca.sin(phi_1 - phi_10)
+    w245 = phi_3_dot - phi_2_dot
+    w246 = phi_3 + w221
+    w247 = ca.sin(phi_2 + w224)
+    w248 = ca.sin(phi_2 + w227)
+    w249 = ca.sin(phi_2 + w230)
+    w250 = ca.sin(phi_2 + w233)
+    w251 = ca.sin(phi_2 + w236)
+    w252 = ca.sin(phi_2 + w239)
+    w253 = ca.sin(phi_2 + w242)
+    w254 = ca.sin(phi_10 + w221)
+    w255 = phi_4_dot - phi_3_dot
+    w256 = phi_4 + w224
+    w257 = ca.sin(phi_3 + w227)
+    w258 = ca.sin(phi_3 + w230)
+    w259 = ca.sin(phi_3 + w233)
+    w260 = ca.sin(phi_3 + w236)
+    w261 = ca.sin(phi_3 + w239)
+    w262 = ca.sin(phi_3 + w242)
+    w263 = ca.sin(phi_10 + w224)
+    w264 = phi_5_dot - phi_4_dot
+    w265 = phi_5 + w227
+    w266 = ca.sin(phi_4 + w230)
+    w267 = ca.sin(phi_4 + w233)
+    w268 = ca.sin(phi_4 + w236)
+    w269 = ca.sin(phi_4 + w239)
+    w270 = ca.sin(phi_4 + w242)
+    w271 = ca.sin(phi_10 + w227)
+    w272 = phi_6_dot - phi_5_dot
+    w273 = phi_6 + w230
+    w274 = ca.sin(phi_5 + w233)
+    w275 = ca.sin(phi_5 + w236)
+    w276 = ca.sin(phi_5 + w239)
+    w277 = ca.sin(phi_5 + w242)
+    w278 = ca.sin(phi_10 + w230)
+    w279 = phi_7_dot - phi_6_dot
+    w280 = phi_7 + w233
+    w281 = ca.sin(phi_6 + w236)
+    w282 = ca.sin(phi_6 + w239)
+    w283 = ca.sin(phi_6 + w242)
+    w284 = ca.sin(phi_10 + w233)
+    w285 = phi_8_dot - phi_7_dot
+    w286 = phi_8 + w236
+    w287 = ca.sin(phi_7 + w239)
+    w288 = ca.sin(phi_7 + w242)
+    w289 = ca.sin(phi_10 + w236)
+    w290 = phi_9_dot - phi_8_dot
+    w291 = phi_9 + w239
+    w292 = ca.sin(phi_8 + w242)
+    w293 = ca.sin(phi_10 + w239)
+    w294 = phi_10_dot - phi_9_dot
+    w295 = phi_10 + w242
+    w296 = ca.sin(w295)
     out_F = ca.SX(ca.Sparsity.triplet(16, 1, [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15], [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]), ca.vertcat(
-        w8*w112 + w113*w130 - (-c_link_9*m_link_9*w131 - (1/10)*l_probe*m_link_10*w131)*ca.cos(phi_9) - (-c_link_8*m_link_8*w132 - (1/10)*l_probe*m_link_10*w132 - (1/10)*l_probe*m_link_9*w132)*ca.cos(phi_8) - (-c_link_7*m_link_7*w133 - (1/10)*l_probe*m_link_10*w133 - (1/10)*l_probe*m_link_8*w133 - (1/10)*l_probe*m_link_9*w133)*ca.cos(phi_7) - (-c_link_6*m_link_6*w134 - (1/10)*l_probe*m_link_10*w134 - (1/10)*l_probe*m_link_7*w134 - (1/10)*l_probe*m_link_8*w134 - (1/10)*l_probe*m_link_9*w134)*ca.cos(phi_6) - (-c_link_5*m_link_5*w135 - (1/10)*l_probe*m_link_10*w135 - (1/10)*l_probe*m_link_6*w135 - (1/10)*l_probe*m_link_7*w135 - (1/10)*l_probe*m_link_8*w135 - (1/10)*l_probe*m_link_9*w135)*ca.cos(phi_5) - (-c_link_4*m_link_4*w136 - (1/10)*l_probe*m_link_10*w136 - (1/10)*l_probe*m_link_5*w136 - (1/10)*l_probe*m_link_6*w136 - (1/10)*l_probe*m_link_7*w136 - (1/10)*l_probe*m_link_8*w136 - (1/10)*l_probe*m_link_9*w136)*ca.cos(phi_4) - (-c_link_3*m_link_3*w137 - (1/10)*l_probe*m_link_10*w137 - (1/10)*l_probe*m_link_4*w137 - (1/10)*l_probe*m_link_5*w137 - (1/10)*l_probe*m_link_6*w137 - (1/10)*l_probe*m_link_7*w137 - (1/10)*l_probe*m_link_8*w137 - (1/10)*l_probe*m_link_9*w137)*ca.cos(phi_3) - (-c_link_2*m_link_2*w138 - (1/10)*l_probe*m_link_10*w138 - (1/10)*l_probe*m_link_3*w138 - (1/10)*l_probe*m_link_4*w138 - (1/10)*l_probe*m_link_5*w138 - (1/10)*l_probe*m_link_6*w138 - (1/10)*l_probe*m_link_7*w138 - (1/10)*l_probe*m_link_8*w138 - (1/10)*l_probe*m_link_9*w138)*ca.cos(phi_2) - (-a_root*m_link_1*w139 - a_root*m_link_10*w139 - a_root*m_link_2*w139 - a_root*m_link_3*w139 - a_root*m_link_4*w139 - a_root*m_link_5*w139 - a_root*m_link_6*w139 - a_root*m_link_7*w139 - a_root*m_link_8*w139 - a_root*m_link_9*w139)*ca.cos(theta_tug) - (-c_link_1*m_link_1*w140 - (1/10)*l_probe*m_link_10*w140 - (1/10)*l_probe*m_link_2*w140 - (1/10)*l_probe*m_link_3*w140 - (1/10)*l_probe*m_link_4*w140 - (1/10)*l_probe*m_link_5*w140 - (1/10)*l_probe*m_link_6*w140 - (1/10)*l_probe*m_link_7*w140 - (1/10)*l_probe*m_link_8*w140 - (1/10)*l_probe*m_link_9*w140)*ca.cos(phi_1) + c_link_10*m_link_10*w141*ca.cos(phi_10) - mu_f*w129*w130*w167 - mu_f*w106*w112*w180,
-        (c_link_9*m_link_9*w131 + (1/10)*l_probe*m_link_10*w131)*ca.sin(phi_9) + w129*w130 + w109*w112 + (c_link_8*m_link_8*w132 + (1/10)*l_probe*m_link_10*w132 + (1/10)*l_probe*m_link_9*w132)*ca.sin(phi_8) + (c_link_7*m_link_7*w133 + (1/10)*l_probe*m_link_10*w133 + (1/10)*l_probe*m_link_8*w133 + (1/10)*l_probe*m_link_9*w133)*ca.sin(phi_7) + (c_link_6*m_link_6*w134 + (1/10)*l_probe*m_link_10*w134 + (1/10)*l_probe*m_link_7*w134 + (1/10)*l_probe*m_link_8*w134 + (1/10)*l_probe*m_link_9*w134)*ca.sin(phi_6) + (c_link_5*m_link_5*w135 + (1/10)*l_probe*m_link_10*w135 + (1/10)*l_probe*m_link_6*w135 + (1/10)*l_probe*m_link_7*w135 + (1/10)*l_probe*m_link_8*w135 + (1/10)*l_probe*m_link_9*w135)*ca.sin(phi_5) + (c_link_4*m_link_4*w136 + (1/10)*l_probe*m_link_10*w136 + (1/10)*l_probe*m_link_5*w136 + (1/10)*l_probe*m_link_6*w136 + (1/10)*l_probe*m_link_7*w136 + (1/10)*l_probe*m_link_8*w136 + (1/10)*l_probe*m_link_9*w136)*ca.sin(phi_4) + (c_link_3*m_link_3*w137 + (1/10)*l_probe*m_link_10*w137 + (1/10)*l_probe*m_link_4*w137 + (1/10)*l_probe*m_link_5*w137 + (1/10)*l_probe*m_link_6*w137 + (1/10)*l_probe*m_link_7*w137 + (1/10)*l_probe*m_link_8*w137 + (1/10)*l_probe*m_link_9*w137)*ca.sin(phi_3) + (c_link_2*m_link_2*w138 + (1/10)*l_probe*m_link_10*w138 + (1/10)*l_probe*m_link_3*w138 + (1/10)*l_probe*m_link_4*w138 + (1/10)*l_probe*m_link_5*w138 + (1/10)*l_probe*m_link_6*w138 + (1/10)*l_probe*m_link_7*w138 + (1/10)*l_probe*m_link_8*w138 + (1/10)*l_probe*m_link_9*w138)*ca.sin(phi_2) + (a_root*m_link_1*w139 + a_root*m_link_10*w139 + a_root*m_link_2*w139 + a_root*m_link_3*w139 + a_root*m_link_4*w139 + a_root*m_link_5*w139 + a_root*m_link_6*w139 + a_root*m_link_7*w139 + a_root*m_link_8*w139 + a_root*m_link_9*w139)*ca.sin(theta_tug) + (c_link_1*m_link_1*w140 + (1/10)*l_probe*m_link_10*w140 + (1/10)*l_probe*m_link_2*w140 + (1/10)*l_probe*m_link_3*w140 + (1/10)*l_probe*m_link_4*w140 + (1/10)*l_probe*m_link_5*w140 + (1/10)*l_probe*m_link_6*w140 + (1/10)*l_probe*m_link_7*w140 + (1/10)*l_probe*m_link_8*w140 + (1/10)*l_probe*m_link_9*w140)*ca.sin(phi_1) + c_link_10*m_link_10*w141*ca.sin(phi_10) - mu_f*w8*w112*w180 - mu_f*w127*w130*w167,
-        d_joint_1*w181 + k_joint_1*w182 + w126*w130 + w100*w112 - (-a_root*c_link_9*m_link_9*w131 - (1/10)*a_root*l_probe*m_link_10*w131)*w183 - (-a_root*c_link_8*m_link_8*w132 - (1/10)*a_root*l_probe*m_link_10*w132 - (1/10)*a_root*l_probe*m_link_9*w132)*w184 - (-a_root*c_link_7*m_link_7*w133 - (1/10)*a_root*l_probe*m_link_10*w133 - (1/10)*a_root*l_probe*m_link_8*w133 - (1/10)*a_root*l_probe*m_link_9*w133)*w185 - (-a_root*c_link_6*m_link_6*w134 - (1/10)*a_root*l_probe*m_link_10*w134 - (1/10)*a_root*l_probe*m_link_7*w134 - (1/10)*a_root*l_probe*m_link_8*w134 - (1/10)*a_root*l_probe*m_link_9*w134)*w186 - (-a_root*c_link_5*m_link_5*w135 - (1/10)*a_root*l_probe*m_link_10*w135 - (1/10)*a_root*l_probe*m_link_6*w135 - (1/10)*a_root*l_probe*m_link_7*w135 - (1/10)*a_root*l_probe*m_link_8*w135 - (1/10)*a_root*l_probe*m_link_9*w135)*w187 - (-a_root*c_link_4*m_link_4*w136 - (1/10)*a_root*l_probe*m_link_10*w136 - (1/10)*a_root*l_probe*m_link_5*w136 - (1/10)*a_root*l_probe*m_link_6*w136 - (1/10)*a_root*l_probe*m_link_7*w136 - (1/10)*a_root*l_probe*m_link_8*w136 - (1/10)*a_root*l_probe*m_link_9*w136)*w188 - (-a_root*c_link_3*m_link_3*w137 - (1/10)*a_root*l_probe*m_link_10*w137 - (1/10)*a_root*l_probe*m_link_4*w137 - (1/10)*a_root*l_probe*m_link_5*w137 - (1/10)*a_root*l_probe*m_link_6*w137 - (1/10)*a_root*l_probe*m_link_7*w137 - (1/10)*a_root*l_probe*m_link_8*w137 - (1/10)*a_root*l_probe*m_link_9*w137)*w189 - (-a_root*c_link_2*m_link_2*w138 - (1/10)*a_root*l_probe*m_link_10*w138 - (1/10)*a_root*l_probe*m_link_3*w138 - (1/10)*a_root*l_probe*m_link_4*w138 - (1/10)*a_root*l_probe*m_link_5*w138 - (1/10)*a_root*l_probe*m_link_6*w138 - (1/10)*a_root*l_probe*m_link_7*w138 - (1/10)*a_root*l_probe*m_link_8*w138 - (1/10)*a_root*l_probe*m_link_9*w138)*w190 - (-a_root*c_link_1*m_link_1*w140 - (1/10)*a_root*l_probe*m_link_10*w140 - (1/10)*a_root*l_probe*m_link_2*w140 - (1/10)*a_root*l_probe*m_link_3*w140 - (1/10)*a_root*l_probe*m_link_4*w140 - (1/10)*a_root*l_probe*m_link_5*w140 - (1/10)*a_root*l_probe*m_link_6*w140 - (1/10)*a_root*l_probe*m_link_7*w140 - (1/10)*a_root*l_probe*m_link_8*w140 - (1/10)*a_root*l_probe*m_link_9*w140)*w191 - mu_f*w179*w112*w180 - mu_f*w166*w130*w167 + a_root*c_link_10*m_link_10*w141*w192,
-        d_joint_2*w193 + k_joint_2*w194 + w65*w112 + w116*w130 - d_joint_1*w181 - k_joint_1*w182 - w196*w198 - w199*w201 - w202*w204 - w205*w207 - w208*w210 - w211*w213 - w214*w216 - ((1/100)*m_link_10*w195*w138 + (1/100)*m_link_3*w195*w138 + (1/100)*m_link_4*w195*w138 + (1/100)*m_link_5*w195*w138 + (1/100)*m_link_6*w195*w138 + (1/100)*m_link_7*w195*w138 + (1/100)*m_link_8*w195*w138 + (1/100)*m_link_9*w195*w138 + (1/10)*c_link_2*l_probe*m_link_2*w138)*w218 - (a_root*c_link_1*m_link_1*w139 + w219 + (1/10)*a_root*l_probe*m_link_2*w139 + w220 + w221 + w222 + w223 + w224 + w225 + w226)*w191 - mu_f*w146*w130*w167 - mu_f*w169*w112*w180 - (1/10)*c_link_10*l_probe*m_link_10*w141*w227,
-        d_joint_3*w228 + k_joint_3*w229 + w67*w112 + w117*w130 - d_joint_2*w193 - k_joint_2*w194 - w196*w230 - w199*w231 - w202*w232 - w205*w233 - w208*w234 - w211*w235 - w214*w236 - (w237 - (1/100)*m_link_3*w195*w140 + w238 + w239 + w240 + w241 + w242 + w243 - (1/10)*c_link_2*l_probe*m_link_2*w140)*w218 - (a_root*c_link_2*m_link_2*w139 + w219 + w220 + w221 + w222 + w223 + w224 + w225 + w226)*w190 - mu_f*w148*w130*w167 - mu_f*w170*w112*w180 + (1/10)*c_link_10*l_probe*m_link_10*w141*w244,
-        d_joint_4*w245 + k_joint_4*w246 + w69*w112 + w118*w130 - d_joint_3*w228 - k_joint_3*w229 - w196*w247 - w199*w248 - w202*w249 - w205*w250 - w208*w251 - w211*w252 - (w237 + w238 + w239 + w240 + w241 + w242 + w243 - (1/10)*c_link_3*l_probe*m_link_3*w140)*w216 - (w253 - (1/100)*m_link_4*w195*w138 + w254 + w255 + w256 + w257 + w258 - (1/10)*c_link_3*l_probe*m_link_3*w138)*w236 - (a_root*c_link_3*m_link_3*w139 + w219 + w221 + w222 + w223 + w224 + w225 + w226)*w189 - mu_f*w150*w130*w167 - mu_f*w171*w112*w180 + (1/10)*c_link_10*l_probe*m_link_10*w141*w259,
-        d_joint_5*w260 + k_joint_5*w261 + w71*w112 + w119*w130 - d_joint_4*w245 - k_joint_4*w246 - w196*w262 - w199*w263 - w202*w264 - w205*w265 - w208*w266 - (w237 + w239 + w240 + w241 + w242 + w243 - (1/10)*c_link_4*l_probe*m_link_4*w140)*w213 - (w253 + w254 + w255 + w256 + w257 + w258 - (1/10)*c_link_4*l_probe*m_link_4*w138)*w235 - (w267 - (1/100)*m_link_5*w195*w137 + w268 + w269 + w270 + w271 - (1/10)*c_link_4*l_probe*m_link_4*w137)*w252 - (a_root*c_link_4*m_link_4*w139 + w219 + w222 + w223 + w224 + w225 + w226)*w188 - mu_f*w152*w130*w167 - mu_f*w172*w112*w180 + (1/10)*c_link_10*l_probe*m_link_10*w141*w272,
-        d_joint_6*w273 + k_joint_6*w274 + w73*w112 + w120*w130 - d_joint_5*w260 - k_joint_5*w261 - w196*w275 - w199*w276 - w202*w277 - w205*w278 - (w237 + w240 + w241 + w242 + w243 - (1/10)*c_link_5*l_probe*m_link_5*w140)*w210 - (w253 + w255 + w256 + w257 + w258 - (1/10)*c_link_5*l_probe*m_link_5*w138)*w234 - (w267 + w268 + w269 + w270 + w271 - (1/10)*c_link_5*l_probe*m_link_5*w137)*w251 - (w279 - (1/100)*m_link_6*w195*w136 + w280 + w281 + w282 - (1/10)*c_link_5*l_probe*m_link_5*w136)*w266 - (a_root*c_link_5*m_link_5*w139 + w219 + w223 + w224 + w225 + w226)*w187 - mu_f*w154*w130*w167 - mu_f*w173*w112*w180 + (1/10)*c_link_10*l_probe*m_link_10*w141*w283,
-        d_joint_7*w284 + k_joint_7*w285 + w75*w112 + w121*w130 - d_joint_6*w273 - k_joint_6*w274 - w196*w286 - w199*w287 - w202*w288 - (w237 + w241 + w242 + w243 - (1/10)*c_link_6*l_probe*m_link_6*w140)*w207 - (w253 + w256 + w257 + w258 - (1/10)*c_link_6*l_probe*m_link_6*w138)*w233 - (w267 + w269 + w270 + w271 - (1/10)*c_link_6*l_probe*m_link_6*w137)*w250 - (w279 + w280 + w281 + w282 - (1/10)*c_link_6*l_probe*m_link_6*w136)*w265 - (w289 - (1/100)*m_link_7*w195*w135 + w290 + w291 - (1/10)*c_link_6*l_probe*m_link_6*w135)*w278 - (a_root*c_link_6*m_link_6*w139 + w219 + w224 + w225 + w226)*w186 - mu_f*w156*w130*w167 - mu_f*w174*w112*w180 + (1/10)*c_link_10*l_probe*m_link_10*w141*w292,
-        d_joint_8*w293 + k_joint_8*w294 + w77*w112 + w122*w130 - d_joint_7*w284 - k_joint_7*w285 - w196*w295 - w199*w296 - (w237 + w242 + w243 - (1/10)*c_link_7*l_probe*m_link_7*w140)*w204 - (w253 + w257 + w258 - (1/10)*c_link_7*l_probe*m_link_7*w138)*w232 - (w267 + w270 + w271 - (1/10)*c_link_7*l_probe*m_link_7*w137)*w249 - (w279 + w281 + w282 - (1/10)*c_link_7*l_probe*m_link_7*w136)*w264 - (w289 + w290 + w291 - (1/10)*c_link_7*l_probe*m_link_7*w135)*w277 - (w297 - (1/100)*m_link_8*w195*w134 + w298 - (1/10)*c_link_7*l_probe*m_link_7*w134)*w288 - (a_root*c_link_7*m_link_7*w139 + w219 + w225 + w226)*w185 - mu_f*w158*w130*w167 - mu_f*w175*w112*w180 + (1/10)*c_link_10*l_probe*m_link_10*w141*w299,
-        d_joint_9*w300 + k_joint_9*w301 + w79*w112 + w123*w130 - d_joint_8*w293 - k_joint_8*w294 - w196*w302 - (w237 + w243 - (1/10)*c_link_8*l_probe*m_link_8*w140)*w201 - (w253 + w258 - (1/10)*c_link_8*l_probe*m_link_8*w138)*w231 - (w267 + w271 - (1/10)*c_link_8*l_probe*m_link_8*w137)*w248 - (w279 + w282 - (1/10)*c_link_8*l_probe*m_link_8*w136)*w263 - (w289 + w291 - (1/10)*c_link_8*l_probe*m_link_8*w135)*w276 - (w297 + w298 - (1/10)*c_link_8*l_probe*m_link_8*w134)*w287 - (w303 - (1/100)*m_link_9*w195*w133 - (1/10)*c_link_8*l_probe*m_link_8*w133)*w296 - (a_root*c_link_8*m_link_8*w139 + w219 + w226)*w184 - mu_f*w160*w130*w167 - mu_f*w176*w112*w180 + (1/10)*c_link_10*l_probe*m_link_10*w141*w304,
-        d_joint_10*w305 + k_joint_10*w306 + w81*w112 + w124*w130 - d_joint_9*w300 - k_joint_9*w301 - (w237 - (1/10)*c_link_9*l_probe*m_link_9*w140)*w198 - (w253 - (1/10)*c_link_9*l_probe*m_link_9*w138)*w230 - (w267 - (1/10)*c_link_9*l_probe*m_link_9*w137)*w247 - (w279 - (1/10)*c_link_9*l_probe*m_link_9*w136)*w262 - (w289 - (1/10)*c_link_9*l_probe*m_link_9*w135)*w275 - (w297 - (1/10)*c_link_9*l_probe*m_link_9*w134)*w286 - (w303 - (1/10)*c_link_9*l_probe*m_link_9*w133)*w295 - (-(1/100)*m_link_10*w195*w132 - (1/10)*c_link_9*l_probe*m_link_9*w132)*w302 - (a_root*c_link_9*m_link_9*w139 + w219)*w183 - mu_f*w162*w130*w167 - mu_f*w177*w112*w180 + (1/10)*c_link_10*l_probe*m_link_10*w141*w307,
-        w63*w112 + w115*w130 - d_joint_10*w305 - k_joint_10*w306 - mu_f*w144*w130*w167 - mu_f*w168*w112*w180 - a_root*c_link_10*m_link_10*w139*w192 - (1/10)*c_link_10*l_probe*m_link_10*w138*w244 - (1/10)*c_link_10*l_probe*m_link_10*w137*w259 - (1/10)*c_link_10*l_probe*m_link_10*w136*w272 - (1/10)*c_link_10*l_probe*m_link_10*w135*w283 - (1/10)*c_link_10*l_probe*m_link_10*w134*w292 - (1/10)*c_link_10*l_probe*m_link_10*w133*w299 - (1/10)*c_link_10*l_probe*m_link_10*w132*w304 - (1/10)*c_link_10*l_probe*m_link_10*w131*w307 + (1/10)*c_link_10*l_probe*m_link_10*w140*w227,
-        w127*w130 + w103*w112 - mu_f*w109*w112*w180 - mu_f*w128*w130*w167,
-        w106*w112 + w128*w130 - mu_f*w113*w130*w167 - mu_f*w103*w112*w180,
-        w125*w130 + w98*w112 - mu_f*w178*w112*w180 - mu_f*w164*w130*w167,
+        w8*w112 + w113*w130 + w131*w140*ca.cos(phi_1) + w141*w142*ca.cos(phi_2) + w143*w144*ca.cos(phi_3) + w145*w146*ca.cos(phi_4) + w147*w148*ca.cos(phi_5) + w149*w150*ca.cos(phi_6) + w151*w152*ca.cos(phi_7) + w153*w154*ca.cos(phi_8) + w155*w156*ca.cos(phi_9) + a_root*w157*w158*ca.cos(theta_tug) + c_link_10*m_link_10*w159*ca.cos(phi_10) - mu_f*w129*w130*w185 - mu_f*w106*w112*w198,
+        w129*w130 + w109*w112 + w131*w140*ca.sin(phi_1) + w141*w142*ca.sin(phi_2) + w143*w144*ca.sin(phi_3) + w145*w146*ca.sin(phi_4) + w147*w148*ca.sin(phi_5) + w149*w150*ca.sin(phi_6) + w151*w152*ca.sin(phi_7) + w153*w154*ca.sin(phi_8) + w155*w156*ca.sin(phi_9) + a_root*w157*w158*ca.sin(theta_tug) + c_link_10*m_link_10*w159*ca.sin(phi_10) - mu_f*w8*w112*w198 - mu_f*w127*w130*w185,
+        d_joint_1*w199 + k_joint_1*w200 + w126*w130 + w100*w112 + a_root*w131*w140*w201 + a_root*w141*w142*w202 + a_root*w143*w144*w203 + a_root*w145*w146*w204 + a_root*w147*w148*w205 + a_root*w149*w150*w206 + a_root*w151*w152*w207 + a_root*w153*w154*w208 + a_root*w155*w156*w209 - mu_f*w197*w112*w198 - mu_f*w184*w130*w185 + a_root*c_link_10*m_link_10*w159*w210,
+        d_joint_2*w211 + k_joint_2*w212 + w65*w112 + w116*w130 - d_joint_1*w199 - k_joint_1*w200 - a_root*w157*w140*w201 - l_probe*w141*w220*w222 - l_probe*w143*w223*w225 - l_probe*w145*w226*w228 - l_probe*w147*w229*w231 - l_probe*w149*w232*w234 - l_probe*w151*w235*w237 - l_probe*w153*w238*w240 - l_probe*w155*w241*w243 - mu_f*w164*w130*w185 - mu_f*w187*w112*w198 - (1/10)*c_link_10*l_probe*m_link_10*w159*w244,
+        d_joint_3*w245 + k_joint_3*w246 + w67*w112 + w117*w130 - d_joint_2*w211 - k_joint_2*w212 + l_probe*w131*w220*w222 - a_root*w157*w142*w202 - l_probe*w143*w223*w247 - l_probe*w145*w226*w248 - l_probe*w147*w229*w249 - l_probe*w149*w232*w250 - l_probe*w151*w235*w251 - l_probe*w153*w238*w252 - l_probe*w155*w241*w253 - mu_f*w166*w130*w185 - mu_f*w188*w112*w198 + (1/10)*c_link_10*l_probe*m_link_10*w159*w254,
+        d_joint_4*w255 + k_joint_4*w256 + w69*w112 + w118*w130 - d_joint_3*w245 - k_joint_3*w246 + l_probe*w131*w223*w225 + l_probe*w141*w223*w247 - a_root*w157*w144*w203 - l_probe*w145*w226*w257 - l_probe*w147*w229*w258 - l_probe*w149*w232*w259 - l_probe*w151*w235*w260 - l_probe*w153*w238*w261 - l_probe*w155*w241*w262 - mu_f*w168*w130*w185 - mu_f*w189*w112*w198 + (1/10)*c_link_10*l_probe*m_link_10*w159*w263,
+        d_joint_5*w264 + k_joint_5*w265 + w71*w112 + w119*w130 - d_joint_4*w255 - k_joint_4*w256 + l_probe*w131*w226*w228 + l_probe*w141*w226*w248 + l_probe*w143*w226*w257 - a_root*w157*w146*w204 - l_probe*w147*w229*w266 - l_probe*w149*w232*w267 - l_probe*w151*w235*w268 - l_probe*w153*w238*w269 - l_probe*w155*w241*w270 - mu_f*w170*w130*w185 - mu_f*w190*w112*w198 + (1/10)*c_link_10*l_probe*m_link_10*w159*w271,
+        d_joint_6*w272 + k_joint_6*w273 + w73*w112 + w120*w130 - d_joint_5*w264 - k_joint_5*w265 + l_probe*w131*w229*w231 + l_probe*w141*w229*w249 + l_probe*w143*w229*w258 + l_probe*w145*w229*w266 - a_root*w157*w148*w205 - l_probe*w149*w232*w274 - l_probe*w151*w235*w275 - l_probe*w153*w238*w276 - l_probe*w155*w241*w277 - mu_f*w172*w130*w185 - mu_f*w191*w112*w198 + (1/10)*c_link_10*l_probe*m_link_10*w159*w278,
+        d_joint_7*w279 + k_joint_7*w280 + w75*w112 + w121*w130 - d_joint_6*w272 - k_joint_6*w273 + l_probe*w131*w232*w234 + l_probe*w141*w232*w250 + l_probe*w143*w232*w259 + l_probe*w145*w232*w267 + l_probe*w147*w232*w274 - a_root*w157*w150*w206 - l_probe*w151*w235*w281 - l_probe*w153*w238*w282 - l_probe*w155*w241*w283 - mu_f*w174*w130*w185 - mu_f*w192*w112*w198 + (1/10)*c_link_10*l_probe*m_link_10*w159*w284,
+        d_joint_8*w285 + k_joint_8*w286 + w77*w112 + w122*w130 - d_joint_7*w279 - k_joint_7*w280 + l_probe*w131*w235*w237 + l_probe*w141*w235*w251 + l_probe*w143*w235*w260 + l_probe*w145*w235*w268 + l_probe*w147*w235*w275 + l_probe*w149*w235*w281 - a_root*w157*w152*w207 - l_probe*w153*w238*w287 - l_probe*w155*w241*w288 - mu_f*w176*w130*w185 - mu_f*w193*w112*w198 + (1/10)*c_link_10*l_probe*m_link_10*w159*w289,
+        d_joint_9*w290 + k_joint_9*w291 + w79*w112 + w123*w130 - d_joint_8*w285 - k_joint_8*w286 + l_probe*w131*w238*w240 + l_probe*w141*w238*w252 + l_probe*w143*w238*w261 + l_probe*w145*w238*w269 + l_probe*w147*w238*w276 + l_probe*w149*w238*w282 + l_probe*w151*w238*w287 - a_root*w157*w154*w208 - l_probe*w155*w241*w292 - mu_f*w178*w130*w185 - mu_f*w194*w112*w198 + (1/10)*c_link_10*l_probe*m_link_10*w159*w293,
+        d_joint_10*w294 + k_joint_10*w295 + w81*w112 + w124*w130 - d_joint_9*w290 - k_joint_9*w291 + l_probe*w131*w241*w243 + l_probe*w141*w241*w253 + l_probe*w143*w241*w262 + l_probe*w145*w241*w270 + l_probe*w147*w241*w277 + l_probe*w149*w241*w283 + l_probe*w151*w241*w288 + l_probe*w153*w241*w292 - a_root*w157*w156*w209 - mu_f*w180*w130*w185 - mu_f*w195*w112*w198 + (1/10)*c_link_10*l_probe*m_link_10*w159*w296,
+        w63*w112 + w115*w130 - d_joint_10*w294 - k_joint_10*w295 - mu_f*w162*w130*w185 - mu_f*w186*w112*w198 - a_root*c_link_10*m_link_10*w157*w210 - (1/10)*c_link_10*l_probe*m_link_10*w141*w254 - (1/10)*c_link_10*l_probe*m_link_10*w143*w263 - (1/10)*c_link_10*l_probe*m_link_10*w145*w271 - (1/10)*c_link_10*l_probe*m_link_10*w147*w278 - (1/10)*c_link_10*l_probe*m_link_10*w149*w284 - (1/10)*c_link_10*l_probe*m_link_10*w151*w289 - (1/10)*c_link_10*l_probe*m_link_10*w153*w293 - (1/10)*c_link_10*l_probe*m_link_10*w155*w296 + (1/10)*c_link_10*l_probe*m_link_10*w131*w244,
+        w127*w130 + w103*w112 - mu_f*w109*w112*w198 - mu_f*w128*w130*w185,
+        w106*w112 + w128*w130 - mu_f*w113*w130*w185 - mu_f*w103*w112*w198,
+        w125*w130 + w98*w112 - mu_f*w196*w112*w198 - mu_f*w182*w130*w185,
     ))
     return ca.Function("forces", [q, qd, p], [out_F], ["q", "qd", "p"], ["F"])
 
@@ -698,108 +686,107 @@ def energy():
     w8 = (1/100)*m_link_9*w0
     w9 = a_root**2
     w10 = m_link_1 + m_link_10 + m_link_2 + m_link_3 + m_link_4 + m_link_5 + m_link_6 + m_link_7 + m_link_8 + m_link_9 + m_tug
-    w11 = -phi_2
-    w12 = w1 + w3 + w4 + w5 + w6 + w7 + w8 + (1/10)*c_link_3*l_probe*m_link_3
-    w13 = -phi_3
-    w14 = w1 + w4 + w5 + w6 + w7 + w8 + (1/10)*c_link_4*l_probe*m_link_4
-    w15 = -phi_4
-    w16 = w1 + w5 + w6 + w7 + w8 + (1/10)*c_link_5*l_probe*m_link_5
-    w17 = -phi_5
-    w18 = w1 + w6 + w7 + w8 + (1/10)*c_link_6*l_probe*m_link_6
-    w19 = -phi_6
-    w20 = w1 + w7 + w8 + (1/10)*c_link_7*l_probe*m_link_7
-    w21 = -phi_7
-    w22 = w1 + w8 + (1/10)*c_link_8*l_probe*m_link_8
-    w23 = -phi_8
-    w24 = w1 + (1/10)*c_link_9*l_probe*m_link_9
-    w25 = -phi_9
-    w26 = (1/10)*a_root*l_probe*m_link_10
-    w27 = (1/10)*a_root*l_probe*m_link_3
-    w28 = (1/10)*a_root*l_probe*m_link_4
-    w29 = (1/10)*a_root*l_probe*m_link_5
-    w30 = (1/10)*a_root*l_probe*m_link_6
-    w31 = (1/10)*a_root*l_probe*m_link_7
-    w32 = (1/10)*a_root*l_probe*m_link_8
-    w33 = (1/10)*a_root*l_probe*m_link_9
-    w34 = -theta_tug
-    w35 = phi_1 + w34
-    w36 = (1/10)*l_probe*m_link_10
-    w37 = (1/10)*l_probe*m_link_3
-    w38 = (1/10)*l_probe*m_link_4
-    w39 = (1/10)*l_probe*m_link_5
-    w40 = (1/10)*l_probe*m_link_6
-    w41 = (1/10)*l_probe*m_link_7
-    w42 = (1/10)*l_probe*m_link_8
-    w43 = (1/10)*l_probe*m_link_9
-    w44 = c_link_1*m_link_1 + w36 + (1/10)*l_probe*m_link_2 + w37 + w38 + w39 + w40 + w41 + w42 + w43
-    w45 = c_link_2*m_link_2 + w36 + w37 + w38 + w39 + w40 + w41 + w42 + w43
-    w46 = c_link_3*m_link_3 + w36 + w38 + w39 + w40 + w41 + w42 + w43
-    w47 = c_link_4*m_link_4 + w36 + w39 + w40 + w41 + w42 + w43
-    w48 = c_link_5*m_link_5 + w36 + w40 + w41 + w42 + w43
-    w49 = c_link_6*m_link_6 + w36 + w41 + w42 + w43
-    w50 = c_link_7*m_link_7 + w36 + w42 + w43
-    w51 = c_link_8*m_link_8 + w36 + w43
-    w52 = c_link_9*m_link_9 + w36
-    w53 = a_root*m_link_1 + a_root*m_link_10 + a_root*m_link_2 + a_root*m_link_3 + a_root*m_link_4 + a_root*m_link_5 + a_root*m_link_6 + a_root*m_link_7 + a_root*m_link_8 + a_root*m_link_9
-    w54 = phi_10 + w25
-    w55 = R_exit - R_throat
-    w56 = -d_throat
-    w57 = d_exit + w56
-    w58 = 1/ca.sqrt(w55**2 + w57**2)
-    w59 = theta_debris + w34
-    w60 = ca.sin(w59)
-    w61 = x_tug - x_debris
-    w62 = ca.sin(theta_debris)
-    w63 = y_tug - y_debris
-    w64 = ca.cos(theta_debris)
-    w65 = -theta_debris
-    w66 = phi_1 + w65
-    w67 = ca.sin(w66)
-    w68 = phi_10 + w65
-    w69 = ca.sin(w68)
-    w70 = phi_2 + w65
-    w71 = ca.sin(w70)
-    w72 = phi_3 + w65
-    w73 = ca.sin(w72)
-    w74 = phi_4 + w65
-    w75 = ca.sin(w74)
-    w76 = phi_5 + w65
-    w77 = ca.sin(w76)
-    w78 = phi_6 + w65
-    w79 = ca.sin(w78)
-    w80 = phi_7 + w65
-    w81 = ca.sin(w80)
-    w82 = phi_8 + w65
-    w83 = ca.sin(w82)
-    w84 = phi_9 + w65
-    w85 = ca.sin(w84)
-    w86 = a_root*ca.cos(w59)
-    w87 = w61*w64
-    w88 = -(y_debris - y_tug)*w62
-    w89 = (1/10)*l_probe*ca.cos(w66)
-    w90 = (1/10)*l_probe*ca.cos(w68)
-    w91 = (1/10)*l_probe*ca.cos(w70)
-    w92 = (1/10)*l_probe*ca.cos(w72)
-    w93 = (1/10)*l_probe*ca.cos(w74)
-    w94 = (1/10)*l_probe*ca.cos(w76)
-    w95 = (1/10)*l_probe*ca.cos(w78)
-    w96 = (1/10)*l_probe*ca.cos(w80)
-    w97 = (1/10)*l_probe*ca.cos(w82)
-    w98 = (1/10)*l_probe*ca.cos(w84)
-    w99 = w55*(w56 + w86 + w87 + w88 + w89 + w90 + w91 + w92 + w93 + w94 + w95 + w96 + w97 + w98)/w57
-    w100 = R_throat + a_root*w60 + w61*w62 - w63*w64 - (1/10)*l_probe*w67 - (1/10)*l_probe*w69 - (1/10)*l_probe*w71 - (1/10)*l_probe*w73 - (1/10)*l_probe*w75 - (1/10)*l_probe*w77 - (1/10)*l_probe*w79 - (1/10)*l_probe*w81 - (1/10)*l_probe*w83 - (1/10)*l_probe*w85 + w99
-    w101 = -r_tip
-    w102 = w86 + w87 + w88 + w89 + w90 + w91 + w92 + w93 + w94 + w95 + w96 + w97 + w98
-    w103 = ca.if_else(ca.logic_and((d_exit >= w102), (d_throat <= w102)), 1, 0)
-    w104 = R_throat + w63*w64 - a_root*w60 - w61*w62 + (1/10)*l_probe*w67 + (1/10)*l_probe*w69 + (1/10)*l_probe*w71 + (1/10)*l_probe*w73 + (1/10)*l_probe*w75 + (1/10)*l_probe*w77 + (1/10)*l_probe*w79 + (1/10)*l_probe*w81 + (1/10)*l_probe*w83 + (1/10)*l_probe*w85 + w99
+    w11 = (1/10)*l_probe*m_link_10
+    w12 = (1/10)*l_probe*m_link_3
+    w13 = (1/10)*l_probe*m_link_4
+    w14 = (1/10)*l_probe*m_link_5
+    w15 = (1/10)*l_probe*m_link_6
+    w16 = (1/10)*l_probe*m_link_7
+    w17 = (1/10)*l_probe*m_link_8
+    w18 = (1/10)*l_probe*m_link_9
+    w19 = c_link_1*m_link_1 + w11 + (1/10)*l_probe*m_link_2 + w12 + w13 + w14 + w15 + w16 + w17 + w18
+    w20 = c_link_2*m_link_2 + w11 + w12 + w13 + w14 + w15 + w16 + w17 + w18
+    w21 = c_link_3*m_link_3 + w11 + w13 + w14 + w15 + w16 + w17 + w18
+    w22 = c_link_4*m_link_4 + w11 + w14 + w15 + w16 + w17 + w18
+    w23 = c_link_5*m_link_5 + w11 + w15 + w16 + w17 + w18
+    w24 = c_link_6*m_link_6 + w11 + w16 + w17 + w18
+    w25 = c_link_7*m_link_7 + w11 + w17 + w18
+    w26 = c_link_8*m_link_8 + w11 + w18
+    w27 = c_link_9*m_link_9 + w11
+    w28 = -theta_tug
+    w29 = phi_1 + w28
+    w30 = m_link_1 + m_link_10 + m_link_2 + m_link_3 + m_link_4 + m_link_5 + m_link_6 + m_link_7 + m_link_8 + m_link_9
+    w31 = (1/100)*l_probe*m_link_10
+    w32 = (1/100)*l_probe*m_link_4
+    w33 = (1/100)*l_probe*m_link_5
+    w34 = (1/100)*l_probe*m_link_6
+    w35 = (1/100)*l_probe*m_link_7
+    w36 = (1/100)*l_probe*m_link_8
+    w37 = (1/100)*l_probe*m_link_9
+    w38 = -phi_2
+    w39 = (1/10)*c_link_3*m_link_3 + w31 + w32 + w33 + w34 + w35 + w36 + w37
+    w40 = -phi_3
+    w41 = (1/10)*c_link_4*m_link_4 + w31 + w33 + w34 + w35 + w36 + w37
+    w42 = -phi_4
+    w43 = (1/10)*c_link_5*m_link_5 + w31 + w34 + w35 + w36 + w37
+    w44 = -phi_5
+    w45 = (1/10)*c_link_6*m_link_6 + w31 + w35 + w36 + w37
+    w46 = -phi_6
+    w47 = (1/10)*c_link_7*m_link_7 + w31 + w36 + w37
+    w48 = -phi_7
+    w49 = (1/10)*c_link_8*m_link_8 + w31 + w37
+    w50 = -phi_8
+    w51 = (1/10)*c_link_9*m_link_9 + w31
+    w52 = -phi_9
+    w53 = phi_10 + w52
+    w54 = R_exit - R_throat
+    w55 = -d_throat
+    w56 = d_exit + w55
+    w57 = 1/ca.sqrt(w54**2 + w56**2)
+    w58 = theta_debris + w28
+    w59 = ca.sin(w58)
+    w60 = x_tug - x_debris
+    w61 = ca.sin(theta_debris)
+    w62 = y_tug - y_debris
+    w63 = ca.cos(theta_debris)
+    w64 = -theta_debris
+    w65 = phi_1 + w64
+    w66 = ca.sin(w65)
+    w67 = phi_10 + w64
+    w68 = ca.sin(w67)
+    w69 = phi_2 + w64
+    w70 = ca.sin(w69)
+    w71 = phi_3 + w64
+    w72 = ca.sin(w71)
+    w73 = phi_4 + w64
+    w74 = ca.sin(w73)
+    w75 = phi_5 + w64
+    w76 = ca.sin(w75)
+    w77 = phi_6 + w64
+    w78 = ca.sin(w77)
+    w79 = phi_7 + w64
+    w80 = ca.sin(w79)
+    w81 = phi_8 + w64
+    w82 = ca.sin(w81)
+    w83 = phi_9 + w64
+    w84 = ca.sin(w83)
+    w85 = a_root*ca.cos(w58)
+    w86 = w60*w63
+    w87 = -(y_debris - y_tug)*w61
+    w88 = (1/10)*l_probe*ca.cos(w65)
+    w89 = (1/10)*l_probe*ca.cos(w67)
+    w90 = (1/10)*l_probe*ca.cos(w69)
+    w91 = (1/10)*l_probe*ca.cos(w71)
+    w92 = (1/10)*l_probe*ca.cos(w73)
+    w93 = (1/10)*l_probe*ca.cos(w75)
+    w94 = (1/10)*l_probe*ca.cos(w77)
+    w95 = (1/10)*l_probe*ca.cos(w79)
+    w96 = (1/10)*l_probe*ca.cos(w81)
+    w97 = (1/10)*l_probe*ca.cos(w83)
+    w98 = w54*(w55 + w85 + w86 + w87 + w88 + w89 + w90 + w91 + w92 + w93 + w94 + w95 + w96 + w97)/w56
+    w99 = R_throat + a_root*w59 + w60*w61 - w62*w63 - (1/10)*l_probe*w66 - (1/10)*l_probe*w68 - (1/10)*l_probe*w70 - (1/10)*l_probe*w72 - (1/10)*l_probe*w74 - (1/10)*l_probe*w76 - (1/10)*l_probe*w78 - (1/10)*l_probe*w80 - (1/10)*l_probe*w82 - (1/10)*l_probe*w84 + w98
+    w100 = -r_tip
+    w101 = w85 + w86 + w87 + w88 + w89 + w90 + w91 + w92 + w93 + w94 + w95 + w96 + w97
+    w102 = ca.if_else(ca.logic_and((d_exit >= w101), (d_throat <= w101)), 1, 0)
+    w103 = R_throat + w62*w63 - a_root*w59 - w60*w61 + (1/10)*l_probe*w66 + (1/10)*l_probe*w68 + (1/10)*l_probe*w70 + (1/10)*l_probe*w72 + (1/10)*l_probe*w74 + (1/10)*l_probe*w76 + (1/10)*l_probe*w78 + (1/10)*l_probe*w80 + (1/10)*l_probe*w82 + (1/10)*l_probe*w84 + w98
     out_kinetic = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        (1/2)*J_debris*(theta_debris_dot**2) + (1/2)*m_debris*(x_debris_dot**2) + (1/2)*m_debris*(y_debris_dot**2) + (1/2)*(phi_10_dot**2)*(J_link_10 + m_link_10*(c_link_10**2)) + (1/2)*(phi_1_dot**2)*(J_link_1 + m_link_1*(c_link_1**2) + w1 + (1/100)*m_link_2*w0 + w2 + w3 + w4 + w5 + w6 + w7 + w8) + (1/2)*(phi_2_dot**2)*(J_link_2 + m_link_2*(c_link_2**2) + w1 + w2 + w3 + w4 + w5 + w6 + w7 + w8) + (1/2)*(phi_3_dot**2)*(J_link_3 + m_link_3*(c_link_3**2) + w1 + w3 + w4 + w5 + w6 + w7 + w8) + (1/2)*(phi_4_dot**2)*(J_link_4 + m_link_4*(c_link_4**2) + w1 + w4 + w5 + w6 + w7 + w8) + (1/2)*(phi_5_dot**2)*(J_link_5 + m_link_5*(c_link_5**2) + w1 + w5 + w6 + w7 + w8) + (1/2)*(phi_6_dot**2)*(J_link_6 + m_link_6*(c_link_6**2) + w1 + w6 + w7 + w8) + (1/2)*(phi_7_dot**2)*(J_link_7 + m_link_7*(c_link_7**2) + w1 + w7 + w8) + (1/2)*(phi_8_dot**2)*(J_link_8 + m_link_8*(c_link_8**2) + w1 + w8) + (1/2)*(phi_9_dot**2)*(J_link_9 + m_link_9*(c_link_9**2) + w1) + (1/2)*(theta_tug_dot**2)*(J_tug + m_link_1*w9 + m_link_10*w9 + m_link_2*w9 + m_link_3*w9 + m_link_4*w9 + m_link_5*w9 + m_link_6*w9 + m_link_7*w9 + m_link_8*w9 + m_link_9*w9) + (1/2)*(x_tug_dot**2)*w10 + (1/2)*(y_tug_dot**2)*w10 + phi_1_dot*phi_2_dot*(w1 + w2 + w3 + w4 + w5 + w6 + w7 + w8 + (1/10)*c_link_2*l_probe*m_link_2)*ca.cos(phi_1 + w11) + phi_1_dot*phi_3_dot*w12*ca.cos(phi_1 + w13) + phi_1_dot*phi_4_dot*w14*ca.cos(phi_1 + w15) + phi_1_dot*phi_5_dot*w16*ca.cos(phi_1 + w17) + phi_1_dot*phi_6_dot*w18*ca.cos(phi_1 + w19) + phi_1_dot*phi_7_dot*w20*ca.cos(phi_1 + w21) + phi_1_dot*phi_8_dot*w22*ca.cos(phi_1 + w23) + phi_1_dot*phi_9_dot*w24*ca.cos(phi_1 + w25) + phi_1_dot*theta_tug_dot*(a_root*c_link_1*m_link_1 + w26 + (1/10)*a_root*l_probe*m_link_2 + w27 + w28 + w29 + w30 + w31 + w32 + w33)*ca.cos(w35) + phi_1_dot*y_tug_dot*w44*ca.cos(phi_1) + phi_2_dot*phi_3_dot*w12*ca.cos(phi_2 + w13) + phi_2_dot*phi_4_dot*w14*ca.cos(phi_2 + w15) + phi_2_dot*phi_5_dot*w16*ca.cos(phi_2 + w17) + phi_2_dot*phi_6_dot*w18*ca.cos(phi_2 + w19) + phi_2_dot*phi_7_dot*w20*ca.cos(phi_2 + w21) + phi_2_dot*phi_8_dot*w22*ca.cos(phi_2 + w23) + phi_2_dot*phi_9_dot*w24*ca.cos(phi_2 + w25) + phi_2_dot*theta_tug_dot*(a_root*c_link_2*m_link_2 + w26 + w27 + w28 + w29 + w30 + w31 + w32 + w33)*ca.cos(phi_2 + w34) + phi_2_dot*y_tug_dot*w45*ca.cos(phi_2) + phi_3_dot*phi_4_dot*w14*ca.cos(phi_3 + w15) + phi_3_dot*phi_5_dot*w16*ca.cos(phi_3 + w17) + phi_3_dot*phi_6_dot*w18*ca.cos(phi_3 + w19) + phi_3_dot*phi_7_dot*w20*ca.cos(phi_3 + w21) + phi_3_dot*phi_8_dot*w22*ca.cos(phi_3 + w23) + phi_3_dot*phi_9_dot*w24*ca.cos(phi_3 + w25) + phi_3_dot*theta_tug_dot*(a_root*c_link_3*m_link_3 + w26 + w28 + w29 + w30 + w31 + w32 + w33)*ca.cos(phi_3 + w34) + phi_3_dot*y_tug_dot*w46*ca.cos(phi_3) + phi_4_dot*phi_5_dot*w16*ca.cos(phi_4 + w17) + phi_4_dot*phi_6_dot*w18*ca.cos(phi_4 + w19) + phi_4_dot*phi_7_dot*w20*ca.cos(phi_4 + w21) + phi_4_dot*phi_8_dot*w22*ca.cos(phi_4 + w23) + phi_4_dot*phi_9_dot*w24*ca.cos(phi_4 + w25) + phi_4_dot*theta_tug_dot*(a_root*c_link_4*m_link_4 + w26 + w29 + w30 + w31 + w32 + w33)*ca.cos(phi_4 + w34) + phi_4_dot*y_tug_dot*w47*ca.cos(phi_4) + phi_5_dot*phi_6_dot*w18*ca.cos(phi_5 + w19) + phi_5_dot*phi_7_dot*w20*ca.cos(phi_5 + w21) + phi_5_dot*phi_8_dot*w22*ca.cos(phi_5 + w23) + phi_5_dot*phi_9_dot*w24*ca.cos(phi_5 + w25) + phi_5_dot*theta_tug_dot*(a_root*c_link_5*m_link_5 + w26 + w30 + w31 + w32 + w33)*ca.cos(phi_5 + w34) + phi_5_dot*y_tug_dot*w48*ca.cos(phi_5) + phi_6_dot*phi_7_dot*w20*ca.cos(phi_6 + w21) + phi_6_dot*phi_8_dot*w22*ca.cos(phi_6 + w23) + phi_6_dot*phi_9_dot*w24*ca.cos(phi_6 + w25) + phi_6_dot*theta_tug_dot*(a_root*c_link_6*m_link_6 + w26 + w31 + w32 + w33)*ca.cos(phi_6 + w34) + phi_6_dot*y_tug_dot*w49*ca.cos(phi_6) + phi_7_dot*phi_8_dot*w22*ca.cos(phi_7 + w23) + phi_7_dot*phi_9_dot*w24*ca.cos(phi_7 + w25) + phi_7_dot*theta_tug_dot*(a_root*c_link_7*m_link_7 + w26 + w32 + w33)*ca.cos(phi_7 + w34) + phi_7_dot*y_tug_dot*w50*ca.cos(phi_7) + phi_8_dot*phi_9_dot*w24*ca.cos(phi_8 + w25) + phi_8_dot*theta_tug_dot*(a_root*c_link_8*m_link_8 + w26 + w33)*ca.cos(phi_8 + w34) + phi_8_dot*y_tug_dot*w51*ca.cos(phi_8) + phi_9_dot*theta_tug_dot*(a_root*c_link_9*m_link_9 + w26)*ca.cos(phi_9 + w34) + phi_9_dot*y_tug_dot*w52*ca.cos(phi_9) + theta_tug_dot*y_tug_dot*w53*ca.cos(theta_tug) - phi_1_dot*x_tug_dot*w44*ca.sin(phi_1) - phi_2_dot*x_tug_dot*w45*ca.sin(phi_2) - phi_3_dot*x_tug_dot*w46*ca.sin(phi_3) - phi_4_dot*x_tug_dot*w47*ca.sin(phi_4) - phi_5_dot*x_tug_dot*w48*ca.sin(phi_5) - phi_6_dot*x_tug_dot*w49*ca.sin(phi_6) - phi_7_dot*x_tug_dot*w50*ca.sin(phi_7) - phi_8_dot*x_tug_dot*w51*ca.sin(phi_8) - phi_9_dot*x_tug_dot*w52*ca.sin(phi_9) - theta_tug_dot*x_tug_dot*w53*ca.sin(theta_tug) + c_link_10*m_link_10*phi_10_dot*y_tug_dot*ca.cos(phi_10) - c_link_10*m_link_10*phi_10_dot*x_tug_dot*ca.sin(phi_10) + a_root*c_link_10*m_link_10*phi_10_dot*theta_tug_dot*ca.cos(phi_10 + w34) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_1_dot*ca.cos(phi_1 - phi_10) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_2_dot*ca.cos(phi_10 + w11) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_3_dot*ca.cos(phi_10 + w13) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_4_dot*ca.cos(phi_10 + w15) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_5_dot*ca.cos(phi_10 + w17) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_6_dot*ca.cos(phi_10 + w19) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_7_dot*ca.cos(phi_10 + w21) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_8_dot*ca.cos(phi_10 + w23) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_9_dot*ca.cos(w54),
+        (1/2)*J_debris*(theta_debris_dot**2) + (1/2)*m_debris*(x_debris_dot**2) + (1/2)*m_debris*(y_debris_dot**2) + (1/2)*(phi_10_dot**2)*(J_link_10 + m_link_10*(c_link_10**2)) + (1/2)*(phi_1_dot**2)*(J_link_1 + m_link_1*(c_link_1**2) + w1 + (1/100)*m_link_2*w0 + w2 + w3 + w4 + w5 + w6 + w7 + w8) + (1/2)*(phi_2_dot**2)*(J_link_2 + m_link_2*(c_link_2**2) + w1 + w2 + w3 + w4 + w5 + w6 + w7 + w8) + (1/2)*(phi_3_dot**2)*(J_link_3 + m_link_3*(c_link_3**2) + w1 + w3 + w4 + w5 + w6 + w7 + w8) + (1/2)*(phi_4_dot**2)*(J_link_4 + m_link_4*(c_link_4**2) + w1 + w4 + w5 + w6 + w7 + w8) + (1/2)*(phi_5_dot**2)*(J_link_5 + m_link_5*(c_link_5**2) + w1 + w5 + w6 + w7 + w8) + (1/2)*(phi_6_dot**2)*(J_link_6 + m_link_6*(c_link_6**2) + w1 + w6 + w7 + w8) + (1/2)*(phi_7_dot**2)*(J_link_7 + m_link_7*(c_link_7**2) + w1 + w7 + w8) + (1/2)*(phi_8_dot**2)*(J_link_8 + m_link_8*(c_link_8**2) + w1 + w8) + (1/2)*(phi_9_dot**2)*(J_link_9 + m_link_9*(c_link_9**2) + w1) + (1/2)*(theta_tug_dot**2)*(J_tug + m_link_1*w9 + m_link_10*w9 + m_link_2*w9 + m_link_3*w9 + m_link_4*w9 + m_link_5*w9 + m_link_6*w9 + m_link_7*w9 + m_link_8*w9 + m_link_9*w9) + (1/2)*(x_tug_dot**2)*w10 + (1/2)*(y_tug_dot**2)*w10 + phi_1_dot*y_tug_dot*w19*ca.cos(phi_1) + phi_2_dot*y_tug_dot*w20*ca.cos(phi_2) + phi_3_dot*y_tug_dot*w21*ca.cos(phi_3) + phi_4_dot*y_tug_dot*w22*ca.cos(phi_4) + phi_5_dot*y_tug_dot*w23*ca.cos(phi_5) + phi_6_dot*y_tug_dot*w24*ca.cos(phi_6) + phi_7_dot*y_tug_dot*w25*ca.cos(phi_7) + phi_8_dot*y_tug_dot*w26*ca.cos(phi_8) + phi_9_dot*y_tug_dot*w27*ca.cos(phi_9) - phi_1_dot*x_tug_dot*w19*ca.sin(phi_1) - phi_2_dot*x_tug_dot*w20*ca.sin(phi_2) - phi_3_dot*x_tug_dot*w21*ca.sin(phi_3) - phi_4_dot*x_tug_dot*w22*ca.sin(phi_4) - phi_5_dot*x_tug_dot*w23*ca.sin(phi_5) - phi_6_dot*x_tug_dot*w24*ca.sin(phi_6) - phi_7_dot*x_tug_dot*w25*ca.sin(phi_7) - phi_8_dot*x_tug_dot*w26*ca.sin(phi_8) - phi_9_dot*x_tug_dot*w27*ca.sin(phi_9) + a_root*phi_1_dot*theta_tug_dot*w19*ca.cos(w29) + a_root*phi_2_dot*theta_tug_dot*w20*ca.cos(phi_2 + w28) + a_root*phi_3_dot*theta_tug_dot*w21*ca.cos(phi_3 + w28) + a_root*phi_4_dot*theta_tug_dot*w22*ca.cos(phi_4 + w28) + a_root*phi_5_dot*theta_tug_dot*w23*ca.cos(phi_5 + w28) + a_root*phi_6_dot*theta_tug_dot*w24*ca.cos(phi_6 + w28) + a_root*phi_7_dot*theta_tug_dot*w25*ca.cos(phi_7 + w28) + a_root*phi_8_dot*theta_tug_dot*w26*ca.cos(phi_8 + w28) + a_root*phi_9_dot*theta_tug_dot*w27*ca.cos(phi_9 + w28) + a_root*theta_tug_dot*y_tug_dot*w30*ca.cos(theta_tug) + c_link_10*m_link_10*phi_10_dot*y_tug_dot*ca.cos(phi_10) + l_probe*phi_1_dot*phi_2_dot*((1/10)*c_link_2*m_link_2 + w31 + (1/100)*l_probe*m_link_3 + w32 + w33 + w34 + w35 + w36 + w37)*ca.cos(phi_1 + w38) + l_probe*phi_1_dot*phi_3_dot*w39*ca.cos(phi_1 + w40) + l_probe*phi_1_dot*phi_4_dot*w41*ca.cos(phi_1 + w42) + l_probe*phi_1_dot*phi_5_dot*w43*ca.cos(phi_1 + w44) + l_probe*phi_1_dot*phi_6_dot*w45*ca.cos(phi_1 + w46) + l_probe*phi_1_dot*phi_7_dot*w47*ca.cos(phi_1 + w48) + l_probe*phi_1_dot*phi_8_dot*w49*ca.cos(phi_1 + w50) + l_probe*phi_1_dot*phi_9_dot*w51*ca.cos(phi_1 + w52) + l_probe*phi_2_dot*phi_3_dot*w39*ca.cos(phi_2 + w40) + l_probe*phi_2_dot*phi_4_dot*w41*ca.cos(phi_2 + w42) + l_probe*phi_2_dot*phi_5_dot*w43*ca.cos(phi_2 + w44) + l_probe*phi_2_dot*phi_6_dot*w45*ca.cos(phi_2 + w46) + l_probe*phi_2_dot*phi_7_dot*w47*ca.cos(phi_2 + w48) + l_probe*phi_2_dot*phi_8_dot*w49*ca.cos(phi_2 + w50) + l_probe*phi_2_dot*phi_9_dot*w51*ca.cos(phi_2 + w52) + l_probe*phi_3_dot*phi_4_dot*w41*ca.cos(phi_3 + w42) + l_probe*phi_3_dot*phi_5_dot*w43*ca.cos(phi_3 + w44) + l_probe*phi_3_dot*phi_6_dot*w45*ca.cos(phi_3 + w46) + l_probe*phi_3_dot*phi_7_dot*w47*ca.cos(phi_3 + w48) + l_probe*phi_3_dot*phi_8_dot*w49*ca.cos(phi_3 + w50) + l_probe*phi_3_dot*phi_9_dot*w51*ca.cos(phi_3 + w52) + l_probe*phi_4_dot*phi_5_dot*w43*ca.cos(phi_4 + w44) + l_probe*phi_4_dot*phi_6_dot*w45*ca.cos(phi_4 + w46) + l_probe*phi_4_dot*phi_7_dot*w47*ca.cos(phi_4 + w48) + l_probe*phi_4_dot*phi_8_dot*w49*ca.cos(phi_4 + w50) + l_probe*phi_4_dot*phi_9_dot*w51*ca.cos(phi_4 + w52) + l_probe*phi_5_dot*phi_6_dot*w45*ca.cos(phi_5 + w46) + l_probe*phi_5_dot*phi_7_dot*w47*ca.cos(phi_5 + w48) + l_probe*phi_5_dot*phi_8_dot*w49*ca.cos(phi_5 + w50) + l_probe*phi_5_dot*phi_9_dot*w51*ca.cos(phi_5 + w52) + l_probe*phi_6_dot*phi_7_dot*w47*ca.cos(phi_6 + w48) + l_probe*phi_6_dot*phi_8_dot*w49*ca.cos(phi_6 + w50) + l_probe*phi_6_dot*phi_9_dot*w51*ca.cos(phi_6 + w52) + l_probe*phi_7_dot*phi_8_dot*w49*ca.cos(phi_7 + w50) + l_probe*phi_7_dot*phi_9_dot*w51*ca.cos(phi_7 + w52) + l_probe*phi_8_dot*phi_9_dot*w51*ca.cos(phi_8 + w52) - a_root*theta_tug_dot*x_tug_dot*w30*ca.sin(theta_tug) - c_link_10*m_link_10*phi_10_dot*x_tug_dot*ca.sin(phi_10) + a_root*c_link_10*m_link_10*phi_10_dot*theta_tug_dot*ca.cos(phi_10 + w28) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_1_dot*ca.cos(phi_1 - phi_10) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_2_dot*ca.cos(phi_10 + w38) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_3_dot*ca.cos(phi_10 + w40) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_4_dot*ca.cos(phi_10 + w42) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_5_dot*ca.cos(phi_10 + w44) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_6_dot*ca.cos(phi_10 + w46) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_7_dot*ca.cos(phi_10 + w48) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_8_dot*ca.cos(phi_10 + w50) + (1/10)*c_link_10*l_probe*m_link_10*phi_10_dot*phi_9_dot*ca.cos(w53),
     ))
     out_elastic = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        (1/2)*k_joint_1*(w35**2) + (1/2)*k_joint_10*(w54**2) + (1/2)*k_joint_2*((phi_2 - phi_1)**2) + (1/2)*k_joint_3*((phi_3 + w11)**2) + (1/2)*k_joint_4*((phi_4 + w13)**2) + (1/2)*k_joint_5*((phi_5 + w15)**2) + (1/2)*k_joint_6*((phi_6 + w17)**2) + (1/2)*k_joint_7*((phi_7 + w19)**2) + (1/2)*k_joint_8*((phi_8 + w21)**2) + (1/2)*k_joint_9*((phi_9 + w23)**2),
+        (1/2)*k_joint_1*(w29**2) + (1/2)*k_joint_10*(w53**2) + (1/2)*k_joint_2*((phi_2 - phi_1)**2) + (1/2)*k_joint_3*((phi_3 + w38)**2) + (1/2)*k_joint_4*((phi_4 + w40)**2) + (1/2)*k_joint_5*((phi_5 + w42)**2) + (1/2)*k_joint_6*((phi_6 + w44)**2) + (1/2)*k_joint_7*((phi_7 + w46)**2) + (1/2)*k_joint_8*((phi_8 + w48)**2) + (1/2)*k_joint_9*((phi_9 + w50)**2),
     ))
     out_contact = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        ca.if_else((r_tip - w58*w57*w100 > 0), (1/2)*c_N*((w101 + w58*w57*w100)**2)*w103, 0) + ca.if_else((r_tip - w58*w57*w104 > 0), (1/2)*c_N*((w101 + w58*w57*w104)**2)*w103, 0),
+        ca.if_else((r_tip - w57*w56*w99 > 0), (1/2)*c_N*((w100 + w57*w56*w99)**2)*w102, 0) + ca.if_else((r_tip - w57*w56*w103 > 0), (1/2)*c_N*((w100 + w57*w56*w103)**2)*w102, 0),
     ))
     return ca.Function("energy", [q, qd, p], [out_kinetic, out_elastic, out_contact], ["q", "qd", "p"], ["kinetic", "elastic", "contact"])
 

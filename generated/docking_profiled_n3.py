@@ -2,7 +2,7 @@
 # Derivation: derivation/profiled.py
 # Regenerate: casadock regenerate --links 3 --configuration docking_profiled
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 6b66da7911f5bc68df1f4a5cc46643e2824d733efbe39dc8b07ba34249b5d475
+# Derivation inputs sha256: 0669b3204e73ae09aa81e38628ae2a75db59f152eafbd7d114943f7139ef0362
 """
 Tug + 3-link profiled probe + debris, docking configuration (see derivation/profiled.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'docking_profiled'
 LINKS = 3
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('phi_3', 'rad'), ('x_debris', 'm'), ('y_debris', 'm'), ('theta_debris', 'rad'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'), ('link_1.mass', 'kg'), ('link_2.mass', 'kg'), ('link_3.mass', 'kg'), ('link_1.centre', 'm'), ('link_2.centre', 'm'), ('link_3.centre', 'm'), ('link_1.inertia', 'kg m^2'), ('link_2.inertia', 'kg m^2'), ('link_3.inertia', 'kg m^2'), ('joint_1.stiffness', 'N m/rad'), ('joint_2.stiffness', 'N m/rad'), ('joint_3.stiffness', 'N m/rad'), ('joint_1.damping', 'N m s/rad'), ('joint_2.damping', 'N m s/rad'), ('joint_3.damping', 'N m s/rad'))
-INPUTS_SHA256 = '6b66da7911f5bc68df1f4a5cc46643e2824d733efbe39dc8b07ba34249b5d475'
+INPUTS_SHA256 = '0669b3204e73ae09aa81e38628ae2a75db59f152eafbd7d114943f7139ef0362'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point', 'contact', 'nozzle_wall')
 
 
@@ -33,30 +33,29 @@ def mass_matrix():
     p = ca.SX.sym("p", 30)
     m_tug, J_tug, a_root, l_probe, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip, m_link_1, m_link_2, m_link_3, c_link_1, c_link_2, c_link_3, J_link_1, J_link_2, J_link_3, k_joint_1, k_joint_2, k_joint_3, d_joint_1, d_joint_2, d_joint_3 = ca.vertsplit(p)
     w0 = m_link_1 + m_link_2 + m_link_3 + m_tug
-    w1 = a_root*m_link_1 + a_root*m_link_2 + a_root*m_link_3
-    w2 = -w1*ca.sin(theta_tug)
+    w1 = m_link_1 + m_link_2 + m_link_3
+    w2 = -a_root*w1*ca.sin(theta_tug)
     w3 = (1/3)*l_probe*m_link_3
     w4 = c_link_1*m_link_1 + (1/3)*l_probe*m_link_2 + w3
     w5 = -w4*ca.sin(phi_1)
     w6 = c_link_2*m_link_2 + w3
     w7 = -w6*ca.sin(phi_2)
     w8 = -c_link_3*m_link_3*ca.sin(phi_3)
-    w9 = w1*ca.cos(theta_tug)
+    w9 = a_root*w1*ca.cos(theta_tug)
     w10 = w4*ca.cos(phi_1)
     w11 = w6*ca.cos(phi_2)
     w12 = c_link_3*m_link_3*ca.cos(phi_3)
     w13 = a_root**2
-    w14 = (1/3)*a_root*l_probe*m_link_3
-    w15 = -theta_tug
-    w16 = (a_root*c_link_1*m_link_1 + (1/3)*a_root*l_probe*m_link_2 + w14)*ca.cos(phi_1 + w15)
-    w17 = (a_root*c_link_2*m_link_2 + w14)*ca.cos(phi_2 + w15)
-    w18 = a_root*c_link_3*m_link_3*ca.cos(phi_3 + w15)
-    w19 = l_probe**2
-    w20 = (1/9)*m_link_3*w19
-    w21 = (w20 + (1/3)*c_link_2*l_probe*m_link_2)*ca.cos(phi_1 - phi_2)
-    w22 = -phi_3
-    w23 = (1/3)*c_link_3*l_probe*m_link_3*ca.cos(phi_1 + w22)
-    w24 = (1/3)*c_link_3*l_probe*m_link_3*ca.cos(phi_2 + w22)
+    w14 = -theta_tug
+    w15 = a_root*w4*ca.cos(phi_1 + w14)
+    w16 = a_root*w6*ca.cos(phi_2 + w14)
+    w17 = a_root*c_link_3*m_link_3*ca.cos(phi_3 + w14)
+    w18 = l_probe**2
+    w19 = (1/9)*m_link_3*w18
+    w20 = l_probe*((1/3)*c_link_2*m_link_2 + (1/9)*l_probe*m_link_3)*ca.cos(phi_1 - phi_2)
+    w21 = -phi_3
+    w22 = (1/3)*c_link_3*l_probe*m_link_3*ca.cos(phi_1 + w21)
+    w23 = (1/3)*c_link_3*l_probe*m_link_3*ca.cos(phi_2 + w21)
     out_M = ca.SX(ca.Sparsity.triplet(9, 9, [0, 2, 3, 4, 5, 1, 2, 3, 4, 5, 0, 1, 2, 3, 4, 5, 0, 1, 2, 3, 4, 5, 0, 1, 2, 3, 4, 5, 0, 1, 2, 3, 4, 5, 6, 7, 8], [0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 6, 7, 8]), ca.vertcat(
         w0,
         w2,
@@ -71,26 +70,26 @@ def mass_matrix():
         w2,
         w9,
         J_tug + m_link_1*w13 + m_link_2*w13 + m_link_3*w13,
+        w15,
         w16,
         w17,
-        w18,
         w5,
         w10,
-        w16,
-        J_link_1 + m_link_1*(c_link_1**2) + (1/9)*m_link_2*w19 + w20,
-        w21,
-        w23,
+        w15,
+        J_link_1 + m_link_1*(c_link_1**2) + (1/9)*m_link_2*w18 + w19,
+        w20,
+        w22,
         w7,
         w11,
-        w17,
-        w21,
-        J_link_2 + m_link_2*(c_link_2**2) + w20,
-        w24,
+        w16,
+        w20,
+        J_link_2 + m_link_2*(c_link_2**2) + w19,
+        w23,
         w8,
         w12,
-        w18,
+        w17,
+        w22,
         w23,
-        w24,
         J_link_3 + m_link_3*(c_link_3**2),
         m_debris,
         m_debris,
@@ -185,54 +184,57 @@ def forces():
     w72 = w56 + w59
     w73 = w58 + w55
     w74 = ca.if_else((r_tip - w3*w2*w65 > 0), ca.fmax(0, -c_N*(w33 + w3*w2*w65) - k_N*(phi_1_dot*w66 + phi_2_dot*w67 + phi_3_dot*w68 + theta_debris_dot*w69 + theta_tug_dot*w70 + x_debris_dot*w71 + x_tug_dot*w64 + y_debris_dot*w72 + y_tug_dot*w73))*w62, 0)
-    w75 = phi_2_dot**2
-    w76 = theta_tug_dot**2
-    w77 = phi_1_dot**2
-    w78 = phi_3_dot**2
-    w79 = 1/v_slip
-    w80 = -(1/3)*l_probe*w3*w2*w16
-    w81 = -(1/3)*l_probe*w3*w0*w25 + w80
-    w82 = -(1/3)*l_probe*w3*w2*w18
-    w83 = -(1/3)*l_probe*w3*w0*w27 + w82
-    w84 = -(1/3)*l_probe*w3*w2*w20
-    w85 = -(1/3)*l_probe*w3*w0*w29 + w84
-    w86 = w3*w2*w46
-    w87 = w86 - w3*w0*w48
-    w88 = a_root*w3*w2*w11
-    w89 = w88 - a_root*w3*w0*w21
-    w90 = ca.tanh(w79*(phi_1_dot*w81 + phi_2_dot*w83 + phi_3_dot*w85 + theta_debris_dot*w87 + theta_tug_dot*w89 + x_debris_dot*w72 + x_tug_dot*w73 + y_debris_dot*w64 + y_tug_dot*w71))
-    w91 = w80 + (1/3)*l_probe*w3*w0*w25
-    w92 = w82 + (1/3)*l_probe*w3*w0*w27
-    w93 = w84 + (1/3)*l_probe*w3*w0*w29
-    w94 = w3*w0*w48 + w86
-    w95 = a_root*w3*w0*w21 + w88
-    w96 = ca.tanh(w79*(phi_1_dot*w91 + phi_2_dot*w92 + phi_3_dot*w93 + theta_debris_dot*w94 + theta_tug_dot*w95 + x_debris_dot*w60 + x_tug_dot*w57 + y_debris_dot*w54 + y_tug_dot*w8))
-    w97 = phi_1_dot - theta_tug_dot
-    w98 = phi_1 + w9
-    w99 = ca.sin(phi_2 + w9)
-    w100 = ca.sin(w98)
-    w101 = ca.sin(phi_3 + w9)
-    w102 = phi_2_dot - phi_1_dot
-    w103 = phi_2 - phi_1
-    w104 = l_probe**2
-    w105 = -phi_2
-    w106 = ca.sin(phi_1 + w105)
-    w107 = (1/3)*a_root*l_probe*m_link_3*w76
-    w108 = -phi_3
-    w109 = ca.sin(phi_1 + w108)
-    w110 = phi_3_dot - phi_2_dot
-    w111 = phi_3 + w105
-    w112 = ca.sin(phi_2 + w108)
+    w75 = phi_1_dot**2
+    w76 = (1/3)*l_probe*m_link_3
+    w77 = c_link_1*m_link_1 + (1/3)*l_probe*m_link_2 + w76
+    w78 = phi_2_dot**2
+    w79 = c_link_2*m_link_2 + w76
+    w80 = theta_tug_dot**2
+    w81 = m_link_1 + m_link_2 + m_link_3
+    w82 = phi_3_dot**2
+    w83 = 1/v_slip
+    w84 = -(1/3)*l_probe*w3*w2*w16
+    w85 = -(1/3)*l_probe*w3*w0*w25 + w84
+    w86 = -(1/3)*l_probe*w3*w2*w18
+    w87 = -(1/3)*l_probe*w3*w0*w27 + w86
+    w88 = -(1/3)*l_probe*w3*w2*w20
+    w89 = -(1/3)*l_probe*w3*w0*w29 + w88
+    w90 = w3*w2*w46
+    w91 = w90 - w3*w0*w48
+    w92 = a_root*w3*w2*w11
+    w93 = w92 - a_root*w3*w0*w21
+    w94 = ca.tanh(w83*(phi_1_dot*w85 + phi_2_dot*w87 + phi_3_dot*w89 + theta_debris_dot*w91 + theta_tug_dot*w93 + x_debris_dot*w72 + x_tug_dot*w73 + y_debris_dot*w64 + y_tug_dot*w71))
+    w95 = w84 + (1/3)*l_probe*w3*w0*w25
+    w96 = w86 + (1/3)*l_probe*w3*w0*w27
+    w97 = w88 + (1/3)*l_probe*w3*w0*w29
+    w98 = w3*w0*w48 + w90
+    w99 = a_root*w3*w0*w21 + w92
+    w100 = ca.tanh(w83*(phi_1_dot*w95 + phi_2_dot*w96 + phi_3_dot*w97 + theta_debris_dot*w98 + theta_tug_dot*w99 + x_debris_dot*w60 + x_tug_dot*w57 + y_debris_dot*w54 + y_tug_dot*w8))
+    w101 = phi_1_dot - theta_tug_dot
+    w102 = phi_1 + w9
+    w103 = ca.sin(w102)
+    w104 = ca.sin(phi_2 + w9)
+    w105 = ca.sin(phi_3 + w9)
+    w106 = phi_2_dot - phi_1_dot
+    w107 = phi_2 - phi_1
+    w108 = (1/3)*c_link_2*m_link_2 + (1/9)*l_probe*m_link_3
+    w109 = -phi_2
+    w110 = ca.sin(phi_1 + w109)
+    w111 = -phi_3
+    w112 = ca.sin(phi_1 + w111)
+    w113 = phi_3_dot - phi_2_dot
+    w114 = phi_3 + w109
+    w115 = ca.sin(phi_2 + w111)
     out_F = ca.SX(ca.Sparsity.triplet(9, 1, [0, 1, 2, 3, 4, 5, 6, 7, 8], [0, 0, 0, 0, 0, 0, 0, 0, 0]), ca.vertcat(
-        w8*w63 + w64*w74 - (-c_link_2*m_link_2*w75 - (1/3)*l_probe*m_link_3*w75)*ca.cos(phi_2) - (-a_root*m_link_1*w76 - a_root*m_link_2*w76 - a_root*m_link_3*w76)*ca.cos(theta_tug) - (-c_link_1*m_link_1*w77 - (1/3)*l_probe*m_link_2*w77 - (1/3)*l_probe*m_link_3*w77)*ca.cos(phi_1) + c_link_3*m_link_3*w78*ca.cos(phi_3) - mu_f*w73*w74*w90 - mu_f*w57*w63*w96,
-        (c_link_2*m_link_2*w75 + (1/3)*l_probe*m_link_3*w75)*ca.sin(phi_2) + w73*w74 + w60*w63 + (a_root*m_link_1*w76 + a_root*m_link_2*w76 + a_root*m_link_3*w76)*ca.sin(theta_tug) + (c_link_1*m_link_1*w77 + (1/3)*l_probe*m_link_2*w77 + (1/3)*l_probe*m_link_3*w77)*ca.sin(phi_1) + c_link_3*m_link_3*w78*ca.sin(phi_3) - mu_f*w8*w63*w96 - mu_f*w71*w74*w90,
-        d_joint_1*w97 + k_joint_1*w98 + w70*w74 + w51*w63 - (-a_root*c_link_2*m_link_2*w75 - (1/3)*a_root*l_probe*m_link_3*w75)*w99 - (-a_root*c_link_1*m_link_1*w77 - (1/3)*a_root*l_probe*m_link_2*w77 - (1/3)*a_root*l_probe*m_link_3*w77)*w100 - mu_f*w95*w63*w96 - mu_f*w89*w74*w90 + a_root*c_link_3*m_link_3*w78*w101,
-        d_joint_2*w102 + k_joint_2*w103 + w35*w63 + w66*w74 - d_joint_1*w97 - k_joint_1*w98 - ((1/9)*m_link_3*w104*w75 + (1/3)*c_link_2*l_probe*m_link_2*w75)*w106 - (a_root*c_link_1*m_link_1*w76 + (1/3)*a_root*l_probe*m_link_2*w76 + w107)*w100 - mu_f*w81*w74*w90 - mu_f*w91*w63*w96 - (1/3)*c_link_3*l_probe*m_link_3*w78*w109,
-        d_joint_3*w110 + k_joint_3*w111 + w37*w63 + w67*w74 - d_joint_2*w102 - k_joint_2*w103 - (-(1/9)*m_link_3*w104*w77 - (1/3)*c_link_2*l_probe*m_link_2*w77)*w106 - (a_root*c_link_2*m_link_2*w76 + w107)*w99 - mu_f*w83*w74*w90 - mu_f*w92*w63*w96 - (1/3)*c_link_3*l_probe*m_link_3*w78*w112,
-        w39*w63 + w68*w74 - d_joint_3*w110 - k_joint_3*w111 - mu_f*w85*w74*w90 - mu_f*w93*w63*w96 - a_root*c_link_3*m_link_3*w76*w101 + (1/3)*c_link_3*l_probe*m_link_3*w77*w109 + (1/3)*c_link_3*l_probe*m_link_3*w75*w112,
-        w71*w74 + w54*w63 - mu_f*w60*w63*w96 - mu_f*w72*w74*w90,
-        w57*w63 + w72*w74 - mu_f*w64*w74*w90 - mu_f*w54*w63*w96,
-        w69*w74 + w49*w63 - mu_f*w94*w63*w96 - mu_f*w87*w74*w90,
+        w8*w63 + w64*w74 + w75*w77*ca.cos(phi_1) + w78*w79*ca.cos(phi_2) + a_root*w80*w81*ca.cos(theta_tug) + c_link_3*m_link_3*w82*ca.cos(phi_3) - mu_f*w73*w74*w94 - mu_f*w57*w63*w100,
+        w73*w74 + w60*w63 + w75*w77*ca.sin(phi_1) + w78*w79*ca.sin(phi_2) + a_root*w80*w81*ca.sin(theta_tug) + c_link_3*m_link_3*w82*ca.sin(phi_3) - mu_f*w8*w63*w100 - mu_f*w71*w74*w94,
+        d_joint_1*w101 + k_joint_1*w102 + w70*w74 + w51*w63 + a_root*w75*w77*w103 + a_root*w78*w79*w104 - mu_f*w99*w63*w100 - mu_f*w93*w74*w94 + a_root*c_link_3*m_link_3*w82*w105,
+        d_joint_2*w106 + k_joint_2*w107 + w35*w63 + w66*w74 - d_joint_1*w101 - k_joint_1*w102 - a_root*w80*w77*w103 - l_probe*w78*w108*w110 - mu_f*w85*w74*w94 - mu_f*w95*w63*w100 - (1/3)*c_link_3*l_probe*m_link_3*w82*w112,
+        d_joint_3*w113 + k_joint_3*w114 + w37*w63 + w67*w74 - d_joint_2*w106 - k_joint_2*w107 + l_probe*w75*w108*w110 - a_root*w80*w79*w104 - mu_f*w87*w74*w94 - mu_f*w96*w63*w100 - (1/3)*c_link_3*l_probe*m_link_3*w82*w115,
+        w39*w63 + w68*w74 - d_joint_3*w113 - k_joint_3*w114 - mu_f*w89*w74*w94 - mu_f*w97*w63*w100 - a_root*c_link_3*m_link_3*w80*w105 + (1/3)*c_link_3*l_probe*m_link_3*w75*w112 + (1/3)*c_link_3*l_probe*m_link_3*w78*w115,
+        w71*w74 + w54*w63 - mu_f*w60*w63*w100 - mu_f*w72*w74*w94,
+        w57*w63 + w72*w74 - mu_f*w64*w74*w94 - mu_f*w54*w63*w100,
+        w69*w74 + w49*w63 - mu_f*w98*w63*w100 - mu_f*w91*w74*w94,
     ))
     return ca.Function("forces", [q, qd, p], [out_F], ["q", "qd", "p"], ["F"])
 
@@ -251,52 +253,51 @@ def energy():
     w1 = (1/9)*m_link_3*w0
     w2 = a_root**2
     w3 = m_link_1 + m_link_2 + m_link_3 + m_tug
-    w4 = -phi_2
-    w5 = (1/3)*a_root*l_probe*m_link_3
-    w6 = -theta_tug
-    w7 = phi_1 + w6
-    w8 = (1/3)*l_probe*m_link_3
-    w9 = c_link_1*m_link_1 + (1/3)*l_probe*m_link_2 + w8
-    w10 = c_link_2*m_link_2 + w8
-    w11 = a_root*m_link_1 + a_root*m_link_2 + a_root*m_link_3
-    w12 = -phi_3
-    w13 = R_exit - R_throat
-    w14 = -d_throat
-    w15 = d_exit + w14
-    w16 = 1/ca.sqrt(w13**2 + w15**2)
-    w17 = theta_debris + w6
-    w18 = ca.sin(w17)
-    w19 = x_tug - x_debris
-    w20 = ca.sin(theta_debris)
-    w21 = y_tug - y_debris
-    w22 = ca.cos(theta_debris)
-    w23 = -theta_debris
-    w24 = phi_1 + w23
-    w25 = ca.sin(w24)
-    w26 = phi_2 + w23
-    w27 = ca.sin(w26)
-    w28 = phi_3 + w23
-    w29 = ca.sin(w28)
-    w30 = a_root*ca.cos(w17)
-    w31 = w19*w22
-    w32 = -(y_debris - y_tug)*w20
-    w33 = (1/3)*l_probe*ca.cos(w24)
-    w34 = (1/3)*l_probe*ca.cos(w26)
-    w35 = (1/3)*l_probe*ca.cos(w28)
-    w36 = w13*(w14 + w30 + w31 + w32 + w33 + w34 + w35)/w15
-    w37 = R_throat + a_root*w18 + w19*w20 - w21*w22 - (1/3)*l_probe*w25 - (1/3)*l_probe*w27 - (1/3)*l_probe*w29 + w36
-    w38 = -r_tip
-    w39 = w30 + w31 + w32 + w33 + w34 + w35
-    w40 = ca.if_else(ca.logic_and((d_exit >= w39), (d_throat <= w39)), 1, 0)
-    w41 = R_throat + w21*w22 - a_root*w18 - w19*w20 + (1/3)*l_probe*w25 + (1/3)*l_probe*w27 + (1/3)*l_probe*w29 + w36
+    w4 = (1/3)*l_probe*m_link_3
+    w5 = c_link_1*m_link_1 + (1/3)*l_probe*m_link_2 + w4
+    w6 = c_link_2*m_link_2 + w4
+    w7 = -theta_tug
+    w8 = phi_1 + w7
+    w9 = m_link_1 + m_link_2 + m_link_3
+    w10 = -phi_2
+    w11 = -phi_3
+    w12 = R_exit - R_throat
+    w13 = -d_throat
+    w14 = d_exit + w13
+    w15 = 1/ca.sqrt(w12**2 + w14**2)
+    w16 = theta_debris + w7
+    w17 = ca.sin(w16)
+    w18 = x_tug - x_debris
+    w19 = ca.sin(theta_debris)
+    w20 = y_tug - y_debris
+    w21 = ca.cos(theta_debris)
+    w22 = -theta_debris
+    w23 = phi_1 + w22
+    w24 = ca.sin(w23)
+    w25 = phi_2 + w22
+    w26 = ca.sin(w25)
+    w27 = phi_3 + w22
+    w28 = ca.sin(w27)
+    w29 = a_root*ca.cos(w16)
+    w30 = w18*w21
+    w31 = -(y_debris - y_tug)*w19
+    w32 = (1/3)*l_probe*ca.cos(w23)
+    w33 = (1/3)*l_probe*ca.cos(w25)
+    w34 = (1/3)*l_probe*ca.cos(w27)
+    w35 = w12*(w13 + w29 + w30 + w31 + w32 + w33 + w34)/w14
+    w36 = R_throat + a_root*w17 + w18*w19 - w20*w21 - (1/3)*l_probe*w24 - (1/3)*l_probe*w26 - (1/3)*l_probe*w28 + w35
+    w37 = -r_tip
+    w38 = w29 + w30 + w31 + w32 + w33 + w34
+    w39 = ca.if_else(ca.logic_and((d_exit >= w38), (d_throat <= w38)), 1, 0)
+    w40 = R_throat + w20*w21 - a_root*w17 - w18*w19 + (1/3)*l_probe*w24 + (1/3)*l_probe*w26 + (1/3)*l_probe*w28 + w35
     out_kinetic = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        (1/2)*J_debris*(theta_debris_dot**2) + (1/2)*m_debris*(x_debris_dot**2) + (1/2)*m_debris*(y_debris_dot**2) + (1/2)*(phi_1_dot**2)*(J_link_1 + m_link_1*(c_link_1**2) + (1/9)*m_link_2*w0 + w1) + (1/2)*(phi_2_dot**2)*(J_link_2 + m_link_2*(c_link_2**2) + w1) + (1/2)*(phi_3_dot**2)*(J_link_3 + m_link_3*(c_link_3**2)) + (1/2)*(theta_tug_dot**2)*(J_tug + m_link_1*w2 + m_link_2*w2 + m_link_3*w2) + (1/2)*(x_tug_dot**2)*w3 + (1/2)*(y_tug_dot**2)*w3 + phi_1_dot*phi_2_dot*(w1 + (1/3)*c_link_2*l_probe*m_link_2)*ca.cos(phi_1 + w4) + phi_1_dot*theta_tug_dot*(a_root*c_link_1*m_link_1 + (1/3)*a_root*l_probe*m_link_2 + w5)*ca.cos(w7) + phi_1_dot*y_tug_dot*w9*ca.cos(phi_1) + phi_2_dot*theta_tug_dot*(a_root*c_link_2*m_link_2 + w5)*ca.cos(phi_2 + w6) + phi_2_dot*y_tug_dot*w10*ca.cos(phi_2) + theta_tug_dot*y_tug_dot*w11*ca.cos(theta_tug) - phi_1_dot*x_tug_dot*w9*ca.sin(phi_1) - phi_2_dot*x_tug_dot*w10*ca.sin(phi_2) - theta_tug_dot*x_tug_dot*w11*ca.sin(theta_tug) + c_link_3*m_link_3*phi_3_dot*y_tug_dot*ca.cos(phi_3) - c_link_3*m_link_3*phi_3_dot*x_tug_dot*ca.sin(phi_3) + a_root*c_link_3*m_link_3*phi_3_dot*theta_tug_dot*ca.cos(phi_3 + w6) + (1/3)*c_link_3*l_probe*m_link_3*phi_1_dot*phi_3_dot*ca.cos(phi_1 + w12) + (1/3)*c_link_3*l_probe*m_link_3*phi_2_dot*phi_3_dot*ca.cos(phi_2 + w12),
+        (1/2)*J_debris*(theta_debris_dot**2) + (1/2)*m_debris*(x_debris_dot**2) + (1/2)*m_debris*(y_debris_dot**2) + (1/2)*(phi_1_dot**2)*(J_link_1 + m_link_1*(c_link_1**2) + (1/9)*m_link_2*w0 + w1) + (1/2)*(phi_2_dot**2)*(J_link_2 + m_link_2*(c_link_2**2) + w1) + (1/2)*(phi_3_dot**2)*(J_link_3 + m_link_3*(c_link_3**2)) + (1/2)*(theta_tug_dot**2)*(J_tug + m_link_1*w2 + m_link_2*w2 + m_link_3*w2) + (1/2)*(x_tug_dot**2)*w3 + (1/2)*(y_tug_dot**2)*w3 + phi_1_dot*y_tug_dot*w5*ca.cos(phi_1) + phi_2_dot*y_tug_dot*w6*ca.cos(phi_2) - phi_1_dot*x_tug_dot*w5*ca.sin(phi_1) - phi_2_dot*x_tug_dot*w6*ca.sin(phi_2) + a_root*phi_1_dot*theta_tug_dot*w5*ca.cos(w8) + a_root*phi_2_dot*theta_tug_dot*w6*ca.cos(phi_2 + w7) + a_root*theta_tug_dot*y_tug_dot*w9*ca.cos(theta_tug) + c_link_3*m_link_3*phi_3_dot*y_tug_dot*ca.cos(phi_3) + l_probe*phi_1_dot*phi_2_dot*((1/3)*c_link_2*m_link_2 + (1/9)*l_probe*m_link_3)*ca.cos(phi_1 + w10) - a_root*theta_tug_dot*x_tug_dot*w9*ca.sin(theta_tug) - c_link_3*m_link_3*phi_3_dot*x_tug_dot*ca.sin(phi_3) + a_root*c_link_3*m_link_3*phi_3_dot*theta_tug_dot*ca.cos(phi_3 + w7) + (1/3)*c_link_3*l_probe*m_link_3*phi_1_dot*phi_3_dot*ca.cos(phi_1 + w11) + (1/3)*c_link_3*l_probe*m_link_3*phi_2_dot*phi_3_dot*ca.cos(phi_2 + w11),
     ))
     out_elastic = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        (1/2)*k_joint_1*(w7**2) + (1/2)*k_joint_2*((phi_2 - phi_1)**2) + (1/2)*k_joint_3*((phi_3 + w4)**2),
+        (1/2)*k_joint_1*(w8**2) + (1/2)*k_joint_2*((phi_2 - phi_1)**2) + (1/2)*k_joint_3*((phi_3 + w10)**2),
     ))
     out_contact = ca.SX(ca.Sparsity.triplet(1, 1, [0], [0]), ca.vertcat(
-        ca.if_else((r_tip - w16*w15*w37 > 0), (1/2)*c_N*((w38 + w16*w15*w37)**2)*w40, 0) + ca.if_else((r_tip - w16*w15*w41 > 0), (1/2)*c_N*((w38 + w16*w15*w41)**2)*w40, 0),
+        ca.if_else((r_tip - w15*w14*w36 > 0), (1/2)*c_N*((w37 + w15*w14*w36)**2)*w39, 0) + ca.if_else((r_tip - w15*w14*w40 > 0), (1/2)*c_N*((w37 + w15*w14*w40)**2)*w39, 0),
     ))
     return ca.Function("energy", [q, qd, p], [out_kinetic, out_elastic, out_contact], ["q", "qd", "p"], ["kinetic", "elastic", "contact"])
 

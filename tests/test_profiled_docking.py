@@ -32,17 +32,20 @@ def _tapered(links=3, **values):
 @pytest.mark.slow
 def test_uniform_links_reproduce_the_uniform_docking():
     """The profiled chain fed the uniform probe's links (mu h, h/2, mu h^3/12, EJ/h, D/h) is the
-    uniform chain's equations summed in another order: the whole docking (five contacts) agrees
-    to the integration's tolerance, here 1e-12, and the contacts to the log's resolution."""
-    sc = presets.paper_long().with_values({"probe.links": 3})
+    uniform chain's equations summed in another order: a whole docking (two contacts, the tip
+    offset 0.5 m) agrees to 1e-9 at the integration's tolerance 1e-12, and the contacts to the
+    contact log's resolution. (Where the tip rattles, the default offset's five contacts, the
+    bounces amplify a difference in the last bits: there the runs agree only to about the
+    tolerance times that amplification, 1e-8 at 1e-12.)"""
+    sc = presets.paper_long().with_values({"probe.links": 3, "initial.offset": 0.5})
     options = SimulationOptions(reltol=1e-12, abstol=1e-12)
     uniform = planar_docking(sc, options, None, profiled=False)
     profiled = planar_docking(sc, options, None, profiled=True, links=link_properties(sc, sc.probe.length, 3))
     a, b = uniform.summary, profiled.summary
-    assert a.outcome == b.outcome == "docked" and a.contacts == b.contacts >= 3
+    assert a.outcome == b.outcome == "docked" and a.contacts == b.contacts >= 2
     for name in ("t_dock_s", "peak_tug_angular_acceleration_deg_s2", "peak_root_bending_moment_N_m",
                  "peak_contact_force_N"):
-        assert getattr(b, name) == pytest.approx(getattr(a, name), rel=3e-9, abs=0), name
+        assert getattr(b, name) == pytest.approx(getattr(a, name), rel=1e-9, abs=0), name
     np.testing.assert_allclose(np.array(profiled.contact_episodes)[:, :2], np.array(uniform.contact_episodes)[:, :2],
                                rtol=0, atol=1.01 * CONTACT_RESOLUTION)
 
