@@ -1,109 +1,134 @@
-"""Benchmark: docking with a probe profile against the uniform probe, in the same process.
+"""Benchmark: the variable-profile boundary problem, 6 deployed lengths x 4 elastic modes, warm,
+against the uniform probe's determinant solve (casadock.analyse.modes.spectra, the same sweep)
+in the same run; and the chain's convergence to the profiled continuum (docs/design.md).
 
-    python benchmarks/bench_profile.py             # planar, n = 10, 5 repeats (about a minute)
-    python benchmarks/bench_profile.py --spatial   # the spatial model too (a few minutes)
-    python benchmarks/bench_profile.py --quick     # n = 3, 2 repeats (seconds)
+Profiled: :func:`casadock.analyse.profile_modes.natural_frequencies` at each length
+(spectral elements assembled, one eigen-solve each) for the linear taper and the two-step
+profile of examples/; the uniform probe through the same solver too. Timings: medians of
+``--repeat`` calls after one warm-up call (the generated functions built once); ``uptime``'s
+load is printed beside them.
 
-Three planar dockings of the long case, to their outcome, with the docking's default settings
-(compiled erk), each timed as the median of ``--repeats`` calls after one untimed call (the
-compilation and the cache's load excluded), the runs in turn within each round so that a change
-of the machine's load falls on all of them alike:
+    python benchmarks/bench_profile.py [--repeat 20] [--convergence] [--fem]
 
-* ``uniform``: today's chain (the scenario without a profile);
-* ``profiled, uniform links``: the profiled chain (derivation/profiled.py) fed the uniform
-  probe's links. Its trajectory is the uniform one (to the integration's tolerance), so the
-  ratio of the two is the profiled model's own cost per step;
-* ``3-station profile``: examples/tapered.toml's profile (EJ and mu linear between three
-  stations, the uniform probe's length and mass). Its trajectory is another one (other
-  contacts), so its ratio also holds what the profile does to the docking.
-
-The acceptance figure is the third ratio, of the fastest repeats (on a shared machine the slower
-ones carry other work's load; the medians' ratios are printed beside): within 10 % of the
-uniform docking (issue 22). With
-``--spatial`` the spatial model's uniform and 3-station dockings too (one path for both: the
-links' values are parameters either way). Ratios only: absolute times depend on the machine
-and its load (printed with ``os.getloadavg``).
+``--convergence`` prints the relative error of the first three bending and torsional
+frequencies of the linearised chain of n links (tests/linear_chain.py, built from
+casadock.model.links) against the continuum, n = 10 .. 160, for the joint-spring rule in use
+(series) and, for comparison, the stiffness at the joint. ``--fem`` prints the first four
+bending frequencies at l = 10 m of the uniform probe, the linear taper and the two-step profile
+(the tip bodies with their offsets a = 0.4 m, d = 1 m: tests/test_profile_modes.py's case)
+against the Hermite finite-element model of tests/fem_beam.py (80 and 160 elements,
+Richardson at order 4).
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import statistics
+import sys
 import time
 from pathlib import Path
 
-from casadock import presets
-from casadock.model.links import link_properties
-from casadock.params import load_scenario
-from casadock.simulate import SimulationOptions, simulate_docking
-from casadock.simulate.docking import planar_docking
-from casadock.simulate.spatial_docking import simulate_spatial_docking
+import numpy as np
 
-TAPERED = Path(__file__).resolve().parents[1] / "examples" / "tapered.toml"
-TOLERANCE = 0.10  # the profiled docking's allowed extra time over the uniform one
+from casadock.analyse import modes, profile_modes
+from casadock.params import load_scenario, presets
+
+ROOT = Path(__file__).resolve().parents[1]
+LENGTHS = (5.0, 6.0, 7.0, 8.0, 9.0, 10.0)
+COUNT = 4
 
 
-def _timed(runs: dict, repeats: int) -> dict:
-    """{name: (fastest and median seconds, last result)}: each run once untimed (its compiled
-    functions built or loaded), then ``repeats`` rounds of every run in turn."""
-    results = {name: run() for name, run in runs.items()}
-    times: dict[str, list[float]] = {name: [] for name in runs}
-    for _ in range(repeats):
-        for name, run in runs.items():
-            t = time.perf_counter()
-            results[name] = run()
-            times[name].append(time.perf_counter() - t)
-    return {name: ((min(times[name]), statistics.median(times[name])), results[name]) for name in runs}
+def timed(fn, repeat: int) -> float:
+    fn()  # warm: the generated functions are built on first use
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def convergence() -> None:
+    sys.path.insert(0, str(ROOT / "tests"))
+    from linear_chain import chain_bending, chain_torsion  # tests only: an independent small chain
+
+    import casadock.model.links as links
+
+    series = links._springs
+
+    def at_joint(profile, name, l, h, n):  # the alternative rule: the stiffness at the joint
+        return np.array([profile.at(name, l - j * h, "root" if j == 0 else "tip") / h for j in range(n)])
+
+    for rule, springs in (("series (casadock)", series), ("at the joint", at_joint)):
+        links._springs = springs
+        for name in ("tapered", "stepped"):
+            sc = modes.classic(load_scenario(ROOT / "examples" / f"{name}.toml"))
+            for family, chain, exact in (
+                    ("bending", chain_bending, profile_modes.natural_frequencies(sc, 10.0, 3)),
+                    ("torsion", chain_torsion, profile_modes.torsional_frequencies(sc, 10.0, 3))):
+                if family == "torsion" and rule != "series (casadock)":
+                    continue
+                print(f"\n{rule}, {name}, {family}: relative error of omega_1..3 [%], observed order")
+                previous = None
+                for n in (10, 20, 40, 80, 160):
+                    err = chain(sc, 10.0, n)[:3] / exact - 1
+                    order = "" if previous is None else "  " + " ".join(
+                        f"{np.log2(abs(a / b)):5.2f}" for a, b in zip(previous, err))
+                    print(f"  n = {n:3d}  " + " ".join(f"{100 * e:+8.4f}" for e in err) + order)
+                    previous = err
+    links._springs = series
+
+
+def fem_table() -> None:
+    sys.path.insert(0, str(ROOT / "tests"))
+    import fem_beam  # tests only: the independent finite-element model
+    from test_profile_modes import STEPS, TAPER, _scenario, _stations_from_root
+
+    flat = {"distance_from_tip": [0.0, 10.0], "bending_stiffness": [1900.0, 1900.0], "mass_per_length": [1.0, 1.0]}
+    print("\nl = 10 m, a = 0.4 m, d = 1 m: omega_1..4 [rad/s], profiled continuum / FEM (Richardson 80, 160) / relative difference")
+    for name, table in (("uniform", flat), ("linear taper", TAPER), ("two-step", STEPS)):
+        sc = _scenario(table)
+        got = profile_modes.natural_frequencies(sc, 10.0, 4)
+        xi, (EJ, mu) = _stations_from_root(sc, 10.0, ("bending_stiffness", "mass_per_length"))
+        kw = dict(stations=xi, EJ=EJ, mu=mu, m1=150.0, J1=100.0, m2=1500.0, J2=3000.0, a=0.4, d=1.0)
+        ref = fem_beam.richardson(*(fem_beam.profile_frequencies(**kw, elements=e) for e in (160, 80)), 4)
+        print(f"  {name}")
+        for g, r in zip(got, ref):
+            print(f"    {g:.10g}  {r:.10g}  {g / r - 1:+.1e}")
+        if name == "uniform":
+            det = modes.natural_frequencies(_scenario(), 10.0, 4)
+            print("    against the determinant (casadock.analyse.modes): largest relative difference "
+                  f"{np.abs(got / det - 1).max():.1e}")
+        xi, (GJ, iota) = _stations_from_root(sc, 10.0, ("torsional_stiffness", "polar_inertia_per_length"))
+        tkw = dict(stations=xi, GJ=GJ, iota=iota, I1=60.0, I2=1000.0)
+        tref = fem_beam.richardson(*(fem_beam.torsion_frequencies(**tkw, elements=e) for e in (400, 200)), 2)
+        tgot = profile_modes.torsional_frequencies(sc, 10.0, 4)
+        print(f"    torsion against linear shaft elements (Richardson 200, 400): largest relative difference "
+              f"{np.abs(tgot / tref - 1).max():.1e}")
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--links", type=int, default=10)
-    ap.add_argument("--repeats", type=int, default=5)
-    ap.add_argument("--quick", action="store_true", help="n = 3, 2 repeats")
-    ap.add_argument("--spatial", action="store_true", help="the spatial model's dockings too")
-    ap.add_argument("--json", action="store_true")
+    ap.add_argument("--repeat", type=int, default=20)
+    ap.add_argument("--convergence", action="store_true")
+    ap.add_argument("--fem", action="store_true")
     args = ap.parse_args()
-    links, repeats = (3, 2) if args.quick else (args.links, args.repeats)
-    options = SimulationOptions()
-    uniform = presets.paper_long().with_values({"probe.links": links})
-    tapered = uniform.with_values({"probe.profile": load_scenario(TAPERED).probe.profile})
-    uniform_links = link_properties(uniform, uniform.probe.length, links)
-    runs = {
-        "uniform": lambda: simulate_docking(uniform, options),
-        "profiled, uniform links": lambda: planar_docking(uniform, options, None, profiled=True, links=uniform_links),
-        "3-station profile": lambda: simulate_docking(tapered, options),
-    }
-    if args.spatial:
-        runs["spatial uniform"] = lambda: simulate_spatial_docking(uniform, options)
-        runs["spatial 3-station profile"] = lambda: simulate_spatial_docking(tapered, options)
-    load_before = os.getloadavg()
-    timed = _timed(runs, repeats)
-    load_after = os.getloadavg()
-    out = {"links": links, "repeats": repeats, "loadavg_1min": [load_before[0], load_after[0]], "runs": {}}
-    for name, ((fastest, median), result) in timed.items():
-        (base_fastest, base_median), _ = timed["spatial uniform" if name.startswith("spatial") else "uniform"]
-        s = result.summary
-        out["runs"][name] = {"fastest_s": fastest, "median_s": median, "ratio_fastest": fastest / base_fastest,
-                             "ratio_median": median / base_median, "outcome": s.outcome, "t_dock_s": s.t_dock_s,
-                             "contacts": s.contacts,
-                             "peak_tug_angular_acceleration_deg_s2": s.peak_tug_angular_acceleration_deg_s2}
-    ratio = out["runs"]["3-station profile"]["ratio_fastest"]
-    out["within_tolerance"] = ratio <= 1 + TOLERANCE
-    if args.json:
-        print(json.dumps(out, indent=2))
-    else:
-        print(f"docking, long case, n = {links}, {repeats} repeats (load average {load_before[0]:.2f} -> "
-              f"{load_after[0]:.2f}); ratios to the uniform docking, of the fastest and of the median")
-        for name, r in out["runs"].items():
-            print(f"  {name:28s} {r['fastest_s']:7.3f} s  x{r['ratio_fastest']:.3f}  (median x{r['ratio_median']:.3f})  "
-                  f"{r['outcome']}" + (f" at {r['t_dock_s']:.4f} s" if r["t_dock_s"] else "") + f", {r['contacts']} contacts")
-        print(f"3-station profile / uniform = {ratio:.3f}, fastest of each ({'within' if out['within_tolerance'] else 'beyond'} "
-              f"{TOLERANCE:.0%})")
+    uniform = modes.classic(presets.paper_long())
+    cases = {name: modes.classic(load_scenario(ROOT / "examples" / f"{name}.toml")) for name in ("tapered", "stepped")}
+    base = timed(lambda: modes.spectra(uniform, LENGTHS, COUNT), args.repeat)
+    print(f"load average: {os.getloadavg()[0]:.2f} (1 min)")
+    print(f"{len(LENGTHS)} lengths x {COUNT} modes, warm, median of {args.repeat}")
+    print(f"  uniform, determinant (modes.spectra):        {1e3 * base:8.2f} ms   1.00")
+    for name, sc in [("uniform", uniform), *cases.items()]:
+        t = timed(lambda sc=sc: [profile_modes.natural_frequencies(sc, L, COUNT) for L in LENGTHS], args.repeat)
+        print(f"  {name + ', profiled continuum:':<44s} {1e3 * t:8.2f} ms   {t / base:.2f}")
+    if args.convergence:
+        convergence()
+    if args.fem:
+        fem_table()
     return 0
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    sys.exit(main())
