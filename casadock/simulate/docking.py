@@ -190,7 +190,7 @@ def planar_docking(scenario: Scenario, options: SimulationOptions, progress: Cal
     wall0 = time.perf_counter()
     model = chain_model(PROFILED if profiled else "docking", scenario.probe.links)
     functions = docking_functions(scenario.probe.links, options, "profiled" if profiled else "planar")
-    p = model.parameter_vector(scenario, links) if profiled else model.parameter_vector(scenario)
+    p = model.parameter_vector(scenario, links)
     nq = model.nq
     x = initial_state(model, scenario)
     c = model.damping_input(p, x[:nq], damping_ratio(scenario, "docking"))
