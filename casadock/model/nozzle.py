@@ -25,8 +25,9 @@ from .cache import generated_module
 @memo(32)
 def _wall(links: int) -> tuple[ca.Function, tuple[str, ...]]:
     """The generated ``nozzle_wall`` of the docking module for ``links`` links (the wall does
-    not depend on the link count; this is the module the scenario's docking runs) and the
-    names of its parameter vector, in order."""
+    not depend on the link count; this is the module the scenario's docking runs, or, for a
+    probe with a profile, the uniform twin of it: the profiled chain's wall is the same
+    derivation/chain.py cone) and the names of its parameter vector, in order."""
     module = generated_module("docking", links)
     return module.nozzle_wall(), tuple(name for name, _ in module.PARAMETERS)
 
