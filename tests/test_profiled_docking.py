@@ -177,3 +177,17 @@ def test_the_monte_carlo_samples_dock_the_profiled_probe():
     alone = simulate_docking(sample_scenario(sc, run.values), MC_OPTIONS).summary
     assert alone.peak_tug_angular_acceleration_deg_s2 == run.peak_tug_angular_acceleration_deg_s2
     assert alone.contacts == run.contacts
+
+
+def test_another_link_count_is_generated_on_demand_with_its_own_hash():
+    """An uncommitted n comes from the user cache, rendered by the profiled derivation under
+    the profiled inputs hash (so that the cache finds it current next time)."""
+    from casadock.derivation import fingerprint
+    from casadock.model.cache import generated_module
+
+    module = generated_module(PROFILED, 2)
+    assert module.CONFIGURATION == PROFILED and module.LINKS == 2
+    assert module.INPUTS_SHA256 == fingerprint.profiled_hash(2) != fingerprint.chain_hash("docking", 2)
+    assert [name for name, _ in module.PARAMETERS][-10:] == [
+        "link_1.mass", "link_2.mass", "link_1.centre", "link_2.centre", "link_1.inertia", "link_2.inertia",
+        "joint_1.stiffness", "joint_2.stiffness", "joint_1.damping", "joint_2.damping"]
