@@ -35,8 +35,7 @@ def test_uniform_links_reproduce_the_uniform_docking():
     uniform chain's equations summed in another order: a whole docking (two contacts, the tip
     offset 0.5 m) agrees to 1e-9 at the integration's tolerance 1e-12, and the contacts to the
     contact log's resolution. (Where the tip rattles, the default offset's five contacts, the
-    bounces amplify a difference in the last bits: there the runs agree only to about the
-    tolerance times that amplification, 1e-8 at 1e-12.)"""
+    bounces amplify a difference in the last bits, and the runs agree less closely.)"""
     sc = presets.paper_long().with_values({"probe.links": 3, "initial.offset": 0.5})
     options = SimulationOptions(reltol=1e-12, abstol=1e-12)
     uniform = planar_docking(sc, options, None, profiled=False)
