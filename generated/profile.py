@@ -2,7 +2,7 @@
 # Derivation: derivation/profile.py
 # Regenerate: casadock regenerate
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 4993bd0e92f544d7240a0ac795736814c1ddc6b02a93006e4925b35a5b623887
+# Derivation inputs sha256: c33e0054f2712d0765cb8a42a3423e01293d62ee75f3ba74ce81d63b7692fc86
 """
 The boundary problems of a probe of varying cross-section (see derivation/profile.py): the
 spectral elements of the profiled beam and shaft, and their end bodies.
@@ -15,7 +15,7 @@ import casadi as ca
 BUBBLES = 12
 BENDING_DOFS = 16
 TORSION_DOFS = 14
-INPUTS_SHA256 = '4993bd0e92f544d7240a0ac795736814c1ddc6b02a93006e4925b35a5b623887'
+INPUTS_SHA256 = 'c33e0054f2712d0765cb8a42a3423e01293d62ee75f3ba74ce81d63b7692fc86'
 FUNCTIONS = ('bending_element', 'torsion_element', 'tip_mass_matrix', 'end_inertias')
 
 

@@ -41,8 +41,10 @@ def paper_case(scenario: Scenario) -> str | None:
 def probe_name(scenario: Scenario) -> str:
     """What the command line calls a run in JSON keys and file names: the paper's probe it has
     ("long", "short": its length, EJ and mass per length), else its length and EJ,
-    ``l7m_EJ5000``."""
+    ``l7m_EJ5000``; a probe with a profile, ``l10m_profile`` (its stations are in the provenance)."""
     p = scenario.probe
+    if p.profile is not None:
+        return f"l{p.length:g}m_profile"
     for name in CASES:
         q = case(name).probe
         if (p.length, p.bending_stiffness, p.mass_per_length) == (q.length, q.bending_stiffness, q.mass_per_length):
@@ -55,4 +57,6 @@ def probe_label(scenario: Scenario) -> str:
     name = probe_name(scenario)
     if name in CASES:
         return f"{name} probe"
+    if scenario.probe.profile is not None:
+        return f"probe l = {scenario.probe.length:g} m with a profile"
     return f"probe l = {scenario.probe.length:g} m, EJ = {scenario.probe.bending_stiffness:g} N m^2"

@@ -13,6 +13,7 @@ import numpy as np  # noqa: E402
 
 from ..model import max_offset  # noqa: E402
 from ..params.presets import CASES, paper_case, probe_name  # noqa: E402
+from . import labels  # noqa: E402
 
 
 _STYLE = {"long": dict(color="tab:blue", ls="--"), "short": dict(color="tab:red", ls="-")}
@@ -73,8 +74,8 @@ def tug_angular_acceleration(results: dict, path: Path) -> Path:
                 ax.axhline(v, color="k", lw=1.0, ls="--", label=f"paper Fig. 7: {value:g} deg/s$^2$" if k else None)
         ax.set_ylabel("α$_{tug}$ [deg/s$^2$]")
         where = "" if paper_case(sc) else " (not the paper's scenario)"
-        _title(ax, f"{_probe_word(sc)}{where}: l = {sc.probe.length:g} m, "
-                   f"EJ = {sc.probe.bending_stiffness:g} N m$^2$, n = {sc.probe.links}; {s.outcome}" + (f" at {s.t_dock_s:.3f} s" if s.docked else ""),
+        _title(ax, f"{_probe_word(sc)}{where}: l = {sc.probe.length:g} m, {labels.bending_stiffness(sc)}, "
+                   f"n = {sc.probe.links}; {s.outcome}" + (f" at {s.t_dock_s:.3f} s" if s.docked else ""),
                fontsize=10)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8, loc="best", framealpha=0.85)
@@ -100,7 +101,7 @@ def docking_loads(results: dict, path: Path) -> Path:
             force.plot(r.t, np.asarray(r.contact_force)[:, j], ls, lw=0.8, color=colour, label=wall)
         force.set_ylabel("contact force [N]")
         force.legend(fontsize=8, loc="upper left")
-        _title(force, f"{_probe_word(sc)}: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$, "
+        _title(force, f"{_probe_word(sc)}: l = {sc.probe.length:g} m, {labels.bending_stiffness(sc)}, "
                       f"n = {sc.probe.links}; peak {s.peak_contact_force_N:.0f} N over {s.contacts} contacts")
         moment.plot(r.t, r.root_bending_moment, lw=0.8, color=colour)
         moment.set_ylabel("root bending moment [N m]")
@@ -162,7 +163,7 @@ def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (
         ax.set_xlim(x_edges[0], x_edges[-1])
         ax.set_ylim(y_edges[0], y_edges[-1])
         lo, hi = s.ci95
-        ax.set_title(f"{_probe_word(sc)}: l = {sc.probe.length:g} m, EJ = {sc.probe.bending_stiffness:g} N m$^2$\n"
+        ax.set_title(f"{_probe_word(sc)}: l = {sc.probe.length:g} m, {labels.bending_stiffness(sc)}\n"
                      f"P(docked) = {s.success_probability:.3f} [{lo:.3f}, {hi:.3f}], n = {s.samples}",
                      fontsize=9)
         ax.set_xlabel("initial offset of the tip from the nozzle axis [m]")

@@ -52,14 +52,15 @@ import numpy as np
 from .. import interrupt
 from ..errors import NumericalError
 from ..model import PlanarModel, chain_model, check_start, wall_radius
-from ..model.chain import ALPHA, FORCE, GAP, GAP_RATE, ROOT, TIP
+from ..model.chain import ALPHA, FORCE, GAP, GAP_RATE, PROFILED, ROOT, TIP
+from ..model.links import LinkProperties
 from ..model.damping import damping_ratio, symmetric
 from ..params import Scenario, validate
 from ..records import Record
 from .conservation import Conservation, conservation
 from .contact_log import ContactLog
 from .evaluation import Evaluation
-from .functions import DockingFunctions, DockingModel, docking_functions
+from .functions import DockingFunctions, DockingModel, docking_functions, model_name
 from .options import INTEGRATORS, SimulationOptions, chunk_grid, intervals, steps_per_interval
 from .signals import low_pass_derivative
 
@@ -178,10 +179,18 @@ def simulate_docking(
     ``progress(t, time_limit)`` is called after each chunk.
     """
     check_start(validate(scenario))
+    return planar_docking(scenario, options, progress, profiled=model_name(scenario) == "profiled")
+
+
+def planar_docking(scenario: Scenario, options: SimulationOptions, progress: Callable[[float, float], None] | None,
+                   profiled: bool, links: LinkProperties | None = None) -> DockingResult:
+    """:func:`simulate_docking` of a checked ``scenario`` in the uniform chain or, if
+    ``profiled``, in the profiled one (derivation/profiled.py), its links and joints ``links``
+    (default: the scenario's probe cut into ``probe.links`` links, casadock.model.links)."""
     wall0 = time.perf_counter()
-    model = chain_model("docking", scenario.probe.links)
-    functions = docking_functions(scenario.probe.links, options)
-    p = model.parameter_vector(scenario)
+    model = chain_model(PROFILED if profiled else "docking", scenario.probe.links)
+    functions = docking_functions(scenario.probe.links, options, "profiled" if profiled else "planar")
+    p = model.parameter_vector(scenario, links)
     nq = model.nq
     x = initial_state(model, scenario)
     c = model.damping_input(p, x[:nq], damping_ratio(scenario, "docking"))
@@ -289,8 +298,9 @@ def _failure(options: SimulationOptions, scenario: Scenario, t0: float, dt: floa
         f"the {options.integrator} integrator could not advance between t = {t0:.6f} s and "
         f"{t0 + options.chunk:.6f} s (its budget of {steps_per_interval(options)} steps per {dt:g} s output "
         f"interval ran out, or the equations gave a non-finite value{': ' + detail if detail else ''}); "
-        f"likely cause: a model too stiff or extreme for it (probe.bending_stiffness = {pr.bending_stiffness:g} "
-        f"N m^2, contact.stiffness = {scenario.contact.stiffness:g} N/m, {pr.links} links); try values nearer the "
+        "likely cause: a model too stiff or extreme for it ("
+        + ("probe.profile" if pr.profile is not None else f"probe.bending_stiffness = {pr.bending_stiffness:g} N m^2")
+        + f", contact.stiffness = {scenario.contact.stiffness:g} N/m, {pr.links} links); try values nearer the "
         "presets (casadock params) or --integrator cvodes")
 
 
