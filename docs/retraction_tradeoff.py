@@ -4,6 +4,7 @@ the torque's slew rate (rate and torque, T = 60 s), each as E_vib(T) / constant 
 peak mid-probe accelerations; a table on stdout and a figure.
 
     python docs/retraction_tradeoff.py [--out DIR] [--json FILE] [--links N]
+    python docs/retraction_tradeoff.py --from-json FILE [--out DIR]   # table and figure again
 
 Each cell is one `casadock.retract` call (what `casadock retract ... --json` prints), the
 constant-rate profile meeting the same bounds; the grid keeps h = 0.3 s whatever the duration.
@@ -47,12 +48,18 @@ def main() -> None:
     ap.add_argument("--out", type=Path, default=Path("."), help="folder of the figure [%(default)s]")
     ap.add_argument("--json", default=None, help="also write every row's summary here")
     ap.add_argument("--links", type=int, default=10)
+    ap.add_argument("--from-json", type=Path, default=None,
+                    help="the rows of an earlier --json: print the table and draw the figure without solving")
     args = ap.parse_args()
-    sc = presets.paper_long().with_values({"probe.links": args.links})
-    rate = [_row(sc, T, Bounds(acceleration=a), ControlProblem(), f"rate, |l''| <= {a:g}, T = {T:g} s")
-            for a in ACCELERATIONS for T in DURATIONS]
-    torque = [_row(sc, 60.0, Bounds(torque_rate=r), ControlProblem(torque=True), f"rate and torque, slew {r:g} N m/s")
-              for r in SLEW_RATES]
+    if args.from_json:
+        rows = json.loads(args.from_json.read_text())
+        rate, torque = rows[:len(ACCELERATIONS) * len(DURATIONS)], rows[len(ACCELERATIONS) * len(DURATIONS):]
+    else:
+        sc = presets.paper_long().with_values({"probe.links": args.links})
+        rate = [_row(sc, T, Bounds(acceleration=a), ControlProblem(), f"rate, |l''| <= {a:g}, T = {T:g} s")
+                for a in ACCELERATIONS for T in DURATIONS]
+        torque = [_row(sc, 60.0, Bounds(torque_rate=r), ControlProblem(torque=True),
+                       f"rate and torque, slew {r:g} N m/s") for r in SLEW_RATES]
     print("| case | constant rate E_vib(T) [J] | optimal E_vib(T) [J] | ratio | "
           "peak mid-probe acc. constant / optimal [m/s²] | IPOPT |")
     print("|---|---|---|---|---|---|")
@@ -70,7 +77,11 @@ def main() -> None:
         ax.plot(DURATIONS, [r["ratio_to_constant_rate"] or float("nan") for r in rows], "o-",
                 label=f"rate only, |d²l/dt²| <= {a:g} m/s²")
     ax.plot([60.0] * len(torque), [r["ratio_to_constant_rate"] or float("nan") for r in torque], "s",
-            color="tab:red", label="rate and torque, slew " + ", ".join(f"{r:g}" for r in SLEW_RATES) + " N m/s")
+            color="tab:red", label="rate and torque (|τ| ≤ 50 N m), T = 60 s, by slew rate")
+    for i, (r, row) in enumerate(zip(SLEW_RATES, torque)):  # each marker names its slew rate (two nearly coincide)
+        if row["ratio_to_constant_rate"]:
+            ax.annotate(f"slew {r:g} N m/s", (60.0, row["ratio_to_constant_rate"]), xytext=(8, 9 * (i - 1)),
+                        textcoords="offset points", fontsize=7, va="center", color="tab:red")
     ax.set_yscale("log")
     ax.set_xlabel("duration T [s]")
     ax.set_ylabel("E_vib(T) / constant rate")
