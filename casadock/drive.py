@@ -44,7 +44,9 @@ class Manoeuvre:
 
     initial_length: float = param(10.0, "m", 0, low_open=True, cli="--from")
     final_length: float = param(5.0, "m", 0, low_open=True, cli="--to")
-    duration: float = param(60.0, "s", 0, low_open=True, cli="--duration")
+    # at most an hour: the integrator's work and the peaks' 1 ms sweep (casadock.simulate.peaks)
+    # grow with it (1e9 s ran for minutes before failing, when its sweep did not run out of memory)
+    duration: float = param(60.0, "s", 0, 3600, low_open=True, cli="--duration")
     intervals: int = param(200, "1", 10, 20000, integer=True, cli="--intervals")
     ramp: float = param(5.0, "s", 0, low_open=True)  # preferred ramp of the constant-rate profile
     bounds: Bounds = field(default_factory=Bounds)

@@ -59,7 +59,8 @@ def one_line(err: str) -> str:
 
 @pytest.mark.parametrize("argv, solver", [
     (["dock", "--links", "1", "--set", "probe.bending_stiffness=1e308", "--json"], "erk integrator"),
-    (["retract", "--strategy", "constant", "--links", "2", "--duration", "1e308"], "retraction integrator"),
+    (["retract", "--strategy", "constant", "--links", "2", "--start", "mode", "--set", "probe.bending_stiffness=1e300"],
+     "retraction integrator"),
     (["modes", "--count", "3", "--lengths", "5", "--set", "probe.mass_per_length=1e-300", "--json"], "root finding"),
 ])
 def test_solver_failures_are_one_line_exit_3(capfd, argv, solver):

@@ -84,13 +84,19 @@ def classic(params: Scenario) -> Scenario:
 # Checks of user input
 # ---------------------------------------------------------------------------------------------
 
+#: The most elastic modes asked for at once: the root finding's memory and time grow with the
+#: count (1000 modes at one length: 2.2 s, 95 MB; `casadock modes --count 1000 --lengths 10`),
+#: and a million ended in a MemoryError. The thousandth mode's wavelength, 2 cm on a 10 m
+#: probe, is beyond the Euler-Bernoulli beam anyway.
+MAX_COUNT = 1000
+
+
 def _check(params: Scenario, length: float, count: int, convention: str) -> None:
     if convention not in CONVENTIONS:
         raise ParameterError(f"convention must be one of {', '.join(CONVENTIONS)}, not {convention!r}")
     if not (isinstance(length, (int, float)) and math.isfinite(length) and length > 0):
         raise ParameterError(f"probe length = {length!r} m is out of range: must be > 0 m")
-    if not isinstance(count, (int, np.integer)) or count < 1:
-        raise ParameterError(f"count (number of elastic modes) = {count!r} is out of range: must be an integer >= 1")
+    require("count", count, "1", 1, MAX_COUNT, integer=True, cli="--count")
     if convention == "paper" and (params.tug.probe_offset != 0 or params.nozzle.throat_distance != 0):
         raise ParameterError(
             "the paper convention (eqs. 5-6 as printed) has the tip bodies' centres at the probe's ends: "

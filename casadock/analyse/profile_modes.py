@@ -47,10 +47,15 @@ def _ends(name: str):
     return getattr(profile_module(), name)()
 
 
+#: The most modes asked for at once: the dense eigenproblem of count / 2 elements grows as the
+#: count squared in memory and its cube in time (100 modes at one length: 6 s, 0.1 GB; 300:
+#: 70 s, 0.8 GB; `casadock modes --count N --lengths 5 --scenario examples/tapered.toml`).
+MAX_COUNT = 100
+
+
 def _check(scenario: Scenario, length, count) -> tuple[float, int]:
     require("length", length, "m", 0, scenario.probe.length, low_open=True)
-    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 1:
-        raise ParameterError(f"count (number of elastic modes) = {count!r} is out of range: must be an integer >= 1")
+    require("count", count, "1", 1, MAX_COUNT, integer=True, cli="--count")
     return float(length), int(count)
 
 

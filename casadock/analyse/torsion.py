@@ -15,8 +15,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..model.cache import torsion_module
-from ..params import Scenario
+from ..params import Scenario, require
 from ..params.tube import spatial_value
+
+#: The most modes asked for at once (as casadock.analyse.modes'): the grid below reaches 4096.
+MAX_COUNT = 1000
 
 _GRID = np.r_[np.geomspace(1e-8, 1.0, 400)[:-1], np.arange(1.0, 4096 * np.pi, np.pi / 16)]
 
@@ -38,8 +41,7 @@ def torsional_frequencies(scenario: Scenario, length: float, count: int) -> np.n
 def torsion_roots(p: np.ndarray, count: int) -> np.ndarray:
     """As :func:`torsional_frequencies`, from the spatial parameter vector ``p`` (the order of
     casadock.model.spatial's)."""
-    if count < 1:
-        raise ValueError(f"count must be >= 1, not {count}")
+    require("count", count, "1", 1, MAX_COUNT, integer=True, cli="--count")
     determinant, scale = _functions()
     p = np.asarray(p, dtype=float)
     grid = _GRID[: int(np.searchsorted(_GRID, (count + 2) * np.pi))]

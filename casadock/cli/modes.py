@@ -6,8 +6,8 @@ import math
 
 from ..analyse import modes
 from ..errors import NumericalError
-from ..params import ParameterError, presets
-from .common import emit_json, output_dir, path_arg, scenario_from
+from ..params import ParameterError, presets, require
+from .common import emit_json, naming_flags, output_dir, path_arg, scenario_from
 
 
 def register(ap) -> None:
@@ -64,11 +64,11 @@ def scenario(args):
     return scenario_from(args, model=args.model, base=modes.classic(presets.paper_long()))
 
 
+@naming_flags
 def run(args) -> int:
     if args.convention not in modes.VARIANTS:
         raise ParameterError(f"--convention must be one of {', '.join(modes.VARIANTS)}, not {args.convention!r}")
-    if args.count < 1:
-        raise ParameterError(f"--count (number of elastic modes) = {args.count} is out of range: must be >= 1")
+    require("count", args.count, "1", 1, modes.MAX_COUNT, integer=True, cli="--count")  # the profile's, below
     if args.model == "spatial" and args.convention != "physical":
         raise ParameterError(f"--model spatial takes --convention physical, not {args.convention!r}: the paper's "
                              "printed boundary conditions have no torsion")

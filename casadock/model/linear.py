@@ -9,7 +9,7 @@ import math
 import casadi as ca
 import numpy as np
 
-from ..params import Scenario
+from ..params import ParameterError, Scenario, label
 from .damping import damping_ratio, eigenproblem, joint_damping, rigid_modes, series, series_size
 from .driven import RetractionModel
 
@@ -69,11 +69,27 @@ def retraction_parameters(model: RetractionModel, scenario: Scenario, shortest: 
     return np.concatenate([p, d])
 
 
+#: The largest angle [rad] a pure mode's start may turn the tug or a link by: a mode is a small
+#: vibration about the straight probe; far beyond a radian the chain folds over and the linear
+#: shape means nothing (at 1e300 J the integrator crawled for minutes).
+MAX_MODE_ANGLE = 1.0
+
+
 def mode_state(model: RetractionModel, p: np.ndarray, length: float, energy: float, mode: int = 1) -> np.ndarray:
     """Pure elastic ``mode`` of the frozen-length chain at rest with vibration energy
-    ``energy`` [J] (linear: E = A^2 omega^2 / 2 for the mass-normalised shape)."""
+    ``energy`` [J] (linear: E = A^2 omega^2 / 2 for the mass-normalised shape). ParameterError
+    if it would turn an angle by more than :data:`MAX_MODE_ANGLE`."""
     omega, shapes = chain_modes(model, p, length)
     x = straight_state(model, length)
+    unit = math.sqrt(2.0) / omega[mode - 1] * shapes[:, mode - 1]  # the shape at 1 J
+    angles = [i for i, f in enumerate(model.free) if model.chain.coordinates[f].startswith(("theta", "phi"))]
+    largest = float(np.max(np.abs(unit[angles])))
+    highest = (MAX_MODE_ANGLE / largest) ** 2  # J: the angles grow as sqrt(E)
+    if not energy <= highest:
+        raise ParameterError(f"{label('mode_energy', '--mode-energy')} = {energy:g} J is out of range: must be > 0 "
+                             f"and <= {highest:.4g} J here, where the mode turns a link by {MAX_MODE_ANGLE:g} rad "
+                             f"(a mode is a small vibration; {energy:g} J would turn it by "
+                             f"{largest * math.sqrt(energy):.3g} rad)")
     x[model.free] += math.sqrt(2 * energy) / omega[mode - 1] * shapes[:, mode - 1]
     return x
 

@@ -60,7 +60,7 @@ from .conservation import Conservation, conservation
 from .contact_log import ContactLog
 from .evaluation import Evaluation
 from .functions import DockingFunctions, DockingModel, docking_functions
-from .options import INTEGRATORS, SimulationOptions, chunk_grid, intervals, steps_per_interval
+from .options import INTEGRATORS, SimulationOptions, check_history, chunk_grid, intervals, steps_per_interval
 from .signals import low_pass_derivative
 
 __all__ = ["INTEGRATORS", "OUTCOMES", "WALL_TOLERANCE", "SimulationOptions", "initial_state", "DockingSummary",
@@ -224,6 +224,8 @@ def fly(model: DockingModel, functions: DockingFunctions, x: np.ndarray, p: np.n
     """Integrate chunk by chunk from ``x`` until the tip crosses the throat or the exit plane
     (module docstring) or the time limit, logging the contacts; the stage of any docking model
     (casadock.simulate.functions.DockingModel) whose outputs ``rows`` describes."""
+    y = model.outputs(x, p, c).full().T  # (1, output rows) at t = 0
+    check_history(options, model.nx + y.shape[1], scenario.probe.links)  # before the history grows
     pc = np.r_[p, c]
     dt = options.chunk / intervals(options)
     grid = chunk_grid(options)
@@ -233,7 +235,6 @@ def fly(model: DockingModel, functions: DockingFunctions, x: np.ndarray, p: np.n
     nx = model.nx
 
     s_last = d_e
-    y = model.outputs(x, p, c).full().T  # (1, output rows) at t = 0
     ts, xs, ys = [np.zeros(1)], [x[None, :]], [y]
     t0, outcome, t_event = 0.0, "timeout", options.time_limit
     while t0 < options.time_limit - 1e-12:

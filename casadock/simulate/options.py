@@ -7,7 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..params import ParameterError, check, param
+from .. import budget
+from ..params import ParameterError, check, field_label, param
 from .integrators import METHODS
 
 INTEGRATORS = METHODS
@@ -68,3 +69,26 @@ def chunk_grid(options: SimulationOptions) -> np.ndarray:
 def steps_per_interval(options: SimulationOptions) -> int:
     """The integrator's max_num_steps (per output interval) that bounds a chunk's work."""
     return max(1000, options.max_steps_per_chunk // intervals(options))
+
+
+#: Bytes a docking run holds per output point and value of its history (the state and the
+#: output rows): the chunks' pieces and their joined arrays, then the signals derived from
+#: them (the filtered acceleration, the root moment); ``tests/test_budget.py`` checks the
+#: estimate against a run's traced peak.
+HISTORY_BYTES = 8 * 3
+
+
+def check_history(options: SimulationOptions, width: int, links: int, runs: int = 1) -> None:
+    """ParameterError (exit 2) naming the time limit unless ``runs`` histories of ``width``
+    values a point (the state and the output rows), up to ``options.time_limit`` on the
+    output grid, fit in this machine's memory (casadock.budget)."""
+    points = options.time_limit / options.output_step + 1
+    per_second = runs * width * HISTORY_BYTES / options.output_step
+    name = field_label(SimulationOptions, "time_limit")
+    each = f" for each of {runs} runs at once" if runs > 1 else ""
+    budget.check(
+        points * runs * width * HISTORY_BYTES,
+        f"{name} = {options.time_limit:g} s keeps {points:.3g} output points of {width} values{each} "
+        f"(every {options.output_step:g} s)",
+        lambda limit: f"{name} must be <= {limit / per_second:.3g} s here at {links} links"
+        + (f" and {runs} workers" if runs > 1 else ""))

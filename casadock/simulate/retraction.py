@@ -9,8 +9,9 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from .. import interrupt
+from .. import budget, interrupt
 from ..model import RetractionModel
+from ..params import label
 from ..records import Record
 from ..drive import Profile
 from .integrators import integrator
@@ -69,6 +70,7 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
     error (the summary's energy_balance_error_J)."""
     N, h = profile.intervals, profile.duration / profile.intervals
     fr = np.asarray(fractions if fractions is not None else np.arange(1, substeps + 1) / substeps, float)
+    _check_grid(model, N, len(fr))
     grid = (np.arange(N)[:, None] * h + fr[None, :] * h).ravel()
     u = np.vstack([np.repeat(profile.jerk, len(fr)), np.repeat(profile.torque, len(fr))])
     # One call per control interval: CVODES restarts at every switch of the jerk. (A single
@@ -97,6 +99,22 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
         raise RuntimeError("the retraction state became non-finite")
     peaks = find_peaks(model, p, np.array(starts), profile.jerk, profile.torque, h, reltol, abstol, method, peak_step)
     return _result(model, p, t, X, U, W, peaks)
+
+
+#: Bytes a retraction holds per output point and value: the state's pieces, their joined
+#: array and its transpose, and the signals evaluated on every point (casadock.budget).
+GRID_BYTES = 8 * 4
+
+
+def _check_grid(model: RetractionModel, intervals: int, points: int) -> None:
+    """ParameterError (exit 2) unless the histories on ``intervals`` x ``points`` output points
+    fit in this machine's memory: the state and the signals of :class:`RetractionResult`."""
+    width = model.nx + 2 * model.nq + 12
+    n_i, n_s = label("intervals", "--intervals"), label("samples", "--samples")
+    budget.check(intervals * points * width * GRID_BYTES,
+                 f"{n_i} = {intervals} x {points} output points each ({n_s} and the collocation points) keep "
+                 f"{intervals * points:.3g} points of {width} values",
+                 lambda limit: f"at most {limit / (width * GRID_BYTES):.3g} points in all fit: fewer {n_s} or {n_i}")
 
 
 def _integrator(model: RetractionModel, grid: tuple, reltol: float, abstol: float, method: str) -> ca.Function:

@@ -58,12 +58,14 @@ from typing import Callable
 
 import numpy as np
 
+from .. import budget
 from ..model import max_offset, wall_radius
 from ..parallel import run_tasks
-from ..params import ParameterError, Scenario
+from ..params import ParameterError, Scenario, label
 from ..params.uncertainty import Uncertainty, check_count, draw_samples, sample_scenario
 from ..records import Record
 from ..simulate import WALL_TOLERANCE, SimulationOptions, simulate_docking
+from ..simulate.options import check_history
 from ..simulate.functions import MODELS, docking_functions
 from ..simulate.spatial_docking import simulate_spatial_docking
 
@@ -279,6 +281,22 @@ def wilson_interval(successes: int, n: int, z: float = 1.959963984540054) -> tup
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
+#: Bytes a batch keeps per sample: its drawn row, its task and its result record (a Record of
+#: a dozen fields, about 1.5 kB traced), with room for the CSV's and the summary's copies.
+SAMPLE_BYTES = 4096
+
+
+def check_size(scenario: Scenario, samples: int, options: SimulationOptions, workers: int, model: str) -> None:
+    """ParameterError (exit 2) unless the batch's records and its ``workers`` runs' histories
+    at once fit in this machine's memory (casadock.budget)."""
+    check_count("samples", samples, "--samples")
+    name = label("samples", "--samples")
+    budget.check(samples * SAMPLE_BYTES, f"{name} = {samples} keeps {samples} records",
+                 lambda limit: f"{name} must be <= {limit // SAMPLE_BYTES} here")
+    m = MODELS[model](scenario.probe.links)
+    check_history(options, m.nx + m.outputs.size1_out(0), scenario.probe.links, runs=workers)
+
+
 def run_montecarlo(
     scenario: Scenario,
     samples: int,
@@ -305,6 +323,7 @@ def run_montecarlo(
     uncertainty = uncertainty or Uncertainty()
     if model not in MODELS:
         raise ParameterError(f"model must be one of {', '.join(MODELS)}, not {model!r}")
+    check_size(scenario, samples, options, workers, model)
     rows = draw_samples(uncertainty, samples, seed, spatial=model == "spatial")
     tasks = [(i, tuple(float(v) for v in row)) for i, row in enumerate(rows)]
     wall0 = time.perf_counter()
