@@ -120,7 +120,9 @@ def _main(argv: list[str]) -> int:
         args = parser().parse_args(argv)
         progress.enable()  # stage lines on stderr, terminal or not (a log file is not left silent)
         command = args.command
-        with _float_errors_quiet():
+        from .common import outputs  # the --out folders staged by the run, moved into place at its end
+
+        with _float_errors_quiet(), outputs():
             return int(args.func(args) or 0)
     except ParameterError as exc:
         print(f"casadock {command}: error: {_one_line(exc)}", file=sys.stderr)

@@ -4,13 +4,14 @@ messages of a command's run naming the flags the settings declare."""
 from __future__ import annotations
 
 import argparse
+import contextlib
 import functools
 import json
-import os
+import shutil
 import sys
-import tempfile
 from pathlib import Path
 
+from .. import atomic
 from ..errors import NumericalError
 from ..parallel import WORKERS_PER_CORE, cores, max_workers
 from ..params import presets
@@ -129,19 +130,43 @@ def emit_json(obj) -> None:
     sys.stdout.write(text + "\n")
 
 
+#: The --out folders of this command's run: (the staging folder written into, the folder).
+_staged: list[tuple[Path, Path]] = []
+
+
 def output_dir(path: Path | None) -> Path | None:
-    """``path`` created if need be and proven writable (a file created and removed there), so
-    that an unusable --out fails before any computation."""
+    """The folder a command writes its --out ``path``'s files into: a staging folder created
+    inside ``path`` (which is created if need be, so that an unusable --out fails before any
+    computation), moved into ``path`` whole when the run ends (:func:`outputs`), so that two
+    runs into one --out never leave a mix of their files, nor an interrupted run a part of its
+    own. Every --out writer goes through here."""
     if path is None:
         return None
     try:
-        path.mkdir(parents=True, exist_ok=True)
-        fd, probe = tempfile.mkstemp(prefix=".casadock-write-test-", dir=path)
-        os.close(fd)
-        os.unlink(probe)
+        staging = atomic.staging_folder(path)
     except OSError as exc:
         raise ParameterError(f"--out {str(path)!r} is not a writable directory: {exc.strerror or exc}") from None
-    return path
+    _staged.append((staging, path))
+    return staging
+
+
+@contextlib.contextmanager
+def outputs():
+    """Around a command's run: its staged --out folders (:func:`output_dir`) moved into place
+    if it returns, removed if it raises (an error, an interrupt)."""
+    try:
+        yield
+    except BaseException as exc:
+        for staging, path in _staged:
+            shutil.rmtree(staging, ignore_errors=True)
+            if isinstance(exc, OSError):  # named by the folder the user gave, not the staging one
+                exc.filename = str(exc.filename).replace(str(staging), str(path)) if exc.filename else str(path)
+        raise
+    else:
+        for staging, path in _staged:
+            atomic.move_into(staging, path)
+    finally:
+        _staged.clear()
 
 
 def check_workers(workers: int) -> None:

@@ -109,5 +109,5 @@ def run(args) -> int:
               f"peak contact force {s.peak_contact_force_N:.0f} N over {s.contacts} contacts "
               f"({s.wall_s:.1f} s wall)")
     if out:
-        print(f"wrote {out}/")
+        print(f"wrote {args.out}/")
     return 0

@@ -116,7 +116,7 @@ def run(args) -> int:
         for i in range(args.count):
             print(f"{i + 1:2d} " + "".join(f"{t[i]:11.4g}" for t in torsion))
     if out:
-        print(f"wrote {out}/")
+        print(f"wrote {args.out}/")
     return 0
 
 

@@ -149,5 +149,5 @@ def run(args) -> int:
         print(f"paired: only long docked {pr.first_only}, only short docked {pr.second_only} "
               f"(McNemar p = {pr.mcnemar_p:.3g})")
     if out:
-        print(f"wrote {out}/")
+        print(f"wrote {args.out}/")
     return 0

@@ -19,5 +19,5 @@ def register(ap) -> None:
 
 def run(args) -> int:
     report = reproduce(output_dir(args.out), full=args.full)
-    print(f"wrote {report}")
+    print(f"wrote {args.out / report.name}")
     return 0
