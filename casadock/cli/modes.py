@@ -34,6 +34,9 @@ def register(ap) -> None:
 #: Longest probe [m] --lengths accepts: beyond it the boundary problem's scales under- or
 #: overflow (1e308 m gave 0.0 rad/s for every mode).
 MAX_LENGTH = 1e3
+#: Shortest: below it the scales underflow the other way (1e-300 m: the eigenvalues of the
+#: Wittrick-Williams count did not converge).
+MIN_LENGTH = 1e-3
 
 
 def parse_lengths(text: str) -> list[float]:
@@ -45,8 +48,9 @@ def parse_lengths(text: str) -> list[float]:
         raise ParameterError(f"--lengths expects START:STOP:STEP in m (e.g. 5:10:1), not {text!r}") from None
     if not all(math.isfinite(v) for v in (start, stop, step)):
         raise ParameterError(f"--lengths {text!r}: values must be finite numbers [m]")
-    if start <= 0:
-        raise ParameterError(f"--lengths START = {start:g} m is out of range: must be > 0 m")
+    if start < MIN_LENGTH:
+        raise ParameterError(f"--lengths START = {start:g} m is out of range: must be >= {MIN_LENGTH:g} m "
+                             "(a probe, not a pin)")
     if stop > MAX_LENGTH:
         raise ParameterError(f"--lengths STOP = {stop:g} m is out of range: must be <= {MAX_LENGTH:g} m "
                              "(a probe, not a tether)")
@@ -57,7 +61,8 @@ def parse_lengths(text: str) -> list[float]:
     n = int(math.floor((stop - start) / step + 1e-9)) + 1
     if n > 1000:
         raise ParameterError(f"--lengths {text!r} gives {n} lengths: at most 1000")
-    return [round(start + i * step, 12) for i in range(n)]
+    # to 12 significant digits (5.3, not 5.300000000000001), never to 12 decimals, which made 1e-300 m 0 m
+    return [float(f"{start + i * step:.12g}") for i in range(n)]
 
 
 def scenario(args):

@@ -30,6 +30,7 @@ import contextlib
 import hashlib
 import importlib
 import os
+import shutil
 import stat
 import sys
 import threading
@@ -106,7 +107,10 @@ def discard(path: Path, why: str) -> None:
     warn(f"discarding cache entry {path} ({why}); rebuilding it")
     for p in (path, manifest(path)):
         with contextlib.suppress(FileNotFoundError):
-            p.unlink()
+            if p.is_dir() and not p.is_symlink():  # a folder where the entry belongs: it goes too,
+                shutil.rmtree(p)  # or every later run would fall back to the slow code
+            else:
+                p.unlink()
 
 
 def verified_bytes(path: Path) -> bytes | None:

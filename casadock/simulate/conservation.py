@@ -85,6 +85,13 @@ def _evaluated(function: ca.Function, states: np.ndarray, p) -> np.ndarray:
     return np.concatenate(blocks)[:len(states)]
 
 
+def _relative(drift: float, reference: float) -> float | None:
+    """``drift / reference``; None where the reference is zero (a start at rest, or one so
+    slow that its momentum's square underflows): a relative drift of nothing is no figure,
+    and 0 / 0 is no overflow."""
+    return float(drift / reference) if reference > 0 else None
+
+
 def conservation(model: PlanarModel, function: ca.Function, p, c, t, X, normal) -> Conservation:
     """Energy and momenta of the run (t, X: (N, 2 nq) states) at every DIAGNOSTIC_STRIDE-th
     output point and every point in contact (``normal`` (N, walls) > 0), by ``function``
@@ -105,9 +112,9 @@ def conservation(model: PlanarModel, function: ca.Function, p, c, t, X, normal) 
     energy = kin + el + con
     return Conservation(
         t[pick], energy, np.column_stack([lin, H]),
-        momentum_drift_rel=float(np.linalg.norm(lin - lin[0], axis=1).max() / np.linalg.norm(lin[0])),
-        angular_momentum_drift_rel=float(np.abs(H - H[0]).max() / abs(H[0])),
-        energy_drift_rel=float(np.abs(energy + dissipated[pick] - energy[0]).max() / energy[0]),
+        momentum_drift_rel=_relative(np.linalg.norm(lin - lin[0], axis=1).max(), np.linalg.norm(lin[0])),
+        angular_momentum_drift_rel=_relative(np.abs(H - H[0]).max(), abs(H[0])),
+        energy_drift_rel=_relative(np.abs(energy + dissipated[pick] - energy[0]).max(), energy[0]),
         dissipated_energy_J=float(dissipated[-1]),
     )
 
@@ -123,8 +130,8 @@ def spatial_conservation(model, function: ca.Function, p, t, X, normal) -> Conse
     H = ang - np.cross(centre, lin)  # about the initial centre of mass: H_O - r_G0 x p
     return Conservation(
         t[pick], energy, np.column_stack([lin, H]),
-        momentum_drift_rel=float(np.linalg.norm(lin - lin[0], axis=1).max() / np.linalg.norm(lin[0])),
-        angular_momentum_drift_rel=float(np.linalg.norm(H - H[0], axis=1).max() / np.linalg.norm(H[0])),
-        energy_drift_rel=float(np.abs(energy - energy[0]).max() / energy[0]),
+        momentum_drift_rel=_relative(np.linalg.norm(lin - lin[0], axis=1).max(), np.linalg.norm(lin[0])),
+        angular_momentum_drift_rel=_relative(np.linalg.norm(H - H[0], axis=1).max(), np.linalg.norm(H[0])),
+        energy_drift_rel=_relative(np.abs(energy - energy[0]).max(), energy[0]),
         dissipated_energy_J=0.0,
     )
