@@ -8,8 +8,6 @@ import contextlib
 import errno
 import io
 import os
-import subprocess
-import sys
 
 from casadock import atomic
 from casadock.cli import main
