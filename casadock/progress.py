@@ -41,7 +41,7 @@ from __future__ import annotations
 
 import sys
 import time
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from typing import TextIO
 
 #: A plain-line display writes at most once per this fraction of the work...
@@ -51,7 +51,36 @@ LINE_INTERVAL = 10.0
 #: Prefix of the plain lines.
 PREFIX = "casadock: "
 
-_state: dict = {"enabled": None, "stream": None, "stages": [], "t0": None}
+_state: dict = {"enabled": None, "stream": None, "stages": [], "t0": None, "open": None}
+
+
+def end_line() -> None:
+    """End the line a bar left open (drawn in place, ``\r`` and no newline), so that what is
+    written next starts a line of its own."""
+    stream, _state["open"] = _state["open"], None
+    if stream is not None:
+        with _quiet():
+            stream.write("\n")
+            stream.flush()
+
+
+def say(line: str) -> None:
+    """``line`` on stderr, on a line of its own (after a bar drawn in place, a newline
+    first); nothing where stderr is closed (``2>&-``), never stdout, where a ``--json``
+    reader is: the exit status still says what happened."""
+    stream = sys.stderr
+    if stream is None:
+        return
+    end_line()
+    with _quiet():
+        stream.write(line + "\n")
+        stream.flush()
+
+
+def _quiet():
+    """What writing to a closed or broken stream raises, suppressed: a message is not worth an
+    error of its own."""
+    return suppress(OSError, ValueError, AttributeError)
 
 
 def enable(stream: TextIO | None = None) -> None:
@@ -108,8 +137,10 @@ class Progress:
         try:
             self.stream.write(text)
             self.stream.flush()
-        except (OSError, ValueError):  # a closed or broken stream: progress is not worth an error
-            self.enabled = False
+        except (OSError, ValueError, AttributeError):  # a closed or broken stream (None: 2>&-):
+            self.enabled = False  # progress is not worth an error
+            return
+        _state["open"] = None if text.endswith("\n") else self.stream
 
     def elapsed(self) -> float:
         return time.perf_counter() - self.t0
@@ -187,9 +218,8 @@ def summary(write: bool = False, stream: TextIO | None = None, extra: str = "") 
     if write:
         out = _stream(stream)
         if stream is not None or _state["enabled"] or _isatty(out):
-            try:
+            end_line()
+            with _quiet():  # None where stderr is closed (2>&-)
                 out.write(line + "\n")
                 out.flush()
-            except (OSError, ValueError):
-                pass
     return line

@@ -7,13 +7,18 @@ from __future__ import annotations
 import contextlib
 import errno
 import io
+import json
 import os
+import subprocess
+import sys
 
-from casadock import atomic
+import pytest
+
+from casadock import atomic, progress
 from casadock.cli import main
 from casadock.cli.modes import parse_lengths
 from casadock.model import cache
-from casadock.progress import PREFIX
+from casadock.progress import PREFIX, Progress
 
 
 def run(argv):
@@ -56,3 +61,41 @@ def test_a_cache_entry_that_is_a_folder_is_removed(tmp_path, capsys):
     assert not entry.exists() and "discarding" in capsys.readouterr().err
     atomic.write_bytes(entry, b"rebuilt")  # and the rebuilt entry can take its place
     assert entry.read_bytes() == b"rebuilt"
+
+
+class _Terminal(io.StringIO):
+    def isatty(self):
+        return True
+
+
+def test_an_error_after_a_bar_starts_a_line_of_its_own(monkeypatch):
+    """A bar on a terminal is redrawn in place (``\\r``, no newline); the error after it, or
+    a log line, starts a fresh line."""
+    term = _Terminal()
+    monkeypatch.setattr(sys, "stderr", term)
+    bar = Progress("ensemble", enabled=True, stream=term)
+    bar(0.5, 1.0)
+    progress.say("casadock retract: error: --bogus")
+    assert term.getvalue().splitlines()[-1] == "casadock retract: error: --bogus"
+    assert term.getvalue().count("\n") == 2  # the bar's line ended, then the error's
+
+
+@pytest.mark.parametrize("argv", [
+    ["dock", "--bogus", "--json"],  # argparse's error
+    ["modes", "--count", "0", "--json"],  # a ParameterError
+    ["retract", "--strategy", "constant", "--start", "mode", "--mode-energy", "1e300", "--json"],  # log lines too
+])
+def test_with_stderr_closed_nothing_reaches_stdout(tmp_path, argv):
+    """``2>&-``: Python's sys.stderr is None, where print(file=sys.stderr) writes to stdout,
+    into the --json reader's input; the exit status alone says what happened."""
+    done = subprocess.run([sys.executable, "-m", "casadock", *argv], cwd=tmp_path, stdout=subprocess.PIPE,
+                          preexec_fn=lambda: os.close(2), timeout=120)
+    assert done.returncode == 2 and done.stdout == b""
+
+
+def test_with_stderr_closed_a_run_still_answers(tmp_path):
+    """The stage lines and the closing summary go nowhere; the JSON comes whole, exit 0 (the
+    summary's write had raised: exit 1 and no JSON)."""
+    done = subprocess.run([sys.executable, "-m", "casadock", "dock", "--time-limit", "0.05", "--json"], cwd=tmp_path,
+                          stdout=subprocess.PIPE, preexec_fn=lambda: os.close(2), timeout=120)
+    assert done.returncode == 0 and json.loads(done.stdout)["outcome"] == "timeout"

@@ -39,7 +39,7 @@ COMMANDS = {
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message):  # argparse's own errors: one line, status 2
-        print(f"{self.prog}: error: {message}", file=sys.stderr)
+        progress.say(f"{self.prog}: error: {message}")
         raise SystemExit(2)
 
 
@@ -88,7 +88,7 @@ def _interrupted(error: BaseException | None = None) -> int:
     """130 after Ctrl-C, 143 after SIGTERM: the signal recorded (casadock.interrupt), whatever
     error it became on its way out of a solver."""
     status = interrupt.exit_status(error)
-    print(f"casadock: {'terminated' if status == 143 else 'interrupted'}", file=sys.stderr)
+    progress.say(f"casadock: {'terminated' if status == 143 else 'interrupted'}")
     return status
 
 
@@ -112,7 +112,7 @@ def _float_errors_quiet():
 def _main(argv: list[str]) -> int:
     command = argv[0] if argv else "casadock"
     if sys.stdout is None:  # started with stdout closed (`>&-`): every command prints its answer there
-        print(f"casadock {command}: error: standard output is closed: nowhere to print the result", file=sys.stderr)
+        progress.say(f"casadock {command}: error: standard output is closed: nowhere to print the result")
         return 2
     try:
         if argv[:1] == ["regenerate"]:
@@ -125,25 +125,24 @@ def _main(argv: list[str]) -> int:
         with _float_errors_quiet(), outputs():
             return int(args.func(args) or 0)
     except ParameterError as exc:
-        print(f"casadock {command}: error: {_one_line(exc)}", file=sys.stderr)
+        progress.say(f"casadock {command}: error: {_one_line(exc)}")
         return 2
     except CacheError as exc:
-        print(f"casadock {command}: error: {_one_line(exc)}", file=sys.stderr)
+        progress.say(f"casadock {command}: error: {_one_line(exc)}")
         return 2
     except NumericalError as exc:
         if interrupt.received():  # a signal that a solver turned into its failure
             return _interrupted()
-        print(f"casadock {command}: numerical failure: {_one_line(exc)}", file=sys.stderr)
+        progress.say(f"casadock {command}: numerical failure: {_one_line(exc)}")
         return 3
     except RecursionError:
-        print(f"casadock {command}: numerical failure: recursion too deep (an input nested too deeply?)",
-              file=sys.stderr)
+        progress.say(f"casadock {command}: numerical failure: recursion too deep (an input nested too deeply?)")
         return 3
     except RuntimeError as exc:  # a solver's own error that no layer below put into words
         if interrupt.received():
             return _interrupted()
-        print(f"casadock {command}: numerical failure: {_one_line(exc)}; try parameters "
-              "nearer the presets (casadock params) or a tighter tolerance", file=sys.stderr)
+        progress.say(f"casadock {command}: numerical failure: {_one_line(exc)}; try parameters "
+              "nearer the presets (casadock params) or a tighter tolerance")
         return 3
     except (KeyboardInterrupt, Terminated) as exc:
         return _interrupted(exc)
@@ -152,7 +151,7 @@ def _main(argv: list[str]) -> int:
         return 0
     except OSError as exc:  # e.g. an output that could not be written after all
         where = f" {exc.filename!r}" if getattr(exc, "filename", None) else ""
-        print(f"casadock {command}: error:{where} {exc.strerror or _one_line(exc)}", file=sys.stderr)
+        progress.say(f"casadock {command}: error:{where} {exc.strerror or _one_line(exc)}")
         return 2
 
 

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 from pathlib import Path
 
+from .. import progress
 from ..params import ParameterError, spec
 
 
@@ -67,5 +67,5 @@ def run(argv: list[str]) -> int:
     try:
         return main(argv)
     except OSError as exc:
-        print(f"casadock regenerate: error: cannot write {exc.filename or ''}: {exc.strerror or exc}", file=sys.stderr)
+        progress.say(f"casadock regenerate: error: cannot write {exc.filename or ''}: {exc.strerror or exc}")
         return 2

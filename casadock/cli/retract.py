@@ -4,9 +4,8 @@ under a receding-horizon controller (mpc) on perturbed plants."""
 from __future__ import annotations
 
 import math
-import sys
 
-from .. import interrupt
+from .. import interrupt, progress
 from ..errors import NumericalError
 from ..ocp import HESSIANS, ControlProblem, SolverOptions
 from ..params import ParameterError
@@ -105,7 +104,7 @@ def run(args) -> int:
         return _mpc(args, sc, manoeuvre, problem, solver)
     try:
         study = retract(sc, manoeuvre, args.strategy, args.start, problem, solver, args.mode_energy,
-                        log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr, flush=True),
+                        log=lambda msg: progress.say(f"casadock retract: {msg}"),
                         samples=args.samples, tolerance=args.tolerance, ensemble=args.ensemble, spread=args.spread,
                         workers=args.workers)
     except RuntimeError as exc:
@@ -129,8 +128,8 @@ def run(args) -> int:
     else:
         _print(summary)
     if study.result is None:  # the optimiser's failure: the summary above says how far it came
-        print(f"casadock retract: numerical failure: IPOPT did not solve the retraction's optimal control problem "
-              f"({summary.status}); try more --intervals, a longer --duration or looser bounds", file=sys.stderr)
+        progress.say(f"casadock retract: numerical failure: IPOPT did not solve the retraction's optimal control problem "
+              f"({summary.status}); try more --intervals, a longer --duration or looser bounds")
         return 3
     return 0
 
@@ -139,8 +138,7 @@ def _mpc(args, sc, manoeuvre, problem, solver) -> int:
     bar = Progress("retract: plants")
     study = study_mpc(sc, manoeuvre, problem, solver, args.replan_every, args.plants, args.seed, workers=args.workers,
                       horizon=args.horizon or None,
-                      tolerance=args.tolerance, log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr,
-                                                                       flush=True), progress=bar)
+                      tolerance=args.tolerance, log=lambda msg: progress.say(f"casadock retract: {msg}"), progress=bar)
     bar.close()
     summary = study.summary()
     if args.json:

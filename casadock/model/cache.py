@@ -38,6 +38,7 @@ import time
 from pathlib import Path
 from types import ModuleType
 
+from .. import progress
 from ..atomic import write_bytes
 from ..errors import CacheError
 from ..memo import memo
@@ -57,7 +58,7 @@ def cache_dir() -> Path:
 
 
 def warn(message: str) -> None:
-    print(f"casadock: {message}", file=sys.stderr, flush=True)
+    progress.say(f"casadock: {message}")
 
 
 def _owned(st: os.stat_result) -> bool:
@@ -272,7 +273,7 @@ def on_demand(name: str, what: str, inputs_hash, target) -> ModuleType:
         module = _usable(verified_bytes(path), path, name, inputs)  # another process may have built it
         if module is not None:
             return module
-        print(f"casadock: generating {what} into {folder} (once; later runs reuse it)", file=sys.stderr)
+        progress.say(f"casadock: generating {what} into {folder} (once; later runs reuse it)")
         data = target().render().encode("utf-8")
         try:
             store(path, data)
