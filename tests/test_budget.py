@@ -86,3 +86,14 @@ def test_the_history_estimate_covers_a_traced_run():
         tracemalloc.stop()
     assert result.outcome == "timeout"
     assert peak <= estimate <= 2 * peak, (peak, estimate)
+
+
+def test_the_links_range_ends_where_a_run_still_finishes():
+    """probe.links runs to 60 (benchmarks/bench_links.py: past it, the first run's C compilation
+    takes over 8 min and the interpreted run about 10 min a simulated second); 61 is refused
+    with that reason, in one line, before anything is derived."""
+    top = presets.paper_long().with_values({"probe.links": 60})
+    assert top.probe.links == 60
+    code, out, lines = run(["dock", "--links", "61", "--json"])
+    assert code == 2 and out == "" and len(lines) == 1
+    assert "<= 60 (beyond 60 links the model's C compilation takes over 8 min" in lines[0], lines

@@ -466,7 +466,7 @@ def test_a_closed_stdout_is_one_line_on_stderr(tmp_path):
     (["dock", "--compare", "--case", "short"], ["--case", "--compare"]),
     (["montecarlo", "--compare", "--case", "long", "--samples", "2"], ["--case", "--compare"]),
     (["regenerate", "--configuration", "bogus", "--links", "2", "--check"], ["--configuration", "'bogus'", "docking"]),
-    (["dock", "--set", "probe.links=1e9"], ["probe.links", "integer", "<= 200"]),
+    (["dock", "--set", "probe.links=1e9"], ["probe.links", "integer", "<= 60"]),
 ])
 def test_a_flag_that_would_be_ignored_or_a_bad_value_is_one_line(argv, words, capsys):
     """Flags another one overrides are errors, not silently ignored; a wrong-typed value names

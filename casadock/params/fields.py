@@ -71,15 +71,16 @@ def field_label(cls, name: str, prefix: str = "") -> str:
 def param(default=MISSING, unit: str = "1", low=None, high=None, *, low_open: bool = False,
           high_open: bool = False, integer: bool = False, choices: tuple | None = None, flag: bool = False,
           optional: bool | None = None, default_factory=MISSING, source: str = "", doc: str = "",
-          cli: str = ""):
+          cli: str = "", why: str = ""):
     """A dataclass field with its declaration: a number (an integer with ``integer``) in
     ``low``..``high`` [unit], one of ``choices``, or a ``flag`` (True or False). ``optional``
     (default: a default of None) lets the field be None, meaning "the stage's default";
-    ``cli``: the command-line flag that sets it (module docstring)."""
+    ``cli``: the command-line flag that sets it (module docstring); ``why``: the reason for
+    its range, which an out-of-range message gives."""
     kind = "choice" if choices is not None else "flag" if flag else "integer" if integer else "number"
     meta = dict(unit=unit, low=low, high=high, low_open=low_open, high_open=high_open, integer=kind == "integer",
                 kind=kind, choices=choices, optional=default is None if optional is None else optional,
-                source=source, doc=doc, cli=cli)
+                source=source, doc=doc, cli=cli, why=why)
     if default_factory is not MISSING:
         return field(default_factory=default_factory, metadata=meta)
     return field(default=default, metadata=meta)
@@ -153,7 +154,9 @@ def check_value(name: str, value, meta: dict) -> None:
         # an infinity "within" a one-sided range is out of it too: say so
         one_sided = (meta["low"] is None) != (meta["high"] is None)
         finite = "finite and " if one_sided and not math.isfinite(value) else ""
-        raise ParameterError(f"{name} = {_shown(value)}{unit} is out of range: must be {finite}{range_text(meta)}{unit}")
+        why = f" ({meta['why']})" if meta.get("why") else ""
+        raise ParameterError(f"{name} = {_shown(value)}{unit} is out of range: must be {finite}{range_text(meta)}{unit}"
+                             f"{why}")
 
 
 def _shown(value) -> str:

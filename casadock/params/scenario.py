@@ -39,7 +39,12 @@ class Probe:
     bending_stiffness: float = param(1900.0, "N m^2", 0, low_open=True, source="Section 4.1", doc="EJ")
     mass_per_length: float = param(1.0, "kg/m", 0, low_open=True,
                                    source="chosen (consistent with Table 2's first row)", doc="mu")
-    links: int = param(10, "1", 1, 200, integer=True, source="chosen (study 5-40)", doc="number of rigid links n")
+    # at most 60 (benchmarks/bench_links.py): a first run at n links derives the model (~ n^1.7:
+    # 26 s at 60) and compiles it to C (~ n^2.9: 467 s at 60, about 35 min at 100 by that fit, under
+    # a load of 4.5), and interpreted it runs 10-14 times as slow (5.7 s a simulated 10 ms at 60)
+    links: int = param(10, "1", 1, 60, integer=True, source="chosen (study 5-40)", doc="number of rigid links n",
+                       why="beyond 60 links the model's C compilation takes over 8 min and its interpreted run "
+                       "10 min a simulated second")
     joint_damping: float = param(0.0, "N m^2 s", 0, source="paper neglects losses",
                                  doc="Kelvin-Voigt bending damping D; each joint gets D/h")
     damping_ratio: float | None = param(None, "1", 0, 1, high_open=True,
