@@ -14,7 +14,7 @@ import casadock
 
 PACKAGE = Path(casadock.__file__).resolve().parent
 FLOORS = {"cli": 6, "report": 5, "studies": 4, "ocp": 3, "simulate": 3, "analyse": 3, "model": 2, "drive": 1,
-          "params": 0, "records": 0, "progress": 0, "parallel": 0, "errors": 0, "interrupt": 0, "atomic": 0, "memo": 0, "__init__": 7, "__main__": 7}
+          "params": 0, "records": 0, "progress": 0, "parallel": 0, "errors": 0, "interrupt": 0, "atomic": 0, "budget": 0, "memo": 0, "__init__": 7, "__main__": 7}
 
 
 def _module(path: Path) -> str:
