@@ -31,7 +31,7 @@ def test_every_parameter_has_unit_and_source():
 
 @pytest.mark.parametrize("name, value, fragment", [
     ("tug.mass", 0.0, "tug.mass = 0.0 kg is out of range: must be > 0 kg"),
-    ("probe.links", 0, "probe.links = 0 is out of range: must be >= 1 and <= 60 (beyond 60 links"),
+    ("probe.links", 0, "probe.links = 0 is out of range: must be >= 1 and <= 60"),
     ("contact.friction", -0.1, "contact.friction"),
     ("nozzle.throat_radius", 2.0, "must be > nozzle.throat_radius"),
     ("contact.tip_radius", 0.3, "must fit through the throat"),

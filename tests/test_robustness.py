@@ -257,7 +257,7 @@ def test_workers_are_capped(monkeypatch):
 
 
 @pytest.mark.parametrize("argv, words", [
-    (["regenerate", "--links", "201"], ["--links", "200"]),
+    (["regenerate", "--links", "61"], ["--links", "60"]),
     (["regenerate", "--bogus"], ["unrecognized"]),
     (["regenerate", "--into", ""], ["--into", "empty"]),
     (["regenerate", "--into", "README.md", "--links", "1"], ["--into", "not a folder"]),
@@ -338,7 +338,7 @@ def test_version_and_no_unit_one():
     code, out, _ = run(["--version"])
     assert code == 0 and casadock.__version__ in out
     code, _, err = run(["dock", "--links", "0"])
-    assert code == 2 and one_line(err).endswith("must be >= 1 and <= 200"), err
+    assert code == 2 and one_line(err).endswith("must be >= 1 and <= 60"), err
 
 
 # ---------------------------------------------------------------- property-based fuzz

@@ -76,7 +76,7 @@ def param(default=MISSING, unit: str = "1", low=None, high=None, *, low_open: bo
     ``low``..``high`` [unit], one of ``choices``, or a ``flag`` (True or False). ``optional``
     (default: a default of None) lets the field be None, meaning "the stage's default";
     ``cli``: the command-line flag that sets it (module docstring); ``why``: the reason for
-    its range, which an out-of-range message gives."""
+    its upper bound, which a message of a value above it gives."""
     kind = "choice" if choices is not None else "flag" if flag else "integer" if integer else "number"
     meta = dict(unit=unit, low=low, high=high, low_open=low_open, high_open=high_open, integer=kind == "integer",
                 kind=kind, choices=choices, optional=default is None if optional is None else optional,
@@ -154,7 +154,8 @@ def check_value(name: str, value, meta: dict) -> None:
         # an infinity "within" a one-sided range is out of it too: say so
         one_sided = (meta["low"] is None) != (meta["high"] is None)
         finite = "finite and " if one_sided and not math.isfinite(value) else ""
-        why = f" ({meta['why']})" if meta.get("why") else ""
+        above = meta["high"] is not None and value > meta["high"]
+        why = f" ({meta['why']})" if meta.get("why") and above else ""
         raise ParameterError(f"{name} = {_shown(value)}{unit} is out of range: must be {finite}{range_text(meta)}{unit}"
                              f"{why}")
 
