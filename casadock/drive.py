@@ -45,7 +45,9 @@ class Manoeuvre:
     initial_length: float = param(10.0, "m", 0, low_open=True, cli="--from")
     final_length: float = param(5.0, "m", 0, low_open=True, cli="--to")
     # at most an hour: the integrator's work and the peaks' 1 ms sweep (casadock.simulate.peaks)
-    # grow with it (1e9 s ran for minutes before failing, when its sweep did not run out of memory)
+    # grow with it (1e9 s ran for minutes before failing, when its sweep did not run out of
+    # memory); `casadock retract --strategy constant --start mode --duration D --json` took 27 s
+    # at D = 60 and 183 s at D = 600 (load 3), so about 18 min at the bound
     duration: float = param(60.0, "s", 0, 3600, low_open=True, cli="--duration")
     intervals: int = param(200, "1", 10, 20000, integer=True, cli="--intervals")
     ramp: float = param(5.0, "s", 0, low_open=True)  # preferred ramp of the constant-rate profile
