@@ -99,3 +99,18 @@ def test_with_stderr_closed_a_run_still_answers(tmp_path):
     done = subprocess.run([sys.executable, "-m", "casadock", "dock", "--time-limit", "0.05", "--json"], cwd=tmp_path,
                           stdout=subprocess.PIPE, preexec_fn=lambda: os.close(2), timeout=120)
     assert done.returncode == 0 and json.loads(done.stdout)["outcome"] == "timeout"
+
+
+def test_a_signal_that_a_c_extension_turned_into_another_error_still_exits_by_the_signal(monkeypatch):
+    """A SIGTERM arriving inside CasADi's DM.__array__ came out as a SystemError traceback,
+    exit 1 (once in a few runs of test_interrupt's retraction); the recorded signal decides."""
+    from casadock import interrupt
+    from casadock.cli import dock
+
+    def terminated_inside_casadi(args):
+        interrupt._received.append(15)
+        raise SystemError("<function DM.__array__> returned a result with an exception set")
+
+    monkeypatch.setattr(dock, "run", terminated_inside_casadi)
+    code, out, err = run(["dock", "--json"])
+    assert (code, out, err) == (143, "", [])  # "casadock: terminated" alone, a PREFIX line

@@ -153,6 +153,10 @@ def _main(argv: list[str]) -> int:
         where = f" {exc.filename!r}" if getattr(exc, "filename", None) else ""
         progress.say(f"casadock {command}: error:{where} {exc.strerror or _one_line(exc)}")
         return 2
+    except Exception:  # a signal's exception raised inside a C extension comes out as anything
+        if interrupt.received():  # (CasADi's DM.__array__: a SystemError)
+            return _interrupted()
+        raise
 
 
 if __name__ == "__main__":
