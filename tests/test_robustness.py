@@ -59,7 +59,8 @@ def one_line(err: str) -> str:
 
 @pytest.mark.parametrize("argv, solver", [
     (["dock", "--links", "1", "--set", "probe.bending_stiffness=1e308", "--json"], "erk integrator"),
-    (["retract", "--strategy", "constant", "--links", "2", "--duration", "1e308"], "retraction integrator"),
+    (["retract", "--strategy", "constant", "--links", "2", "--start", "mode", "--set", "probe.bending_stiffness=1e300"],
+     "retraction integrator"),
     (["modes", "--count", "3", "--lengths", "5", "--set", "probe.mass_per_length=1e-300", "--json"], "root finding"),
 ])
 def test_solver_failures_are_one_line_exit_3(capfd, argv, solver):
@@ -256,7 +257,7 @@ def test_workers_are_capped(monkeypatch):
 
 
 @pytest.mark.parametrize("argv, words", [
-    (["regenerate", "--links", "201"], ["--links", "200"]),
+    (["regenerate", "--links", "61"], ["--links", "60"]),
     (["regenerate", "--bogus"], ["unrecognized"]),
     (["regenerate", "--into", ""], ["--into", "empty"]),
     (["regenerate", "--into", "README.md", "--links", "1"], ["--into", "not a folder"]),
@@ -337,7 +338,7 @@ def test_version_and_no_unit_one():
     code, out, _ = run(["--version"])
     assert code == 0 and casadock.__version__ in out
     code, _, err = run(["dock", "--links", "0"])
-    assert code == 2 and one_line(err).endswith("must be >= 1 and <= 200"), err
+    assert code == 2 and one_line(err).endswith("must be >= 1 and <= 60"), err
 
 
 # ---------------------------------------------------------------- property-based fuzz
@@ -465,7 +466,7 @@ def test_a_closed_stdout_is_one_line_on_stderr(tmp_path):
     (["dock", "--compare", "--case", "short"], ["--case", "--compare"]),
     (["montecarlo", "--compare", "--case", "long", "--samples", "2"], ["--case", "--compare"]),
     (["regenerate", "--configuration", "bogus", "--links", "2", "--check"], ["--configuration", "'bogus'", "docking"]),
-    (["dock", "--set", "probe.links=1e9"], ["probe.links", "integer", "<= 200"]),
+    (["dock", "--set", "probe.links=1e9"], ["probe.links", "integer", "<= 60"]),
 ])
 def test_a_flag_that_would_be_ignored_or_a_bad_value_is_one_line(argv, words, capsys):
     """Flags another one overrides are errors, not silently ignored; a wrong-typed value names

@@ -6,9 +6,9 @@ import math
 
 from ..analyse import modes
 from ..errors import NumericalError
-from ..params import ParameterError, presets
+from ..params import ParameterError, presets, require
 from ..report.provenance import provenance, write_metadata
-from .common import emit_json, output_dir, path_arg, scenario_and_sources
+from .common import emit_json, naming_flags, output_dir, path_arg, scenario_and_sources
 
 
 def register(ap) -> None:
@@ -35,6 +35,9 @@ def register(ap) -> None:
 #: Longest probe [m] --lengths accepts: beyond it the boundary problem's scales under- or
 #: overflow (1e308 m gave 0.0 rad/s for every mode).
 MAX_LENGTH = 1e3
+#: Shortest: below it the scales underflow the other way (1e-300 m: the eigenvalues of the
+#: Wittrick-Williams count did not converge).
+MIN_LENGTH = 1e-3
 
 
 def parse_lengths(text: str) -> list[float]:
@@ -46,8 +49,9 @@ def parse_lengths(text: str) -> list[float]:
         raise ParameterError(f"--lengths expects START:STOP:STEP in m (e.g. 5:10:1), not {text!r}") from None
     if not all(math.isfinite(v) for v in (start, stop, step)):
         raise ParameterError(f"--lengths {text!r}: values must be finite numbers [m]")
-    if start <= 0:
-        raise ParameterError(f"--lengths START = {start:g} m is out of range: must be > 0 m")
+    if start < MIN_LENGTH:
+        raise ParameterError(f"--lengths START = {start:g} m is out of range: must be >= {MIN_LENGTH:g} m "
+                             "(a probe, not a pin)")
     if stop > MAX_LENGTH:
         raise ParameterError(f"--lengths STOP = {stop:g} m is out of range: must be <= {MAX_LENGTH:g} m "
                              "(a probe, not a tether)")
@@ -58,7 +62,8 @@ def parse_lengths(text: str) -> list[float]:
     n = int(math.floor((stop - start) / step + 1e-9)) + 1
     if n > 1000:
         raise ParameterError(f"--lengths {text!r} gives {n} lengths: at most 1000")
-    return [round(start + i * step, 12) for i in range(n)]
+    # to 12 significant digits (5.3, not 5.300000000000001), never to 12 decimals, which made 1e-300 m 0 m
+    return [float(f"{start + i * step:.12g}") for i in range(n)]
 
 
 #: the source of the values modes sets over the long probe's preset (modes.classic)
@@ -90,13 +95,13 @@ def check_options(args) -> None:
     """--convention, --count and --model together (also ``casadock sweep modes``')."""
     if args.convention not in modes.VARIANTS:
         raise ParameterError(f"--convention must be one of {', '.join(modes.VARIANTS)}, not {args.convention!r}")
-    if args.count < 1:
-        raise ParameterError(f"--count (number of elastic modes) = {args.count} is out of range: must be >= 1")
+    require("count", args.count, "1", 1, modes.MAX_COUNT, integer=True, cli="--count")  # the profile's, below
     if args.model == "spatial" and args.convention != "physical":
         raise ParameterError(f"--model spatial takes --convention physical, not {args.convention!r}: the paper's "
                              "printed boundary conditions have no torsion")
 
 
+@naming_flags
 def run(args) -> int:
     check_options(args)
     lengths = parse_lengths(args.lengths)
@@ -143,7 +148,7 @@ def run(args) -> int:
         for i in range(args.count):
             print(f"{i + 1:2d} " + "".join(f"{t[i]:12.7g}" for t in torsion))
     if out:
-        print(f"wrote {out}/")
+        print(f"wrote {args.out}/")
     return 0
 
 

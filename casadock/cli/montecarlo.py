@@ -172,5 +172,5 @@ def run(args) -> int:
         print(f"paired: only {a} docked {pr.first_only}, only {b} docked {pr.second_only} "
               f"(McNemar p = {pr.mcnemar_p:.3g})")
     if out:
-        print(f"wrote {out}/")
+        print(f"wrote {args.out}/")
     return 0

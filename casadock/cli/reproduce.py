@@ -26,5 +26,5 @@ def run(args) -> int:
     models = ["boundary", "docking_n10", f"docking_n{links}", f"retraction_n{links}", "spatial_docking"]
     prov = provenance("reproduce", args, {c: presets.case(c) for c in presets.CASES}, models=sorted(set(models)))
     write_metadata(out, prov, [p.name for p in out.iterdir() if p.is_file() and p.name != "metadata.json"])
-    print(f"wrote {report}")
+    print(f"wrote {args.out / report.name}")
     return 0

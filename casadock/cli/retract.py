@@ -4,9 +4,8 @@ under a receding-horizon controller (mpc) on perturbed plants."""
 from __future__ import annotations
 
 import math
-import sys
 
-from .. import interrupt
+from .. import interrupt, progress
 from ..errors import NumericalError
 from ..ocp import HESSIANS, ControlProblem, SolverOptions
 from ..params import ParameterError
@@ -128,7 +127,7 @@ def run(args) -> int:
     if args.strategy == "mpc":
         return _mpc(args, sc, kwargs["manoeuvre"], kwargs["problem"], kwargs["solver"], prov)
     try:
-        study = retract(sc, **kwargs, log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr, flush=True),
+        study = retract(sc, **kwargs, log=lambda msg: progress.say(f"casadock retract: {msg}"),
                         ensemble=args.ensemble, spread=args.spread, workers=args.workers)
     except RuntimeError as exc:
         interrupt.check()  # a signal that the solver turned into its failure
@@ -154,8 +153,8 @@ def run(args) -> int:
     else:
         _print(summary)
     if study.result is None:  # the optimiser's failure: the summary above says how far it came
-        print(f"casadock retract: numerical failure: IPOPT did not solve the retraction's optimal control problem "
-              f"({summary.status}); try more --intervals, a longer --duration or looser bounds", file=sys.stderr)
+        progress.say(f"casadock retract: numerical failure: IPOPT did not solve the retraction's optimal control problem "
+              f"({summary.status}); try more --intervals, a longer --duration or looser bounds")
         return 3
     return 0
 
@@ -164,8 +163,7 @@ def _mpc(args, sc, manoeuvre, problem, solver, prov) -> int:
     bar = Progress("retract: plants")
     study = study_mpc(sc, manoeuvre, problem, solver, args.replan_every, args.plants, args.seed, workers=args.workers,
                       horizon=args.horizon or None,
-                      tolerance=args.tolerance, log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr,
-                                                                       flush=True), progress=bar)
+                      tolerance=args.tolerance, log=lambda msg: progress.say(f"casadock retract: {msg}"), progress=bar)
     bar.close()
     summary = study.summary()
     if args.json:

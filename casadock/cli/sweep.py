@@ -323,7 +323,7 @@ def run(args) -> int:
     else:
         _print(args, axes, rows, unit)
         if out:
-            print(f"wrote {out}/")
+            print(f"wrote {args.out}/")
     failed = [r for r in rows if "failure" in r["results"]]
     if failed:
         print(f"casadock sweep: numerical failure: {len(failed)} of {len(rows)} points failed (first, point "

@@ -30,6 +30,7 @@ import contextlib
 import hashlib
 import importlib
 import os
+import shutil
 import stat
 import sys
 import threading
@@ -37,6 +38,7 @@ import time
 from pathlib import Path
 from types import ModuleType
 
+from .. import progress
 from ..atomic import write_bytes
 from ..errors import CacheError
 from ..memo import memo
@@ -56,7 +58,7 @@ def cache_dir() -> Path:
 
 
 def warn(message: str) -> None:
-    print(f"casadock: {message}", file=sys.stderr, flush=True)
+    progress.say(f"casadock: {message}")
 
 
 def _owned(st: os.stat_result) -> bool:
@@ -106,7 +108,10 @@ def discard(path: Path, why: str) -> None:
     warn(f"discarding cache entry {path} ({why}); rebuilding it")
     for p in (path, manifest(path)):
         with contextlib.suppress(FileNotFoundError):
-            p.unlink()
+            if p.is_dir() and not p.is_symlink():  # a folder where the entry belongs: it goes too,
+                shutil.rmtree(p)  # or every later run would fall back to the slow code
+            else:
+                p.unlink()
 
 
 def verified_bytes(path: Path) -> bytes | None:
@@ -268,7 +273,7 @@ def on_demand(name: str, what: str, inputs_hash, target) -> ModuleType:
         module = _usable(verified_bytes(path), path, name, inputs)  # another process may have built it
         if module is not None:
             return module
-        print(f"casadock: generating {what} into {folder} (once; later runs reuse it)", file=sys.stderr)
+        progress.say(f"casadock: generating {what} into {folder} (once; later runs reuse it)")
         data = target().render().encode("utf-8")
         try:
             store(path, data)
