@@ -167,19 +167,33 @@ def find_peaks(model: RetractionModel, p: np.ndarray, starts: np.ndarray, jerk: 
     # Each zoom starts from the simulation's own state at its interval's start, at the run's
     # tolerances (the sweep only places it), and narrows ZOOM_LEVELS times on the window of
     # two spacings around its largest point, never past the interval's end (its control is
-    # held only up to there).
+    # held only up to there). The zooms of one interval are reached one after the other, and
+    # the signals zoomed at the same point share its first window.
+    wanted: dict[tuple[int, int], list[int]] = {}
     for i in range(3):
         for _, _, k, first in heaps[i]:
-            u, end = np.array([jerk[k], torque[k]]), span
-            x = starts[k] if first == 0 else run(reach, starts[k], u, first * delta)[:, -1]
-            a, w = first * delta, min(2 * delta, end - first * delta)
-            for _ in range(ZOOM_LEVELS):
-                X = run(zoom, x, u, w)
-                S = np.asarray(sig_z(X, u, p))[i]
+            wanted.setdefault((k, first), []).append(i)
+    x, at = None, None  # the last state reached and its (interval, point)
+    for (k, first), which in sorted(wanted.items()):
+        u = np.array([jerk[k], torque[k]])
+        if at is None or at[0] != k:
+            x, at = np.asarray(starts[k], float), (k, 0)
+        if first > at[1]:
+            x, at = run(reach, x, u, (first - at[1]) * delta)[:, -1], (k, first)
+        w0 = min(2 * delta, span - first * delta)
+        X0 = run(zoom, x, u, w0)
+        S0 = np.asarray(sig_z(X0, u, p))
+        for i in which:
+            X, S, a, w, x_a = X0, S0[i], first * delta, w0, x  # the window [a, a + w] from x_a
+            for level in range(ZOOM_LEVELS):
                 j = int(S.argmax())
                 if S[j] > best[i][0]:
                     best[i] = (float(S[j]), k * span + a + (j + 1) * w / ZOOM_POINTS)
-                if j > 0:
-                    x, a = X[:, j - 1], a + j * w / ZOOM_POINTS
-                w = min(2 * w / ZOOM_POINTS, end - a)
+                if level == ZOOM_LEVELS - 1:
+                    break
+                if j > 0:  # the next window starts at the point before the largest
+                    x_a, a = X[:, j - 1], a + j * w / ZOOM_POINTS
+                w = min(2 * w / ZOOM_POINTS, span - a)
+                X = run(zoom, x_a, u, w)
+                S = np.asarray(sig_z(X, u, p))[i]
     return Peaks(best[0][0], best[0][1], best[1][0], best[1][1], best[2][0], best[2][1])
