@@ -16,6 +16,7 @@ from multiprocessing import get_all_start_methods, get_context
 from typing import Any, Callable, Sequence
 
 from . import interrupt
+from .errors import NumericalError
 from .params import ParameterError
 
 #: A local pool has at most this many processes per core (and never more than batches of work).
@@ -77,6 +78,25 @@ def run_tasks(fn: Callable, items: Sequence, workers: int = 1, backend: str = "l
         _pool(fn, shared, batches, min(workers, len(batches), max_workers()), results,
               lambda: tell(len(results), total))
     return [results[i] for i in range(total)]
+
+
+def _run_point(point, item) -> dict:
+    """``point(item)``; a numerical failure of this point is its row's ``failure`` (one line),
+    so that the other points still run."""
+    try:
+        return point(item)
+    except (NumericalError, RuntimeError) as exc:
+        return {"failure": " ".join(str(exc).split()) or type(exc).__name__}
+
+
+def run_points(point, items: Sequence, workers: int = 1, backend: str = "local",
+               scheduler: str | None = None, progress=None) -> list[dict]:
+    """``point(item)`` (a JSON object of the point's figures) for every item, on ``workers``
+    processes of ``backend`` (:func:`run_tasks`), in the items' order; a point that fails
+    numerically is ``{"failure": its one-line message}`` and the others run on (the studies'
+    points: casadock sweep, casadock design). ``progress(done, total)``."""
+    return run_tasks(_run_point, items, workers=workers, backend=backend, scheduler=scheduler,
+                     progress=progress, shared=(point,))
 
 
 def _worker_init() -> None:

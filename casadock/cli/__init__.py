@@ -36,6 +36,8 @@ COMMANDS = {
                 "rate profile that damps its vibration (CasADi + IPOPT)"),
     "sweep": ("sweep", "a trade study: dock, modes or retract over every combination of swept --set values "
               "(e.g. --set probe.length=5:10:1), one row per point (CSV, JSON, figure)"),
+    "design": ("design", "the design study: profiles of one probe mass and length (tapers, steps) against the "
+               "uniform probe at docking and in frequency; the Pareto front and the best of each"),
 }
 
 

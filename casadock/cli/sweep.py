@@ -24,11 +24,11 @@ import sys
 from dataclasses import dataclass
 
 from ..atomic import write_text
-from ..parallel import BACKENDS
+from ..parallel import BACKENDS, run_points
 from ..params import ParameterError, Scenario, iter_parameters, parse_assignment
 from ..progress import Progress
 from ..report.provenance import provenance, write_metadata
-from ..studies.sweep import flatten, grid, parse_axis, run_sweep
+from ..studies.sweep import flatten, grid, parse_axis
 from .common import check_workers, emit_json, json_text, naming_flags, output_dir, path_arg, planar_only, set_values
 
 TARGETS = {
@@ -201,7 +201,7 @@ def _settings(args, fixed: list[str]):
 
 
 _UNITS = (("_deg_s2", "deg/s^2"), ("_rad_s2", "rad/s^2"), ("_m_s2", "m/s^2"), ("_rad_s", "rad/s"),
-          ("_deg_s", "deg/s"), ("_m_s", "m/s"), ("_N_m", "N m"), ("_Hz", "Hz"), ("_hz", "Hz"), ("_J", "J"), ("_N", "N"),
+          ("_deg_s", "deg/s"), ("_m_s", "m/s"), ("_N_m", "N m"), ("_kg", "kg"), ("_Hz", "Hz"), ("_hz", "Hz"), ("_J", "J"), ("_N", "N"),
           ("_s", "s"), ("_m", "m"), ("_deg", "deg"))
 
 
@@ -296,7 +296,7 @@ def run(args) -> int:
     out = output_dir(args.out)
     bar = Progress(f"sweep {args.target}: {len(scenarios)} points")
     try:
-        results = run_sweep(point, scenarios, args.workers, args.backend, args.scheduler, progress=bar)
+        results = run_points(point, scenarios, args.workers, args.backend, args.scheduler, progress=bar)
     finally:
         bar.close()
     rows = [{"point": i, "inputs": values, "results": res,

@@ -382,3 +382,50 @@ def sweep_figure(axes, rows: list[dict], result: str, unit: str, path: Path) -> 
     if others:
         ax.legend(fontsize=8)
     return _save(fig, path)
+
+
+def design_figure(rows: list[dict], best: list[dict], path: Path) -> Path:
+    """The design study's figure (casadock design): each member's root's peak bending stress
+    (as the moment on the uniform probe's section) against its filtered peak tug angular acceleration, coloured by its first elastic frequency
+    at half the length, the Pareto front joined, the uniform probe ringed, and the best member
+    of each objective with its gain over the uniform probe in the caption. ``rows``: the
+    members' {"name", "kind", "pareto", "results"}; a member that failed or did not dock is left out."""
+    x_key, y_key, c_key = ("peak_tug_angular_acceleration_filtered_deg_s2", "peak_root_stress_as_uniform_moment_N_m",
+                           "first_frequency_half_length_Hz")
+    shown = [r for r in rows if "failure" not in r["results"] and r["results"]["docked"]]
+    fig, ax = plt.subplots(figsize=(8.5, 7.2))
+    if shown:
+        xs = np.array([r["results"][x_key] for r in shown])
+        ys = np.array([r["results"][y_key] for r in shown])
+        cs = np.array([r["results"][c_key] for r in shown])
+        markers = {"uniform": "*", "taper": "o", "step": "s"}
+        for kind, marker in markers.items():
+            pick = [i for i, r in enumerate(shown) if r["kind"] == kind]
+            if pick:
+                sc = ax.scatter(xs[pick], ys[pick], c=cs[pick], cmap="viridis", vmin=cs.min(), vmax=cs.max(),
+                                marker=marker, s=160 if kind == "uniform" else 60, edgecolors="k", linewidths=0.6,
+                                label={"uniform": "uniform (reference)", "taper": "linear taper of EJ",
+                                       "step": "two sections (a step)"}[kind], zorder=3)
+        fig.colorbar(sc, ax=ax, label="first elastic frequency at half the length [Hz]")
+        front = sorted((r["results"][x_key], r["results"][y_key]) for r in shown if r["pareto"])
+        if front:
+            fx, fy = zip(*front)
+            ax.plot(fx, fy, "-", color="tab:red", lw=1.2, zorder=2, label="Pareto front")
+        for r, x, y in zip(shown, xs, ys):
+            ax.annotate(r["name"], (x, y), textcoords="offset points", xytext=(5, 4), fontsize=7)
+        ax.legend(fontsize=8, loc="best")
+        ax.margins(0.12)  # room for the names
+    hz = shown[0]["results"]["docking"]["filter_hz"] if shown else None
+    ax.set_xlabel("peak tug angular acceleration" + (f", {hz:g} Hz low-pass" if hz else ", low-pass") + " [deg/s^2]")
+    ax.set_ylabel("peak root bending stress,\nas the moment on the uniform probe's section [N m]")
+    ax.grid(alpha=0.3)
+    lines = [f"best {b['words']}: {b['best']}" + ("" if b["gain_over_uniform_percent"] is None
+                                                   else f" ({b['gain_over_uniform_percent']:+.1f} % vs uniform)")
+             for b in best]
+    _title(ax, f"Profiles of one mass and length ({len(rows)} members): root stress against tug acceleration "
+           "at docking", fontsize=10)
+    fig.text(0.01, 0.01, "\n".join(lines), fontsize=7.5, va="bottom")
+    fig.tight_layout(rect=(0, 0.025 * len(lines) + 0.01, 1, 1))
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+    return path

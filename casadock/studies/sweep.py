@@ -7,11 +7,10 @@ a negative STEP runs downwards) or a list ``A,B,C``::
     probe.length=5:10:1                   -> 5, 6, 7, 8, 9, 10 m
     probe.bending_stiffness=1900,5000,30680
 
-:func:`grid` gives the points (the first axis varies slowest), :func:`run_sweep` runs a
-point function over their scenarios on the executor (casadock.parallel: this process, a
-local pool or Dask, the results in the points' order whatever the workers) with a point
-function of the scenario that returns the point's figures as JSON (the command line's:
-casadock.cli.sweep).
+:func:`grid` gives the points (the first axis varies slowest); casadock.parallel.run_points
+runs a point function of the scenario that returns the point's figures as JSON (the command
+line's: casadock.cli.sweep) over their scenarios on the executor (this process, a local pool
+or Dask, the results in the points' order whatever the workers).
 """
 
 from __future__ import annotations
@@ -20,9 +19,7 @@ import itertools
 import math
 from dataclasses import dataclass
 
-from ..errors import NumericalError
-from ..parallel import run_tasks
-from ..params import ParameterError, Scenario, spec
+from ..params import ParameterError, spec
 
 #: the most points one sweep may have (each is at least one simulation)
 MAX_POINTS = 10_000
@@ -117,20 +114,3 @@ def flatten(obj: dict, prefix: str = "") -> dict:
         else:
             out[name] = value
     return out
-
-
-def _run_point(point, scenario: Scenario) -> dict:
-    """``point(scenario)``; a numerical failure of this point is its row's ``failure`` (one line),
-    so that the other points still run."""
-    try:
-        return point(scenario)
-    except (NumericalError, RuntimeError) as exc:
-        return {"failure": " ".join(str(exc).split()) or type(exc).__name__}
-
-
-def run_sweep(point, scenarios: list[Scenario], workers: int = 1, backend: str = "local",
-              scheduler: str | None = None, progress=None) -> list[dict]:
-    """``point(scenario)`` for every scenario, on ``workers`` processes of ``backend``
-    (casadock.parallel.run_tasks), in the scenarios' order; ``progress(done, total)``."""
-    return run_tasks(_run_point, scenarios, workers=workers, backend=backend, scheduler=scheduler,
-                     progress=progress, shared=(point,))

@@ -1,0 +1,245 @@
+"""The design study: a family of probe profiles of one mass and one length, and what each does
+to the tug at docking and to the probe's first elastic frequency (docs/design_study.md).
+
+**The family.** Every member is a round tube of one material and one wall thickness t whose
+outer diameter D varies along the probe. For a thin wall, I = pi D^3 t / 8 and A = pi D t, so
+
+    EJ = EJ0 (D/D0)^3,   mu = mu0 (D/D0),   i.e. mu = mu0 (EJ/EJ0)^(1/3),
+
+with EJ0, mu0 the uniform probe's (the scenario's ``probe.bending_stiffness`` and
+``probe.mass_per_length``, D0 its diameter). A member gives the shape e(s) of EJ along the probe
+(s = distance from the tip, e = 1 at the tip); its diameter follows as D = c D0 e^(1/3), where
+the one factor c is fixed by the total mass mu0 L (the uniform probe's):
+
+    c = L / int e^(1/3) ds,   mu = c mu0 e^(1/3),   EJ = c^3 EJ0 e,
+
+the integral taken over the profile's stations with mu linear between them, as the profile
+interpolates it, so that the member's mass is mu0 L exactly. Members:
+
+* **taper, ratio r**: EJ linear from the tip to the root, root-to-tip ratio r (e = 1 + (r - 1) s/L),
+  at :data:`TAPER_PIECES` + 1 equally spaced stations (EJ exactly linear; mu the tube's at the
+  stations, linear between them);
+* **step at s_k, ratio r**: a telescopic probe of two uniform sections, the tip section for
+  s < s_k and the root section, r times as stiff, beyond (a step: two stations at s_k; r < 1
+  a root section softer than the tip's);
+* **uniform**: r = 1, the scenario's own uniform probe (no profile: its results are today's).
+
+**Per member** (:class:`DesignPoint`): the planar docking (casadock.simulate.simulate_docking,
+as ``casadock dock``), the root's peak bending stress relative to the uniform probe's section
+(the same tube: the section modulus W ~ D^2 t ~ EJ^(2/3)), and the first elastic frequency of the continuum with its tip bodies
+(casadock.analyse.profile_modes) at the full length L and at L/2 (the deployed part nearest
+the tip, half-way through a retraction). The retraction itself does not take a profile yet,
+so its vibration energy E_vib(T) is not part of the study (:data:`NOT_COMPUTED`).
+
+**The answer** (:func:`best_per_objective`, :func:`pareto_front`): the best member of each
+objective (:data:`OBJECTIVES`) and its gain over the uniform member in percent, and the
+members no other beats in both the root's peak bending stress and the filtered peak tug
+angular acceleration (:data:`FRONT`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..parallel import run_points
+from ..params import ParameterError, Scenario
+from ..params.profile import profile_from_tables
+
+#: the taper's stations: this many equal pieces from the tip to the root
+TAPER_PIECES = 10
+#: the range of a root-to-tip stiffness ratio [1]
+RATIO_RANGE = (0.01, 100.0)
+
+#: (result key, "min" or "max", unit, words) of each objective the study ranks the members by
+OBJECTIVES = (
+    ("peak_tug_angular_acceleration_deg_s2", "min", "deg/s^2", "peak tug angular acceleration"),
+    ("peak_tug_angular_acceleration_filtered_deg_s2", "min", "deg/s^2", "peak tug angular acceleration, filtered"),
+    ("peak_root_bending_moment_N_m", "min", "N m", "peak root bending moment"),
+    ("peak_root_stress_as_uniform_moment_N_m", "min", "N m", "peak root bending stress (as a moment on the uniform section)"),
+    ("first_frequency_full_length_Hz", "max", "Hz", "first elastic frequency at the full length"),
+    ("first_frequency_half_length_Hz", "max", "Hz", "first elastic frequency at half the length"),
+)
+#: the two objectives of the Pareto front (both minimised) and of the figure's axes: what the
+#: tug's attitude control feels, and what sizes the probe's root
+FRONT = ("peak_tug_angular_acceleration_filtered_deg_s2", "peak_root_stress_as_uniform_moment_N_m")
+
+#: what the study leaves out, and why
+NOT_COMPUTED = {
+    "constant_rate_final_vibration_energy_J": "the retraction does not take a profile yet (casadock retract "
+    "refuses one, exit 2): E_vib(T) of the constant-rate retraction is left out, not estimated",
+}
+
+
+@dataclass(frozen=True)
+class Member:
+    """One profile of the family: its name, kind ("uniform", "taper", "step"), root-to-tip
+    stiffness ratio [1], step station [m from the tip] (None but for a step) and scenario."""
+
+    name: str
+    kind: str
+    ratio: float
+    step_m: float | None
+    scenario: Scenario
+
+
+def _check_ratio(flag: str, r) -> float:
+    lo, hi = RATIO_RANGE
+    if isinstance(r, bool) or not isinstance(r, (int, float)) or not math.isfinite(r) or not lo <= r <= hi:
+        raise ParameterError(f"{flag} = {r!r} is out of range: a root-to-tip stiffness ratio must be >= {lo:g} "
+                             f"and <= {hi:g}")
+    return float(r)
+
+
+def _tube_member(base: Scenario, stations: tuple[float, ...], shape: tuple[float, ...]) -> Scenario:
+    """``base`` with the profile of EJ shape ``shape`` at ``stations`` (module docstring: the thin
+    tube of fixed wall, scaled to the uniform probe's mass)."""
+    p = base.probe
+    diameter = [e ** (1 / 3) for e in shape]  # D/(c D0)
+    integral = sum((stations[k + 1] - stations[k]) * (diameter[k] + diameter[k + 1]) / 2
+                   for k in range(len(stations) - 1))  # exact: mu is linear between stations
+    c = p.length / integral
+    table = {"distance_from_tip": list(stations),
+             "bending_stiffness": [c**3 * p.bending_stiffness * e for e in shape],
+             "mass_per_length": [c * p.mass_per_length * d for d in diameter]}
+    profile = profile_from_tables(table, source="casadock design: a thin tube of fixed wall scaled to the "
+                                  f"uniform probe's mass ({p.mass_per_length * p.length:g} kg)")
+    return base.with_values({"probe.profile": profile})
+
+
+def taper(base: Scenario, ratio: float) -> Scenario:
+    """``base``'s probe tapered linearly in EJ, ``ratio`` = EJ(root)/EJ(tip), of its mass."""
+    L = base.probe.length
+    stations = tuple(L * k / TAPER_PIECES for k in range(TAPER_PIECES + 1))
+    return _tube_member(base, stations, tuple(1 + (ratio - 1) * s / L for s in stations))
+
+
+def step(base: Scenario, station: float, ratio: float) -> Scenario:
+    """``base``'s probe as two uniform sections, the root one ``ratio`` times as stiff beyond
+    ``station`` [m from the tip], of its mass."""
+    L = base.probe.length
+    return _tube_member(base, (0.0, station, station, L), (1.0, 1.0, ratio, ratio))
+
+
+def _distinct(flag: str, values) -> None:
+    if len(set(values)) != len(values):
+        raise ParameterError(f"{flag}: a value appears twice in the list")
+
+
+def family(base: Scenario, ratios, steps, step_ratios) -> list[Member]:
+    """The uniform probe first, then a taper per ratio of ``ratios`` (r = 1 is the uniform
+    one), then a step at each station of ``steps`` [m from the tip] with each ratio of
+    ``step_ratios``. ParameterError for a ``base`` with a profile, a ratio outside
+    :data:`RATIO_RANGE`, a step ratio of 1, a station outside (0, L), or a value given twice."""
+    if base.probe.profile is not None:
+        raise ParameterError("probe.profile is given: casadock design makes the profiles itself, from the "
+                             "uniform probe's length, mass and stiffness; give a scenario without [probe.profile]")
+    L = base.probe.length
+    ratios = [_check_ratio("--ratios", r) for r in ratios]
+    _distinct("--ratios", ratios)
+    step_ratios = [_check_ratio("--step-ratios", r) for r in step_ratios] if steps else []
+    if 1.0 in step_ratios:
+        raise ParameterError("--step-ratios: a step of ratio 1 is the uniform probe; give ratios != 1 "
+                             f"(>= {RATIO_RANGE[0]:g} and <= {RATIO_RANGE[1]:g})")
+    _distinct("--step-ratios", step_ratios)
+    for s in steps:
+        if isinstance(s, bool) or not isinstance(s, (int, float)) or not math.isfinite(s) or not 0 < s < L:
+            raise ParameterError(f"--steps = {s!r} m is out of range: a step's distance from the tip must be "
+                                 f"> 0 m and < probe.length = {L:g} m")
+    _distinct("--steps", steps)
+    members = [Member("uniform", "uniform", 1.0, None, base)]
+    members += [Member(f"taper_r{r:g}", "taper", r, None, taper(base, r)) for r in ratios if r != 1]
+    members += [Member(f"step_s{s:g}m_r{r:g}", "step", r, float(s), step(base, float(s), r))
+                for r in step_ratios for s in steps]
+    return members
+
+
+def total_mass(scenario: Scenario) -> float:
+    """The probe's mass [kg]: mu L, or the profile's int mu ds over [0, L] (exact, mu linear)."""
+    p = scenario.probe
+    if p.profile is None:
+        return p.mass_per_length * p.length
+    return sum((s1 - s0) * (v0 + v1) / 2 for s0, s1, v0, v1 in p.profile.pieces("mass_per_length", 0.0, p.length))
+
+
+def root_section_modulus_ratio(scenario: Scenario, reference_stiffness: float) -> float:
+    """W/W0 [1]: the section modulus at the probe's root over the uniform probe's, for the thin
+    tube of fixed wall (W = I/(D/2) ~ D^2 t, D ~ EJ^(1/3)): (EJ_root/EJ0)^(2/3)."""
+    p = scenario.probe
+    root = p.bending_stiffness if p.profile is None else p.profile.at("bending_stiffness", p.length, side="root")
+    return (root / reference_stiffness) ** (2 / 3)
+
+
+@dataclass(frozen=True)
+class DesignPoint:
+    """One member's figures: its planar docking's summary (``casadock dock --json``'s, under
+    ``docking``), its objectives (:data:`OBJECTIVES`) and its mass. The root's peak bending
+    stress sigma = M/W is given as the moment that would stress the uniform probe's root section
+    (of EJ0 = ``reference_stiffness`` [N m^2]) as much: M W0/W [N m]."""
+
+    options: object  # casadock.simulate.SimulationOptions
+    reference_stiffness: float
+
+    def __call__(self, scenario: Scenario) -> dict:
+        from ..analyse.profile_modes import natural_frequencies
+        from ..simulate import simulate_docking
+
+        summary = simulate_docking(scenario, self.options).summary.to_json()
+        L = scenario.probe.length
+        full, half = (float(natural_frequencies(scenario, length, 1)[0]) / (2 * math.pi) for length in (L, L / 2))
+        modulus = root_section_modulus_ratio(scenario, self.reference_stiffness)
+        moment = summary["peak_root_bending_moment_N_m"]
+        return {"total_mass_kg": total_mass(scenario), "docked": summary["docked"],
+                "peak_tug_angular_acceleration_deg_s2": summary["peak_tug_angular_acceleration_deg_s2"],
+                "peak_tug_angular_acceleration_filtered_deg_s2": summary["peak_tug_angular_acceleration_filtered_deg_s2"],
+                "peak_root_bending_moment_N_m": moment, "root_section_modulus_ratio": modulus,
+                "peak_root_stress_as_uniform_moment_N_m": moment / modulus,
+                "first_frequency_full_length_Hz": full, "first_frequency_half_length_Hz": half,
+                "docking": summary}
+
+
+def run_design(members: list[Member], options, workers: int = 1, backend: str = "local",
+               scheduler: str | None = None, progress=None) -> list[dict]:
+    """:class:`DesignPoint` of every member on the executor (casadock.parallel.run_points: the
+    members' order whatever the workers; a member that fails numerically has ``failure``)."""
+    uniform = next(m for m in members if m.kind == "uniform").scenario
+    return run_points(DesignPoint(options, uniform.probe.bending_stiffness), [m.scenario for m in members],
+                      workers, backend, scheduler, progress)
+
+
+def _ranked(results: list[dict]) -> list[int]:
+    """The indices of the members that docked and did not fail: the ones the answer ranks."""
+    return [i for i, r in enumerate(results) if "failure" not in r and r["docked"]]
+
+
+def pareto_front(results: list[dict]) -> list[int]:
+    """The indices of the ranked members that no other ranked member beats in both objectives
+    of :data:`FRONT` (lower or equal in both, lower in one), in order of the first objective."""
+    a, b = FRONT
+    ranked = _ranked(results)
+    front = [i for i in ranked
+             if not any(results[j][a] <= results[i][a] and results[j][b] <= results[i][b]
+                        and (results[j][a] < results[i][a] or results[j][b] < results[i][b]) for j in ranked)]
+    return sorted(front, key=lambda i: (results[i][a], i))
+
+
+def best_per_objective(members: list[Member], results: list[dict]) -> list[dict]:
+    """For each objective: the best ranked member (the first of a tie), its value, the uniform
+    member's, and the gain over it in percent (positive: better; (u - b)/u for a figure
+    minimised, (b - u)/u maximised)."""
+    ranked = _ranked(results)
+    uniform = next(i for i, m in enumerate(members) if m.kind == "uniform")
+    out = []
+    for key, sense, unit, words in OBJECTIVES:
+        if not ranked:
+            break
+        pick = min if sense == "min" else max
+        best = pick(ranked, key=lambda i: (results[i][key], i) if sense == "min" else (results[i][key], -i))
+        row = {"objective": key, "sense": sense, "unit": unit, "words": words, "best": members[best].name,
+               "value": results[best][key], "uniform": None, "gain_over_uniform_percent": None}
+        if uniform in ranked:
+            u, b = results[uniform][key], results[best][key]
+            row["uniform"] = u
+            row["gain_over_uniform_percent"] = 100 * ((u - b) if sense == "min" else (b - u)) / u
+        out.append(row)
+    return out
