@@ -7,9 +7,11 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 
 import pytest
 
+from casadock.analyse.modes import frequencies_along
 from casadock.cli import main
 from casadock.params import ParameterError, presets
 from casadock.studies.design import best_per_objective, family, pareto_front, root_section_modulus_ratio
@@ -78,9 +80,13 @@ def test_uniform_member_is_the_uniform_docking_and_rows_are_the_same_on_two_work
     uniform = one["rows"][0]["results"]
     assert _timeless(uniform["docking"]) == _timeless(dock)
     for key in ("peak_tug_angular_acceleration_deg_s2", "peak_tug_angular_acceleration_filtered_deg_s2",
-                "peak_root_bending_moment_N_m"):
+                "peak_first_phase_filtered_deg_s2", "peak_root_bending_moment_N_m"):
         assert uniform[key] == dock[key]
     assert all(r["results"]["total_mass_kg"] == pytest.approx(10.0, abs=1e-12) for r in one["rows"])
+    # its frequencies: the uniform determinant's (casadock.analyse.modes) of the frozen problem at L/2 and L
+    _, omega = frequencies_along(presets.paper_long(), 5.0, 10.0, count=1, samples=2)
+    assert uniform["first_frequency_half_length_Hz"] == pytest.approx(omega[0, 0] / (2 * math.pi), rel=1e-9)
+    assert uniform["first_frequency_full_length_Hz"] == pytest.approx(omega[1, 0] / (2 * math.pi), rel=1e-9)
     assert "constant_rate_final_vibration_energy_J" in one["not_computed"]
     # the files: CSV with units, a line per member; the JSON as printed; the figure; the provenance
     with open(tmp_path / "design.csv") as fh:
@@ -101,7 +107,8 @@ def test_uniform_member_is_the_uniform_docking_and_rows_are_the_same_on_two_work
 
 def _result(accel, stress, f_full, f_half, docked=True):
     return {"docked": docked, "peak_tug_angular_acceleration_deg_s2": accel + 1,
-            "peak_tug_angular_acceleration_filtered_deg_s2": accel, "peak_root_bending_moment_N_m": 200 - stress,
+            "peak_tug_angular_acceleration_filtered_deg_s2": accel + 0.5, "peak_first_phase_filtered_deg_s2": accel,
+            "peak_root_bending_moment_N_m": 200 - stress,
             "peak_root_stress_as_uniform_moment_N_m": stress,
             "first_frequency_full_length_Hz": f_full, "first_frequency_half_length_Hz": f_half}
 
@@ -114,8 +121,10 @@ def test_the_front_and_the_best_of_each_objective_on_figures_made_by_hand():
                _result(5, 50, 0.30, 0.40, docked=False)]  # best everywhere, but did not dock: not ranked
     assert pareto_front(results) == [1, 0]
     best = {b["objective"]: b for b in best_per_objective(members, results)}
-    filtered = best["peak_tug_angular_acceleration_filtered_deg_s2"]
+    filtered = best["peak_first_phase_filtered_deg_s2"]
     assert filtered["best"] == "taper_r2" and filtered["gain_over_uniform_percent"] == pytest.approx(20.0)
+    whole = best["peak_tug_angular_acceleration_filtered_deg_s2"]  # 8.5 against 10.5
+    assert whole["best"] == "taper_r2" and whole["gain_over_uniform_percent"] == pytest.approx(100 * 2 / 10.5)
     stress = best["peak_root_stress_as_uniform_moment_N_m"]
     assert stress["best"] == "uniform" and stress["gain_over_uniform_percent"] == 0
     moment = best["peak_root_bending_moment_N_m"]  # 200 - stress: 70 against the uniform's 100

@@ -27,14 +27,17 @@ interpolates it, so that the member's mass is mu0 L exactly. Members:
 **Per member** (:class:`DesignPoint`): the planar docking (casadock.simulate.simulate_docking,
 as ``casadock dock``), the root's peak bending stress relative to the uniform probe's section
 (the same tube: the section modulus W ~ D^2 t ~ EJ^(2/3)), and the first elastic frequency of the continuum with its tip bodies
-(casadock.analyse.profile_modes) at the full length L and at L/2 (the deployed part nearest
-the tip, half-way through a retraction). The retraction itself does not take a profile yet,
+(casadock.analyse.profile_modes) at the full length L and at L/2: the deployed part nearest
+the tip, half-way through a retraction, the stowed part riding with the tug (the frozen
+retraction problem, casadock.analyse.modes.frozen_scenario), the debris latched with its centre
+``nozzle.throat_distance`` beyond the tip and the tug's ``tug.probe_offset`` behind the root,
+as in the docking scenario. The retraction itself does not take a profile yet,
 so its vibration energy E_vib(T) is not part of the study (:data:`NOT_COMPUTED`).
 
 **The answer** (:func:`best_per_objective`, :func:`pareto_front`): the best member of each
 objective (:data:`OBJECTIVES`) and its gain over the uniform member in percent, and the
 members no other beats in both the root's peak bending stress and the filtered peak tug
-angular acceleration (:data:`FRONT`).
+angular acceleration of the first contact phase (:data:`FRONT`).
 """
 
 from __future__ import annotations
@@ -55,14 +58,17 @@ RATIO_RANGE = (0.01, 100.0)
 OBJECTIVES = (
     ("peak_tug_angular_acceleration_deg_s2", "min", "deg/s^2", "peak tug angular acceleration"),
     ("peak_tug_angular_acceleration_filtered_deg_s2", "min", "deg/s^2", "peak tug angular acceleration, filtered"),
+    ("peak_first_phase_filtered_deg_s2", "min", "deg/s^2",
+     "peak tug angular acceleration, filtered, of the first contact phase"),
     ("peak_root_bending_moment_N_m", "min", "N m", "peak root bending moment"),
     ("peak_root_stress_as_uniform_moment_N_m", "min", "N m", "peak root bending stress (as a moment on the uniform section)"),
     ("first_frequency_full_length_Hz", "max", "Hz", "first elastic frequency at the full length"),
     ("first_frequency_half_length_Hz", "max", "Hz", "first elastic frequency at half the length"),
 )
 #: the two objectives of the Pareto front (both minimised) and of the figure's axes: what the
-#: tug's attitude control feels, and what sizes the probe's root
-FRONT = ("peak_tug_angular_acceleration_filtered_deg_s2", "peak_root_stress_as_uniform_moment_N_m")
+#: tug's attitude control feels (the first contact phase's filtered peak: the one that converges
+#: with the number of links, docs/docking.md), and what sizes the probe's root
+FRONT = ("peak_first_phase_filtered_deg_s2", "peak_root_stress_as_uniform_moment_N_m")
 
 #: what the study leaves out, and why
 NOT_COMPUTED = {
@@ -181,17 +187,20 @@ class DesignPoint:
     reference_stiffness: float
 
     def __call__(self, scenario: Scenario) -> dict:
+        from ..analyse.modes import frozen_scenario
         from ..analyse.profile_modes import natural_frequencies
         from ..simulate import simulate_docking
 
         summary = simulate_docking(scenario, self.options).summary.to_json()
         L = scenario.probe.length
-        full, half = (float(natural_frequencies(scenario, length, 1)[0]) / (2 * math.pi) for length in (L, L / 2))
+        full, half = (float(natural_frequencies(frozen_scenario(scenario, length), length, 1)[0]) / (2 * math.pi)
+                      for length in (L, L / 2))
         modulus = root_section_modulus_ratio(scenario, self.reference_stiffness)
         moment = summary["peak_root_bending_moment_N_m"]
         return {"total_mass_kg": total_mass(scenario), "docked": summary["docked"],
                 "peak_tug_angular_acceleration_deg_s2": summary["peak_tug_angular_acceleration_deg_s2"],
                 "peak_tug_angular_acceleration_filtered_deg_s2": summary["peak_tug_angular_acceleration_filtered_deg_s2"],
+                "peak_first_phase_filtered_deg_s2": summary["peak_first_phase_filtered_deg_s2"],
                 "peak_root_bending_moment_N_m": moment, "root_section_modulus_ratio": modulus,
                 "peak_root_stress_as_uniform_moment_N_m": moment / modulus,
                 "first_frequency_full_length_Hz": full, "first_frequency_half_length_Hz": half,
