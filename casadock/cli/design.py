@@ -26,7 +26,8 @@ from ..params.profile import profile_json
 from ..progress import Progress
 from ..report.provenance import provenance, write_metadata
 from ..simulate import INTEGRATORS, SimulationOptions
-from ..studies.design import FRONT, NOT_COMPUTED, OBJECTIVES, best_per_objective, family, pareto_front, run_design
+from ..studies.design import (FRONT, NOT_COMPUTED, OBJECTIVES, best_per_objective, better, family, pareto_front,
+                              run_design)
 from ..studies.sweep import flatten
 from .common import (add_scenario_options, check_workers, emit_json, json_text, naming_flags, output_dir, path_arg,
                      scenario_and_sources)
@@ -190,7 +191,7 @@ def _print(rows: list[dict], best: list[dict], length: float) -> None:
     for b in best:
         gain = b["gain_over_uniform_percent"]
         print(f"best {b['words']}: {b['best']}, {b['value']:.4g} {b['unit']}"
-              + ("" if gain is None else f" against the uniform probe's {b['uniform']:.4g} ({gain:+.1f} %)"))
+              + ("" if gain is None else f" against the uniform probe's {b['uniform']:.4g}: {better(gain)}"))
     print("root stress: the root's peak bending stress as the moment on the uniform probe's section, "
           "M (EJ0/EJ_root)^(2/3); front: not beaten in both the first contact phase's filtered acceleration "
           "and the root stress")

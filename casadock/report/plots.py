@@ -13,6 +13,7 @@ import numpy as np  # noqa: E402
 
 from ..model import max_offset  # noqa: E402
 from ..params.presets import CASES, paper_case, probe_name  # noqa: E402
+from ..studies.design import better  # noqa: E402
 from . import labels  # noqa: E402
 
 
@@ -422,7 +423,7 @@ def design_figure(rows: list[dict], best: list[dict], path: Path) -> Path:
     ax.set_ylabel("peak root bending stress,\nas the moment on the uniform probe's section [N m]")
     ax.grid(alpha=0.3)
     lines = [f"best {b['words']}: {b['best']}" + ("" if b["gain_over_uniform_percent"] is None
-                                                   else f" ({b['gain_over_uniform_percent']:+.1f} % vs uniform)")
+                                                   else f", {better(b['gain_over_uniform_percent'])} than uniform")
              for b in best]
     _title(ax, f"Profiles of one mass and length ({len(rows)} members): root stress against tug acceleration "
            "at docking", fontsize=10)

@@ -252,3 +252,8 @@ def best_per_objective(members: list[Member], results: list[dict]) -> list[dict]
             row["gain_over_uniform_percent"] = 100 * ((u - b) if sense == "min" else (b - u)) / u
         out.append(row)
     return out
+
+
+def better(gain: float) -> str:
+    """A gain over the uniform probe [%] in words: "12.3 % better" or "4.5 % worse"."""
+    return f"{gain:.1f} % better" if gain >= 0 else f"{-gain:.1f} % worse"
