@@ -48,6 +48,12 @@ def test_dock_json_carries_the_scenario_options_version_and_model_hash(capsys):
     assert prov["generated_models"] == {"docking_n2": _header_hash("docking_n2")}
 
 
+def test_a_profiled_docking_names_the_profiled_chains_model(capsys):
+    obj = _json(capsys, ["dock", "--links", "3", "--time-limit", "0.02", "--json",
+                         "--scenario", str(ROOT / "examples" / "tapered.toml")])
+    assert obj["provenance"]["generated_models"] == {"docking_profiled_n3": _header_hash("docking_profiled_n3")}
+
+
 def test_modes_and_retract_json_name_the_models_they_ran(capsys):
     prov = _json(capsys, ["modes", "--lengths", "5", "--count", "1", "--json"])["provenance"]
     assert prov["generated_models"] == {"boundary": _header_hash("boundary")}

@@ -31,6 +31,7 @@ from ..studies.design import (FRONT, NOT_COMPUTED, OBJECTIVES, best_per_objectiv
 from ..studies.sweep import flatten
 from .common import (add_scenario_options, check_workers, emit_json, json_text, naming_flags, output_dir, path_arg,
                      scenario_and_sources)
+from .dock import generated_names
 from .sweep import result_unit
 
 DEFAULT_RATIOS = "0.0625,0.125,0.25,0.5,1,2,4,8"
@@ -124,8 +125,7 @@ def run(args) -> int:
              "results": r} for i, (m, r) in enumerate(zip(members, results))]
     L = base.probe.length
     prov = provenance("design", args, base, sources,
-                      sorted({f"docking{'_profiled' if m.scenario.probe.profile else ''}_n{base.probe.links}"
-                              for m in members} | {"profile"}))
+                      sorted(generated_names("planar", [m.scenario for m in members]) + ["profile"]))
     obj = {"command": "design", "length_m": L, "mass_kg": base.probe.mass_per_length * L,
            "frequency_lengths_m": [L, L / 2], "objectives": [{"key": k, "sense": s, "unit": u, "words": w}
                                                             for k, s, u, w in OBJECTIVES],

@@ -63,10 +63,12 @@ def simulation(model: str):
 
 
 def generated_names(model: str, scenarios) -> list[str]:
-    """The generated modules the docking runs of ``scenarios`` evaluate."""
+    """The generated modules the docking runs of ``scenarios`` evaluate (planar: a probe with a
+    profile runs the profiled chain's, docs/design.md)."""
     if model == "spatial":
         return ["spatial_docking"]
-    return sorted({f"docking_n{sc.probe.links}" for sc in scenarios})
+    return sorted({f"docking{'_profiled' if sc.probe.profile is not None else ''}_n{sc.probe.links}"
+                   for sc in scenarios})
 
 
 @naming_flags
