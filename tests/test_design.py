@@ -168,3 +168,24 @@ def test_a_scenario_with_a_profile_is_refused(capsys, tmp_path):
     assert code == 2 and len(err.splitlines()) == 1 and "probe.profile" in err and "without" in err, err
     with pytest.raises(ParameterError, match="--ratios"):
         family(presets.paper_long(), [0.001], [], [4.0])
+
+
+def test_the_printed_answer_names_the_best_the_gain_and_what_is_not_computed(capsys, monkeypatch):
+    from casadock.cli import design
+
+    made = [_result(10, 100, 0.10, 0.20), _result(8, 120, 0.12, 0.18), _result(9, 130, 0.09, 0.25),
+            {"failure": "the integrator failed at t = 0.1 s"}]
+    monkeypatch.setattr(design, "run_design", lambda members, *a, **k: [dict(r) for r in made])
+    code = main(["design", *CHEAP, "--ratios", "2,4", "--steps", "5", "--step-ratios", "4"])
+    out, err = capsys.readouterr()
+    assert code == 3
+    assert err.strip().splitlines()[-1] == ("casadock design: numerical failure: 1 of 4 members failed (first, "
+                                            "step_s5m_r4: the integrator failed at t = 0.1 s)")
+    lines = out.splitlines()
+    assert ("best peak tug angular acceleration, filtered, of the first contact phase: taper_r2, 8 deg/s^2 "
+            "against the uniform probe's 10: 20.0 % better") in lines
+    assert ("best peak root bending moment: taper_r4, 70 N m against the uniform probe's 100: 30.0 % better") in lines
+    assert any(ln.startswith("not computed: constant_rate_final_vibration_energy_J: the retraction does not "
+                             "take a profile yet") for ln in lines)
+    assert [ln.split()[0] for ln in lines[1:5]] == ["uniform", "taper_r2", "taper_r4", "step_s5m_r4"]
+    assert lines[4].split()[1] == "failed"
