@@ -9,6 +9,7 @@ import csv
 import json
 import math
 
+import numpy as np
 import pytest
 
 from casadock.analyse.modes import frequencies_along
@@ -109,7 +110,7 @@ def _result(accel, stress, f_full, f_half, docked=True):
     return {"docked": docked, "peak_tug_angular_acceleration_deg_s2": accel + 1,
             "peak_tug_angular_acceleration_filtered_deg_s2": accel + 0.5, "peak_first_phase_filtered_deg_s2": accel,
             "peak_root_bending_moment_N_m": 200 - stress,
-            "peak_root_stress_as_uniform_moment_N_m": stress,
+            "peak_root_stress_as_uniform_moment_N_m": stress + 1, "peak_stress_as_uniform_moment_N_m": stress,
             "first_frequency_full_length_Hz": f_full, "first_frequency_half_length_Hz": f_half}
 
 
@@ -125,7 +126,7 @@ def test_the_front_and_the_best_of_each_objective_on_figures_made_by_hand():
     assert filtered["best"] == "taper_r2" and filtered["gain_over_uniform_percent"] == pytest.approx(20.0)
     whole = best["peak_tug_angular_acceleration_filtered_deg_s2"]  # 8.5 against 10.5
     assert whole["best"] == "taper_r2" and whole["gain_over_uniform_percent"] == pytest.approx(100 * 2 / 10.5)
-    stress = best["peak_root_stress_as_uniform_moment_N_m"]
+    stress = best["peak_stress_as_uniform_moment_N_m"]
     assert stress["best"] == "uniform" and stress["gain_over_uniform_percent"] == 0
     moment = best["peak_root_bending_moment_N_m"]  # 200 - stress: 70 against the uniform's 100
     assert moment["best"] == "taper_r4" and moment["gain_over_uniform_percent"] == pytest.approx(30.0)
@@ -151,6 +152,7 @@ def test_the_front_and_the_best_of_each_objective_on_figures_made_by_hand():
     (["--workers", "0"], ["--workers", ">= 1"]),
     (["--time-limit", "-1"], ["--time-limit", "> 0"]),
     (["--set", "probe.torsional_stiffness=5"], ["spatial model only"]),
+    (["--set", "probe.damping_ratio=0.01"], ["probe.damping_ratio", "must be 0", "probe.joint_damping"]),
 ])
 def test_bad_input_is_one_line_and_status_2(capsys, argv, words):
     code = main(["design", *CHEAP, *argv])
@@ -189,3 +191,25 @@ def test_the_printed_answer_names_the_best_the_gain_and_what_is_not_computed(cap
                              "take a profile yet") for ln in lines)
     assert [ln.split()[0] for ln in lines[1:5]] == ["uniform", "taper_r2", "taper_r4", "step_s5m_r4"]
     assert lines[4].split()[1] == "failed"
+
+
+@pytest.mark.parametrize("damping", [0.0, 1.9])
+def test_the_joint_moments_root_is_the_generated_root_moment(damping):
+    from casadock.simulate import SimulationOptions, simulate_docking
+    from casadock.studies.design import joint_moments, peak_stress_along
+
+    (member,) = [m for m in family(presets.paper_long().with_values({"probe.links": 3, "probe.joint_damping": damping}),
+                                   [], [5.0], [4.0]) if m.kind == "step"]
+    result = simulate_docking(member.scenario, SimulationOptions(time_limit=0.14))
+    moments = joint_moments(result)
+    root = np.abs(result.root_bending_moment)
+    assert root.max() > 0.1  # past the first contact
+    assert np.abs(np.abs(moments[:, 0]) - root).max() <= 1e-9 * root.max()
+    # the stress at each joint: its moment over the tube's section there (joints at 10, 6.67 and 3.33 m
+    # from the tip: the root section at the first two, the tip section, beyond the step at 5 m, at the third)
+    stress, where = peak_stress_along(result, 1900.0)
+    EJ = member.scenario.probe.profile.bending_stiffness
+    expected = max(np.abs(moments[:, 0]).max() / (EJ[-1] / 1900) ** (2 / 3),
+                   np.abs(moments[:, 1]).max() / (EJ[-1] / 1900) ** (2 / 3),
+                   np.abs(moments[:, 2]).max() / (EJ[0] / 1900) ** (2 / 3))
+    assert stress == pytest.approx(expected, rel=1e-12) and where in (10.0, 10.0 - 10 / 3, 10.0 - 20 / 3)

@@ -7,8 +7,8 @@ root-to-tip ratio ``--ratios``, telescopic probes of two sections with the step 
 reference. Each member's planar docking and first elastic frequency at the full length and at
 half of it run on the executor (``--workers``, ``--backend local|dask``) with progress. It
 prints one line per member, the best member of each objective and its gain over the uniform
-probe, the Pareto front (the root's peak bending stress against the filtered peak tug
-angular acceleration of the first contact phase); ``--out DIR`` writes design.csv, design.json, the figure design.png and
+probe, the Pareto front (the peak bending stress along the probe against the filtered peak
+tug angular acceleration of the first contact phase); ``--out DIR`` writes design.csv, design.json, the figure design.png and
 metadata.json. The retraction does not take a profile yet: E_vib(T) is left out, and said so.
 """
 
@@ -176,14 +176,14 @@ def _csv(rows: list[dict]) -> str:
 def _print(rows: list[dict], best: list[dict], length: float) -> None:
     """One line per member, then the best per objective against the uniform probe."""
     head = ["profile", "peak accel [deg/s^2]", "filtered [deg/s^2]", "1st phase [deg/s^2]", "root moment [N m]",
-            "root stress [N m]", f"f1 {length:g} m [Hz]", f"f1 {length / 2:g} m [Hz]", "front"]
+            "root stress [N m]", "stress [N m]", f"f1 {length:g} m [Hz]", f"f1 {length / 2:g} m [Hz]", "front"]
     keys = [k for k, *_ in OBJECTIVES]
-    widths = [max(15, len(h)) for h in head]
+    widths = [max(13, len(h)) for h in head]
     print("  ".join(f"{h:>{w}}" for h, w in zip(head, widths)))
     for r in rows:
         res = r["results"]
         if "failure" in res:
-            cells = [r["name"], "failed"] + [""] * 7
+            cells = [r["name"], "failed"] + [""] * 8
         else:
             cells = [r["name"]] + [f"{res[k]:.4g}" for k in keys] + ["*" if r["pareto"] else
                                                                    "" if res["docked"] else "not docked"]
@@ -192,8 +192,8 @@ def _print(rows: list[dict], best: list[dict], length: float) -> None:
         gain = b["gain_over_uniform_percent"]
         print(f"best {b['words']}: {b['best']}, {b['value']:.4g} {b['unit']}"
               + ("" if gain is None else f" against the uniform probe's {b['uniform']:.4g}: {better(gain)}"))
-    print("root stress: the root's peak bending stress as the moment on the uniform probe's section, "
-          "M (EJ0/EJ_root)^(2/3); front: not beaten in both the first contact phase's filtered acceleration "
-          "and the root stress")
+    print("root stress, stress: the peak bending stress at the root, and at the chain's joints along the probe, "
+          "as the moment on the uniform probe's section, M (EJ0/EJ)^(2/3); front: not beaten in both the first "
+          "contact phase's filtered acceleration and the stress along the probe")
     for key, why in NOT_COMPUTED.items():
         print(f"not computed: {key}: {why}")

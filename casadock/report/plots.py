@@ -386,13 +386,13 @@ def sweep_figure(axes, rows: list[dict], result: str, unit: str, path: Path) -> 
 
 
 def design_figure(rows: list[dict], best: list[dict], path: Path) -> Path:
-    """The design study's figure (casadock design): each member's root's peak bending stress
-    (as the moment on the uniform probe's section) against its filtered peak tug angular
+    """The design study's figure (casadock design): each member's peak bending stress along the
+    probe (as the moment on the uniform probe's section) against its filtered peak tug angular
     acceleration of the first contact phase, coloured by its first elastic frequency
     at half the length, the Pareto front joined, the uniform probe ringed, and the best member
     of each objective with its gain over the uniform probe in the caption. ``rows``: the
     members' {"name", "kind", "pareto", "results"}; a member that failed or did not dock is left out."""
-    x_key, y_key, c_key = ("peak_first_phase_filtered_deg_s2", "peak_root_stress_as_uniform_moment_N_m",
+    x_key, y_key, c_key = ("peak_first_phase_filtered_deg_s2", "peak_stress_as_uniform_moment_N_m",
                            "first_frequency_half_length_Hz")
     shown = [r for r in rows if "failure" not in r["results"] and r["results"]["docked"]]
     fig, ax = plt.subplots(figsize=(8.5, 7.2))
@@ -420,12 +420,12 @@ def design_figure(rows: list[dict], best: list[dict], path: Path) -> Path:
     hz = shown[0]["results"]["docking"]["filter_hz"] if shown else None
     ax.set_xlabel("peak tug angular acceleration of the first contact phase"
                   + (f", {hz:g} Hz low-pass" if hz else ", low-pass") + " [deg/s^2]")
-    ax.set_ylabel("peak root bending stress,\nas the moment on the uniform probe's section [N m]")
+    ax.set_ylabel("peak bending stress along the probe,\nas the moment on the uniform probe's section [N m]")
     ax.grid(alpha=0.3)
     lines = [f"best {b['words']}: {b['best']}" + ("" if b["gain_over_uniform_percent"] is None
                                                    else f", {better(b['gain_over_uniform_percent'])} than uniform")
              for b in best]
-    _title(ax, f"Profiles of one mass and length ({len(rows)} members): root stress against tug acceleration "
+    _title(ax, f"Profiles of one mass and length ({len(rows)} members): stress against tug acceleration "
            "at docking", fontsize=10)
     fig.text(0.01, 0.01, "\n".join(lines), fontsize=7.5, va="bottom")
     fig.tight_layout(rect=(0, 0.025 * len(lines) + 0.01, 1, 1))

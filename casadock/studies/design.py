@@ -25,8 +25,9 @@ interpolates it, so that the member's mass is mu0 L exactly. Members:
 * **uniform**: r = 1, the scenario's own uniform probe (no profile: its results are today's).
 
 **Per member** (:class:`DesignPoint`): the planar docking (casadock.simulate.simulate_docking,
-as ``casadock dock``), the root's peak bending stress relative to the uniform probe's section
-(the same tube: the section modulus W ~ D^2 t ~ EJ^(2/3)), and the first elastic frequency of the continuum with its tip bodies
+as ``casadock dock``), the peak bending stress at the root and at every joint of the chain
+relative to the uniform probe's section (the same tube: the section modulus W ~ D^2 t ~
+EJ^(2/3)), and the first elastic frequency of the continuum with its tip bodies
 (casadock.analyse.profile_modes) at the full length L and at L/2: the deployed part nearest
 the tip, half-way through a retraction, the stowed part riding with the tug (the frozen
 retraction problem, casadock.analyse.modes.frozen_scenario), the debris latched with its centre
@@ -36,8 +37,8 @@ so its vibration energy E_vib(T) is not part of the study (:data:`NOT_COMPUTED`)
 
 **The answer** (:func:`best_per_objective`, :func:`pareto_front`): the best member of each
 objective (:data:`OBJECTIVES`) and its gain over the uniform member in percent, and the
-members no other beats in both the root's peak bending stress and the filtered peak tug
-angular acceleration of the first contact phase (:data:`FRONT`).
+members no other beats in both the peak bending stress along the probe and the filtered peak
+tug angular acceleration of the first contact phase (:data:`FRONT`).
 """
 
 from __future__ import annotations
@@ -45,6 +46,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
+from ..model.damping import damping_ratio
+from ..model.links import link_properties
 from ..parallel import run_points
 from ..params import ParameterError, Scenario
 from ..params.profile import profile_from_tables
@@ -62,13 +67,15 @@ OBJECTIVES = (
      "peak tug angular acceleration, filtered, of the first contact phase"),
     ("peak_root_bending_moment_N_m", "min", "N m", "peak root bending moment"),
     ("peak_root_stress_as_uniform_moment_N_m", "min", "N m", "peak root bending stress (as a moment on the uniform section)"),
+    ("peak_stress_as_uniform_moment_N_m", "min", "N m",
+     "peak bending stress along the probe (at its joints, as a moment on the uniform section)"),
     ("first_frequency_full_length_Hz", "max", "Hz", "first elastic frequency at the full length"),
     ("first_frequency_half_length_Hz", "max", "Hz", "first elastic frequency at half the length"),
 )
 #: the two objectives of the Pareto front (both minimised) and of the figure's axes: what the
 #: tug's attitude control feels (the first contact phase's filtered peak: the one that converges
-#: with the number of links, docs/docking.md), and what sizes the probe's root
-FRONT = ("peak_first_phase_filtered_deg_s2", "peak_root_stress_as_uniform_moment_N_m")
+#: with the number of links, docs/docking.md), and what sizes the probe's section
+FRONT = ("peak_first_phase_filtered_deg_s2", "peak_stress_as_uniform_moment_N_m")
 
 #: what the study leaves out, and why
 NOT_COMPUTED = {
@@ -140,6 +147,10 @@ def family(base: Scenario, ratios, steps, step_ratios) -> list[Member]:
     if base.probe.profile is not None:
         raise ParameterError("probe.profile is given: casadock design makes the profiles itself, from the "
                              "uniform probe's length, mass and stiffness; give a scenario without [probe.profile]")
+    if damping_ratio(base, "docking") != 0:
+        raise ParameterError(f"probe.damping_ratio = {base.probe.damping_ratio:g} is out of range for casadock "
+                             "design: must be 0 (the stress along the probe is read from its joints' springs and "
+                             "dampers; damp it with probe.joint_damping)")
     L = base.probe.length
     ratios = [_check_ratio("--ratios", r) for r in ratios]
     _distinct("--ratios", ratios)
@@ -168,12 +179,46 @@ def total_mass(scenario: Scenario) -> float:
     return sum((s1 - s0) * (v0 + v1) / 2 for s0, s1, v0, v1 in p.profile.pieces("mass_per_length", 0.0, p.length))
 
 
+def _stiffness_at(scenario: Scenario, s: float) -> float:
+    """EJ [N m^2] at ``s`` [m from the tip]; at a step, the softer (thinner) side's."""
+    p = scenario.probe
+    if p.profile is None:
+        return p.bending_stiffness
+    return min(p.profile.at("bending_stiffness", s, side) for side in ("tip", "root"))
+
+
 def root_section_modulus_ratio(scenario: Scenario, reference_stiffness: float) -> float:
     """W/W0 [1]: the section modulus at the probe's root over the uniform probe's, for the thin
     tube of fixed wall (W = I/(D/2) ~ D^2 t, D ~ EJ^(1/3)): (EJ_root/EJ0)^(2/3)."""
-    p = scenario.probe
-    root = p.bending_stiffness if p.profile is None else p.profile.at("bending_stiffness", p.length, side="root")
-    return (root / reference_stiffness) ** (2 / 3)
+    return (_stiffness_at(scenario, scenario.probe.length) / reference_stiffness) ** (2 / 3)
+
+
+def joint_moments(result) -> np.ndarray:
+    """(N, n) [N m]: the bending moment of each joint j (0 the root, between the tug and link 1)
+    over the docking, from the chain's springs and dampers (casadock.model.links, D/h each):
+    M_j = k_j (phi_j - phi_(j-1)) + d_j (phi_j' - phi_(j-1)'), phi_0 = theta_tug (the angles are
+    absolute). The structural damping's share is not in it (design refuses a damping ratio)."""
+    sc = result.scenario
+    n, nq = sc.probe.links, len(result.coordinates)
+    idx = [result.coordinates.index(name) for name in ["theta_tug"] + [f"phi_{k}" for k in range(1, n + 1)]]
+    angles, rates = result.x[:, idx], result.x[:, [nq + i for i in idx]]
+    links = link_properties(sc, sc.probe.length, n)
+    damper = sc.probe.joint_damping / links.length
+    return links.joint_stiffness * np.diff(angles, axis=1) + damper * np.diff(rates, axis=1)
+
+
+def peak_stress_along(result, reference_stiffness: float) -> tuple[float, float]:
+    """The largest bending stress at the chain's joints over the docking, as the moment that
+    would stress the uniform probe's section (EJ0 = ``reference_stiffness``) as much,
+    max |M_j| (EJ0/EJ(s_j))^(2/3) [N m] (at a step, the thinner side), and the joint's distance
+    from the tip s_j = L - j h [m]."""
+    sc = result.scenario
+    L, n = sc.probe.length, sc.probe.links
+    stations = L - L / n * np.arange(n)
+    modulus = np.array([(_stiffness_at(sc, s) / reference_stiffness) ** (2 / 3) for s in stations])
+    stress = np.abs(joint_moments(result)).max(axis=0) / modulus
+    j = int(np.argmax(stress))
+    return float(stress[j]), float(stations[j])
 
 
 @dataclass(frozen=True)
@@ -191,7 +236,9 @@ class DesignPoint:
         from ..analyse.profile_modes import natural_frequencies
         from ..simulate import simulate_docking
 
-        summary = simulate_docking(scenario, self.options).summary.to_json()
+        result = simulate_docking(scenario, self.options)
+        summary = result.summary.to_json()
+        stress, where = peak_stress_along(result, self.reference_stiffness)
         L = scenario.probe.length
         full, half = (float(natural_frequencies(frozen_scenario(scenario, length), length, 1)[0]) / (2 * math.pi)
                       for length in (L, L / 2))
@@ -203,6 +250,7 @@ class DesignPoint:
                 "peak_first_phase_filtered_deg_s2": summary["peak_first_phase_filtered_deg_s2"],
                 "peak_root_bending_moment_N_m": moment, "root_section_modulus_ratio": modulus,
                 "peak_root_stress_as_uniform_moment_N_m": moment / modulus,
+                "peak_stress_as_uniform_moment_N_m": stress, "peak_stress_from_tip_m": where,
                 "first_frequency_full_length_Hz": full, "first_frequency_half_length_Hz": half,
                 "docking": summary}
 
