@@ -179,6 +179,7 @@ def _print(rows: list[dict], best: list[dict], length: float) -> None:
             "root stress [N m]", "stress [N m]", f"f1 {length:g} m [Hz]", f"f1 {length / 2:g} m [Hz]", "front"]
     keys = [k for k, *_ in OBJECTIVES]
     widths = [max(13, len(h)) for h in head]
+    widths[0] = max(len(r["name"]) for r in rows)
     print("  ".join(f"{h:>{w}}" for h, w in zip(head, widths)))
     for r in rows:
         res = r["results"]
