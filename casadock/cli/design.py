@@ -189,6 +189,8 @@ def _print(rows: list[dict], best: list[dict], length: float) -> None:
             cells = [r["name"]] + [f"{res[k]:.4g}" for k in keys] + ["*" if r["pareto"] else
                                                                    "" if res["docked"] else "not docked"]
         print("  ".join(f"{c:>{w}}" for c, w in zip(cells, widths)))
+    if not best:
+        print("best: none ranked, no member docked (within --time-limit) without a failure")
     for b in best:
         gain = b["gain_over_uniform_percent"]
         print(f"best {b['words']}: {b['best']}, {b['value']:.4g} {b['unit']}"
