@@ -219,7 +219,7 @@ def test_retract_equal_lengths_names_the_flags(monkeypatch):  # a ZeroDivisionEr
     assert code == 2 and "--from" in line and "--to" in line
 
 
-def test_messages_name_the_flag_the_user_typed():  # the study's own check, before computing
+def test_the_study_checks_name_the_flag_the_user_typed():  # the study's own check, before computing
     code, _, err = run(["retract", "--from", "5", "--to", "10"])
     line = one_line(err)
     assert code == 2 and "--to" in line and "--from" in line and "final_length" not in line
@@ -260,11 +260,13 @@ def test_workers_are_capped(monkeypatch):
     (["regenerate", "--links", "61"], ["--links", "60"]),
     (["regenerate", "--bogus"], ["unrecognized"]),
     (["regenerate", "--into", ""], ["--into", "empty"]),
-    (["regenerate", "--into", "README.md", "--links", "1"], ["--into", "not a folder"]),
+    (["regenerate", "--into", "{a file}", "--links", "1"], ["--into", "not a folder"]),
     (["dock", "--out", ""], ["--out", "empty"]),
 ])
-def test_regenerate_and_empty_paths(argv, words):
-    code, _, err = run(argv)
+def test_regenerate_and_empty_paths(argv, words, tmp_path):
+    a_file = tmp_path / "a_file"  # a path that exists and is not a folder, wherever the tests run from
+    a_file.write_text("")
+    code, _, err = run([str(a_file) if a == "{a file}" else a for a in argv])
     line = one_line(err)
     assert code == 2 and all(w in line for w in words), line
 
