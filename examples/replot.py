@@ -73,8 +73,13 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     if args.quick or os.environ.get("CASADOCK_EXAMPLES_QUICK") == "1":
         args.folder = args.folder or Path(tempfile.mkdtemp(prefix="casadock-replot-"))
+        args.folder = args.folder.resolve()
+        # run from the folder, not from a checkout, whose casadock/ (without its derivation/ and
+        # generated/) would shadow the installed package on `python -m`'s path
+        args.folder.mkdir(parents=True, exist_ok=True)
         subprocess.run([sys.executable, "-m", "casadock", "sweep", "modes", "--count", "2", "--set",
-                        "probe.length=5:10:1.25", "--out", str(args.folder)], check=True, stdout=subprocess.DEVNULL)
+                        "probe.length=5:10:1.25", "--out", str(args.folder)], check=True, stdout=subprocess.DEVNULL,
+                       cwd=args.folder)
     if args.folder is None:
         ap.error("give the run FOLDER (or --quick)")
     try:

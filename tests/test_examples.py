@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 import subprocess
+import tempfile
 import sys
 from pathlib import Path
 
@@ -25,8 +26,10 @@ SLOW_EXAMPLES = {"retract.py", "replot.py"}
 
 
 def _run(args, **env):
+    # from outside the checkout, as a user runs them (CI installs the package; the checkout's
+    # casadock/ lacks its derivation/ and generated/)
     return subprocess.run([sys.executable, *args], capture_output=True, text=True, timeout=300,
-                          env={**os.environ, "MPLBACKEND": "Agg", **env})
+                          env={**os.environ, "MPLBACKEND": "Agg", **env}, cwd=tempfile.gettempdir())
 
 
 @pytest.mark.parametrize("script", [pytest.param(p, marks=pytest.mark.slow) if p.name in SLOW_EXAMPLES else p
