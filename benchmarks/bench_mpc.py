@@ -1,12 +1,17 @@
-"""Benchmark: the receding-horizon controller's re-plan against the full open-loop solve, in
-the same run (n = 10, 10 -> 5 m in 60 s, 200 intervals, rate and torque, damped latched start).
+"""Benchmark: the receding-horizon controller's re-plan methods, on the same plant and windows
+(n = 10, 10 -> 5 m in 60 s, 200 intervals, rate and torque, damped latched start).
 
-    python benchmarks/bench_mpc.py [--links N] [--plants K] [--replan-every S] [--horizon S]
+    python benchmarks/bench_mpc.py [--links N] [--seed S] [--replan-every S] [--horizon S]
+                                   [--delay S] [--budgets 500,50,10]
 
-Prints the full open-loop solve (IPOPT wall time, iterations), then each plant's re-plans:
-median and maximum solve time against the budget Δt, their ratio to the open-loop solve, the
-real-time factor (re-plans' solve time over the time they covered) and how many re-plans ran
-over budget (the previous plan kept), with the machine's load beside the times.
+Solves the nominal open-loop plan once (its IPOPT wall time is the baseline), then flies the
+same plant with each re-plan method: IPOPT warm-started from the shifted plan with a budget
+of K iterations (500: to convergence, the re-plan as it was before budgets). Prints the
+table: method, the per-step wall time (from the measurement to the plan: the prediction over
+the delay, the state's slow part, the start, IPOPT) median and max, its ratio to the
+open-loop solve, whether the max fits the delay, the IPOPT iterations, the re-plans that kept
+the previous plan, and the closed-loop ratio E_vib(T) / the plant's own constant-rate
+E_vib(T), with the machine's load beside the times.
 """
 
 from __future__ import annotations
@@ -16,30 +21,44 @@ import os
 import statistics
 
 from casadock import Manoeuvre, presets
-from casadock.studies.mpc import HORIZON, study_mpc
+from casadock.studies.mpc import HORIZON, PlantUncertainty, draw_plants, study_mpc
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--links", type=int, default=10)
-    ap.add_argument("--plants", type=int, default=1)
+    ap.add_argument("--seed", type=int, default=0, help="the plant flown: plant 0 of this seed")
+    ap.add_argument("--intervals", type=int, default=200)
     ap.add_argument("--replan-every", type=float, default=3.0)
     ap.add_argument("--horizon", type=float, default=HORIZON, help="the re-plans' window [s]; 0: to the end")
+    ap.add_argument("--delay", type=float, default=None, help="[s] (default: one interval)")
+    ap.add_argument("--budgets", default="500,50,10", help="IPOPT iterations per re-plan, one row each")
     args = ap.parse_args()
     sc = presets.paper_long().with_values({"probe.links": args.links})
+    man = Manoeuvre(intervals=args.intervals)
+    _, EJ, J2, offset = draw_plants(sc, PlantUncertainty(), 1, args.seed)[0]
     load0 = os.getloadavg()[0]
-    st = study_mpc(sc, Manoeuvre(), replan_every=args.replan_every, plants=args.plants, horizon=args.horizon or None)
+    nominal = None
+    rows = []
+    for budget in (int(b) for b in args.budgets.split(",")):
+        st = study_mpc(sc, man, replan_every=args.replan_every, plants=1, horizon=args.horizon or None,
+                       delay=args.delay, iterations=budget, nominal=nominal, seed=args.seed)
+        nominal = st.nominal
+        p, s = st.plants[0], st.summary()
+        rows.append((f"IPOPT, at most {budget} iterations", statistics.median(p.solve_s), max(p.solve_s),
+                     p.iterations, p.kept_plans, p.mpc_ratio, s.delay_s))
     load1 = os.getloadavg()[0]
-    full = st.nominal.solve_s
-    print(f"n = {args.links}, 200 intervals, re-plans over {st.summary().horizon_s:g} s; load (uptime) {load0:.2f} at the start, {load1:.2f} at the end")
-    print(f"full open-loop solve: {full:.2f} s, {st.nominal.iterations} IPOPT iterations")
-    for p in st.plants:
-        med, top = statistics.median(p.solve_s), max(p.solve_s)
-        print(f"plant {p.index}: {p.replans} re-plans, median {med:.2f} s ({med / full:.2f} of the open-loop solve, "
-              f"{med / args.replan_every:.2f} of the budget {args.replan_every:g} s), max {top:.2f} s; "
-              f"previous plan kept {p.kept_plans} (failed or over budget); E_vib(T) / constant rate {p.mpc_ratio:.3f} (blind {p.blind_ratio:.3f})")
-    s = st.summary()
-    print(f"real-time factor {s.real_time_factor:.2f}")
+    full = nominal.solve_s
+    print(f"n = {args.links}, {args.intervals} intervals, re-plans every {args.replan_every:g} s over "
+          f"{s.horizon_s:g} s, delay {s.delay_s:g} s; plant 0 of seed {args.seed} (EJ {EJ:.0f} N m^2, "
+          f"J2 {J2:.0f} kg m^2, y0 {offset:.3f} m); load (uptime) {load0:.2f} at the start, {load1:.2f} at the end")
+    print(f"full open-loop solve: {full:.2f} s, {nominal.iterations} IPOPT iterations")
+    print("| method | step median [ms] | step max [ms] | median / open-loop solve | max within the delay | "
+          "IPOPT iterations per re-plan (median, max) | previous plan kept | E_vib(T) / constant rate |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, med, top, its, kept, ratio, delay in rows:
+        print(f"| {name} | {med * 1e3:.0f} | {top * 1e3:.0f} | {med / full:.3f} | {'yes' if top <= delay else 'no'} | "
+              f"{statistics.median(its):g}, {max(its)} | {kept} of {len(its)} | {ratio:.4f} |")
 
 
 if __name__ == "__main__":

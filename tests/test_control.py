@@ -198,6 +198,7 @@ def _out_of_range(meta: dict) -> str:
 ARGUMENTS = {"--samples": ["0"], "--tolerance": ["1"], "--ensemble": ["1"], "--spread": ["1", "--ensemble", "2"],
              "--mode-energy": ["0", "--start", "mode"], "--plants": ["0", "--strategy", "mpc"],
              "--replan-every": ["0.1", "--strategy", "mpc"], "--horizon": ["1", "--strategy", "mpc"],
+             "--delay": ["0.1", "--strategy", "mpc"], "--replan-iterations": ["0", "--strategy", "mpc"],
              "--workers": ["300", "--ensemble", "2"]}
 
 

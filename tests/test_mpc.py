@@ -8,6 +8,8 @@ the tail), and a plant drawn with no uncertainty, which is the nominal model its
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 from dataclasses import replace
 
 import numpy as np
@@ -17,6 +19,7 @@ from casadock import ControlProblem, Manoeuvre, SolverOptions, presets
 from casadock.cli import main
 from casadock.model import mode_state, retraction_model, retraction_parameters
 from casadock.ocp import WARM_START, output_fractions, replan
+from casadock.ocp.solve import _within_steps
 from casadock.params import ParameterError
 from casadock.drive import constant_rate_profile
 from casadock.simulate import simulate_retraction
@@ -141,10 +144,10 @@ def test_cli_mpc_json(capsys):
             "--replan-every", "2", "--json"]
     assert main(argv) == 0
     obj = json.loads(capsys.readouterr().out)
-    for key in ("solve_s_median", "solve_s_max", "real_time_factor", "plants", "blind_ratio_mean", "blind_ratio_std",
+    for key in ("solve_s_median", "solve_s_max", "delay_s", "replan_iterations", "real_time_factor", "plants", "blind_ratio_mean", "blind_ratio_std",
                 "mpc_ratio_mean", "mpc_ratio_std", "dissipated_energy_J", "final_vibration_energy_J"):
         assert key in obj, key
-    assert obj["plants"] == 2
+    assert obj["plants"] == 2 and obj["delay_s"] == 0.5  # one interval of 30 s / 60
 
 
 def test_replan_period_and_horizon_must_be_whole_intervals():
@@ -155,3 +158,60 @@ def test_replan_period_and_horizon_must_be_whole_intervals():
     for horizon in (10.25, 1.5, 4.0):  # not whole intervals; shorter than 10 intervals; than replan_every
         with pytest.raises(ParameterError, match="horizon"):
             study_mpc(sc, man, replan_every=4.5, plants=1, horizon=horizon)
+
+
+def test_replan_delay_must_be_whole_intervals_within_the_period():
+    sc = presets.paper_long().with_values({"probe.links": 2})
+    man = Manoeuvre(duration=30.0, intervals=60)
+    for delay in (0.25, 2.5, -0.5):  # not whole intervals; beyond replan_every; negative
+        with pytest.raises(ParameterError, match="delay"):
+            study_mpc(sc, man, replan_every=2.0, plants=1, delay=delay)
+    with pytest.raises(ParameterError, match="iterations"):
+        study_mpc(sc, man, replan_every=2.0, plants=1, iterations=0)
+
+
+def test_shifted_controls_are_brought_within_their_slew_bounds():
+    """Where a shifted plan meets the reference's blocks the torque jumps; the warm start's
+    controls keep every step within its bound and the torque can still end within one step of
+    zero. Checked on the constraints themselves."""
+    U = np.array([[0.0, 0.05, 0.1, -0.1, 0.0, 0.0], [1.0, 2.0, 18.0, 18.0, -5.0, 0.0]])
+    steps, bounds = np.array([0.08, 3.0]), np.array([0.1, 50.0])
+    V = _within_steps(U, np.array([0.0, 0.0]), steps, bounds, True)
+    jumps = np.abs(np.diff(np.c_[np.zeros(2), V], axis=1))
+    assert np.all(jumps <= steps[:, None] + 1e-12)
+    assert np.all(np.abs(V) <= bounds[:, None] + 1e-12) and abs(V[1, -1]) <= steps[1]
+    assert np.array_equal(V[:, :2], U[:, :2])  # the steps already within their bounds are kept
+    assert V[1, 2] == 5.0 and V[0, 3] == pytest.approx(0.02)  # clipped to the predecessor's reach
+
+
+#: the summary's keys that are wall times of this host, not results
+WALL_TIMES = {"solve_s_median", "solve_s_max", "real_time_factor", "nominal_solve_s", "wall_s"}
+
+
+def _results(summary) -> dict:
+    obj = summary.to_json()
+    for p in obj["per_plant"]:
+        p.pop("solve_s_max")
+    return {k: v for k, v in obj.items() if k not in WALL_TIMES}
+
+
+@pytest.mark.slow
+def test_the_closed_loop_gives_the_same_answer_under_load():
+    """The controller's work per re-plan is an iteration count, not a clock: the same study
+    run idle and beside busy processes (one per core) gives identical results, bit for bit."""
+    sc = presets.paper_long().with_values({"probe.links": 2})
+    man = Manoeuvre(duration=30.0, intervals=60)
+
+    def run():
+        return _results(study_mpc(sc, man, replan_every=2.0, plants=1, seed=3).summary())
+
+    idle = run()
+    busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
+    try:
+        loaded = run()
+    finally:
+        for proc in busy:
+            proc.kill()
+            proc.wait()
+    assert idle["replans"] > 0 and idle["delay_s"] == 0.5
+    assert json.dumps(loaded, sort_keys=True) == json.dumps(idle, sort_keys=True)

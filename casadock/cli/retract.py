@@ -14,7 +14,7 @@ from ..report.histories import write_retraction_history
 from ..drive import Bounds, Manoeuvre
 from ..progress import Progress
 from ..studies import STARTS, STRATEGIES, TOLERANCE, RetractionStudySummary, retract
-from ..studies.mpc import HORIZON, study_mpc
+from ..studies.mpc import HORIZON, ITERATIONS, study_mpc
 from .common import add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg, scenario_from
 
 
@@ -63,6 +63,12 @@ def register(ap) -> None:
     ap.add_argument("--horizon", type=float, default=HORIZON, metavar="S",
                     help="mpc: each re-plan's window [s], a whole number of intervals; 0: to the end of the "
                     "manoeuvre [%(default)s]")
+    ap.add_argument("--delay", type=float, default=None, metavar="S",
+                    help="mpc: from a measurement to the moment its plan takes over [s], a whole number of "
+                    "intervals within --replan-every; the previous plan is flown meanwhile [one interval]")
+    ap.add_argument("--replan-iterations", type=int, default=ITERATIONS, metavar="K",
+                    help="mpc: IPOPT iterations per re-plan: a fixed budget, so that no host's speed or load "
+                    "changes the result [%(default)s]")
     ap.add_argument("--jerk-weight", type=float, default=ControlProblem.jerk_weight, metavar="W",
                     help="weight of the mean squared jerk / J^2 in the objective [%(default)s]")
     ap.add_argument("--hessian", default="exact", metavar="{exact,limited-memory}", help="IPOPT's Hessian [%(default)s]")
@@ -138,7 +144,7 @@ def run(args) -> int:
 def _mpc(args, sc, manoeuvre, problem, solver) -> int:
     bar = Progress("retract: plants")
     study = study_mpc(sc, manoeuvre, problem, solver, args.replan_every, args.plants, args.seed, workers=args.workers,
-                      horizon=args.horizon or None,
+                      horizon=args.horizon or None, delay=args.delay, iterations=args.replan_iterations,
                       tolerance=args.tolerance, log=lambda msg: print(f"casadock retract: {msg}", file=sys.stderr,
                                                                        flush=True), progress=bar)
     bar.close()
@@ -148,12 +154,15 @@ def _mpc(args, sc, manoeuvre, problem, solver) -> int:
         return 0
     print(f"Retraction {summary.from_m:g} -> {summary.to_m:g} m in {summary.duration_s:g} s, receding-horizon "
           f"control on {summary.plants} plants (seed {summary.seed}), re-planning every "
-          f"{summary.replan_every_s:g} s over a {summary.horizon_s:g} s window")
+          f"{summary.replan_every_s:g} s over a {summary.horizon_s:g} s window, each plan flown from "
+          f"{summary.delay_s:g} s after its measurement")
     print(f"  E_vib(T) / constant rate: open-loop optimum applied blind {summary.blind_ratio_mean:.3f} +- "
           f"{summary.blind_ratio_std:.3f}; closed loop {summary.mpc_ratio_mean:.3f} +- {summary.mpc_ratio_std:.3f}")
-    print(f"  re-plans: {summary.replans}, solve median {summary.solve_s_median:.2f} s, max "
-          f"{summary.solve_s_max:.2f} s (budget {summary.replan_every_s:g} s), real-time factor "
-          f"{summary.real_time_factor:.2f}; previous plan kept {summary.kept_plans} times")
+    print(f"  re-plans: {summary.replans} of at most {summary.replan_iterations} IPOPT iterations "
+          f"({summary.replan_ipopt_iterations} in all); previous plan kept {summary.kept_plans} times")
+    print(f"  wall time per re-plan (this host): median {summary.solve_s_median:.3f} s, max "
+          f"{summary.solve_s_max:.3f} s against the {summary.delay_s:g} s delay; real-time factor "
+          f"{summary.real_time_factor:.2f}")
     return 0
 
 

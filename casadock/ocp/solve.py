@@ -215,7 +215,7 @@ WARM_START = {"warm_start_init_point": "yes", "warm_start_bound_push": 1e-9, "wa
 
 
 #: the largest primal infeasibility (IPOPT's inf_pr, in the scaled equations) of a re-plan
-#: stopped by its time limit that :func:`replan` still returns as a plan
+#: stopped by its iteration budget that :func:`replan` still returns as a plan
 FEASIBLE = 1e-6
 
 
@@ -237,8 +237,9 @@ def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Man
     window's end; where ``previous`` ends before the window does, the reference's blocks fill
     the warm start. ``previous``'s multipliers, shifted too, start IPOPT's duals: with
     ``solver.ipopt`` of :data:`WARM_START` IPOPT then starts near the optimum instead of at
-    the central path. ``profile`` is None unless IPOPT succeeded, or stopped at its wall-time
-    limit (``max_wall_time``) on an iterate feasible to :data:`FEASIBLE`: a real-time re-plan."""
+    the central path. ``profile`` is None unless IPOPT succeeded, or stopped at its iteration
+    budget (``solver.max_iter``) on an iterate feasible to :data:`FEASIBLE`: a real-time
+    re-plan whose work, and so whose answer, does not depend on the host's speed or load."""
     if previous.w is None:
         raise ValueError("the previous plan has no solution to start from")
     lay = _layout(model, problem)
@@ -283,9 +284,9 @@ def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Man
         end_drive = (float(xe[il]), float(xe[model.nq + il]), float(xe[2 * model.nq]))
     out = _solve(model, p, x0, manoeuvre, problem, solver, start, previous.scale[1], log, u_before=w[:nu],
                  scale=previous.scale, row_scale=previous.row_scale, end_drive=end_drive)
-    # a re-plan cut short by its time limit is used if its iterate is feasible: a feasible plan
-    # that is not yet optimal is better than the previous plan, which was made for another state
-    usable = out.success or (out.status == "Maximum_WallTime_Exceeded" and out.infeasibility <= FEASIBLE)
+    # a re-plan cut short by its iteration budget is used if its iterate is feasible: a feasible
+    # plan that is not yet optimal is better than the previous plan, made for another state
+    usable = out.success or (out.status == "Maximum_Iterations_Exceeded" and out.infeasibility <= FEASIBLE)
     return Solution(status=out.status, success=out.success, iterations=out.iterations,
                     solve_s=out.solve_s, build_s=out.build_s, profile=out.profile if usable else None,
                     objective=out.objective, predicted_final_vibration_energy_J=out.final_vibration_energy_J,
@@ -294,6 +295,25 @@ def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Man
                     stages=[(manoeuvre.intervals, out.status, out.iterations)], size=out.size,
                     w=out.w if usable else None, multipliers=out.multipliers, limits=previous.limits,
                     scale=previous.scale, row_scale=previous.row_scale)
+
+
+def _within_steps(U: np.ndarray, before: np.ndarray, steps: np.ndarray, bounds: np.ndarray,
+                  torque: bool) -> np.ndarray:
+    """The controls U (nu, N) made to keep their steps within ``steps`` from the controls
+    ``before`` on, within their ``bounds``, and (``torque``) the torque to end within one step
+    of zero: each clipped, interval by interval, to the reach of its predecessor and of the end
+    (|tau_k| <= (N - k) step). Where a shifted plan meets the reference's blocks, their
+    controls jump; the start would otherwise violate the slew bounds."""
+    U = np.array(U, float)
+    N = U.shape[1]
+    prev = np.asarray(before, float)
+    for k in range(N):
+        reach = bounds.copy()
+        if torque:
+            reach[1] = min(reach[1], (N - k) * steps[1])
+        lo, hi = np.maximum(prev - steps, -reach), np.minimum(prev + steps, reach)
+        U[:, k] = prev = np.clip(U[:, k], lo, np.maximum(lo, hi))
+    return U
 
 
 def _discretised(fn: IntervalFunctions, Z: np.ndarray, U: np.ndarray, x0: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -495,7 +515,23 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, problem: Control
         # and ends within one step of switching off
         lbw[iu[-1] + 1], ubw[iu[-1] + 1] = -b.torque_rate * h, b.torque_rate * h
     if isinstance(start, ShiftedStart):
+        # the shifted plan's controls, their discretised motion from x0 (the accelerations'
+        # first guess from the plan's velocity steps): the start satisfies the motion's
+        # equations, so that IPOPT's iterates stay near feasible and a re-plan stopped by its
+        # iteration budget can be flown
         w0 = np.array(start.w, float)
+        steps = [start.limits.jerk_step if problem.limit_jerk_steps else np.inf] + [b.torque_rate * h] * (nu - 1)
+        U = _within_steps(np.stack([w0[iu + i] for i in range(nu)]), w0[:nu], np.array(steps),
+                          np.array([b.jerk, b.torque][:nu]), problem.torque)
+        w0[iu] = U[0]
+        if problem.torque:
+            w0[iu + 1] = U[1]
+        qd = np.stack([w0[ix[k] + nq:ix[k] + 2 * nq][r] for k in range(N + 1)], axis=1)
+        X, Z = _discretised(fn, np.tile(np.diff(qd, axis=1) / h, (d, 1)), U, x0, cv)
+        for k in range(N):
+            w0[ix[k]:ix[k] + nx] = X[:, k]
+            w0[ix[k] + nx:iu[k]] = Z[:nz, k]
+        w0[ix[N]:] = X[:, N]
     else:
         # the start: the discretised motion under the simulated baseline's controls, from its
         # accelerations at the collocation points

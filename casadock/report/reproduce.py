@@ -280,11 +280,12 @@ measured by simulating the profile (CVODES, tolerance {TOLERANCE:g}).{scope}
 {table}
 
 The receding-horizon controller re-plans every {m.replan_every_s:g} s from the plant's state on
-the nominal model, over a {m.horizon_s:g} s window that ends on the nominal plan's drive state; each
+the nominal model, predicted over the {m.delay_s:g} s computation delay after which its plan takes over, over a {m.horizon_s:g} s window that ends on the nominal plan's drive state; each
 plant has its own EJ (±10 %), debris inertia (±20 %) and docking (initial offset σ = 5 cm).
-Re-plans: median {m.solve_s_median:.2f} s, longest {m.solve_s_max:.2f} s against the
-{m.replan_every_s:g} s period (real-time factor {m.real_time_factor:.2f}; a re-plan that fails or runs
-over keeps the previous plan: {m.kept_plans} of {m.replans}).
+Each re-plan runs at most {m.replan_iterations} IPOPT iterations, so the result does not depend on
+the host; a re-plan that fails, or stops infeasible, keeps the previous plan: {m.kept_plans} of
+{m.replans}. Wall time on this host: median {m.solve_s_median:.2f} s, longest {m.solve_s_max:.2f} s
+(real-time factor {m.real_time_factor:.2f}).
 
 Each run's peak mid-probe acceleration is the first instant after its latch: the docking
 impact leaves the probe's link modes (10²–10³ rad/s) ringing, and no slow profile reaches

@@ -1,20 +1,29 @@
 """Closed-loop retraction: a receding-horizon controller on plants that are not its model.
 
-The controller re-plans every ``replan_every`` seconds from the plant's measured state: the
-OCP of casadock.ocp over a window of ``horizon`` seconds (the open-loop plan's grid), on the
-nominal model, from the state's slow part (casadock.studies.latched.optimisation_start),
-warm-started from its previous plan shifted by the intervals since (casadock.ocp.replan). A
-window that ends before the manoeuvre does ends on the nominal open-loop plan's drive state
-there (l, l', l''), with E_vib at its end as the terminal term, so the nominal plan's rest is
-always a feasible continuation; once the window reaches the end time T it shrinks with it.
-It commands both the retraction jerk and the tug's attitude torque. A re-plan that IPOPT's
-wall-time limit (:data:`BUDGET` of ``replan_every``) stops on a feasible iterate is flown as it is; one that
-fails, or stops infeasible, leaves the previous plan in force (and beyond its window, the
-nominal plan). Once fewer than 10 intervals remain the last plan is flown to the end.
+Every ``replan_every`` seconds the controller measures the plant's state. Its plan takes over
+``delay`` seconds later (the computation's latency, a whole number of control intervals; by
+default one: the controls are held over an interval, so a plan computed during one is flown
+from the next); meanwhile the plant flies the plan in force, and the controller predicts the
+state at the take-over by simulating its own (nominal) model under that plan. From the
+predicted state it solves the OCP of casadock.ocp over a window of ``horizon`` seconds (the
+open-loop plan's grid), on the nominal model, from the state's slow part
+(casadock.studies.latched.optimisation_start), warm-started from its previous plan shifted by
+the intervals since (casadock.ocp.replan). A window that ends before the manoeuvre does ends
+on the nominal open-loop plan's drive state there (l, l', l''), with E_vib at its end as the
+terminal term, so the nominal plan's rest is always a feasible continuation; once the window
+reaches the end time T it shrinks with it. It commands both the retraction jerk and the tug's
+attitude torque.
+
+Each re-plan runs at most ``iterations`` IPOPT iterations (:data:`ITERATIONS`): its work is a
+count, not a clock, so the same command gives the same answer on any host at any load (the
+wall times are reported beside it). A re-plan stopped by that budget on a feasible iterate is
+flown as it is; one that fails, or stops infeasible, leaves the previous plan in force (and
+beyond its window, the nominal plan). Once fewer than 10 intervals remain after the delay the
+last plan is flown to the end.
 
 Why a window: over the whole remaining manoeuvre (a shrinking horizon of up to 200 intervals)
 a re-plan from a plant whose first modes hold more than the model predicted needed hundreds of
-IPOPT iterations, and with the 3 s budget most stopped infeasible, leaving stale plans in
+IPOPT iterations, and with the 3 s wall-time limit it then had most stopped infeasible, leaving stale plans in
 force (docs/retraction.md "Closed loop").
 
 Each plant is the nominal scenario with the probe's bending stiffness and the debris'
@@ -49,9 +58,8 @@ SHORTEST_REPLAN = 10
 #: rad/s, `casadock modes --lengths 5:10:5`), two at 5 m; the choice is measured in
 #: docs/retraction.md "Closed loop"
 HORIZON = 15.0
-#: the share of ``replan_every`` IPOPT may run (its ``max_wall_time``): it checks the limit
-#: between iterations, and the re-plan's set-up (the state's slow part, the bounds) comes on top
-BUDGET = 0.9
+#: IPOPT iterations per re-plan: the controller's work is bounded by a count, not a clock
+ITERATIONS = 50
 
 
 @dataclass(frozen=True)
@@ -74,8 +82,9 @@ class Flight:
     final_vibration_energy_J: float
     peak_mid_acceleration_m_s2: float
     dissipated_energy_J: float
-    solve_s: tuple[float, ...]  # each re-plan's wall time, from the measured state to the plan
-    kept_plans: int  # re-plans that failed or ran out of time: the previous plan was kept
+    solve_s: tuple[float, ...]  # each re-plan's wall time, from the measurement to the plan
+    iterations: tuple[int, ...]  # each re-plan's IPOPT iterations
+    kept_plans: int  # re-plans that failed or stopped infeasible: the previous plan was kept
 
 
 @dataclass(frozen=True)
@@ -92,9 +101,13 @@ class Plant:
     mpc_peak_mid_acceleration_m_s2: float
     constant_rate_peak_mid_acceleration_m_s2: float
     mpc_dissipated_energy_J: float
-    solve_s: tuple[float, ...]  # each re-plan's wall time, from the measured state to the plan
-    replans: int
-    kept_plans: int  # re-plans that failed or ran out of time: the previous plan was kept
+    solve_s: tuple[float, ...]  # each re-plan's wall time, from the measurement to the plan
+    iterations: tuple[int, ...]  # each re-plan's IPOPT iterations
+    kept_plans: int  # re-plans that failed or stopped infeasible: the previous plan was kept
+
+    @property
+    def replans(self) -> int:
+        return len(self.iterations)
 
     @property
     def blind_ratio(self) -> float:
@@ -126,6 +139,7 @@ class PlantSummary(Record):
     blind_ratio: float
     mpc_ratio: float
     solve_s_max: float
+    ipopt_iterations: int  # over its re-plans
     kept_plans: int
 
 
@@ -142,6 +156,8 @@ class MPCSummary(Record):
     to_m: float
     replan_every_s: float
     horizon_s: float  # the re-plans' window (the manoeuvre's duration: to its end)
+    delay_s: float  # from a measurement to the moment its plan takes over
+    replan_iterations: int  # IPOPT's iteration budget per re-plan
     plants: int
     seed: int
     uncertainty: UncertaintySummary
@@ -158,6 +174,7 @@ class MPCSummary(Record):
     solve_s_max: float
     real_time_factor: float
     replans: int
+    replan_ipopt_iterations: int  # over all re-plans: a count of the work that no load changes
     kept_plans: int
     nominal_solve_s: float
     nominal_ipopt_iterations: int
@@ -172,6 +189,8 @@ class MPCStudy:
     manoeuvre: Manoeuvre
     replan_every: float  # s
     horizon: float | None  # s, the re-plans' window (None: to the manoeuvre's end)
+    delay: float  # s
+    iterations: int  # IPOPT's budget per re-plan
     uncertainty: PlantUncertainty
     seed: int
     nominal: Solution
@@ -197,6 +216,8 @@ class MPCStudy:
             to_m=self.manoeuvre.final_length,
             replan_every_s=self.replan_every,
             horizon_s=self.manoeuvre.duration if self.horizon is None else self.horizon,
+            delay_s=self.delay,
+            replan_iterations=self.iterations,
             plants=len(self.plants),
             seed=self.seed,
             uncertainty=UncertaintySummary(self.uncertainty.bending_stiffness, self.uncertainty.debris_inertia,
@@ -216,13 +237,15 @@ class MPCStudy:
             solve_s_max=max(solves) if solves else 0.0,
             real_time_factor=sum(solves) / covered if covered else 0.0,
             replans=sum(p.replans for p in self.plants),
+            replan_ipopt_iterations=sum(sum(p.iterations) for p in self.plants),
             kept_plans=sum(p.kept_plans for p in self.plants),
             nominal_solve_s=self.nominal.solve_s,
             nominal_ipopt_iterations=self.nominal.iterations,
             wall_s=self.wall_s,
             per_plant=tuple(PlantSummary(p.index, p.bending_stiffness, p.debris_inertia, p.offset,
                                          p.constant_rate_final_vibration_energy_J, p.blind_ratio, p.mpc_ratio,
-                                         max(p.solve_s) if p.solve_s else 0.0, p.kept_plans) for p in self.plants),
+                                         max(p.solve_s) if p.solve_s else 0.0, sum(p.iterations), p.kept_plans)
+                                for p in self.plants),
         )
 
 
@@ -250,14 +273,15 @@ def _flown(plan: Solution, used: int, nominal: Solution, done: int, count: int, 
 
 def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: Manoeuvre, problem: ControlProblem,
         solver: SolverOptions, nominal: Solution, replan_every: float, tolerance: float = 1e-8,
-        horizon: float | None = None) -> Flight:
+        horizon: float | None = None, delay: float = 0.0, iterations: int = ITERATIONS) -> Flight:
     """The controller on one plant (module docstring) from its state ``x``: E_vib(T), the peak
     mid-probe acceleration, the dissipated energy, and each re-plan's solve time.
-    ``horizon`` [s]: the re-plans' window (None: to the manoeuvre's end)."""
+    ``horizon`` [s]: the re-plans' window (None: to the manoeuvre's end); ``delay`` [s]: from
+    a measurement to the moment its plan takes over; ``iterations``: IPOPT's budget per re-plan."""
     links = scenario.probe.links
     model = retraction_model(links)
     h, N = manoeuvre.dt, manoeuvre.intervals
-    m = round(replan_every / h)
+    m, lag = round(replan_every / h), round(delay / h)
     H = N if horizon is None else max(SHORTEST_REPLAN, min(N, round(horizon / h)))
     tol = {"reltol": tolerance, "abstol": tolerance}
     p_model = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
@@ -268,35 +292,52 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
                   reference=nominal)
     if plan.profile is None:
         plan = nominal
-    timed = replace(solver, ipopt={**solver.ipopt, **WARM_START, "max_wall_time": BUDGET * replan_every})
+    budget = replace(solver, max_iter=iterations, ipopt={**solver.ipopt, **WARM_START})
     used, done = 0, 0  # intervals of `plan` already flown; intervals of the manoeuvre flown
-    solves, kept, peak, dissipated = [], 0, 0.0, 0.0
+    solves, spent, kept, peak, dissipated = [], [], 0, 0.0, 0.0
+
+    def advance(count: int) -> None:
+        """The plant flies the plan in force for ``count`` intervals."""
+        nonlocal x, used, done, peak, dissipated
+        if count:
+            seg = simulate_retraction(model, p_plant, x, _flown(plan, used, nominal, done, count, h), substeps=4,
+                                      **tol)
+            x = seg.x[-1]
+            peak = max(peak, seg.summary.peak_mid_acceleration_m_s2)
+            dissipated += seg.summary.dissipated_energy_J
+            used, done = used + count, done + count
+
+    measured = m  # the next measurement, in intervals
     while done < N:
-        step = min(m, N - done)
-        seg = simulate_retraction(model, p_plant, x, _flown(plan, used, nominal, done, step, h), substeps=4, **tol)
-        x = seg.x[-1]
-        peak = max(peak, seg.summary.peak_mid_acceleration_m_s2)
-        dissipated += seg.summary.dissipated_energy_J
-        used, done = used + step, done + step
-        if N - done >= SHORTEST_REPLAN:
+        advance(min(measured, N) - done)
+        start = done + lag  # where the plan made from this measurement takes over
+        if N - start >= SHORTEST_REPLAN:
             t0 = time.perf_counter()
-            n = min(H, N - done)
-            window = Manoeuvre(float(x[model.length_index]), manoeuvre.final_length, n * h,
+            # the state at `start` as the controller's own model predicts it under the plan in
+            # force, which the plant keeps flying while the controller computes
+            ahead = x if not lag else simulate_retraction(model, p_model, x, _flown(plan, used, nominal, done, lag, h),
+                                                          substeps=4, **tol).x[-1]
+            n = min(H, N - start)
+            window = Manoeuvre(float(ahead[model.length_index]), manoeuvre.final_length, n * h,
                                intervals=n, ramp=manoeuvre.ramp, bounds=manoeuvre.bounds)
-            x_ocp, p_ocp = optimisation_start(model, p_model, x, problem, "latched")
-            prev, shift = (plan, used) if used < plan.profile.intervals else (nominal, done)
-            new = replan(model, p_ocp, x_ocp, window, prev, shift, problem, timed, reference=nominal, at=done)
+            x_ocp, p_ocp = optimisation_start(model, p_model, ahead, problem, "latched")
+            prev, shift = (plan, used + lag) if used + lag < plan.profile.intervals else (nominal, start)
+            new = replan(model, p_ocp, x_ocp, window, prev, shift, problem, budget, reference=nominal, at=start)
             solves.append(time.perf_counter() - t0)
+            spent.append(new.iterations)
+            advance(lag)
             if new.profile is not None:
                 plan, used = new, 0
             else:
                 kept += 1
+        measured += m
     final = float(model.vibration_energy(x[:model.nq], x[model.nq:2 * model.nq], p_plant))
-    return Flight(final, peak, dissipated, tuple(solves), kept)
+    return Flight(final, peak, dissipated, tuple(solves), tuple(spent), kept)
 
 
 def _plant(scenario: Scenario, manoeuvre: Manoeuvre, problem: ControlProblem, solver: SolverOptions, nominal: Solution,
-           replan_every: float, tolerance: float, horizon: float | None, task: tuple) -> Plant:
+           replan_every: float, tolerance: float, horizon: float | None, delay: float, iterations: int,
+           task: tuple) -> Plant:
     index, EJ, J2, offset = task
     plant = scenario.with_values({"probe.bending_stiffness": EJ, "debris.inertia": J2, "initial.offset": offset})
     model = retraction_model(scenario.probe.links)
@@ -305,11 +346,12 @@ def _plant(scenario: Scenario, manoeuvre: Manoeuvre, problem: ControlProblem, so
     tol = {"reltol": tolerance, "abstol": tolerance}
     constant = simulate_retraction(model, p, x0, constant_rate_profile(manoeuvre), **tol)
     blind = simulate_retraction(model, p, x0, nominal.profile, **tol)
-    run = fly(scenario, plant, x0, manoeuvre, problem, solver, nominal, replan_every, tolerance, horizon)
+    run = fly(scenario, plant, x0, manoeuvre, problem, solver, nominal, replan_every, tolerance, horizon, delay,
+              iterations)
     return Plant(index, EJ, J2, offset, constant.summary.final_vibration_energy_J,
                  blind.summary.final_vibration_energy_J, run.final_vibration_energy_J, run.peak_mid_acceleration_m_s2,
-                 constant.summary.peak_mid_acceleration_m_s2, run.dissipated_energy_J, run.solve_s,
-                 len(run.solve_s), run.kept_plans)
+                 constant.summary.peak_mid_acceleration_m_s2, run.dissipated_energy_J, run.solve_s, run.iterations,
+                 run.kept_plans)
 
 
 def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: ControlProblem | None = None,
@@ -317,17 +359,20 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: C
               replan_every: float = 3.0, plants: int = 20, seed: int = 0,
               uncertainty: PlantUncertainty = PlantUncertainty(), workers: int = 1, tolerance: float = 1e-8,
               log=None, progress=None, nominal: Solution | None = None,
-              horizon: float | None = HORIZON) -> MPCStudy:
+              horizon: float | None = HORIZON, delay: float | None = None,
+              iterations: int = ITERATIONS) -> MPCStudy:
     """The nominal open-loop optimum (rate and torque, from the nominal latched start), then
     ``plants`` drawn plants each flown blind and by the controller (module docstring), in
-    ``workers`` processes. ``replan_every`` and ``horizon`` [s] (None: to the manoeuvre's end)
-    must be whole numbers of the manoeuvre's intervals, the horizon at least ``replan_every``
-    and :data:`SHORTEST_REPLAN` intervals. ``nominal``: that open-loop optimum if already
+    ``workers`` processes. ``replan_every``, ``horizon`` (None: to the manoeuvre's end) and
+    ``delay`` [s] must be whole numbers of the manoeuvre's intervals, the horizon at least
+    ``replan_every`` and :data:`SHORTEST_REPLAN` intervals, the delay at most ``replan_every``
+    (None: one control interval, module docstring); ``iterations``: IPOPT's budget per re-plan. ``nominal``: that open-loop optimum if already
     solved (a successful casadock.retract's ``solution`` for the same scenario, manoeuvre,
     problem and solver options). ``problem`` defaults to rate and torque."""
     problem = problem or ControlProblem(torque=True)
     require("plants", plants, "1", 1, 10000, integer=True, cli="--plants")
     require("seed", seed, "1", 0, None, integer=True, cli="--seed")
+    require("iterations", iterations, "1", 1, None, integer=True, cli="--replan-iterations")
     every, window = label("replan_every", "--replan-every"), label("horizon", "--horizon")
     per_interval = f"({field_label(Manoeuvre, 'duration')} / {field_label(Manoeuvre, 'intervals')})"
     m = replan_every / manoeuvre.dt
@@ -343,6 +388,11 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: C
                                  f"{SHORTEST_REPLAN} intervals)")
         if horizon >= manoeuvre.duration:
             horizon = None
+    delay = manoeuvre.dt if delay is None else delay
+    lag = delay / manoeuvre.dt if isinstance(delay, (int, float)) else math.nan
+    if not (math.isfinite(lag) and abs(lag - round(lag)) < 1e-9 and 0 <= delay <= replan_every + 1e-9):
+        raise ParameterError(f"{label('delay', '--delay')} = {delay!r} s is out of range: must be a whole number of "
+                             f"the control interval {manoeuvre.dt:g} s in 0..{replan_every:g} s ({every})")
     say = log or (lambda msg: None)
     t0 = time.perf_counter()
     say("the nominal open-loop optimum (rate and torque) from the nominal latched state")
@@ -360,6 +410,7 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: C
                            "to start from")
     say(f"flying {plants} plant(s), re-planning every {replan_every:g} s ({workers} worker(s))")
     runs = run_tasks(_plant, draw_plants(scenario, uncertainty, plants, seed), workers, progress=progress,
-                     shared=(scenario, manoeuvre, problem, solver, nominal, replan_every, tolerance, horizon))
-    return MPCStudy(manoeuvre, replan_every, horizon, uncertainty, seed, nominal,
+                     shared=(scenario, manoeuvre, problem, solver, nominal, replan_every, tolerance, horizon, delay,
+                             iterations))
+    return MPCStudy(manoeuvre, replan_every, horizon, delay, iterations, uncertainty, seed, nominal,
                     baseline.summary.final_vibration_energy_J, tuple(runs), time.perf_counter() - t0)
