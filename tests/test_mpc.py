@@ -18,7 +18,7 @@ import pytest
 from casadock import ControlProblem, Manoeuvre, SolverOptions, presets
 from casadock.cli import main
 from casadock.model import mode_state, retraction_model, retraction_parameters
-from casadock.ocp import WARM_START, output_fractions, replan
+from casadock.ocp import WARM_START, output_fractions, predict, replan
 from casadock.ocp.solve import _within_steps
 from casadock.params import ParameterError
 from casadock.drive import constant_rate_profile
@@ -215,3 +215,26 @@ def test_the_closed_loop_gives_the_same_answer_under_load():
             proc.wait()
     assert idle["replans"] > 0 and idle["delay_s"] == 0.5
     assert json.dumps(loaded, sort_keys=True) == json.dumps(idle, sort_keys=True)
+
+
+def test_the_prediction_over_the_delay_is_the_transcriptions_motion():
+    """casadock.ocp.predict steps the OCP's discretised model: from a planned node state under
+    the plan's controls it reaches the plan's next node states (the plan satisfies the same
+    equations), and it agrees with a CVODES simulation to the grid's accuracy."""
+    sc = presets.paper_long().with_values({"probe.links": 2})
+    m = retraction_model(2)
+    p = retraction_parameters(m, sc)
+    man = Manoeuvre(duration=30.0, intervals=60)
+    problem, solver = ControlProblem(torque=True), SolverOptions()
+    x0 = mode_state(m, p, 10.0, 1.0)
+    base = constant_rate_profile(man)
+    fr = output_fractions(problem.degree, problem.scheme)
+    plan = optimal_plan(m, p, x0, man, base, simulate_retraction(m, p, x0, base, fractions=fr), problem, solver,
+                        "mode", fr, 1e-8)
+    s, k = m.nx + 2, 10
+    node = lambda i: plan.w[2 + i * s:2 + i * s + m.nx]  # noqa: E731
+    two = replace(plan.profile, duration=2 * man.dt, jerk=plan.profile.jerk[k:k + 2],
+                  torque=plan.profile.torque[k:k + 2])
+    np.testing.assert_allclose(predict(m, p, node(k), two, problem, solver), node(k + 2), atol=1e-8)
+    cvodes = simulate_retraction(m, p, node(k), two).x[-1]
+    assert np.max(np.abs(predict(m, p, node(k), two, problem, solver) - cvodes)) < 1e-2 * np.max(np.abs(cvodes))

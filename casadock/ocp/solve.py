@@ -297,6 +297,28 @@ def replan(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: Man
                     scale=previous.scale, row_scale=previous.row_scale)
 
 
+def predict(model: RetractionModel, p: np.ndarray, x0: np.ndarray, profile: Profile,
+            problem: ControlProblem = ControlProblem(), solver: SolverOptions = SolverOptions(),
+            row_scale: np.ndarray | None = None) -> np.ndarray:
+    """The state that ``profile``'s controls lead to from ``x0`` on the OCP's own discretised
+    model: the transcription's collocation on ``profile``'s intervals, interval by interval
+    (Newton from x0's accelerations). What a controller whose model is the OCP predicts, at a
+    few milliseconds an interval rather than a stiff integration of the link modes.
+    ``row_scale``: the equations' row scales (the root is the same for any)."""
+    fn = interval_functions(model, problem.degree, problem.scheme, problem.torque, solver.compiled)
+    r, d, n = model.free, problem.degree, profile.intervals
+    if row_scale is None:
+        row_scale = np.ones(len(r))
+    c = interval_constants(p, profile.duration / n, np.zeros(len(OBJECTIVE)), row_scale)
+    U = np.vstack([profile.jerk, profile.torque])[:fn.nu]
+    qdd = np.asarray(model.accelerations(x0, np.r_[profile.jerk[0], profile.torque[0]], p)[0]).ravel()
+    guess = np.tile(np.tile(qdd[r], d)[:, None], (1, n))  # every point's, the start's
+    X, _ = _discretised(fn, guess, U, np.asarray(x0, float), c)
+    if not np.all(np.isfinite(X[:, -1])):
+        raise RuntimeError("the prediction over the delay diverged")
+    return X[:, -1]
+
+
 def _within_steps(U: np.ndarray, before: np.ndarray, steps: np.ndarray, bounds: np.ndarray,
                   torque: bool) -> np.ndarray:
     """The controls U (nu, N) made to keep their steps within ``steps`` from the controls

@@ -3,11 +3,11 @@
 Every ``replan_every`` seconds the controller measures the plant's state. Its plan takes over
 ``delay`` seconds later (the computation's latency, a whole number of control intervals; by
 default one: the controls are held over an interval, so a plan computed during one is flown
-from the next); meanwhile the plant flies the plan in force, and the controller predicts the
-state at the take-over by simulating its own (nominal) model under that plan. From the
-predicted state it solves the OCP of casadock.ocp over a window of ``horizon`` seconds (the
-open-loop plan's grid), on the nominal model, from the state's slow part
-(casadock.studies.latched.optimisation_start), warm-started from its previous plan shifted by
+from the next); meanwhile the plant flies the plan in force. The controller takes the
+measured state's slow part (casadock.studies.latched.optimisation_start), predicts it at the
+take-over on its own model (the OCP's discretised nominal model, casadock.ocp.predict) under
+that plan, and from there solves the OCP of casadock.ocp over a window of ``horizon`` seconds
+(the open-loop plan's grid) on the nominal model, warm-started from its previous plan shifted by
 the intervals since (casadock.ocp.replan). A window that ends before the manoeuvre does ends
 on the nominal open-loop plan's drive state there (l, l', l''), with E_vib at its end as the
 terminal term, so the nominal plan's rest is always a feasible continuation; once the window
@@ -44,7 +44,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..model import retraction_model, retraction_parameters
-from ..ocp import WARM_START, ControlProblem, Solution, SolverOptions, output_fractions, replan
+from ..ocp import WARM_START, ControlProblem, Solution, SolverOptions, output_fractions, predict, replan
 from ..parallel import run_tasks
 from ..records import Record
 from ..params import ParameterError, Scenario, check, field_label, label, param, require
@@ -313,14 +313,15 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
         start = done + lag  # where the plan made from this measurement takes over
         if N - start >= SHORTEST_REPLAN:
             t0 = time.perf_counter()
-            # the state at `start` as the controller's own model predicts it under the plan in
-            # force, which the plant keeps flying while the controller computes
-            ahead = x if not lag else simulate_retraction(model, p_model, x, _flown(plan, used, nominal, done, lag, h),
-                                                          substeps=4, **tol).x[-1]
+            x_ocp, p_ocp = optimisation_start(model, p_model, x, problem, "latched")
+            if lag:
+                # the state at `start` as the controller's own model (the OCP's) predicts it under
+                # the plan in force, which the plant keeps flying while the controller computes
+                x_ocp = predict(model, p_ocp, x_ocp, _flown(plan, used, nominal, done, lag, h), problem, solver,
+                                plan.row_scale)
             n = min(H, N - start)
-            window = Manoeuvre(float(ahead[model.length_index]), manoeuvre.final_length, n * h,
+            window = Manoeuvre(float(x_ocp[model.length_index]), manoeuvre.final_length, n * h,
                                intervals=n, ramp=manoeuvre.ramp, bounds=manoeuvre.bounds)
-            x_ocp, p_ocp = optimisation_start(model, p_model, ahead, problem, "latched")
             prev, shift = (plan, used + lag) if used + lag < plan.profile.intervals else (nominal, start)
             new = replan(model, p_ocp, x_ocp, window, prev, shift, problem, budget, reference=nominal, at=start)
             solves.append(time.perf_counter() - t0)
