@@ -118,11 +118,15 @@ def test_plants_depend_on_seed_and_index_and_stay_within_the_uncertainty():
     assert all(r[1:] == (sc.probe.bending_stiffness, sc.debris.inertia, sc.initial.offset) for r in exact)
 
 
-@pytest.fixture(scope="module")
-def small_study():
+def _small_study():
     sc = presets.paper_long().with_values({"probe.links": 2})
     return study_mpc(sc, Manoeuvre(duration=30.0, intervals=60), replan_every=2.0, plants=2,
                      uncertainty=PlantUncertainty(0.0, 0.0, 0.0))
+
+
+@pytest.fixture(scope="module")
+def small_study():
+    return _small_study()
 
 
 @pytest.mark.slow
@@ -196,19 +200,14 @@ def _results(summary) -> dict:
 
 
 @pytest.mark.slow
-def test_the_closed_loop_gives_the_same_answer_under_load():
+def test_the_closed_loop_gives_the_same_answer_under_load(small_study):
     """The controller's work per re-plan is an iteration count, not a clock: the same study
-    run idle and beside busy processes (one per core) gives identical results, bit for bit."""
-    sc = presets.paper_long().with_values({"probe.links": 2})
-    man = Manoeuvre(duration=30.0, intervals=60)
-
-    def run():
-        return _results(study_mpc(sc, man, replan_every=2.0, plants=1, seed=3).summary())
-
-    idle = run()
+    run as the suite runs it and again beside busy processes (one per core) gives identical
+    results, bit for bit."""
+    idle = _results(small_study.summary())
     busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
     try:
-        loaded = run()
+        loaded = _results(_small_study().summary())
     finally:
         for proc in busy:
             proc.kill()
