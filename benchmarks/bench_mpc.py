@@ -39,26 +39,24 @@ def main() -> None:
     _, EJ, J2, offset = draw_plants(sc, PlantUncertainty(), 1, args.seed)[0]
     load0 = os.getloadavg()[0]
     nominal = None
-    rows = []
     for budget in (int(b) for b in args.budgets.split(",")):
         st = study_mpc(sc, man, replan_every=args.replan_every, plants=1, horizon=args.horizon or None,
                        delay=args.delay, iterations=budget, nominal=nominal, seed=args.seed)
-        nominal = st.nominal
         p, s = st.plants[0], st.summary()
-        rows.append((f"IPOPT, at most {budget} iterations", statistics.median(p.solve_s), max(p.solve_s),
-                     p.iterations, p.kept_plans, p.mpc_ratio, s.delay_s))
-    load1 = os.getloadavg()[0]
-    full = nominal.solve_s
-    print(f"n = {args.links}, {args.intervals} intervals, re-plans every {args.replan_every:g} s over "
-          f"{s.horizon_s:g} s, delay {s.delay_s:g} s; plant 0 of seed {args.seed} (EJ {EJ:.0f} N m^2, "
-          f"J2 {J2:.0f} kg m^2, y0 {offset:.3f} m); load (uptime) {load0:.2f} at the start, {load1:.2f} at the end")
-    print(f"full open-loop solve: {full:.2f} s, {nominal.iterations} IPOPT iterations")
-    print("| method | step median [ms] | step max [ms] | median / open-loop solve | max within the delay | "
-          "IPOPT iterations per re-plan (median, max) | previous plan kept | E_vib(T) / constant rate |")
-    print("|---|---|---|---|---|---|---|---|")
-    for name, med, top, its, kept, ratio, delay in rows:
-        print(f"| {name} | {med * 1e3:.0f} | {top * 1e3:.0f} | {med / full:.3f} | {'yes' if top <= delay else 'no'} | "
-              f"{statistics.median(its):g}, {max(its)} | {kept} of {len(its)} | {ratio:.4f} |")
+        if nominal is None:
+            nominal = st.nominal
+            print(f"n = {args.links}, {args.intervals} intervals, re-plans every {args.replan_every:g} s over "
+                  f"{s.horizon_s:g} s, delay {s.delay_s:g} s; plant 0 of seed {args.seed} (EJ {EJ:.0f} N m^2, "
+                  f"J2 {J2:.0f} kg m^2, y0 {offset:.3f} m); load (uptime) {load0:.2f} at the start")
+            print(f"full open-loop solve: {nominal.solve_s:.2f} s, {nominal.iterations} IPOPT iterations")
+            print("| method | step median [ms] | step max [ms] | median / open-loop solve | max within the delay | "
+                  "IPOPT iterations per re-plan (median, max) | previous plan kept | E_vib(T) / constant rate |")
+            print("|---|---|---|---|---|---|---|---|")
+        med, top, its = statistics.median(p.solve_s), max(p.solve_s), p.iterations
+        print(f"| IPOPT, at most {budget} iterations | {med * 1e3:.0f} | {top * 1e3:.0f} | {med / nominal.solve_s:.3f} | "
+              f"{'yes' if top <= s.delay_s else 'no'} | {statistics.median(its):g}, {max(its)} | "
+              f"{p.kept_plans} of {len(its)} | {p.mpc_ratio:.4f} |", flush=True)
+    print(f"load (uptime) {os.getloadavg()[0]:.2f} at the end")
 
 
 if __name__ == "__main__":
