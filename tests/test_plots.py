@@ -222,7 +222,13 @@ def test_cli_modes_paper_printed_gives_the_reports_table_2(capsys):
 
 
 @pytest.mark.slow
-def test_dock_out_writes_the_new_figures_and_animate_needs_out(tmp_path, capsys):
+def test_dock_out_writes_the_new_figures_and_animate_needs_out(tmp_path, capsys, monkeypatch):
+    from functools import partial
+
+    from casadock.report import sketch
+
+    # a few frames: what is tested is that the command writes an animation, not its length
+    monkeypatch.setattr(sketch, "docking_animation", partial(sketch.docking_animation, frames=6))
     assert main(["dock", "--links", "2", "--time-limit", "0.05", "--out", str(tmp_path), "--animate",
                  "--json"]) == 0
     json.loads(capsys.readouterr().out)
