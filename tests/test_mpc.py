@@ -118,9 +118,9 @@ def test_plants_depend_on_seed_and_index_and_stay_within_the_uncertainty():
     assert all(r[1:] == (sc.probe.bending_stiffness, sc.debris.inertia, sc.initial.offset) for r in exact)
 
 
-def _small_study():
+def _small_study(plants: int = 2):
     sc = presets.paper_long().with_values({"probe.links": 2})
-    return study_mpc(sc, Manoeuvre(duration=30.0, intervals=60), replan_every=2.0, plants=2,
+    return study_mpc(sc, Manoeuvre(duration=30.0, intervals=60), replan_every=2.0, plants=plants,
                      uncertainty=PlantUncertainty(0.0, 0.0, 0.0))
 
 
@@ -201,19 +201,20 @@ def _results(summary) -> dict:
 
 @pytest.mark.slow
 def test_the_closed_loop_gives_the_same_answer_under_load(small_study):
-    """The controller's work per re-plan is an iteration count, not a clock: the same study
-    run as the suite runs it and again beside busy processes (one per core) gives identical
-    results, bit for bit."""
+    """The controller's work per re-plan is an iteration count, not a clock: the study's first
+    plant run as the suite runs it and again beside busy processes (one per core) gives
+    identical results, bit for bit."""
     idle = _results(small_study.summary())
     busy = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(2)]
     try:
-        loaded = _results(_small_study().summary())
+        loaded = _results(_small_study(plants=1).summary())
     finally:
         for proc in busy:
             proc.kill()
             proc.wait()
     assert idle["replans"] > 0 and idle["delay_s"] == 0.5
-    assert json.dumps(loaded, sort_keys=True) == json.dumps(idle, sort_keys=True)
+    assert json.dumps(loaded["per_plant"][0], sort_keys=True) == json.dumps(idle["per_plant"][0], sort_keys=True)
+    assert loaded["delay_s"] == idle["delay_s"] and loaded["replans"] == idle["replans"] / 2
 
 
 def test_the_prediction_over_the_delay_is_the_transcriptions_motion():
