@@ -90,6 +90,7 @@ def test_tug_torque_damps_the_first_mode_within_its_slew_rate():
     assert np.abs(tau).max() > 10 * step  # the torque is used, not left at zero
 
 
+@pytest.mark.slow
 def test_two_points_per_interval_predict_their_simulation():
     """Two Gauss-Legendre points per interval (order 4): the optimum on a coarse grid
     (h = 0.8 s) is confirmed by its simulation to 2 %."""
@@ -102,6 +103,7 @@ def test_two_points_per_interval_predict_their_simulation():
     assert abs(s.optimisation.predicted_final_vibration_energy_J / s.final_vibration_energy_J - 1) < 0.02, s
 
 
+@pytest.mark.slow
 def test_study_tolerance_resolves_the_peak_mid_probe_acceleration():
     """From the first-mode start the peak mid-probe acceleration is the top link modes', of
     tiny amplitude: at the study's CVODES tolerance it has converged (to 1 % against a ten
@@ -223,6 +225,7 @@ def test_every_declared_flag_is_named_by_its_error(capsys, monkeypatch, flag):
     assert len(err) == 1 and flag in err[0] and f" {name} =" not in err[0], err
 
 
+@pytest.mark.slow
 def test_latched_optimum_is_measured_on_the_true_model():
     """The latched start's optimisation runs on its slow part with added damping; what is
     reported is the true (undamped) model from the true latched state: the baseline equals

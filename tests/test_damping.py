@@ -54,6 +54,7 @@ def test_modes_decay_at_the_prescribed_ratio(default_chain, length):
         assert run.summary.energy_balance_error_J < 1e-6 * run.summary.dissipated_energy_J
 
 
+@pytest.mark.slow
 def test_rigid_spin_is_not_damped(default_chain):
     sc, m, p = default_chain
     x0 = straight_state(m, 8.0, spin=0.3)

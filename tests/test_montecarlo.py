@@ -167,6 +167,7 @@ def test_dask_local_cluster_gives_identical_results(serial):
     assert csv_text(result) == csv_text(serial)
 
 
+@pytest.mark.slow
 def test_fixed_seed_outcomes_match_independent_integrations(serial):
     """Every sample of a fixed seed through two other paths: the interpreted model functions
     (the batch runs compiled C; the same operations, so every figure must agree exactly), and a

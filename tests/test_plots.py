@@ -82,6 +82,7 @@ def test_a_response_of_many_cycles_is_drawn_as_its_envelope_and_a_window(tmp_pat
     assert len(slow.axes) == 1 and slow.axes[0].get_legend() is None
 
 
+@pytest.mark.slow
 def test_system_sketch(tmp_path):
     for case in presets.CASES:
         sc = presets.case(case).with_values({"probe.links": 3})
@@ -89,6 +90,7 @@ def test_system_sketch(tmp_path):
         assert 300 < h < w
 
 
+@pytest.mark.slow
 def test_docking_snapshots_and_geometry(runs, tmp_path):
     for case, r in runs.items():
         _png(sketch.docking_snapshots(r, tmp_path / f"snap_{case}.png"), 12 * 110, round(8.2 * 110))
@@ -240,6 +242,7 @@ def test_dock_out_writes_the_new_figures_and_animate_needs_out(tmp_path, capsys,
     assert "--out" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_spatial_dock_out_writes_its_history_and_scene_and_the_animation_has_frames(tmp_path, capsys):
     """The history's header names every column of its rows; the scene is a picture; the probe
     in it is the model's geometry: straight at the start, its root `reach` behind the tip."""

@@ -196,6 +196,7 @@ def test_slow_part_keeps_the_first_modes_and_the_momenta(small):
     assert math.isclose(E(slow_part(m, p, pure, keep=1)), E(pure), rel_tol=1e-9)
 
 
+@pytest.mark.slow
 def test_the_three_integrators_agree_on_a_retraction(small):
     """One factory for both stages: erk and rosenbrock give CVODES' retraction (controls,
     quadratures and all) to their tolerance."""

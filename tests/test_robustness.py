@@ -178,6 +178,7 @@ def _children(pid: int) -> set[int]:
     return kids
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc")
 def test_sigterm_leaves_no_pool_workers(tmp_path):
     log = open(tmp_path / "stderr", "w+")  # not a pipe: orphaned workers would hold it open

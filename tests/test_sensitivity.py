@@ -140,6 +140,7 @@ def test_bad_ensemble_requests_are_parameter_errors(kwargs, word):
         retract(sc, Manoeuvre(duration=40.0, intervals=40), "constant", "mode", **kwargs)
 
 
+@pytest.mark.slow
 def test_cli_ensemble(capsys):
     argv = ["retract", "--strategy", "constant", "--start", "mode", "--links", "2", "--duration", "40",
             "--intervals", "40", "--ensemble", "2", "--spread", "1e-6"]

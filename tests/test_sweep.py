@@ -113,6 +113,7 @@ def test_dock_sweep_rows_are_the_single_commands_answers_on_one_worker_and_two(c
     assert sources["probe.links"] == "--links" and sources["tug.mass"] == "Table 1"
 
 
+@pytest.mark.slow
 def test_modes_and_retract_sweeps_give_the_single_commands_answers(capsys):
     obj = _json(capsys, ["sweep", "modes", "--count", "2", "--set", "probe.length=5,7.5", "--json",
                          "--set", "probe.bending_stiffness=1900,30680"])
