@@ -15,12 +15,14 @@ number of samples. The peaks here are found in two passes over every control int
 
 The integrators run in scaled time tau = (t - t_start) / span, tau in [0, 1], the span a
 parameter, so that one serves every window of the same number of points. The sweep runs at
-the tolerance SWEEP_TOLERANCE where the run's is tighter: it only places the zooms. The signals are the mid-probe transverse
-acceleration |a_mid| [m/s^2], the actuator force |F| [N] and the vibration energy E_vib [J]
-(casadock.model.driven). Re-integrating from x(t_k) keeps the simulation's results
-themselves untouched: the outputs' grid changes the integrator's steps, and the latched
-motion is chaotic (docs/retraction.md). ``tests/test_retraction.py`` checks the peaks against
-a brute-force sampling at 20 us and their convergence in peak_step.
+the tolerance SWEEP_TOLERANCE where the run's is tighter: it only places the zooms.
+
+The signals are the mid-probe transverse acceleration |a_mid| [m/s^2], the actuator force
+|F| [N] and the vibration energy E_vib [J] (casadock.model.driven). Re-integrating from
+x(t_k) keeps the simulation's results themselves untouched: the outputs' grid changes the
+integrator's steps, and the latched motion is sensitive to them (docs/retraction.md).
+``tests/test_retraction.py`` checks the peaks against a brute-force sampling at 25 us and
+their convergence in peak_step.
 """
 
 from __future__ import annotations
@@ -52,8 +54,6 @@ CANDIDATES = 8
 #: peak of a mode of 5000 rad/s.
 ZOOM_POINTS = 32
 ZOOM_LEVELS = 3
-#: The signals, in the order of :attr:`Peaks.values`.
-SIGNALS = ("mid_acceleration", "actuator_force", "vibration_energy")
 
 
 @dataclass(frozen=True)
