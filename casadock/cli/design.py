@@ -17,12 +17,12 @@ from __future__ import annotations
 import csv
 import io
 import math
-import sys
 
 from ..atomic import write_text
 from ..parallel import BACKENDS
 from ..params import ParameterError
 from ..params.profile import profile_json
+from .. import progress
 from ..progress import Progress
 from ..report.provenance import provenance, write_metadata
 from ..simulate import INTEGRATORS, SimulationOptions
@@ -144,11 +144,11 @@ def run(args) -> int:
     else:
         _print(rows, best, L)
         if out:
-            print(f"wrote {out}/")
+            print(f"wrote {args.out}/")
     failed = [r for r in rows if "failure" in r["results"]]
     if failed:
-        print(f"casadock design: numerical failure: {len(failed)} of {len(rows)} members failed (first, "
-              f"{failed[0]['name']}: {failed[0]['results']['failure']})", file=sys.stderr)
+        progress.say(f"casadock design: numerical failure: {len(failed)} of {len(rows)} members failed (first, "
+              f"{failed[0]['name']}: {failed[0]['results']['failure']})")
         return 3
     return 0
 

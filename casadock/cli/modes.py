@@ -125,31 +125,36 @@ def run(args) -> int:
         from ..analyse.torsion import torsional_frequencies
 
         torsion = [torsional_frequencies(sc, s.length, args.count) for s in spectra]
+    _answer(args, sc, [s.length for s in spectra], [s.omega for s in spectra], torsion,
+            {"convention": args.convention}, prov, f"{args.convention} convention")
+    if out and not args.json:
+        print(f"wrote {args.out}/")
+    return 0
+
+
+def _answer(args, sc, lengths, bending, torsion, keys: dict, prov: dict, what: str) -> None:
+    """The frequencies [rad/s] per length: ``--json`` (``keys`` first, a row per length,
+    torsion beside bending with --model spatial) or a table, seven significant digits
+    (1.000135 rad/s is not "1"); ``what`` names the problem in the table's title."""
     if args.json:
-        rows = [{"length_m": s.length, "omega_rad_s": [float(w) for w in s.omega]} for s in spectra]
-        obj = {"convention": args.convention, "rows": rows}
+        rows = [{"length_m": L, "omega_rad_s": [float(v) for v in w]} for L, w in zip(lengths, bending)]
         if torsion is not None:
-            for row, t in zip(rows, torsion):
-                row["torsion_omega_rad_s"] = [float(w) for w in t]
-            obj = {"model": "spatial", **obj}
-        emit_json({**obj, "provenance": prov})
-        return 0
+            for row, w in zip(rows, torsion):
+                row["torsion_omega_rad_s"] = [float(v) for v in w]
+        emit_json({**({"model": "spatial"} if torsion is not None else {}), **keys, "rows": rows,
+                   "provenance": prov})
+        return
     offsets = (sc.tug.probe_offset, sc.nozzle.throat_distance)
     where = ("tip bodies' centres at the probe's ends" if offsets == (0.0, 0.0) else
              f"tug centre {offsets[0]:g} m behind the root, debris centre {offsets[1]:g} m beyond the tip")
-    print(f"Natural frequencies omega_i [rad/s], {args.convention} convention ({where}); "
-          f"rigid-body modes excluded")
-    # seven significant digits: 1.000135 rad/s is not "1"
-    print(" i " + "".join(f"{f'l={s.length:g} m':>12s}" for s in spectra))
+    print(f"Natural frequencies omega_i [rad/s], {what} ({where}); rigid-body modes excluded")
+    print(" i " + "".join(f"{f'l={L:g} m':>12s}" for L in lengths))
     for i in range(args.count):
-        print(f"{i + 1:2d} " + "".join(f"{s.omega[i]:12.7g}" for s in spectra))
+        print(f"{i + 1:2d} " + "".join(f"{w[i]:12.7g}" for w in bending))
     if torsion is not None:
         print("Torsional frequencies [rad/s] (the probe between the tug's and the debris' axial inertias)")
         for i in range(args.count):
-            print(f"{i + 1:2d} " + "".join(f"{t[i]:12.7g}" for t in torsion))
-    if out:
-        print(f"wrote {args.out}/")
-    return 0
+            print(f"{i + 1:2d} " + "".join(f"{w[i]:12.7g}" for w in torsion))
 
 
 def run_profiled(args, sc, lengths: list[float], sources: dict) -> int:
@@ -176,15 +181,10 @@ def run_profiled(args, sc, lengths: list[float], sources: dict) -> int:
             raise NumericalError(f"the profiled boundary problem gave omega = {', '.join(f'{v:g}' for v in w)} "
                                  f"rad/s at l = {L:g} m: not positive and finite; likely an extreme parameter "
                                  "(casadock params); try values nearer the presets")
-    if args.json:
-        rows = [{"length_m": L, "omega_rad_s": [float(v) for v in w]} for L, w in zip(lengths, bending)]
-        if torsion is not None:
-            for row, w in zip(rows, torsion):
-                row["torsion_omega_rad_s"] = [float(v) for v in w]
-        emit_json({**({"model": "spatial"} if torsion is not None else {}), "convention": "physical",
-                   "profile": profile.source, "rows": rows,
-                   "provenance": provenance("modes", args, sc, sources, models=("profile",))})
-        return 0
+    _answer(args, sc, lengths, bending, torsion, {"convention": "physical", "profile": profile.source},
+            provenance("modes", args, sc, sources, models=("profile",)),
+            f"the profiled probe ({profile.source}), physical convention; l: the deployed part from the tip")
+    return 0
     offsets = (sc.tug.probe_offset, sc.nozzle.throat_distance)
     where = ("tip bodies' centres at the probe's ends" if offsets == (0.0, 0.0) else
              f"tug centre {offsets[0]:g} m behind the root, debris centre {offsets[1]:g} m beyond the tip")

@@ -20,12 +20,12 @@ import importlib
 import io
 import json
 import re
-import sys
 from dataclasses import dataclass
 
 from ..atomic import write_text
 from ..parallel import BACKENDS, run_points
 from ..params import ParameterError, Scenario, iter_parameters, parse_assignment
+from .. import progress
 from ..progress import Progress
 from ..report.provenance import provenance, write_metadata
 from ..studies.sweep import flatten, grid, parse_axis
@@ -326,8 +326,8 @@ def run(args) -> int:
             print(f"wrote {args.out}/")
     failed = [r for r in rows if "failure" in r["results"]]
     if failed:
-        print(f"casadock sweep: numerical failure: {len(failed)} of {len(rows)} points failed (first, point "
-              f"{failed[0]['point']}: {failed[0]['results']['failure']})", file=sys.stderr)
+        progress.say(f"casadock sweep: numerical failure: {len(failed)} of {len(rows)} points failed (first, point "
+              f"{failed[0]['point']}: {failed[0]['results']['failure']})")
         return 3
     return 0
 
