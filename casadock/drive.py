@@ -117,15 +117,25 @@ def minimum_duration(stroke: float, bounds: Bounds) -> float:
 # --------------------------------------------------------------------------- drive profiles
 @dataclass(frozen=True)
 class Profile:
-    """The drive on a uniform grid: jerk [m/s^3] and attitude torque [N m] per interval."""
+    """The drive on a uniform grid: jerk [m/s^3] and attitude torque [N m] per interval, the
+    torque about the planar model's axis (N,) or, for the spatial model, about the tug's three
+    axes (N, 3) (:meth:`in_space`)."""
 
     duration: float  # s
     jerk: np.ndarray  # (N,)
-    torque: np.ndarray  # (N,)
+    torque: np.ndarray  # (N,) or (N, 3)
 
     @property
     def intervals(self) -> int:
         return len(self.jerk)
+
+    def in_space(self) -> Profile:
+        """The same drive for the spatial model: a planar torque turned into one about the tug's
+        z axis (the planar model's plane is x-y), (N, 3)."""
+        torque = np.asarray(self.torque, float)
+        if torque.ndim == 2:
+            return self
+        return Profile(self.duration, self.jerk, np.column_stack([np.zeros_like(torque), np.zeros_like(torque), torque]))
 
     def kinematics(self, l0: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """l [m], l' [m/s], l'' [m/s^2] at the grid points, from rest at l0 (exact: l'' is

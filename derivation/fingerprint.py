@@ -29,6 +29,9 @@ BOUNDARY_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "boundary.py", "
 #: The derivation files that determine the spatial docking module's text.
 SPATIAL_SOURCES = ("symbols.py", "planar.py", "chain.py", "emit.py", "chain_module.py", "spatial.py", "spatial_module.py")
 
+#: The derivation files that determine the spatial retraction module's text.
+SPATIAL_RETRACTION_SOURCES = SPATIAL_SOURCES + ("spatial_retraction.py", "spatial_retraction_module.py")
+
 #: The derivation files that determine the torsional boundary problem's module.
 TORSION_SOURCES = ("symbols.py", "planar.py", "chain.py", "emit.py", "chain_module.py", "spatial.py", "torsion.py",
                    "torsion_module.py")
@@ -69,6 +72,10 @@ def boundary_hash() -> str:
 
 def spatial_hash() -> str:
     return inputs_hash(SPATIAL_SOURCES, "spatial_docking")
+
+
+def spatial_retraction_hash() -> str:
+    return inputs_hash(SPATIAL_RETRACTION_SOURCES, "spatial_retraction")
 
 
 def torsion_hash() -> str:

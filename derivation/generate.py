@@ -9,7 +9,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
-from . import boundary_module, chain, chain_module, profile_module, profiled, profiled_module, spatial_module, torsion_module
+from . import (boundary_module, chain, chain_module, profile_module, profiled, profiled_module, spatial_module,
+               spatial_retraction_module, torsion_module)
 from .fingerprint import HERE
 
 #: generated/ beside derivation/ (repo) or casadock/generated beside casadock/derivation (installed).
@@ -49,6 +50,10 @@ def spatial_target() -> Target:
     return Target(spatial_module.MODULE, spatial_module.render)
 
 
+def spatial_retraction_target() -> Target:
+    return Target(spatial_retraction_module.MODULE, spatial_retraction_module.render)
+
+
 def torsion_target() -> Target:
     return Target(torsion_module.MODULE, torsion_module.render)
 
@@ -61,7 +66,7 @@ def committed() -> list[Target]:
     """Every module that lives in the repository's generated/."""
     chains = [chain_target(c, n) for c in COMMITTED_CONFIGURATIONS for n in COMMITTED_LINKS]
     chains += [chain_target(profiled.CONFIGURATION, n) for n in COMMITTED_PROFILED_LINKS]
-    return chains + [boundary_target(), spatial_target(), torsion_target(), profile_target()]
+    return chains + [boundary_target(), spatial_target(), spatial_retraction_target(), torsion_target(), profile_target()]
 
 
 def write(target: Target, into: Path = DEFAULT_TARGET) -> Path:

@@ -81,7 +81,8 @@ def test_the_derivation_and_the_vocabulary_agree_on_names_and_units():
         assert spec(par.name)["unit"] == par.unit, par.name
     runtime_only = {name for name, _, _ in iter_parameters(Scenario())} - {par.name for par in SPATIAL_PARAMETERS}
     assert all(name.startswith("initial.") or name in ("debris.angular_velocity_deg_s", "debris.spin_deg_s", "debris.tumble_axis_deg",
-                                                       "probe.links", "probe.damping_ratio")
+                                                       "probe.links", "probe.damping_ratio",
+                                                       "probe.torsional_damping_ratio")
                for name in runtime_only), runtime_only
 
 

@@ -153,6 +153,9 @@ def _expected_header(name: str) -> tuple[str, str, dict]:
     if name == "spatial_docking":
         digest = fingerprint.spatial_hash()
         return "casadock regenerate", digest, {"INPUTS_SHA256": digest, "CONFIGURATION": name}
+    if name == "spatial_retraction":
+        digest = fingerprint.spatial_retraction_hash()
+        return "casadock regenerate", digest, {"INPUTS_SHA256": digest, "CONFIGURATION": name}
     configuration, links = _parse_name(name)
     digest = fingerprint.module_hash(configuration, links)
     return (f"casadock regenerate --links {links} --configuration {configuration}", digest,

@@ -9,12 +9,13 @@ from .. import interrupt, progress
 from ..errors import NumericalError
 from ..ocp import HESSIANS, ControlProblem, SolverOptions
 from ..params import ParameterError
-from ..report.histories import write_retraction_history
+from ..report.histories import write_family_history, write_retraction_history, write_spatial_retraction_history
 from ..drive import Bounds, Manoeuvre
 from ..progress import Progress
 from ..studies import STARTS, STRATEGIES, TOLERANCE, RetractionStudySummary, retract
 from ..studies.latched import check_uniform
 from ..studies.mpc import HORIZON, ITERATIONS, study_mpc
+from ..studies.spatial_retraction import retract_spatial
 from ..report.histories import FORMATS
 from ..report.provenance import provenance, write_metadata
 from .common import add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg, scenario_and_sources
@@ -22,6 +23,9 @@ from .common import add_scenario_options, check_workers, emit_json, naming_flags
 
 
 def register(ap) -> None:
+    ap.add_argument("--model", choices=("planar", "spatial"), default="planar",
+                    help="planar (the paper's), or spatial: the latched start of the spatial docking, a probe "
+                    "that bends in two planes and twists, E_vib by family (--strategy constant so far) [%(default)s]")
     ap.add_argument("--strategy", default="optimal", metavar="{constant,optimal,mpc}",
                     help="constant rate with smooth ramps, the IPOPT-optimal profile, or a receding-horizon "
                     "controller (rate and torque) flown on --plants perturbed plants [%(default)s]")
@@ -87,13 +91,30 @@ def register(ap) -> None:
 def generated_names(args, links: int) -> list[str]:
     """The generated modules a retraction study evaluates: the retraction model, and from the
     latched start the docking model too."""
+    if getattr(args, "model", "planar") == "spatial":
+        return ["spatial_retraction", "spatial_docking"]
     return [f"retraction_n{links}"] + ([f"docking_n{links}"] if args.start == "latched" else [])
+
+
+def _check_spatial(args) -> None:
+    """ParameterError for what the spatial retraction does not fly yet."""
+    if args.strategy != "constant":
+        raise ParameterError(f"--strategy {args.strategy} with --model spatial: the spatial retraction flies the "
+                             "constant rate so far (its optimal control is not built yet); use --strategy constant")
+    given = [flag for flag, on in (("--start mode", args.start != "latched"), ("--torque", args.torque is not None),
+                                   ("--ensemble", bool(args.ensemble)), ("--extension", args.extension)) if on]
+    if given:
+        raise ParameterError(f"{given[0]} with --model spatial: the spatial retraction starts from the latched "
+                             "state at a constant rate; drop it")
 
 
 def study_settings(args):
     """The checked settings of ``casadock retract``'s flags (also ``casadock sweep retract``'s):
     the scenario, the sources of its values, and the keywords of casadock.studies.retract
     after the scenario."""
+    model = getattr(args, "model", "planar")
+    if model == "spatial":
+        _check_spatial(args)
     if args.torque is not None and args.strategy == "constant":
         raise ParameterError("--torque needs --strategy optimal or mpc: the constant rate flies no torque")
     for name, value, allowed in (("--strategy", args.strategy, STRATEGIES + ("mpc",)), ("--start", args.start, STARTS),
@@ -113,7 +134,7 @@ def study_settings(args):
         raise ParameterError(f"--workers {args.workers} needs --ensemble K or --strategy mpc: only the ensemble's "
                              "and the plants' runs are parallel")
     check_workers(args.workers)
-    sc, sources = scenario_and_sources(args, "long", model="planar")
+    sc, sources = scenario_and_sources(args, "long", model=model)
     check_uniform(sc)  # before any stage line
     bounds = Bounds(rate=args.max_rate, acceleration=args.max_acceleration, jerk=args.max_jerk,
                     torque=args.torque if args.torque is not None else Bounds.torque, torque_rate=args.torque_rate)
@@ -132,6 +153,8 @@ def run(args) -> int:
     prov = provenance("retract", args, sc, sources, generated_names(args, sc.probe.links))
     if args.strategy == "mpc":
         return _mpc(args, sc, kwargs["manoeuvre"], kwargs["problem"], kwargs["solver"], prov)
+    if args.model == "spatial":
+        return _spatial(args, sc, kwargs, prov, out)
     try:
         study = retract(sc, **kwargs, log=lambda msg: progress.say(f"casadock retract: {msg}"),
                         ensemble=args.ensemble, spread=args.spread, workers=args.workers)
@@ -162,6 +185,30 @@ def run(args) -> int:
         progress.say(f"casadock retract: numerical failure: IPOPT did not solve the retraction's optimal control problem "
               f"({summary.status}); try more --intervals, a longer --duration or looser bounds")
         return 3
+    return 0
+
+
+def _spatial(args, sc, kwargs, prov, out) -> int:
+    study = retract_spatial(sc, kwargs["manoeuvre"], args.strategy, samples=args.samples, tolerance=args.tolerance,
+                            log=lambda msg: progress.say(f"casadock retract: {msg}"))
+    summary = study.summary()
+    if out:
+        from ..report.plots import spatial_retraction_figure
+
+        files = [f"retraction_spatial_constant.{args.format}", f"retraction_spatial_families.{args.format}",
+                 "retraction_spatial.png"]
+        write_spatial_retraction_history(study.baseline, out / files[0], fmt=args.format)
+        write_family_history(study.baseline, out / files[1], fmt=args.format)
+        spatial_retraction_figure(study.baseline, out / files[2])
+        write_metadata(out, {**prov, "summary": summary.to_json()}, files)
+    if args.json:
+        emit_json({**summary.to_json(), "provenance": prov})
+        return 0
+    _print_single(summary)
+    for label, e in (("start", summary.initial_vibration_energy_by_family_J),
+                     ("end", summary.final_vibration_energy_by_family_J)):
+        print(f"  by family at the {label}: bending about y {e.bending_y:.4g} J, about z {e.bending_z:.4g} J, "
+              f"torsion {e.torsion:.4g} J")
     return 0
 
 

@@ -338,6 +338,13 @@ def spatial_module() -> ModuleType:
 
 
 @memo(1)
+def spatial_retraction_module() -> ModuleType:
+    """The generated module of the spatial retraction model's own pieces."""
+    return _single_module("spatial_retraction", "the spatial retraction model", "spatial_retraction_hash",
+                          "spatial_retraction_target")
+
+
+@memo(1)
 def torsion_module() -> ModuleType:
     """The generated module of the probe's torsional boundary problem."""
     return _single_module("torsion", "the torsional boundary problem", "torsion_hash", "torsion_target")
@@ -353,8 +360,8 @@ def fingerprint(name: str) -> str:
     """The derivation-input hash (``INPUTS_SHA256``, the one its header carries) of the
     generated module ``name``: ``docking_n10``, ``retraction_n5``, ``boundary``,
     ``spatial_docking``, ``torsion`` or ``profile``; the module is loaded (committed or cached) if it was not."""
-    singles = {"boundary": boundary_module, "spatial_docking": spatial_module, "torsion": torsion_module,
-               "profile": profile_module}
+    singles = {"boundary": boundary_module, "spatial_docking": spatial_module,
+               "spatial_retraction": spatial_retraction_module, "torsion": torsion_module, "profile": profile_module}
     if name in singles:
         return singles[name]().INPUTS_SHA256
     configuration, _, links = name.rpartition("_n")

@@ -36,12 +36,14 @@ def compiler() -> str | None:
 
 
 def compile_functions(functions: list[ca.Function], optimisation: str = "-O2", log=None,
-                      derivatives: tuple[ca.Function, ...] = ()) -> list[ca.Function]:
+                      derivatives: tuple[ca.Function, ...] = (), options: dict | None = None) -> list[ca.Function]:
     """``functions`` compiled into one shared library, or loaded from the cache if it is there,
     as CasADi external functions with the same names, inputs, outputs and sparsity. The
     ``derivatives`` (e.g. ``f.forward(1)``, ``f.reverse(1)``) go into the library too, where
-    CasADi finds them by name when it differentiates the external ``f``. ``log(msg)`` hears of
-    a compilation. Raises RuntimeError naming the compiler when there is none or it fails.
+    CasADi finds them by name when it differentiates the external ``f``; ``options`` go to
+    ``casadi.external`` (e.g. ``{"enable_fd": True}``: derivatives by finite differences, for
+    a function whose derivatives a caller needs to exist but never evaluates). ``log(msg)``
+    hears of a compilation. Raises RuntimeError naming the compiler when there is none or it fails.
 
     A cached library is loaded only after its bytes match the SHA-256 recorded when it was
     built (casadock.model.cache): a truncated or altered file is discarded and rebuilt, never
@@ -78,7 +80,7 @@ def compile_functions(functions: list[ca.Function], optimisation: str = "-O2", l
             raise RuntimeError(f"compiling {names} with {cc} failed: "
                                f"{detail.splitlines()[-1] if detail else exc!r}") from None
         try:
-            loaded = _external(functions, lib, fresh=attempt > 0)
+            loaded = _external(functions, lib, fresh=attempt > 0, options=options or {})
         except RuntimeError as exc:
             if attempt:
                 raise RuntimeError(f"the compiled library {lib} does not load: {str(exc).splitlines()[-1]}") from None
@@ -93,16 +95,16 @@ def compile_functions(functions: list[ca.Function], optimisation: str = "-O2", l
     raise AssertionError("unreachable")
 
 
-def _external(functions: list[ca.Function], lib: Path, fresh: bool) -> list[ca.Function]:
+def _external(functions: list[ca.Function], lib: Path, fresh: bool, options: dict) -> list[ca.Function]:
     """``functions`` loaded from ``lib``; ``fresh``: through a new name, since the dynamic loader
     hands a process the library it already loaded from a path again, even after the file
     under that path was discarded and rebuilt."""
     if not fresh:
-        return [ca.external(f.name(), str(lib)) for f in functions]
+        return [ca.external(f.name(), str(lib), options) for f in functions]
     alias = lib.with_name(f".{lib.stem}.{os.getpid()}.{time.monotonic_ns()}.so")
     shutil.copyfile(lib, alias)
     try:
-        return [ca.external(f.name(), str(alias)) for f in functions]
+        return [ca.external(f.name(), str(alias), options) for f in functions]
     finally:
         alias.unlink(missing_ok=True)  # the process keeps its mapping
 

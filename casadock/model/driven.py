@@ -65,6 +65,8 @@ class RetractionModel:
     mid_acceleration: ca.Function
     signals: ca.Function
 
+    nu = 2  # jerk, tau
+
     @property
     def nq(self) -> int:
         return self.chain.nq

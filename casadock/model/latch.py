@@ -54,3 +54,31 @@ def latched_state(model: RetractionModel, p: np.ndarray, docking_x: np.ndarray) 
     x[nr:2 * nr][model.free] = qd_r
     return x
 
+
+
+def spatial_latched_state(model, p: np.ndarray, docking, p_docking: np.ndarray, docking_x: np.ndarray) -> np.ndarray:
+    """Map a spatial docking state (the tip at the throat; casadock.model.spatial) onto the
+    welded spatial retraction model (casadock.model.spatial_retraction), as the planar latch:
+
+    positions: the tug and the joints as they are, all of the probe deployed; the debris placed
+    by the weld, its axis along link n and its centre ``nozzle.throat_distance`` beyond the tip
+    (its roll about its axis is immaterial: it is axisymmetric). Velocities: a perfectly
+    plastic latch, the welded motions' velocities w = (omega_tug, v_tug, alpha') that keep the
+    generalised momentum, (J^T M J) w = J^T M (docking velocities), with the debris' angular
+    velocity and its centre's velocity (inertial) carried over to where the weld puts it;
+    linear momentum is kept exactly, angular momentum changes by the debris' displacement.
+    The length is held (l' = 0)."""
+    DL, RL = docking.layout, model.layout
+    x = np.zeros(model.nx)
+    x[RL.r_tug], x[RL.q_tug], x[RL.alpha] = docking_x[DL.r_tug], docking_x[DL.q_tug], docking_x[DL.alpha]
+    x[RL.length] = model.parameter(p, "probe.length")
+    x[RL.velocities] = docking_x[DL.omega_tug.start:DL.alpha_dot.stop]
+    points, centre, R_n = (np.asarray(v) for v in model.geometry(x, p))
+    origin = points[:, model.links - 1]  # link n's root-side joint
+    R_d = np.asarray(docking.geometry(docking_x, p_docking)[1])
+    omega = R_d @ docking_x[DL.omega_debris]
+    v_origin = R_d @ docking_x[DL.v_debris] + np.cross(omega, origin - centre.ravel())
+    twist = np.r_[R_n.T @ omega, R_n.T @ v_origin]
+    M, g = (np.asarray(v) for v in model.latch(x, np.asarray(p)[:model.n_generated], twist))
+    x[RL.velocities] = np.linalg.solve(M, g.ravel())
+    return x

@@ -240,14 +240,12 @@ def _chain(fns: dict, x, p, links: list, h, a_root, layout: SpatialLayout) -> _C
     return chain
 
 
-def _articulated(chain: _Chain, taus: list, tip_force) -> tuple:
+def articulated(chain: _Chain, forces: list, taus: list) -> tuple:
     """The articulated-body algorithm on the floating tree: the tug's spatial acceleration
-    (its frame) and each joint's alpha''. ``tip_force`` is the external spatial force on link n
-    about its origin, in its frame."""
+    (its frame) and each joint's alpha''. ``forces``: each body's bias force less the external
+    forces on it, about its frame's origin in its frame (for a rigid body v x* I v)."""
     n = len(chain.transforms)
-    IA = list(chain.inertias)
-    pA = [_cross_force(v, ca.mtimes(I, v)) for v, I in zip(chain.velocities, chain.inertias)]
-    pA[n] = pA[n] - tip_force
+    IA, pA = list(chain.inertias), list(forces)
     U, D_inv, u = [None] * n, [None] * n, [None] * n
     for i in reversed(range(n)):
         k = i + 1
@@ -306,7 +304,9 @@ def spatial_model(links: int) -> SpatialModel:
     f_link = ca.mtimes([R_n.T, R_d, force_d])
     tip_force = ca.vertcat(ca.cross(reach, f_link), f_link)
 
-    a_tug, alpha_ddot = _articulated(chain, taus, tip_force)
+    forces = [_cross_force(v, ca.mtimes(I, v)) for v, I in zip(chain.velocities, chain.inertias)]
+    forces[n] = forces[n] - tip_force
+    a_tug, alpha_ddot = articulated(chain, forces, taus)
 
     tug_mass, _, m_d, I_d = fns["bodies"](generated)
     torque_d = ca.cross(tip_d, -force_d)

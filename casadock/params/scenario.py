@@ -50,6 +50,9 @@ class Probe:
     damping_ratio: float | None = param(None, "1", 0, 1, high_open=True,
                                         source="unset: docking 0 (the paper), retraction 0.01 (booms: 0.5-2 %)",
                                         doc="structural damping, the ratio of critical of every elastic mode")
+    torsional_damping_ratio: float | None = param(
+        None, "1", 0, 1, high_open=True, source="unset: probe.damping_ratio's (retraction 0.01)",
+        doc="structural damping of the torsional modes, the ratio of critical (spatial retraction)")
     torsional_stiffness: float | None = param(None, "N m^2", 0, low_open=True,
                                               source="unset: EJ/(1 + nu), a thin-walled round tube, nu = 0.33",
                                               doc="GJ (spatial model); each joint's twist spring is GJ/h")
@@ -157,6 +160,7 @@ class Scenario:
 SECTIONS = tuple(f.name for f in fields(Scenario))
 #: The parameters only the spatial model reads (the planar model would ignore them).
 SPATIAL_ONLY = ("tug.axial_inertia", "probe.torsional_stiffness", "probe.polar_inertia_per_length",
+                "probe.torsional_damping_ratio",
                 "debris.axial_inertia", "debris.spin_deg_s", "debris.tumble_axis_deg", "initial.offset_z",
                 "initial.tug_pitch_deg")
 #: each section's keys, in order (read once: a Scenario() per lookup cost most of value())

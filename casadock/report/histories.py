@@ -95,3 +95,21 @@ def write_retraction_history(result: RetractionResult, path, frequencies=None, f
             cols.append(f"omega{k + 1}_rad_s")
             data.append(np.interp(result.length, lengths, omegas[:, k]))
     write_table(path, cols, np.column_stack(data), fmt)
+
+
+def write_spatial_retraction_history(result, path, fmt: str = "csv") -> None:
+    """CSV of a spatial retraction (casadock.simulate.spatial_retraction): t, l, l', l'', the
+    tug's torque about its three axes, E_vib, T + V, work, mid-probe transverse acceleration
+    and actuator force."""
+    cols = ["t_s", "length_m", "rate_m_s", "acceleration_m_s2", "torque_x_N_m", "torque_y_N_m", "torque_z_N_m",
+            "vibration_energy_J", "energy_J", "work_J", "mid_acceleration_m_s2", "actuator_force_N"]
+    data = [result.t, result.length, result.rate, result.acceleration, *result.torque.T, result.vibration_energy,
+            result.energy, result.work, result.mid_acceleration, result.actuator_force]
+    write_table(path, cols, np.column_stack(data), fmt)
+
+
+def write_family_history(result, path, fmt: str = "csv") -> None:
+    """CSV of a spatial retraction's vibration energy by family at the control intervals' ends:
+    t, E_vib of bending about y, bending about z (the planar model's plane) and torsion."""
+    cols = ["t_s", "vibration_energy_bending_y_J", "vibration_energy_bending_z_J", "vibration_energy_torsion_J"]
+    write_table(path, cols, np.column_stack([result.family_t, result.family_energy]), fmt)

@@ -329,6 +329,33 @@ def retraction_figure(study, path: Path) -> Path:
     return _save(fig, path)
 
 
+def spatial_retraction_figure(result, path: Path) -> Path:
+    """A spatial retraction (casadock.simulate.spatial_retraction): the deployed length, the
+    vibration energy with its split by family (log scale: torsion and the bend out of the
+    plane can be orders below the planar bend), and the mid-probe transverse acceleration."""
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7.5), sharex=True)
+    axes[0].plot(result.t, result.length, color="tab:gray")
+    axes[0].set_ylabel("deployed length [m]")
+    axes[1].plot(result.t, result.vibration_energy, color="k", label=f"E_vib: {result.vibration_energy[-1]:.3g} J at the end")
+    for k, (name, color) in enumerate((("bending about y", "tab:orange"), ("bending about z", "tab:blue"),
+                                       ("torsion", "tab:green"))):
+        e = result.family_energy[:, k]
+        if np.any(e > 0):  # a family at rest has nothing to draw on a log scale
+            axes[1].plot(result.family_t, e, color=color, label=f"{name}: {e[-1]:.3g} J")
+    axes[1].set_yscale("log")
+    axes[1].set_ylabel("vibration energy [J]")
+    axes[1].legend(fontsize=8)
+    axes[2].plot(result.t, result.mid_acceleration, lw=0.7, color="tab:blue")
+    axes[2].set_yscale("symlog", linthresh=1.0)
+    axes[2].set_ylabel("mid-probe transverse\nacceleration [m/s$^2$]")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[-1].set_xlabel("time [s]")
+    _title(axes[0], f"Spatial retraction {result.length[0]:g} -> {result.length[-1]:.3g} m in {result.t[-1]:g} s, "
+           "constant rate, latched start")
+    return _save(fig, path)
+
+
 def mpc_figure(study, path: Path) -> Path:
     """E_vib(T) / constant rate per plant: the nominal open-loop optimum flown blind against the
     receding-horizon controller, and each plant's longest re-plan against the budget."""

@@ -109,7 +109,7 @@ def _scaled_integrator(model: RetractionModel, points: int, reltol: float, absto
 def _build_scaled_integrator(model: RetractionModel, points: int, reltol: float, abstol: float,
                              method: str) -> ca.Function:
     x = ca.MX.sym("x", model.nx)
-    pus = ca.MX.sym("pus", model.n_parameters + 3)
+    pus = ca.MX.sym("pus", model.n_parameters + model.nu + 1)
     p, u, span = pus[:model.n_parameters], pus[model.n_parameters:-1], pus[-1]
     xdot, _, _ = model.ode(x, u, p)
     dae = {"x": x, "p": pus, "ode": span * xdot}
@@ -122,12 +122,13 @@ def sweep_points(span: float, peak_step: float) -> int:
     return max(1, math.ceil(span / peak_step - 1e-9))
 
 
-def find_peaks(model: RetractionModel, p: np.ndarray, starts: np.ndarray, jerk: np.ndarray, torque: np.ndarray,
-               span: float, reltol: float, abstol: float, method: str = "cvodes",
-               peak_step: float = PEAK_STEP) -> Peaks:
+def find_peaks(model: RetractionModel, p: np.ndarray, starts: np.ndarray, controls: np.ndarray, span: float,
+               reltol: float, abstol: float, method: str = "cvodes", peak_step: float = PEAK_STEP) -> Peaks:
     """The peaks of the signals over the control intervals [k span, (k + 1) span], k = 0..N-1,
     each re-integrated from ``starts[k]`` (N x nx, the simulation's states at the intervals'
-    starts) under the held controls (jerk[k], torque[k])."""
+    starts) under the held controls ``controls[k]`` (N x nu: the jerk, then the torques).
+    ``model``: the planar retraction model or the spatial one (casadock.model.spatial_retraction):
+    its ``ode``, ``signals``, ``nx``, ``nu`` and ``n_parameters``."""
     m = sweep_points(span, peak_step)
     sweep = _scaled_integrator(model, m, max(reltol, SWEEP_TOLERANCE), max(abstol, SWEEP_TOLERANCE), method)
     zoom = _scaled_integrator(model, ZOOM_POINTS, reltol, abstol, method)
@@ -140,13 +141,14 @@ def find_peaks(model: RetractionModel, p: np.ndarray, starts: np.ndarray, jerk: 
     def run(F, x, u, width):
         return np.asarray(F(x0=x, p=np.concatenate([p, u, [width]]))["xf"])
 
-    S_prev = np.asarray(signals(starts[0], np.array([jerk[0], torque[0]]), p)).ravel()
+    controls = np.asarray(controls, float)
+    S_prev = np.asarray(signals(starts[0], controls[0], p)).ravel()
     best = [(float(S_prev[i]), 0.0) for i in range(3)]
     heaps: list[list] = [[], [], []]  # per signal: (sampled value, counter, interval, point before the maximum)
     counter = 0
     for k in range(len(starts)):
         interrupt.check()
-        u = np.array([jerk[k], torque[k]])
+        u = controls[k]
         try:
             S = np.asarray(sig_m(run(sweep, starts[k], u, span), u, p))
         except RuntimeError as exc:
@@ -175,7 +177,7 @@ def find_peaks(model: RetractionModel, p: np.ndarray, starts: np.ndarray, jerk: 
             wanted.setdefault((k, first), []).append(i)
     x, at = None, None  # the last state reached and its (interval, point)
     for (k, first), which in sorted(wanted.items()):
-        u = np.array([jerk[k], torque[k]])
+        u = controls[k]
         if at is None or at[0] != k:
             x, at = np.asarray(starts[k], float), (k, 0)
         if first > at[1]:

@@ -70,20 +70,33 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
     error (the summary's energy_balance_error_J)."""
     N, h = profile.intervals, profile.duration / profile.intervals
     fr = np.asarray(fractions if fractions is not None else np.arange(1, substeps + 1) / substeps, float)
-    _check_grid(model, N, len(fr))
-    grid = (np.arange(N)[:, None] * h + fr[None, :] * h).ravel()
-    u = np.vstack([np.repeat(profile.jerk, len(fr)), np.repeat(profile.torque, len(fr))])
+    check_grid(model.nx + 2 * model.nq + 12, N, len(fr))
+    controls = np.column_stack([profile.jerk, profile.torque])
+    t, X, W, starts = integrate(model, p, x0, controls, h, fr, reltol, abstol, method)
+    U = np.vstack([controls[:1], np.repeat(controls, len(fr), axis=0)]).T  # held just before each output point
+    peaks = find_peaks(model, p, starts, controls, h, reltol, abstol, method, peak_step)
+    return _result(model, p, t, X, U, W, peaks)
+
+
+def integrate(model, p: np.ndarray, x0: np.ndarray, controls: np.ndarray, h: float, fractions: np.ndarray,
+              reltol: float, abstol: float, method: str) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """A driven model (planar or spatial: its ``ode``, ``nx``, ``nu``, ``n_parameters``)
+    integrated over the control intervals of width ``h`` [s] under ``controls`` (N x nu), output
+    at ``fractions`` of each interval: (t [s], X (K x nx), W (2 x K: the work and the dissipated
+    energy [J]), the states at the intervals' starts (N x nx))."""
+    N = len(controls)
+    grid = (np.arange(N)[:, None] * h + fractions[None, :] * h).ravel()
     # One call per control interval: CVODES restarts at every switch of the jerk. (A single
     # call over the whole grid steps past a switch and interpolates back, an error in the
     # length far above the tolerances.)
-    step = _integrator(model, tuple(fr * h), reltol, abstol, method)
+    step = _integrator(model, tuple(fractions * h), reltol, abstol, method)
     xs, ws, x, w = [], [], np.asarray(x0, float), np.zeros(2)
     starts = []
     for k in range(N):
         starts.append(x)
         interrupt.check()
         try:
-            out = step(x0=x, p=p, u=np.array([profile.jerk[k], profile.torque[k]]))
+            out = step(x0=x, p=p, u=controls[k])
         except RuntimeError as exc:
             raise RuntimeError(f"the retraction integrator failed in interval {k} (t = {k * h:g} s): "
                                f"{str(exc).splitlines()[-1]}") from None
@@ -93,12 +106,9 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
         x, w = xf[:, -1], qf[:, -1]
     X = np.hstack([np.asarray(x0, float)[:, None], *xs]).T
     W = np.hstack([np.zeros((2, 1)), *ws])  # (work, dissipated)
-    t = np.concatenate([[0.0], grid])
-    U = np.hstack([u[:, :1], u])  # the control held just before each output point
     if not np.all(np.isfinite(X)):
         raise RuntimeError("the retraction state became non-finite")
-    peaks = find_peaks(model, p, np.array(starts), profile.jerk, profile.torque, h, reltol, abstol, method, peak_step)
-    return _result(model, p, t, X, U, W, peaks)
+    return np.concatenate([[0.0], grid]), X, W, np.array(starts)
 
 
 #: Bytes a retraction holds per output point and value: the state's pieces, their joined
@@ -106,10 +116,10 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
 GRID_BYTES = 8 * 4
 
 
-def _check_grid(model: RetractionModel, intervals: int, points: int) -> None:
+def check_grid(width: int, intervals: int, points: int) -> None:
     """ParameterError (exit 2) unless the histories on ``intervals`` x ``points`` output points
-    fit in this machine's memory: the state and the signals of :class:`RetractionResult`."""
-    width = model.nx + 2 * model.nq + 12
+    of ``width`` values each fit in this machine's memory (the state and the signals of a
+    retraction's result)."""
     n_i, n_s = label("intervals", "--intervals"), label("samples", "--samples")
     budget.check(intervals * points * width * GRID_BYTES,
                  f"{n_i} = {intervals} x {points} output points each ({n_s} and the collocation points) keep "
@@ -117,8 +127,8 @@ def _check_grid(model: RetractionModel, intervals: int, points: int) -> None:
                  lambda limit: f"at most {limit / (width * GRID_BYTES):.3g} points in all fit: fewer {n_s} or {n_i}")
 
 
-def _integrator(model: RetractionModel, grid: tuple, reltol: float, abstol: float, method: str) -> ca.Function:
-    x, u, p = ca.MX.sym("x", model.nx), ca.MX.sym("u", 2), ca.MX.sym("p", model.n_parameters)
+def _integrator(model, grid: tuple, reltol: float, abstol: float, method: str) -> ca.Function:
+    x, u, p = ca.MX.sym("x", model.nx), ca.MX.sym("u", model.nu), ca.MX.sym("p", model.n_parameters)
     xdot, power, dissipation = model.ode(x, u, p)
     dae = {"x": x, "u": u, "p": p, "ode": xdot, "quad": ca.vertcat(power, dissipation)}
     # Adams with functional iteration: faster than BDF here at the same tolerance (the high
