@@ -16,7 +16,8 @@ import math
 import numpy as np
 
 from casadock import presets
-from casadock.model import chain_model, chain_modes, latched_state, linearised, retraction_model, slow_part
+from casadock.model import (chain_model, chain_modes, latched_state, linearised, retraction_model, retraction_parameters,
+                            slow_part)
 from casadock.simulate import SimulationOptions, simulate_docking
 
 
@@ -31,7 +32,8 @@ def main() -> None:
     dock = chain_model("docking", sc.probe.links)
     H_dock = float(dock["momentum"](docking.x[-1][:dock.nq], docking.x[-1][dock.nq:], p)[1])
     H_latch = float(m.chain["momentum"](x[:nq], x[nq:2 * nq], p)[1])
-    E = lambda y: float(m.vibration_energy(y[:nq], y[nq:2 * nq], p))  # noqa: E731
+    p_model = retraction_parameters(m, sc)  # the model's whole vector: the chain's numbers and the damping series
+    E = lambda y: float(m.vibration_energy(y[:nq], y[nq:2 * nq], p_model))  # noqa: E731
     print(f"docked at {docking.t_event:.4f} s; angular momentum about the origin: docking state {H_dock:.1f}, "
           f"latched {H_latch:.1f} kg m^2/s")
     print(f"E_vib latched: {E(x):.1f} J; its first two modes (slow_part): {E(slow_part(m, p, x, 2)):.1f} J")

@@ -46,9 +46,18 @@ def test_spatial_section_writes_its_table_scene_and_summaries(tmp_path):
     assert (tmp_path / "scene_3d.png").stat().st_size > 0 and "scene_3d.png" in text
     summaries = json.loads((tmp_path / "spatial_docking_summary.json").read_text())
     assert len(summaries) == 1 + len(reproduce.SPATIAL_STARTS)
-    rows = [ln for ln in text.splitlines() if ln.startswith("| the paper's") or ln.startswith(("| out of", "| nutating"))]
-    assert len(rows) == 3 and all("docked" in r for r in rows), rows
+    rows = [ln for ln in text.splitlines() if ln.startswith(("| the paper's", "| out of", "| nutating"))]
+    docking, retraction = rows[:3], rows[3:]
+    assert len(rows) == 6 and all("docked" in r for r in docking), rows
     assert "contacts in both" in text  # the planar start: the planar model's contacts
+    # the spatial retraction from each docking: the planar start's stays in the plane
+    retracted = json.loads((tmp_path / "spatial_retraction_summary.json").read_text())
+    assert list(retracted) == list(summaries)
+    planar = retracted["the paper's (planar)"]["final_vibration_energy_by_family_J"]
+    assert planar["bending_y"] == 0 and planar["torsion"] == 0 and planar["bending_z"] > 0
+    assert all(r["final_vibration_energy_by_family_J"]["torsion"] > 0 for n, r in retracted.items() if n != "the paper's (planar)")
+    assert "retraction_spatial.png" in text and (tmp_path / "retraction_spatial.png").stat().st_size > 0
+    assert len(retraction) == 3
 
 
 def test_spin_sense_section_docks_both_senses(tmp_path):

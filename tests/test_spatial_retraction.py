@@ -14,7 +14,7 @@ from casadock.analyse.torsion import torsional_frequencies
 from casadock.drive import Manoeuvre, Profile, constant_rate_profile
 from casadock.model import retraction_model, retraction_parameters
 from casadock.model.damping import eigenproblem
-from casadock.model.spatial_retraction import FAMILIES, family_energies, spatial_retraction_model
+from casadock.model.spatial_retraction import FAMILIES, family_energies, planar_state_in_space, spatial_retraction_model
 from casadock.params import ParameterError, presets
 from casadock.simulate import simulate_retraction
 from casadock.simulate.spatial_retraction import simulate_spatial_retraction
@@ -99,28 +99,6 @@ def test_rigid_motion_has_no_vibration_energy():
     assert np.abs(family_energies(model, p, x[None])).max() < 1e-9
 
 
-def _planar_to_spatial(model, planar, xp):
-    """The planar retraction state as the spatial one (the plane x-y, bends about z)."""
-    ch, nq, n, L = planar.chain, planar.nq, model.links, model.layout
-    q, qd = xp[:nq], xp[nq:2 * nq]
-    g = lambda name, v: v[ch.index(name)]  # noqa: E731
-    th, thd = g("theta_tug", q), g("theta_tug", qd)
-    phi = np.array([g(f"phi_{i}", q) for i in range(1, n + 1)])
-    phid = np.array([g(f"phi_{i}", qd) for i in range(1, n + 1)])
-    x = np.zeros(model.nx)
-    x[L.r_tug] = [g("x_tug", q), g("y_tug", q), 0]
-    x[L.q_tug] = [np.cos(th / 2), 0, 0, np.sin(th / 2)]
-    alpha, alpha_dot = np.zeros(3 * n), np.zeros(3 * n)
-    alpha[2::3], alpha_dot[2::3] = np.diff(np.r_[th, phi]), np.diff(np.r_[thd, phid])
-    x[L.alpha], x[L.alpha_dot] = alpha, alpha_dot
-    x[L.length], x[L.rate], x[L.acceleration] = g("length", q), g("length", qd), xp[-1]
-    x[L.omega_tug] = [0, 0, thd]
-    c, s = np.cos(th), np.sin(th)
-    vx, vy = g("x_tug", qd), g("y_tug", qd)
-    x[L.v_tug] = [c * vx + s * vy, -s * vx + c * vy, 0]
-    return x
-
-
 def _restriction(links: int, manoeuvre: Manoeuvre, profile: Profile, tolerance: float = 1e-8):
     sc = _scenario(links)
     planar = retraction_model(links)
@@ -128,7 +106,7 @@ def _restriction(links: int, manoeuvre: Manoeuvre, profile: Profile, tolerance: 
     xp = initial_state(sc, planar, manoeuvre, "latched")
     model = spatial_retraction_model(links)
     ps = model.parameter_vector(sc)
-    xs = _planar_to_spatial(model, planar, xp)
+    xs = planar_state_in_space(model, planar, xp)
     assert abs(float(model.vibration_energy(xs, ps)) / float(planar.vibration_energy(xp[:planar.nq], xp[planar.nq:2 * planar.nq], pp)) - 1) < 1e-12
     tol = dict(reltol=tolerance, abstol=tolerance)
     return simulate_retraction(planar, pp, xp, profile, **tol), simulate_spatial_retraction(model, ps, xs, profile.in_space(), **tol)
@@ -258,3 +236,103 @@ def test_cli_spatial_retraction_json_and_out(tmp_path, capsys):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["metadata.json", "retraction_spatial.png",
                                                         "retraction_spatial_constant.csv",
                                                         "retraction_spatial_families.csv"]
+
+
+@pytest.mark.slow
+def test_planar_restriction_of_the_optimal_rate_and_torque_plan():
+    """The planar model's optimal rate + torque plan (n = 3), flown on both models from the planar
+    latched start: E_vib(T) and the energy balance agree to 1e-6."""
+    from casadock.ocp import ControlProblem
+    from casadock.studies import retract
+
+    sc = _scenario(3)
+    study = retract(sc, Manoeuvre(), strategy="optimal", problem=ControlProblem(torque=True))
+    assert study.solution.success
+    profile = study.solution.profile
+    assert np.abs(profile.torque).max() > 1.0  # the plan does use the torque
+    planar, spatial = _restriction(3, Manoeuvre(), profile, tolerance=1e-10)
+    assert abs(spatial.summary.final_vibration_energy_J / planar.summary.final_vibration_energy_J - 1) < 1e-6
+    assert abs(spatial.summary.actuator_work_J / planar.summary.actuator_work_J - 1) < 1e-6
+    for res in (planar, spatial):
+        assert res.summary.energy_balance_error_J < 1e-6 * res.summary.dissipated_energy_J
+
+
+@pytest.mark.slow
+def test_the_latch_keeps_the_linear_momentum_and_the_plane():
+    """The spatial latch of the spatial docking (n = 3): linear momentum kept exactly, a planar
+    docking latched into a planar state, its E_vib(0) the planar latch's to the docking
+    stages' agreement; out of the plane (offset_z = 0.5 m) every family carries energy."""
+    from casadock.model.latch import spatial_latched_state
+    from casadock.model.spatial import spatial_model
+    from casadock.simulate import SimulationOptions
+    from casadock.simulate.spatial_docking import simulate_spatial_docking
+
+    model = spatial_retraction_model(3)
+    dock = spatial_model(3)
+    for offset_z in (0.0, 0.5):
+        sc = _scenario(3)
+        sc = dataclasses.replace(sc, initial=dataclasses.replace(sc.initial, offset_z=offset_z))
+        docking = simulate_spatial_docking(sc, SimulationOptions(compiled=True))
+        assert docking.docked
+        pd, p = dock.parameter_vector(sc), model.parameter_vector(sc)
+        x = spatial_latched_state(model, p, dock, pd, docking.x[-1])
+        before = np.asarray(dock.momentum(docking.x[-1], pd)[0]).ravel()
+        after = np.asarray(model.momentum(x, p)[0]).ravel()
+        np.testing.assert_allclose(after, before, rtol=0, atol=1e-10 * np.abs(before).max())
+        families = family_energies(model, p, x[None])[0]
+        if offset_z == 0:
+            L = model.layout
+            assert np.abs(x[L.alpha][0::3]).max() < 1e-12 and np.abs(x[L.alpha][1::3]).max() < 1e-12
+            assert families[0] < 1e-12 and families[2] < 1e-12
+            planar = retraction_model(3)
+            xp = initial_state(sc, planar, Manoeuvre(), "latched")
+            e_planar = float(planar.vibration_energy(xp[:planar.nq], xp[planar.nq:2 * planar.nq],
+                                                     retraction_parameters(planar, sc)))
+            assert abs(float(model.vibration_energy(x, p)) / e_planar - 1) < 1e-4
+        else:
+            assert np.all(families > 1e-4)
+
+
+@pytest.mark.slow
+def test_retraction_animation_draws_the_run(tmp_path):
+    from PIL import Image
+
+    from casadock.report.scene3d import retraction_animation
+    from casadock.studies.spatial_retraction import retract_spatial
+
+    sc = _scenario(2)
+    study = retract_spatial(sc, Manoeuvre(10.0, 9.0, 10.0, 50))
+    path = retraction_animation(study.baseline, sc, tmp_path / "r.gif", frames=3)
+    assert Image.open(path).n_frames == 3
+
+
+def test_the_family_split_is_the_planar_chains_modal_projection():
+    """At the planar latched state (n = 3), bending about z carries the planar chain's linear
+    modal energy about the straight probe along the tug's axis, computed from the planar model's
+    own modes (casadock.model.chain_modes, as docs/retraction_latched.py does), and the other
+    families nothing."""
+    import math
+
+    from casadock.model import chain_modes, linearised
+
+    links = 3
+    sc = _scenario(links)
+    planar = retraction_model(links)
+    pp = retraction_parameters(planar, sc)
+    xp = initial_state(sc, planar, Manoeuvre(), "latched")
+    nq = planar.nq
+    M, _, free = linearised(planar, pp, 10.0)
+    omega, S = chain_modes(planar, pp, 10.0)
+    q, qd = xp[:nq], xp[nq:2 * nq]
+    th = q[planar.chain.index("theta_tug")]
+    c, s = math.cos(th), math.sin(th)
+    angles = [k for k in free if planar.chain.coordinates[k].startswith(("theta", "phi"))]
+    delta = np.zeros(nq)
+    delta[angles] = q[angles] - th
+    rate = qd.copy()
+    rate[0:2] = np.array([[c, s], [-s, c]]) @ qd[0:2]
+    eta, eta_dot = S.T @ M @ delta[free], S.T @ M @ rate[free]
+    expected = 0.5 * float(eta_dot @ eta_dot + (omega * eta) @ (omega * eta))
+    model = spatial_retraction_model(links)
+    families = family_energies(model, model.parameter_vector(sc), planar_state_in_space(model, planar, xp)[None])[0]
+    assert abs(families[1] / expected - 1) < 1e-9 and families[0] == 0 and families[2] == 0

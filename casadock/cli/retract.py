@@ -83,6 +83,8 @@ def register(ap) -> None:
     ap.add_argument("--out", type=path_arg, metavar="DIR",
                     help="write the histories (CSV) and the comparison plot (PNG), constant vs optimal; "
                     "metadata.json: the scenario, the options, the version and the generated models' hashes")
+    ap.add_argument("--animate", action="store_true",
+                    help="--model spatial: also write an animated GIF of the retraction in three dimensions into --out")
     ap.add_argument("--format", choices=FORMATS, default="csv",
                     help="--out's histories: CSV text, or numpy's compressed .npz (one array per column) [%(default)s]")
     ap.set_defaults(func=run)
@@ -115,6 +117,8 @@ def study_settings(args):
     model = getattr(args, "model", "planar")
     if model == "spatial":
         _check_spatial(args)
+    if getattr(args, "animate", False) and (model != "spatial" or args.out is None):
+        raise ParameterError("--animate draws the spatial retraction into --out DIR: give --model spatial and --out")
     if args.torque is not None and args.strategy == "constant":
         raise ParameterError("--torque needs --strategy optimal or mpc: the constant rate flies no torque")
     for name, value, allowed in (("--strategy", args.strategy, STRATEGIES + ("mpc",)), ("--start", args.start, STARTS),
@@ -200,6 +204,12 @@ def _spatial(args, sc, kwargs, prov, out) -> int:
         write_spatial_retraction_history(study.baseline, out / files[0], fmt=args.format)
         write_family_history(study.baseline, out / files[1], fmt=args.format)
         spatial_retraction_figure(study.baseline, out / files[2])
+        if args.animate:
+            from ..report.scene3d import retraction_animation
+
+            with progress.stage("retract: animation"):
+                files.append("retraction_3d.gif")
+                retraction_animation(study.baseline, sc, out / files[-1])
         write_metadata(out, {**prov, "summary": summary.to_json()}, files)
     if args.json:
         emit_json({**summary.to_json(), "provenance": prov})

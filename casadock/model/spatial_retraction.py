@@ -236,6 +236,31 @@ def family_energies(model: SpatialRetractionModel, p: np.ndarray, X: np.ndarray)
     return out
 
 
+def planar_state_in_space(model: SpatialRetractionModel, planar, xp: np.ndarray) -> np.ndarray:
+    """A state ``xp`` of the planar retraction model ``planar`` (casadock.model.driven) as the
+    spatial model's: the plane x-y, the tug turned about z by theta_tug, each joint's bend about
+    z the planar chain's relative angle (phi_1 - theta_tug, phi_j - phi_(j-1)), the tug's
+    velocities in its frame; the planar special case every spatial result is tested against."""
+    ch, nq, n, L = planar.chain, planar.nq, model.links, model.layout
+    q, qd = xp[:nq], xp[nq:2 * nq]
+    g = lambda name, v: v[ch.index(name)]  # noqa: E731
+    th, thd = g("theta_tug", q), g("theta_tug", qd)
+    phi = np.array([g(f"phi_{i}", q) for i in range(1, n + 1)])
+    phid = np.array([g(f"phi_{i}", qd) for i in range(1, n + 1)])
+    x = np.zeros(model.nx)
+    x[L.r_tug] = [g("x_tug", q), g("y_tug", q), 0]
+    x[L.q_tug] = [np.cos(th / 2), 0, 0, np.sin(th / 2)]
+    alpha, alpha_dot = np.zeros(3 * n), np.zeros(3 * n)
+    alpha[2::3], alpha_dot[2::3] = np.diff(np.r_[th, phi]), np.diff(np.r_[thd, phid])
+    x[L.alpha], x[L.alpha_dot] = alpha, alpha_dot
+    x[L.length], x[L.rate], x[L.acceleration] = g("length", q), g("length", qd), xp[-1]
+    x[L.omega_tug] = [0, 0, thd]
+    c, s = np.cos(th), np.sin(th)
+    vx, vy = g("x_tug", qd), g("y_tug", qd)
+    x[L.v_tug] = [c * vx + s * vy, -s * vx + c * vy, 0]
+    return x
+
+
 @memo(16)
 def compiled_model(links: int) -> SpatialRetractionModel:
     """:func:`spatial_retraction_model` with its ODE compiled to C (casadock.model.compiled: once

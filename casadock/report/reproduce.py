@@ -397,6 +397,7 @@ def spatial_section(out: Path, full: bool = False) -> str:
                 f"| {r.peak_tug_roll_acceleration_deg_s2:.3g} | {r.peak_root_torsion_N_m:.3g} |")
 
     rows = "\n".join(row(n, r.summary) for n, r in runs.items())
+    retraction = _spatial_retraction(out, base, runs)
     paper = runs["the paper's (planar)"].summary
     differences = {k: abs(getattr(paper, k) / getattr(planar, k) - 1) for k in
                    ("t_dock_s", "peak_tug_angular_acceleration_deg_s2", "peak_contact_force_N") if getattr(planar, k)}
@@ -421,6 +422,48 @@ tests/test_spatial_docking.py). Summaries in `spatial_docking_summary.json`.
 The start out of the plane, at its first contact and docked (the tip's path in red):
 
 ![the 3-D scene](scene_3d.png)
+
+{retraction}"""
+
+
+def _spatial_retraction(out: Path, base, runs: dict) -> str:
+    """The spatial retraction from each spatial docking of ``runs`` (latched), constant rate
+    10 -> 5 m in 60 s: E_vib by family at the start and the end; the figure of the nutating one."""
+    from ..studies.spatial_retraction import retract_spatial
+    from .plots import spatial_retraction_figure
+
+    studies = {}
+    for name, docking in runs.items():
+        values = SPATIAL_STARTS.get(name, {})
+        with progress.stage(f"reproduce: spatial retraction, {name.split(' (')[0]}"):
+            studies[name] = retract_spatial(base.with_values(values) if values else base, docking=docking)
+    last = list(studies)[-1]
+    spatial_retraction_figure(studies[last].baseline, out / "retraction_spatial.png")
+    summaries = {n: s.summary() for n, s in studies.items()}
+    write_text(out / "spatial_retraction_summary.json",
+               json.dumps({n: s.to_json() for n, s in summaries.items()}, indent=2))
+
+    def split(e):
+        return f"{e.bending_y:.3g} / {e.bending_z:.3g} / {e.torsion:.3g}"
+
+    rows = "\n".join(f"| {n} | {s.initial_vibration_energy_J:.4g} | {split(s.initial_vibration_energy_by_family_J)} "
+                     f"| {s.final_vibration_energy_J:.4g} | {split(s.final_vibration_energy_by_family_J)} "
+                     f"| {s.peak_mid_acceleration_m_s2:.4g} |" for n, s in summaries.items())
+    shown = last.split(" (")[0]
+    return f"""### The retraction in three dimensions
+
+Each docking above latched and reeled in at the constant rate, 10 -> 5 m in 60 s
+(`casadock retract --model spatial --strategy constant`; docs/spatial_retraction.md). E_vib by
+family is bending about y / bending about z (the planar model's plane) / torsion [J], through the
+frozen chain's modes (a linear split: the families sum close to E_vib, not exactly to it):
+
+| start | E_vib(0) [J] | by family | E_vib(T) [J] | by family | peak mid-probe acceleration [m/s²] |
+|---|---|---|---|---|---|
+{rows}
+
+Summaries in `spatial_retraction_summary.json`; the {shown}:
+
+![spatial retraction](retraction_spatial.png)
 """
 
 

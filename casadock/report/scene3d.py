@@ -1,6 +1,7 @@
 """Pictures of a spatial docking (casadock.simulate.spatial_docking): the scene in three
 dimensions at the first contact and at the end (docked, or where the run stopped), and an
-animation. The probe's points and the debris' attitude come from the model's own geometry
+animation; and of a spatial retraction (casadock.simulate.spatial_retraction): its animation,
+the debris welded to the probe's tip. The probe's points and the debris' attitude come from the model's own geometry
 function, the cone from the scenario's nozzle: the picture is drawn from the same numbers the
 simulation integrated."""
 
@@ -54,8 +55,8 @@ def _cone(scenario, rotation: np.ndarray, centre: np.ndarray) -> tuple[np.ndarra
     return lines, rings
 
 
-def _draw(ax, result, k: int, probe, rotation, centre, tip, title: str) -> None:
-    lines, rings = _cone(result.scenario, rotation[k], centre[k])
+def _draw(ax, scenario, k: int, probe, rotation, centre, tip, title: str) -> None:
+    lines, rings = _cone(scenario, rotation[k], centre[k])
     for seg in lines:
         ax.plot(*seg.T, color="0.6", lw=0.6)
     for ring in rings:
@@ -70,10 +71,11 @@ def _draw(ax, result, k: int, probe, rotation, centre, tip, title: str) -> None:
     ax.set_title(title, fontsize=9)
 
 
-def _frame(ax, probe, centre, scenario) -> None:
-    """Equal scales on the three axes, around the probe's tip half and the nozzle."""
-    tip_half = probe[:, :, probe.shape[2] // 2:]
-    pts = np.concatenate([tip_half.transpose(0, 2, 1).reshape(-1, 3), centre])
+def _frame(ax, probe, centre, scenario, whole: bool = False) -> None:
+    """Equal scales on the three axes, around the probe's tip half (or, ``whole``, all of it)
+    and the nozzle."""
+    shown = probe if whole else probe[:, :, probe.shape[2] // 2:]
+    pts = np.concatenate([shown.transpose(0, 2, 1).reshape(-1, 3), centre])
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     mid, half = (lo + hi) / 2, max((hi - lo).max() / 2, scenario.nozzle.exit_distance)
     for setter, m in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), mid):
@@ -92,7 +94,7 @@ def spatial_scene(result, path: Path) -> Path:
     for i, (k, what) in enumerate(((k_first, "first contact" if first is not None else "start"),
                                    (k_last, ends[result.outcome])), start=1):
         ax = fig.add_subplot(1, 2, i, projection="3d")
-        _draw(ax, result, k, probe, rotation, centre, tip, f"{what}, t = {result.t[k]:.4f} s")
+        _draw(ax, result.scenario, k, probe, rotation, centre, tip, f"{what}, t = {result.t[k]:.4f} s")
         _frame(ax, probe, centre, result.scenario)
         if i == 1:
             ax.legend(loc="upper left", fontsize=7)
@@ -109,18 +111,41 @@ def spatial_scene(result, path: Path) -> Path:
 
 def spatial_animation(result, path: Path, frames: int = 120, fps: int = 15, dpi: int = 80) -> Path:
     """Animated GIF of the whole run, ``frames`` frames evenly in time (matplotlib's PillowWriter)."""
+    return _animate(result.t, result.scenario, _geometry(result), path, frames, fps, dpi, whole=False)
+
+
+def _retraction_geometry(result, scenario) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`_geometry`'s arrays for a spatial retraction, from its model's geometry function."""
+    from ..model.spatial_retraction import spatial_retraction_model
+
+    model = spatial_retraction_model(scenario.probe.links)
+    p = model.parameter_vector(scenario)
+    N = len(result.t)
+    probe, centre, rotation = model.geometry.map(N)(result.x.T, p)
+    probe = np.asarray(probe).reshape(3, N, -1).transpose(1, 0, 2)
+    rotation = np.asarray(rotation).reshape(3, N, 3).transpose(1, 0, 2)
+    return probe, rotation, np.asarray(centre).T, probe[:, :, -1]
+
+
+def retraction_animation(result, scenario, path: Path, frames: int = 120, fps: int = 15, dpi: int = 80) -> Path:
+    """Animated GIF of a spatial retraction of ``scenario``: the probe reeled in, the debris'
+    nozzle welded at its tip, the tip's path."""
+    return _animate(result.t, scenario, _retraction_geometry(result, scenario), path, frames, fps, dpi, whole=True)
+
+
+def _animate(t, scenario, geometry, path: Path, frames: int, fps: int, dpi: int, whole: bool) -> Path:
     from matplotlib.animation import FuncAnimation, PillowWriter
 
-    probe, rotation, centre, tip = _geometry(result)
-    rows = np.unique(np.linspace(0, len(result.t) - 1, frames).round().astype(int))
+    probe, rotation, centre, tip = geometry
+    rows = np.unique(np.linspace(0, len(t) - 1, frames).round().astype(int))
     fig = plt.figure(figsize=(6, 5.5))
     ax = fig.add_subplot(projection="3d")
 
     def draw(i):
         ax.cla()
         k = rows[i]
-        _draw(ax, result, k, probe, rotation, centre, tip, f"t = {result.t[k]:.3f} s")
-        _frame(ax, probe, centre, result.scenario)
+        _draw(ax, scenario, k, probe, rotation, centre, tip, f"t = {t[k]:.3f} s")
+        _frame(ax, probe, centre, scenario, whole)
 
     anim = FuncAnimation(fig, draw, frames=rows.size, blit=False)
     tmp = path.with_name(f".{path.stem}.tmp.gif")  # Pillow reads the format off the name's ending

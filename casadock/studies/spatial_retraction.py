@@ -14,7 +14,7 @@ from ..ocp import ControlProblem, output_fractions
 from ..params import ParameterError, Scenario, require, validate
 from ..drive import Manoeuvre, Profile, check_manoeuvre, constant_rate_profile
 from ..simulate import SimulationOptions
-from ..simulate.spatial_docking import simulate_spatial_docking
+from ..simulate.spatial_docking import SpatialDockingResult, simulate_spatial_docking
 from ..simulate.spatial_retraction import FamilyEnergies, SpatialRetractionResult, simulate_spatial_retraction
 from .latched import check_start, damped_from
 from .retraction import TOLERANCE, RetractionStudySummary
@@ -72,9 +72,11 @@ class SpatialRetractionStudy:
         )
 
 
-def spatial_latched_start(scenario: Scenario, model: SpatialRetractionModel, p: np.ndarray) -> np.ndarray:
-    """x0: the spatial docking of ``scenario`` run to the docking instant and latched."""
-    docking = simulate_spatial_docking(scenario, SimulationOptions(compiled=True))
+def spatial_latched_start(scenario: Scenario, model: SpatialRetractionModel, p: np.ndarray,
+                          docking: SpatialDockingResult | None = None) -> np.ndarray:
+    """x0: the spatial docking of ``scenario`` (``docking``, or run here) to the docking
+    instant, latched."""
+    docking = docking or simulate_spatial_docking(scenario, SimulationOptions(compiled=True))
     if not docking.docked:
         raise ParameterError(f"the spatial docking of this scenario ended {docking.outcome!r}, not docked: there is "
                              "no latched state to retract from")
@@ -83,9 +85,11 @@ def spatial_latched_start(scenario: Scenario, model: SpatialRetractionModel, p: 
 
 
 def retract_spatial(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "constant",
-                    samples: int = 10, tolerance: float = TOLERANCE, log=None) -> SpatialRetractionStudy:
+                    samples: int = 10, tolerance: float = TOLERANCE, log=None,
+                    docking: SpatialDockingResult | None = None) -> SpatialRetractionStudy:
     """Retract in three dimensions from the latched start by ``strategy`` (the constant rate so
-    far), for ``scenario.probe.links`` links; ``log(message)`` reports progress."""
+    far), for ``scenario.probe.links`` links; ``log(message)`` reports progress. ``docking``:
+    the scenario's spatial docking if it was run already (else it is run here)."""
     require("strategy", strategy, choices=SPATIAL_STRATEGIES)
     require("samples", samples, "1", 1, 1000, integer=True, cli="--samples")
     require("tolerance", tolerance, "1", 1e-14, 1e-4, cli="--tolerance")
@@ -96,7 +100,7 @@ def retract_spatial(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), stra
     model = spatial_retraction_model(scenario.probe.links)
     p = model.parameter_vector(scenario, damped_from(scenario, manoeuvre))
     say("initial state: latched (the spatial docking)")
-    x0 = spatial_latched_start(scenario, model, p)
+    x0 = spatial_latched_start(scenario, model, p, docking)
     base = constant_rate_profile(manoeuvre)
     say("simulating the constant-rate retraction (spatial)")
     problem = ControlProblem()
