@@ -428,7 +428,7 @@ def spatial_retraction_model(links: int) -> SpatialRetractionModel:
     # link n's origin in its frame) projected on the welded motions (l' = 0).
     twist = ca.SX.sym("twist", 6)
     J_frames = [ca.jacobian(v, w) for v in chain.velocities]
-    chain_inertia = [I_f for I_f in bodies.inertias]
+    chain_inertia = list(bodies.inertias)
     I_debris = fns["growing_body"](chain.velocities[n], *debris)[0]
     chain_inertia[n] = chain_inertia[n] - I_debris
     M_latch = sum(ca.mtimes([J.T, I_f, J]) for J, I_f in zip(J_frames, bodies.inertias))

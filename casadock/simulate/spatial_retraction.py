@@ -12,7 +12,7 @@ from ..model.spatial_retraction import FAMILIES, SpatialRetractionModel, compile
 from ..params import ParameterError
 from ..records import Record
 from ..drive import Profile
-from .peaks import PEAK_STEP, find_peaks
+from .peaks import PEAK_STEP, find_peaks, signal_function
 from .retraction import RetractionSummary, check_grid, integrate
 
 
@@ -75,7 +75,7 @@ def simulate_spatial_retraction(model: SpatialRetractionModel, p: np.ndarray, x0
                              f"({profile.intervals}, 3), not {torque.shape} (Profile.in_space turns a planar one)")
     N, h = profile.intervals, profile.duration / profile.intervals
     fr = np.asarray(fractions if fractions is not None else np.arange(1, substeps + 1) / substeps, float)
-    check_grid(model.nx + 20, N, len(fr))
+    check_grid(model.nx + 18, N, len(fr))  # the state, the 12 signals' columns and the momenta
     controls = np.column_stack([profile.jerk, torque])
     fast = compiled_model(model.links)
     t, X, W, starts = integrate(fast, p, x0, controls, h, fr, reltol, abstol, method)
@@ -86,7 +86,7 @@ def simulate_spatial_retraction(model: SpatialRetractionModel, p: np.ndarray, x0
     T, V = (np.asarray(v).ravel() for v in model.energy.map(K)(X.T, p))
     lin, H = (np.asarray(v) for v in model.momentum.map(K)(X.T, p))
     E_vib = np.asarray(model.vibration_energy.map(K)(X.T, p)).ravel()
-    signals = np.asarray(model.signals.map(K)(X.T, U.T, p))
+    signals = np.asarray(signal_function(fast).map(K)(X.T, U.T, p))  # compiled by the peaks' sweep
     # by family on the intervals' ends only: each point takes the frozen chain's modes
     families = family_energies(model, p, X[::len(fr)])
     summary = SpatialRetractionSummary(
