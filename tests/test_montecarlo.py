@@ -288,6 +288,26 @@ def test_a_spatial_batch_is_the_same_in_one_or_two_processes():
     assert one.summary().distributions["offset_z"] == "normal(0, 0.5) m"
 
 
+@pytest.mark.slow
+def test_cli_spatial_out_writes_the_planar_batchs_files(tmp_path, capsys):
+    """--model spatial --out: the planar batch's three files and metadata, the CSV with a
+    column for every spatial quantity, its rows the batch's runs (read back against them)."""
+    out = tmp_path / "o"
+    argv = ["montecarlo", "--model", "spatial", "--links", "2", "--samples", "3", "--seed", "4", "--json"]
+    assert main([*argv, "--out", str(out)]) == 0
+    obj = json.loads(capsys.readouterr().out)
+    meta = json.loads((out / "metadata.json").read_text())
+    assert meta["files"] == ["montecarlo_loads.png", "montecarlo_long.csv", "success_map.png"]
+    assert meta["distributions"] == obj["provenance"]["distributions"] and "offset_z" in meta["distributions"]
+    assert meta["generated_models"] == obj["provenance"]["generated_models"]
+    rows = (out / "montecarlo_long.csv").read_text().splitlines()
+    header = rows[0].split(",")
+    assert len(rows) == 4 and {"offset_z_m", "spin_deg_s", "tumble_axis_deg", "tug_pitch_deg"} <= set(header)
+    outcomes = [dict(zip(header, r.split(",")))["outcome"] for r in rows[1:]]
+    assert {o: outcomes.count(o) for o in set(outcomes)} == {k: v for k, v in obj["outcomes"].items() if v}
+    assert (out / "success_map.png").stat().st_size > 1000 and (out / "montecarlo_loads.png").stat().st_size > 1000
+
+
 @pytest.mark.parametrize("argv", [["--set", "montecarlo.offset_z=normal(0, 0.1)"],
                                   ["--set", "montecarlo.spin_deg_s_high=5"],
                                   ["--set", "initial.offset_z=0.2"]])

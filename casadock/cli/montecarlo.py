@@ -108,9 +108,6 @@ def run(args) -> int:
         if extra:
             raise ParameterError(f"montecarlo.{extra[0]} is sampled by the spatial model only: give --model spatial, "
                                  "or leave it out")
-    if spatial and args.out is not None:
-        raise ParameterError("--out with --model spatial: the spatial batch's CSV and map are not written yet; "
-                             "use --json")
     refuse_case_with_compare(args)
     cases = presets.CASES if args.compare else (args.case,)
     scenarios = {c: presets.case(c).with_values(values) for c in cases}
