@@ -12,11 +12,14 @@ from pathlib import Path
 
 import pytest
 
-from casadock import SimulationOptions, budget, presets, simulate_docking
+from casadock import Manoeuvre, SimulationOptions, budget, presets, simulate_docking
 from casadock.cli import main
-from casadock.model import chain_model
+from casadock.drive import constant_rate_profile
+from casadock.model import chain_model, mode_state, retraction_model, retraction_parameters
 from casadock.progress import PREFIX
+from casadock.simulate import check_grid, simulate_retraction
 from casadock.simulate.options import HISTORY_BYTES
+from casadock.simulate.retraction import GRID_BYTES, planned_steps
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
@@ -97,3 +100,74 @@ def test_the_links_range_ends_where_a_run_still_finishes():
     code, out, lines = run(["dock", "--links", "61", "--json"])
     assert code == 2 and out == "" and len(lines) == 1
     assert "<= 60 (beyond 60 links the model's C compilation takes over 8 min" in lines[0], lines
+
+
+def _mode_run(links: int, stiffness: float, **values):
+    sc = presets.paper_long().with_values({"probe.links": links, "probe.bending_stiffness": stiffness, **values})
+    model = retraction_model(links)
+    p = retraction_parameters(model, sc)
+    return model, p, mode_state(model, p, 10.0, 1.0)
+
+
+@pytest.mark.parametrize("links, stiffness", [(2, 1e8), (3, 1e6)])
+def test_the_planned_steps_are_the_integrators_count(links, stiffness):
+    """The estimate a retraction is refused by (omega_max T steps: CVODES' Adams is held by its
+    stability at the top elastic mode) against the integrator's own count of its steps, within
+    the factor of two it claims, on a short manoeuvre whose fast top mode dominates them (about
+    a dozen steps per interval restart the integrator)."""
+    model, p, x0 = _mode_run(links, stiffness)
+    man = Manoeuvre(10.0, 9.0, 12.0, intervals=24)
+    run = simulate_retraction(model, p, x0, constant_rate_profile(man), substeps=1, peak_step=0.25,
+                              reltol=1e-6, abstol=1e-6)
+    planned, omega = planned_steps(model, p, 9.0, man.duration)
+    assert omega * man.duration > 100 * man.intervals  # the mode's steps, not the restarts', dominate
+    assert 0.5 * planned <= run.steps <= 2 * planned, (run.steps, planned)
+
+
+def test_a_probe_too_stiff_to_integrate_is_refused_naming_the_stiffness_that_fits():
+    """EJ = 1e20 N m^2 puts the top mode at 7e8 rad/s: weeks of steps. Refused in one line,
+    exit 2, before anything runs (the latched start's docking included); the stiffness it
+    names fits the bound and 2 % more does not."""
+    for start in (["--start", "mode"], []):
+        code, out, lines = run(["retract", "--links", "2", *start, "--strategy", "constant",
+                                "--set", "probe.bending_stiffness=1e20", "--json"])
+        assert code == 2 and out == "" and len(lines) == 1, lines
+        assert "integrator steps" in lines[0] and "probe.bending_stiffness = 1e+20" in lines[0], lines[0]
+    fits = float(re.search(r"probe.bending_stiffness must be <= ([0-9.e+]+) N m\^2", lines[0]).group(1))
+    man = Manoeuvre()
+    # the documented ranges run: the default probe over the longest duration plans 4.1e6
+    model, p, _ = _mode_run(10, presets.paper_long().probe.bending_stiffness)
+    longest = planned_steps(model, p, man.final_length, 3600.0)[0]
+    assert longest <= budget.MAX_STEPS and f"{longest:.2g}" == "4.1e+06"
+    for factor, ok in ((1.0, True), (1.02, False)):
+        model, p, _ = _mode_run(2, fits * factor)
+        assert (planned_steps(model, p, man.final_length, man.duration)[0] <= budget.MAX_STEPS) == ok
+
+
+def test_a_run_beyond_its_step_margin_stops_with_a_sentence(monkeypatch):
+    """The integrator is held to a margin over the plan whatever the cause: with the margin
+    shrunk, the run stops in its first interval, saying so (not CVODES' code)."""
+    from casadock.simulate import retraction
+
+    monkeypatch.setattr(retraction, "OUTPUT_STEPS", 5)
+    monkeypatch.setattr(retraction, "STEPS_MARGIN", 0.01)
+    model, p, x0 = _mode_run(2, 1900.0)
+    with pytest.raises(RuntimeError, match=r"needed more than its 5 steps per output interval in interval 0 "):
+        simulate_retraction(model, p, x0, constant_rate_profile(Manoeuvre(10.0, 9.0, 12.0, intervals=12)))
+
+
+@pytest.mark.parametrize("argv", [
+    ["retract", "--strategy", "constant", "--start", "mode", "--ensemble", "4", "--workers", "4"],
+    ["retract", "--strategy", "mpc", "--plants", "4", "--workers", "4"],
+])
+def test_the_runs_at_once_on_the_workers_are_counted(monkeypatch, argv):
+    """The ensemble's and the closed loop's runs are on their workers at once: with memory for
+    two runs' histories, four workers are refused before anything runs, naming --workers,
+    though one run fits."""
+    model = retraction_model(presets.paper_long().probe.links)
+    one = Manoeuvre().intervals * 10 * (model.nx + 2 * model.nq + 12) * GRID_BYTES  # 10 points an interval
+    monkeypatch.setattr(budget, "available", lambda: 2 * 2 * one)  # half of it for the run: two runs
+    check_grid(model, Manoeuvre().intervals, 10, runs=2)  # fits
+    code, out, lines = run([*argv, "--json"])
+    assert code == 2 and out == "" and len(lines) == 1, lines
+    assert "for each of 4 runs at once" in lines[0] and "fewer --workers" in lines[0], lines[0]

@@ -55,3 +55,25 @@ def test_paper_scenario_files_equal_the_presets():
 def test_real_stage_scenario_loads():
     sc = load_scenario(ROOT / "examples" / "zenit2_stage2.toml")
     assert sc.debris.mass > 1000 and sc.nozzle.exit_radius > sc.nozzle.throat_radius
+
+
+def _readme_block(after: str) -> str:
+    """The README's first Python block after the line that starts with ``after``."""
+    text = (ROOT / "README.md").read_text()
+    rest = text[text.index("\n" + after):]
+    start = rest.index("```python\n") + len("```python\n")
+    return rest[start:rest.index("```", start)]
+
+
+@pytest.mark.slow
+def test_the_readme_closed_loop_snippet_finishes_and_reports_its_plans():
+    """As a user runs it (a fresh process outside the checkout): it finishes, prints the two
+    ratios, and its stderr has the stages and each plant's plans."""
+    out = _run(["-c", _readme_block("The closed loop on perturbed plants")])
+    assert out.returncode == 0, out.stderr[-2000:]
+    ratios = [float(v) for v in out.stdout.split()]
+    assert len(ratios) == 2 and all(0 < r < 10 for r in ratios), out.stdout
+    for plant in (0, 1):
+        assert f"casadock: plant {plant}: first plan: " in out.stderr, out.stderr[-2000:]
+        assert f"casadock: plant {plant}: re-plan at 3 s: " in out.stderr, out.stderr[-2000:]
+    assert "closed loop: plants ... 100 %, done in" in out.stderr

@@ -118,15 +118,49 @@ def test_plants_depend_on_seed_and_index_and_stay_within_the_uncertainty():
     assert all(r[1:] == (sc.probe.bending_stiffness, sc.debris.inertia, sc.initial.offset) for r in exact)
 
 
-def _small_study(plants: int = 2):
+def _small_study(plants: int = 2, **kwargs):
     sc = presets.paper_long().with_values({"probe.links": 2})
     return study_mpc(sc, Manoeuvre(duration=30.0, intervals=60), replan_every=2.0, plants=plants,
-                     uncertainty=PlantUncertainty(0.0, 0.0, 0.0))
+                     uncertainty=PlantUncertainty(0.0, 0.0, 0.0), **kwargs)
+
+
+#: what the small study reported through the API: its log lines and its progress calls
+LOG, DONE = [], []
 
 
 @pytest.fixture(scope="module")
 def small_study():
-    return _small_study()
+    return _small_study(log=LOG.append, progress=lambda done, total: DONE.append((done, total)))
+
+
+def _iterations(line: str) -> int:
+    return int(line.split(" after ")[1].split()[0])
+
+
+@pytest.mark.slow
+def test_the_api_reports_the_plants_and_every_plan(small_study):
+    """progress(done, total) as plants complete, and a log line per plan of every plant: the
+    first, then one per re-plan, their iteration counts those the summary adds up."""
+    assert DONE == [(1, 2), (2, 2)]
+    assert LOG[0].startswith("the nominal open-loop optimum")
+    for plant in small_study.plants:
+        lines = [ln for ln in LOG if ln.startswith(f"plant {plant.index}: ")]
+        assert lines[0].startswith(f"plant {plant.index}: first plan: ") and len(lines) == 1 + plant.replans
+        assert [_iterations(ln) for ln in lines[1:]] == list(plant.iterations)
+        assert lines[1].startswith(f"plant {plant.index}: re-plan at 2 s: ")
+
+
+@pytest.mark.slow
+def test_every_plan_the_first_included_runs_within_the_iteration_budget(small_study):
+    """A perturbed plant's first plan (about 20 iterations from the nominal plan) is held to
+    the budget like every re-plan: no plan of the controller's runs unbounded."""
+    lines = []
+    sc = presets.paper_long().with_values({"probe.links": 2})
+    study = study_mpc(sc, Manoeuvre(duration=30.0, intervals=60), replan_every=2.0, plants=1, seed=3, iterations=3,
+                      nominal=small_study.nominal, log=lines.append)
+    first = next(ln for ln in lines if "first plan" in ln)
+    assert "Maximum_Iterations_Exceeded after 3 iterations" in first, first
+    assert max(study.plants[0].iterations) <= 3
 
 
 @pytest.mark.slow

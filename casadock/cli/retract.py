@@ -133,7 +133,7 @@ def run(args) -> int:
     if args.strategy == "mpc":
         return _mpc(args, sc, kwargs["manoeuvre"], kwargs["problem"], kwargs["solver"], prov)
     try:
-        study = retract(sc, **kwargs, log=lambda msg: progress.say(f"casadock retract: {msg}"),
+        study = retract(sc, **kwargs, log=_say,
                         ensemble=args.ensemble, spread=args.spread, workers=args.workers)
     except RuntimeError as exc:
         interrupt.check()  # a signal that the solver turned into its failure
@@ -165,11 +165,16 @@ def run(args) -> int:
     return 0
 
 
+def _say(msg: str) -> None:
+    """A stage's line on stderr (module-level: the closed loop's workers log through it)."""
+    progress.say(f"casadock retract: {msg}")
+
+
 def _mpc(args, sc, manoeuvre, problem, solver, prov) -> int:
     bar = Progress("retract: plants")
     study = study_mpc(sc, manoeuvre, problem, solver, args.replan_every, args.plants, args.seed, workers=args.workers,
                       horizon=args.horizon or None, delay=args.delay, iterations=args.replan_iterations,
-                      tolerance=args.tolerance, log=lambda msg: progress.say(f"casadock retract: {msg}"), progress=bar)
+                      tolerance=args.tolerance, log=_say, progress=bar)
     bar.close()
     summary = study.summary()
     if args.json:

@@ -4,6 +4,7 @@ from them (derivation/chain.py derives them; the spatial model is casadock.model
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import casadi as ca
 import numpy as np
@@ -95,12 +96,18 @@ class PlanarModel:
     def __getitem__(self, name: str) -> ca.Function:
         return self.functions[name]
 
+    @cached_property
+    def stiffness(self) -> ca.Function:
+        """(q, qd, p) -> K = -dF/dq, the parameters symbolic: built once per model rather than
+        per call (the same operations, so the same bits, as with ``p`` substituted first)."""
+        q, qd = ca.SX.sym("q", self.nq), ca.SX.sym("qd", self.nq)
+        p = ca.SX.sym("p", self["forces"].size1_in(2))
+        return ca.Function("K", [q, qd, p], [-ca.jacobian(self["forces"](q, qd, p), q)])
+
     def linearised(self, p: np.ndarray, q0: np.ndarray, free: list[int]) -> tuple[np.ndarray, np.ndarray]:
         """Mass and stiffness matrices [SI] linearised at ``q0`` at rest, over the coordinates
         ``free`` (K = -dF/dq, symmetrised)."""
-        q, qd = ca.SX.sym("q", self.nq), ca.SX.sym("qd", self.nq)
-        K_f = ca.Function("K", [q, qd], [-ca.jacobian(self["forces"](q, qd, p), q)])
-        K = np.asarray(K_f(q0, np.zeros(self.nq)))[np.ix_(free, free)]
+        K = np.asarray(self.stiffness(q0, np.zeros(self.nq), p))[np.ix_(free, free)]
         M = np.asarray(self["mass_matrix"](q0, p))[np.ix_(free, free)]
         return M, (K + K.T) / 2
 

@@ -278,6 +278,11 @@ Peak mid-probe acceleration against length (Fig. 12): ![Fig. 12](fig12_mid_probe
 """
 
 
+def _retraction_note(msg: str) -> None:
+    """The retraction section's progress line (module-level: the closed loop's workers log through it)."""
+    progress.note(f"reproduce: retraction: {msg}")
+
+
 def retraction_section(out: Path, full: bool = False, log=None, links: int | None = None, plants: int | None = None,
                        intervals: int = 200) -> str:
     """Retraction 10 -> 5 m in 60 s from the damped latched state the long-probe docking ends in
@@ -455,7 +460,7 @@ def reproduce(out: Path, full: bool = False) -> Path:
     for section in SECTIONS:
         with progress.stage(f"reproduce: {section.__name__.removesuffix('_section')} section"):
             if section is retraction_section:  # IPOPT's stages: its longest work, a line each
-                parts.append(section(out, full=full, log=lambda msg: progress.note(f"reproduce: retraction: {msg}")))
+                parts.append(section(out, full=full, log=_retraction_note))
             else:
                 parts.append(section(out, full=full) if section is not modes_section else section(out))
     report = out / "report.md"

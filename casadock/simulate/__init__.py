@@ -2,8 +2,9 @@
 
 from .docking import (INTEGRATORS, OUTCOMES, WALL_TOLERANCE, DockingResult, DockingSummary, SimulationOptions,
                       initial_state, simulate_docking)
-from .retraction import RetractionResult, RetractionSummary, simulate_retraction
+from .retraction import SUBSTEPS, RetractionResult, RetractionSummary, check_grid, check_retraction, simulate_retraction
 
 __all__ = ["INTEGRATORS", "OUTCOMES", "WALL_TOLERANCE", "DockingResult", "DockingSummary", "SimulationOptions",
            "initial_state", "simulate_docking",
-           "RetractionResult", "RetractionSummary", "simulate_retraction"]
+           "SUBSTEPS", "RetractionResult", "RetractionSummary", "check_grid", "check_retraction",
+           "simulate_retraction"]

@@ -4,16 +4,17 @@ dissipation as quadratures."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
 
 from .. import budget, interrupt
-from ..model import RetractionModel
-from ..params import label
+from ..model import RetractionModel, chain_modes
+from ..params import field_label, label
 from ..records import Record
-from ..drive import Profile
+from ..drive import Manoeuvre, Profile
 from .integrators import integrator
 from .peaks import PEAK_STEP, Peaks, find_peaks
 
@@ -54,9 +55,15 @@ class RetractionResult:
     mid_acceleration: np.ndarray  # m/s^2, transverse, at the probe's middle
     actuator_force: np.ndarray  # N, positive pushes the probe out
     summary: RetractionSummary
+    steps: int  # the integrator's steps over the run (the peaks' re-integration apart)
 
 
-def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, profile: Profile, substeps: int = 10,
+#: Output points per control interval of a retraction by default.
+SUBSTEPS = 10
+
+
+def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, profile: Profile,
+                        substeps: int = SUBSTEPS,
                         reltol: float = 1e-8, abstol: float = 1e-8, fractions=None,
                         method: str = "cvodes", peak_step: float = PEAK_STEP) -> RetractionResult:
     """Integrate the driven model over ``profile`` with ``method`` (casadock.simulate.integrators:
@@ -70,23 +77,34 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
     error (the summary's energy_balance_error_J)."""
     N, h = profile.intervals, profile.duration / profile.intervals
     fr = np.asarray(fractions if fractions is not None else np.arange(1, substeps + 1) / substeps, float)
-    _check_grid(model, N, len(fr))
+    check_grid(model, N, len(fr))
+    planned = check_steps(model, p, shortest_length(model, x0, profile), profile.duration)
+    # and the integrator held to a margin over that plan, so that no run spins whatever the
+    # cause (a state the linear estimate misjudges): per output interval, its share of
+    # STEPS_MARGIN times the plan, and never fewer than OUTPUT_STEPS
+    longest = float(np.max(np.diff(np.r_[0.0, fr])))
+    max_steps = max(OUTPUT_STEPS, math.ceil(STEPS_MARGIN * planned * longest / N))
     grid = (np.arange(N)[:, None] * h + fr[None, :] * h).ravel()
     u = np.vstack([np.repeat(profile.jerk, len(fr)), np.repeat(profile.torque, len(fr))])
     # One call per control interval: CVODES restarts at every switch of the jerk. (A single
     # call over the whole grid steps past a switch and interpolates back, an error in the
     # length far above the tolerances.)
-    step = _integrator(model, tuple(fr * h), reltol, abstol, method)
+    step = _integrator(model, tuple(fr * h), reltol, abstol, method, max_steps)
     xs, ws, x, w = [], [], np.asarray(x0, float), np.zeros(2)
-    starts = []
+    starts, steps = [], 0
     for k in range(N):
         starts.append(x)
         interrupt.check()
         try:
             out = step(x0=x, p=p, u=np.array([profile.jerk[k], profile.torque[k]]))
         except RuntimeError as exc:
+            if "TOO_MUCH_WORK" in str(exc):
+                raise RuntimeError(f"the retraction integrator needed more than its {max_steps} steps per output "
+                                   f"interval in interval {k} (t = {k * h:g} s), {STEPS_MARGIN} times the "
+                                   f"{planned:.3g} steps its run was estimated to take") from None
             raise RuntimeError(f"the retraction integrator failed in interval {k} (t = {k * h:g} s): "
                                f"{str(exc).splitlines()[-1]}") from None
+        steps += int(step.stats().get("nsteps", 0))
         xf, qf = np.asarray(out["xf"]), w[:, None] + np.asarray(out["qf"])
         xs.append(xf)
         ws.append(qf)
@@ -98,7 +116,7 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
     if not np.all(np.isfinite(X)):
         raise RuntimeError("the retraction state became non-finite")
     peaks = find_peaks(model, p, np.array(starts), profile.jerk, profile.torque, h, reltol, abstol, method, peak_step)
-    return _result(model, p, t, X, U, W, peaks)
+    return _result(model, p, t, X, U, W, peaks, steps)
 
 
 #: Bytes a retraction holds per output point and value: the state's pieces, their joined
@@ -106,27 +124,93 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
 GRID_BYTES = 8 * 4
 
 
-def _check_grid(model: RetractionModel, intervals: int, points: int) -> None:
-    """ParameterError (exit 2) unless the histories on ``intervals`` x ``points`` output points
-    fit in this machine's memory: the state and the signals of :class:`RetractionResult`."""
+def check_retraction(model: RetractionModel, p: np.ndarray, manoeuvre: Manoeuvre, points: int, runs: int = 1) -> None:
+    """ParameterError (exit 2) unless ``runs`` retractions over ``manoeuvre`` at once, each
+    output at ``points`` points per interval, fit in this machine's memory and each within
+    the integrator steps a run may take: a study's check before its first run (the
+    simulation checks its own run again)."""
+    check_grid(model, manoeuvre.intervals, points, runs)
+    check_steps(model, p, min(manoeuvre.initial_length, manoeuvre.final_length), manoeuvre.duration)
+
+
+def check_grid(model: RetractionModel, intervals: int, points: int, runs: int = 1) -> None:
+    """ParameterError (exit 2) unless ``runs`` histories at once on ``intervals`` x ``points``
+    output points fit in this machine's memory: the state and the signals of
+    :class:`RetractionResult`."""
     width = model.nx + 2 * model.nq + 12
-    n_i, n_s = label("intervals", "--intervals"), label("samples", "--samples")
-    budget.check(intervals * points * width * GRID_BYTES,
+    n_i, n_s, n_w = label("intervals", "--intervals"), label("samples", "--samples"), label("workers", "--workers")
+    each = f" for each of {runs} runs at once" if runs > 1 else ""
+    budget.check(runs * intervals * points * width * GRID_BYTES,
                  f"{n_i} = {intervals} x {points} output points each ({n_s} and the collocation points) keep "
-                 f"{intervals * points:.3g} points of {width} values",
-                 lambda limit: f"at most {limit / (width * GRID_BYTES):.3g} points in all fit: fewer {n_s} or {n_i}")
+                 f"{intervals * points:.3g} points of {width} values{each}",
+                 lambda limit: f"at most {limit / (runs * width * GRID_BYTES):.3g} points in all fit"
+                 + (f" for each of {runs} runs" if runs > 1 else "") + f": fewer {n_s} or {n_i}"
+                 + (f", or fewer {n_w}" if runs > 1 else ""))
 
 
-def _integrator(model: RetractionModel, grid: tuple, reltol: float, abstol: float, method: str) -> ca.Function:
+#: Integrator steps per radian of the chain's top elastic mode: CVODES' Adams with functional
+#: iteration is held by its stability there, not by its tolerance, so a run takes about
+#: omega_max T steps, within a factor of two (tests/test_budget.py counts them: 0.7-1.8 per
+#: radian over 2-10 links, tolerances 1e-4 to 1e-14 and deployed lengths 5-10 m), beside about
+#: a dozen per interval (its restarts) where the modes are slow.
+STEPS_PER_RADIAN = 1.0
+#: A run's integrator may take this many times its planned steps (:func:`planned_steps`)...
+STEPS_MARGIN = 100
+#: ...and never fewer than this many per output interval (the restarts at every switch of the
+#: jerk, and the tolerance's own steps where the modes are slow: at 3 links the latched start
+#: takes about 100 per interval of 10 outputs, seven times its plan).
+OUTPUT_STEPS = 10_000
+
+
+def shortest_length(model: RetractionModel, x0: np.ndarray, profile: Profile) -> float:
+    """The shortest deployed length [m] at the profile's nodes from ``x0``: the drive
+    (l, l', l'') integrated exactly over each interval of constant jerk (not below the 1 mm
+    the optimisation keeps)."""
+    il, h = model.length_index, profile.duration / profile.intervals
+    l, v, a = float(x0[il]), float(x0[model.nq + il]), float(x0[2 * model.nq])
+    shortest = l
+    for j in profile.jerk:
+        l, v, a = l + h * (v + h * (a / 2 + h * j / 6)), v + h * (a + h * j / 2), a + h * j
+        shortest = min(shortest, l)
+    return max(shortest, 1e-3)
+
+
+def planned_steps(model: RetractionModel, p: np.ndarray, shortest: float, duration: float) -> tuple[float, float]:
+    """(steps, omega_max): about the integrator steps a retraction of ``duration`` [s] takes
+    (:data:`STEPS_PER_RADIAN` per radian of the top elastic mode omega_max [rad/s] of the
+    frozen chain at its ``shortest`` deployed length [m], where it is highest)."""
+    omega = float(chain_modes(model, p, shortest)[0].max())
+    return STEPS_PER_RADIAN * omega * duration, omega
+
+
+def check_steps(model: RetractionModel, p: np.ndarray, shortest: float, duration: float) -> float:
+    """The retraction's planned steps (:func:`planned_steps`); ParameterError (exit 2) unless
+    they are within casadock.budget's, naming the probe's stiffness and the duration that fit (omega
+    grows as sqrt(EJ): every spring of the chain is EJ/h; a shorter duration is offered where
+    it is at least a tenth of this one)."""
+    steps, omega = planned_steps(model, p, shortest, duration)
+    EJ = model.parameter(p, "probe.bending_stiffness")
+    name = field_label(Manoeuvre, "duration")
+    budget.check_steps(
+        steps, f"the retraction's top elastic mode, {omega:.3g} rad/s at {shortest:.3g} m deployed "
+        f"({model.chain.links} links, probe.bending_stiffness = {EJ:g} N m^2), over {duration:g} s",
+        lambda limit: f"probe.bending_stiffness must be <= {budget.below(EJ * (limit / steps) ** 2)} N m^2 here"
+        + (f", or {name} <= {budget.below(duration * limit / steps)} s" if limit / steps >= 0.1 else "")
+        + ", or fewer links")
+    return steps
+
+
+def _integrator(model: RetractionModel, grid: tuple, reltol: float, abstol: float, method: str,
+                max_steps: int) -> ca.Function:
     x, u, p = ca.MX.sym("x", model.nx), ca.MX.sym("u", 2), ca.MX.sym("p", model.n_parameters)
     xdot, power, dissipation = model.ode(x, u, p)
     dae = {"x": x, "u": u, "p": p, "ode": xdot, "quad": ca.vertcat(power, dissipation)}
     # Adams with functional iteration: faster than BDF here at the same tolerance (the high
     # link modes bound the step but do not make Newton iterations pay).
-    return integrator("retraction", method, dae, grid, reltol, abstol, 10**7, functional=True)
+    return integrator("retraction", method, dae, grid, reltol, abstol, max_steps, functional=True)
 
 
-def _result(model: RetractionModel, p, t, X, U, W, peaks: Peaks) -> RetractionResult:
+def _result(model: RetractionModel, p, t, X, U, W, peaks: Peaks, steps: int) -> RetractionResult:
     nq, il = model.nq, model.length_index
     q, qd = X[:, :nq].T, X[:, nq:2 * nq].T
     K = len(t)
@@ -152,5 +236,5 @@ def _result(model: RetractionModel, p, t, X, U, W, peaks: Peaks) -> RetractionRe
     return RetractionResult(t=t, x=X, length=X[:, il], rate=X[:, nq + il], acceleration=X[:, -1], torque=U[1],
                             vibration_energy=E_vib, energy=T + V, work=W[0], dissipated=W[1],
                             momentum=np.vstack([lin, H]).T, mid_acceleration=a_mid, actuator_force=force.ravel(),
-                            summary=summary)
+                            summary=summary, steps=steps)
 

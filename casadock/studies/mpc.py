@@ -37,8 +37,10 @@ controller; E_vib(T) of the last two are reported as ratios to the first.
 from __future__ import annotations
 
 import math
+import pickle
 import statistics
 import time
+from contextlib import nullcontext
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -46,10 +48,11 @@ import numpy as np
 from ..model import retraction_model, retraction_parameters
 from ..ocp import WARM_START, ControlProblem, Solution, SolverOptions, output_fractions, predict, replan
 from ..parallel import run_tasks
+from ..progress import note, stage
 from ..records import Record
 from ..params import ParameterError, Scenario, check, field_label, label, param, require
 from ..drive import Manoeuvre, Profile, constant_rate_profile
-from ..simulate import simulate_retraction
+from ..simulate import SUBSTEPS, check_retraction, simulate_retraction
 from .latched import check_uniform, damped_from, initial_state, optimal_plan, optimisation_start
 
 #: the fewest intervals a re-plan solves (a Manoeuvre's minimum)
@@ -273,11 +276,14 @@ def _flown(plan: Solution, used: int, nominal: Solution, done: int, count: int, 
 
 def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: Manoeuvre, problem: ControlProblem,
         solver: SolverOptions, nominal: Solution, replan_every: float, tolerance: float = 1e-8,
-        horizon: float | None = None, delay: float = 0.0, iterations: int = ITERATIONS) -> Flight:
+        horizon: float | None = None, delay: float = 0.0, iterations: int = ITERATIONS, log=None) -> Flight:
     """The controller on one plant (module docstring) from its state ``x``: E_vib(T), the peak
     mid-probe acceleration, the dissipated energy, and each re-plan's solve time.
     ``horizon`` [s]: the re-plans' window (None: to the manoeuvre's end); ``delay`` [s]: from
-    a measurement to the moment its plan takes over; ``iterations``: IPOPT's budget per re-plan."""
+    a measurement to the moment its plan takes over; ``iterations``: IPOPT's budget per plan,
+    the first (from the plant's latched state, before the retraction starts) included;
+    ``log(message)``: a line per plan (the first, then each re-plan: when, IPOPT's status, its
+    iterations and wall time)."""
     links = scenario.probe.links
     model = retraction_model(links)
     h, N = manoeuvre.dt, manoeuvre.intervals
@@ -286,10 +292,16 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
     tol = {"reltol": tolerance, "abstol": tolerance}
     p_model = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
     p_plant = retraction_parameters(model, plant_scenario, damped_from(plant_scenario, manoeuvre))
-    # the first plan, from the plant's own latched state, before the retraction starts
+    say = log or (lambda msg: None)
+    # the first plan, from the plant's own latched state, before the retraction starts: within
+    # the same iteration budget as every re-plan (not warm-started: the nominal plan was made
+    # for another state), so that no plan's work is unbounded
     x_ocp, p_ocp = optimisation_start(model, p_model, x, problem, "latched")
-    plan = replan(model, p_ocp, x_ocp, replace(manoeuvre, duration=H * h, intervals=H), nominal, 0, problem, solver,
-                  reference=nominal)
+    t0 = time.perf_counter()
+    plan = replan(model, p_ocp, x_ocp, replace(manoeuvre, duration=H * h, intervals=H), nominal, 0, problem,
+                  replace(solver, max_iter=iterations), reference=nominal)
+    say(f"first plan: {plan.status} after {plan.iterations} iterations ({time.perf_counter() - t0:.1f} s)"
+        + ("" if plan.profile is not None else "; flying the nominal plan"))
     if plan.profile is None:
         plan = nominal
     budget = replace(solver, max_iter=iterations, ipopt={**solver.ipopt, **WARM_START})
@@ -326,6 +338,8 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
             new = replan(model, p_ocp, x_ocp, window, prev, shift, problem, budget, reference=nominal, at=start)
             solves.append(time.perf_counter() - t0)
             spent.append(new.iterations)
+            say(f"re-plan at {done * h:g} s: {new.status} after {new.iterations} iterations ({solves[-1]:.1f} s)"
+                + ("" if new.profile is not None else "; the previous plan kept"))
             advance(lag)
             if new.profile is not None:
                 plan, used = new, 0
@@ -337,9 +351,10 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
 
 
 def _plant(scenario: Scenario, manoeuvre: Manoeuvre, problem: ControlProblem, solver: SolverOptions, nominal: Solution,
-           replan_every: float, tolerance: float, horizon: float | None, delay: float, iterations: int,
+           replan_every: float, tolerance: float, horizon: float | None, delay: float, iterations: int, log,
            task: tuple) -> Plant:
     index, EJ, J2, offset = task
+    say = (lambda msg: log(f"plant {index}: {msg}")) if log else None
     plant = scenario.with_values({"probe.bending_stiffness": EJ, "debris.inertia": J2, "initial.offset": offset})
     model = retraction_model(scenario.probe.links)
     p = retraction_parameters(model, plant, damped_from(plant, manoeuvre))
@@ -348,11 +363,20 @@ def _plant(scenario: Scenario, manoeuvre: Manoeuvre, problem: ControlProblem, so
     constant = simulate_retraction(model, p, x0, constant_rate_profile(manoeuvre), **tol)
     blind = simulate_retraction(model, p, x0, nominal.profile, **tol)
     run = fly(scenario, plant, x0, manoeuvre, problem, solver, nominal, replan_every, tolerance, horizon, delay,
-              iterations)
+              iterations, say)
     return Plant(index, EJ, J2, offset, constant.summary.final_vibration_energy_J,
                  blind.summary.final_vibration_energy_J, run.final_vibration_energy_J, run.peak_mid_acceleration_m_s2,
                  constant.summary.peak_mid_acceleration_m_s2, run.dissipated_energy_J, run.solve_s, run.iterations,
                  run.kept_plans)
+
+
+def _pickles(fn) -> bool:
+    """Whether ``fn`` can be sent to a worker process."""
+    try:
+        pickle.dumps(fn)
+    except (pickle.PicklingError, AttributeError, TypeError):
+        return False
+    return True
 
 
 def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: ControlProblem | None = None,
@@ -367,9 +391,18 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: C
     ``workers`` processes. ``replan_every``, ``horizon`` (None: to the manoeuvre's end) and
     ``delay`` [s] must be whole numbers of the manoeuvre's intervals, the horizon at least
     ``replan_every`` and :data:`SHORTEST_REPLAN` intervals, the delay at most ``replan_every``
-    (None: one control interval, module docstring); ``iterations``: IPOPT's budget per re-plan. ``nominal``: that open-loop optimum if already
-    solved (a successful casadock.retract's ``solution`` for the same scenario, manoeuvre,
-    problem and solver options). ``problem`` defaults to rate and torque."""
+    (None: one control interval, module docstring); ``iterations``: IPOPT's budget per plan of
+    the controller (the first included); the nominal open-loop optimum runs at most
+    ``solver.max_iter`` per stage of its continuation. ``nominal``: that open-loop optimum if
+    already solved (a successful casadock.retract's ``solution`` for the same scenario,
+    manoeuvre, problem and solver options). ``problem`` defaults to rate and torque.
+
+    Progress: ``progress(done, plants)`` as plants complete (default: a stage of
+    casadock.progress, shown where it is enabled or on a terminal); ``log(message)`` the
+    study's stages and a line per plan of every plant (default: casadock.progress.note). With
+    ``workers`` > 1 the plants' lines come from the worker processes (their stderr is this
+    process's): through ``log`` where it pickles (a module-level function), else through
+    casadock.progress.note."""
     problem = problem or ControlProblem(torque=True)
     check_uniform(scenario)
     require("plants", plants, "1", 1, 10000, integer=True, cli="--plants")
@@ -395,24 +428,29 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: C
     if not (math.isfinite(lag) and abs(lag - round(lag)) < 1e-9 and 0 <= delay <= replan_every + 1e-9):
         raise ParameterError(f"{label('delay', '--delay')} = {delay!r} s is out of range: must be a whole number of "
                              f"the control interval {manoeuvre.dt:g} s in 0..{replan_every:g} s ({every})")
-    say = log or (lambda msg: None)
+    log = log or note
+    plant_log = log if workers == 1 or _pickles(log) else note
     t0 = time.perf_counter()
-    say("the nominal open-loop optimum (rate and torque) from the nominal latched state")
     model = retraction_model(scenario.probe.links)
     p = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
+    # before the start's docking: the plants' runs at once on the workers (SUBSTEPS a control
+    # interval, the most of the study's simulations)
+    check_retraction(model, p, manoeuvre, SUBSTEPS, min(workers, plants))
+    log("the nominal open-loop optimum (rate and torque) from the nominal latched state")
     x0 = initial_state(scenario, model, manoeuvre, "latched")
     base = constant_rate_profile(manoeuvre)
     fractions = output_fractions(problem.degree, problem.scheme)
     baseline = simulate_retraction(model, p, x0, base, fractions=fractions, reltol=tolerance, abstol=tolerance)
     if nominal is None:
         nominal = optimal_plan(model, p, x0, manoeuvre, base, baseline, problem, solver, "latched", fractions,
-                               tolerance, say)
+                               tolerance, log)
     if not nominal.success:
         raise RuntimeError(f"IPOPT found no nominal plan ({nominal.status}): the controller has no first plan "
                            "to start from")
-    say(f"flying {plants} plant(s), re-planning every {replan_every:g} s ({workers} worker(s))")
-    runs = run_tasks(_plant, draw_plants(scenario, uncertainty, plants, seed), workers, progress=progress,
-                     shared=(scenario, manoeuvre, problem, solver, nominal, replan_every, tolerance, horizon, delay,
-                             iterations))
+    log(f"flying {plants} plant(s), re-planning every {replan_every:g} s ({workers} worker(s))")
+    with stage("closed loop: plants") if progress is None else nullcontext(progress) as bar:
+        runs = run_tasks(_plant, draw_plants(scenario, uncertainty, plants, seed), workers, progress=bar,
+                         shared=(scenario, manoeuvre, problem, solver, nominal, replan_every, tolerance, horizon,
+                                 delay, iterations, plant_log))
     return MPCStudy(manoeuvre, replan_every, horizon, delay, iterations, uncertainty, seed, nominal,
                     baseline.summary.final_vibration_energy_J, tuple(runs), time.perf_counter() - t0)

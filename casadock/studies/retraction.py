@@ -15,7 +15,7 @@ from ..parallel import run_tasks
 from ..progress import Progress
 from ..records import Record, merged, omitted
 from ..drive import Manoeuvre, Profile, check_manoeuvre, constant_rate_profile
-from ..simulate import RetractionResult, simulate_retraction
+from ..simulate import SUBSTEPS, RetractionResult, check_grid, check_retraction, simulate_retraction
 from .latched import check_start, damped_from, initial_state, optimal_plan
 
 
@@ -202,11 +202,13 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     say = log or (lambda msg: None)
     model = retraction_model(scenario.probe.links)
     p = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
+    fractions = output_fractions(problem.degree, problem.scheme, samples)
+    # before the start's docking: the runs, the ensemble's at once on its workers
+    check_retraction(model, p, manoeuvre, len(fractions), min(workers, 2 * ensemble) if ensemble else 1)
     base = constant_rate_profile(manoeuvre)
     say(f"initial state: {start}")
     x0 = initial_state(scenario, model, manoeuvre, start, mode_energy)
     say("simulating the constant-rate retraction")
-    fractions = output_fractions(problem.degree, problem.scheme, samples)
     baseline = simulate_retraction(model, p, x0, base, fractions=fractions, **tol)
     solution = optimal = None
     if strategy == "optimal":
@@ -246,8 +248,10 @@ def simulate_ensemble(scenario: Scenario, x0: np.ndarray, profiles: list[Profile
     links = scenario.probe.links
     model = retraction_model(links)
     p = retraction_parameters(model, scenario) if parameters is None else parameters
-    starts = nearby_states(model, x0, count, spread, seed)
     pairs = [(k, i) for i in range(count) for k in range(len(profiles))]
+    check_grid(model, profiles[0].intervals, SUBSTEPS if fractions is None else len(fractions),
+               min(workers, len(pairs)))  # the runs at once on the workers
+    starts = nearby_states(model, x0, count, spread, seed)
     out = run_tasks(_final_energy_and_peak, [(starts[i], profiles[k]) for k, i in pairs], workers,
                     progress=progress, shared=(links, p, fractions, tolerance))
     E = np.zeros((len(profiles), count))
