@@ -59,11 +59,16 @@ def one_line(err: str) -> str:
 
 @pytest.mark.parametrize("argv, solver", [
     (["dock", "--links", "1", "--set", "probe.bending_stiffness=1e308", "--json"], "erk integrator"),
-    (["retract", "--strategy", "constant", "--links", "2", "--start", "mode", "--set", "probe.bending_stiffness=1e300"],
-     "retraction integrator"),
+    # a probe this stiff is refused before it runs (tests/test_budget.py); here the integrator
+    # runs out of its steps because its margin is shrunk (below)
+    (["retract", "--strategy", "constant", "--links", "2", "--start", "mode"], "retraction integrator"),
     (["modes", "--count", "3", "--lengths", "5", "--set", "probe.mass_per_length=1e-300", "--json"], "root finding"),
 ])
-def test_solver_failures_are_one_line_exit_3(capfd, argv, solver):
+def test_solver_failures_are_one_line_exit_3(capfd, monkeypatch, argv, solver):
+    from casadock.simulate import retraction
+
+    monkeypatch.setattr(retraction, "OUTPUT_STEPS", 5)
+    monkeypatch.setattr(retraction, "STEPS_MARGIN", 0.01)
     code = main(argv)
     captured = capfd.readouterr()  # fd level: CasADi's own warnings would show here
     err = [ln for ln in error_lines(captured.err)  # less retract's progress lines too
