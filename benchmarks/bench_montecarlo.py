@@ -4,6 +4,7 @@
     python benchmarks/bench_montecarlo.py --samples 400   # the pool's start-up amortised
     python benchmarks/bench_montecarlo.py --samples 20 --workers 2
     python benchmarks/bench_montecarlo.py --samples 400 --repeat 5   # median and range of 5 batches each
+    python benchmarks/bench_montecarlo.py --model spatial --samples 40   # the spatial batch
 
 Prints runs/s for each worker count (the pool's start-up included), where one run's time
 goes (integration vs post-processing inside simulate_docking, measured serially on a few
@@ -13,6 +14,7 @@ samples), and checks that every worker count gave identical results; the load be
 from __future__ import annotations
 
 import argparse
+import math
 import os
 from dataclasses import replace
 import time
@@ -20,24 +22,31 @@ import time
 import numpy as np
 
 from casadock import presets
-from casadock.simulate import docking
-from casadock.params.uncertainty import Uncertainty, draw_samples, sample_scenario
+from casadock.simulate import docking, spatial_docking
+from casadock.params.uncertainty import QUANTITIES, Uncertainty, draw_samples, sample_scenario
 from casadock.studies.montecarlo import MC_OPTIONS, run_montecarlo
 from casadock.model import max_offset
+
+#: each model's simulation and the module whose _result post-processes a run
+MODELS = {"planar": (docking, docking.simulate_docking),
+          "spatial": (spatial_docking, spatial_docking.simulate_spatial_docking)}
 
 
 def load() -> str:
     return f"load {os.getloadavg()[0]:.2f}"
 
 
-def where_time_goes(scenario, samples: int, seed: int, options=MC_OPTIONS) -> dict:
-    """Serial: total per run, and the part spent in docking._result (energy/momentum
+def where_time_goes(scenario, samples: int, seed: int, options=MC_OPTIONS, model: str = "planar") -> dict:
+    """Serial: total per run, and the part spent in the model's _result (energy/momentum
     diagnostics, the filter, the peak zooms; the accelerations, contact forces and tip at every
     output point come with the integration, one call per chunk)."""
-    rows = [r for r in draw_samples(Uncertainty(), samples * 3, seed) if abs(r[0]) < max_offset(scenario)][:samples]
-    docking.simulate_docking(sample_scenario(scenario, rows[0]), options)  # warm the model cache
+    module, simulate = MODELS[model]
+    spatial = model == "spatial"
+    rows = [r for r in draw_samples(Uncertainty(), samples * 3, seed, spatial=spatial)
+            if (math.hypot(r[0], r[len(QUANTITIES)]) if spatial else abs(r[0])) < max_offset(scenario)][:samples]
+    simulate(sample_scenario(scenario, rows[0]), options)  # warm the model cache
     post, total = [], []
-    original = docking._result
+    original = module._result
 
     def timed(*args):
         t0 = time.perf_counter()
@@ -45,14 +54,14 @@ def where_time_goes(scenario, samples: int, seed: int, options=MC_OPTIONS) -> di
         post.append(time.perf_counter() - t0)
         return out
 
-    docking._result = timed
+    module._result = timed
     try:
         for row in rows:
             t0 = time.perf_counter()
-            docking.simulate_docking(sample_scenario(scenario, row), options)
+            simulate(sample_scenario(scenario, row), options)
             total.append(time.perf_counter() - t0)
     finally:
-        docking._result = original
+        module._result = original
     return {"per_run_s": float(np.mean(total)), "post_processing_s": float(np.mean(post)),
             "integration_s": float(np.mean(total) - np.mean(post))}
 
@@ -65,12 +74,14 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=1,
                     help="batches per worker count (the median and range are printed: a shared machine's "
                          "second core comes and goes) [%(default)s]")
+    ap.add_argument("--model", choices=tuple(MODELS), default="planar")
     args = ap.parse_args()
     scenario = presets.case("long")
-    print(f"long probe, n = {scenario.probe.links} links, {args.samples} samples, seed {args.seed}, options: "
-          f"output_step {MC_OPTIONS.output_step:g} s, tol {MC_OPTIONS.reltol:g}, {MC_OPTIONS.integrator}")
-    base = where_time_goes(scenario, 5, args.seed, replace(MC_OPTIONS, compiled=False))
-    split = where_time_goes(scenario, 5, args.seed)
+    print(f"long probe, {args.model} model, n = {scenario.probe.links} links, {args.samples} samples, seed "
+          f"{args.seed}, options: output_step {MC_OPTIONS.output_step:g} s, tol {MC_OPTIONS.reltol:g}, "
+          f"{MC_OPTIONS.integrator}")
+    base = where_time_goes(scenario, 5, args.seed, replace(MC_OPTIONS, compiled=False), args.model)
+    split = where_time_goes(scenario, 5, args.seed, model=args.model)
     for name, sp in (("interpreted (baseline)", base), ("compiled (MC_OPTIONS)", split)):
         print(f"one run, {name}, serial mean of 5: {sp['per_run_s']:.3f} s = integration "
               f"{sp['integration_s']:.3f} s + post-processing {sp['post_processing_s']:.3f} s  ({load()})")
@@ -79,7 +90,7 @@ def main() -> None:
     for k in args.workers:
         rates = []
         for _ in range(args.repeat):
-            r = run_montecarlo(scenario, args.samples, args.seed, workers=k)
+            r = run_montecarlo(scenario, args.samples, args.seed, workers=k, model=args.model)
             s = r.summary()
             rates.append(s.runs_per_second)
             print(f"workers {k}: {s.runs_per_second:.2f} runs/s ({s.simulated_runs_per_second:.2f} simulated/s; "

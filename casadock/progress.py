@@ -35,8 +35,9 @@ stage that ran within another is part of that one's time, not added to it), so t
 times add up to at most the total.
 
 Python API, for a run of your own: pass ``progress=Progress("my run", enabled=True)`` (or
-any ``callable(done, total)``) to ``simulate_docking``, ``run_montecarlo`` and the ensemble
-functions; or call ``casadock.progress.enable()`` once and use the library's own stages.
+any ``callable(done, total)``) to ``simulate_docking``, ``run_montecarlo``, the ensemble
+functions and ``study_mpc`` (which also takes ``log(message)``, a line per plan of every
+plant); or call ``casadock.progress.enable()`` once and use the library's own stages.
 """
 
 from __future__ import annotations
