@@ -150,9 +150,10 @@ def check_grid(model: RetractionModel, intervals: int, points: int, runs: int = 
 
 #: Integrator steps per radian of the chain's top elastic mode: CVODES' Adams with functional
 #: iteration is held by its stability there, not by its tolerance, so a run takes about
-#: omega_max T steps, within a factor of two (tests/test_budget.py counts them: 0.7-1.8 per
-#: radian over 2-10 links, tolerances 1e-4 to 1e-14 and deployed lengths 5-10 m), beside about
-#: a dozen per interval (its restarts) where the modes are slow.
+#: omega_max T steps, within a factor of two (0.7-1.8 per radian over 2-10 links, tolerances
+#: 1e-4 to 1e-14 and deployed lengths 5-10 m: python benchmarks/bench_retraction_steps.py;
+#: tests/test_budget.py counts two), beside about a dozen per interval (its restarts) where the
+#: modes are slow.
 STEPS_PER_RADIAN = 1.0
 #: A run's integrator may take this many times its planned steps (:func:`planned_steps`)...
 STEPS_MARGIN = 100
