@@ -7,6 +7,8 @@ check for interrupts (CasADi's CVODES, IPOPT) stop promptly. A CasADi call turns
 exception into a RuntimeError, which a layer below may tolerate (a Monte Carlo run that
 fails is counted, not raised): the loops that call integrators again and again therefore
 :func:`check` between calls, and the command line reads :func:`received`, never the text.
+Inside :func:`deferred` (the retraction's CVODES calls, short ones) a signal is only recorded,
+and the caller polls it after the call: raised there, CVODES would write its own line first.
 """
 
 from __future__ import annotations
@@ -22,12 +24,26 @@ EXIT_STATUS = {signal.SIGINT: 130, signal.SIGTERM: 143}
 _ERRORS = {signal.SIGINT: Interrupted, signal.SIGTERM: Terminated}
 
 _received: list[int] = []  # the signals recorded in the outermost handling() block
+_deferring: list[int] = [0]  # the depth of deferred() blocks
 
 
 def _record(signum, frame) -> None:
     _received.append(signum)
-    if len(_received) == 1:  # a second signal must not break the first one's clean-up
+    # a second signal must not break the first one's clean-up
+    if len(_received) == 1 and not _deferring[0]:
         raise _ERRORS[signum]()
+
+
+@contextlib.contextmanager
+def deferred():
+    """A signal inside the block is recorded, not raised: around a solver call that a raise
+    would fail noisily (CVODES writes "rhs failed: KeyboardInterrupt" of its right-hand side to
+    stderr, a second line before the command's own); the caller :func:`check` s after it."""
+    _deferring[0] += 1
+    try:
+        yield
+    finally:
+        _deferring[0] -= 1
 
 
 def received() -> int | None:

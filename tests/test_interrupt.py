@@ -124,3 +124,26 @@ def test_handling_restores_the_handlers_and_nests():
     assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
     assert interrupt.received() is None
     interrupt.check()  # outside the block, nothing is left to raise
+
+
+def test_a_signal_inside_cvodes_is_polled_after_the_call_not_raised_through_it():
+    """A SIGTERM while CVODES integrates the retraction (10 links: its right-hand side checks for
+    signals) ends the run as Terminated, and CVODES writes nothing: raised through it, the
+    handler's exception was its "rhs failed: KeyboardInterrupt", a line before the command's."""
+    import contextlib
+    import io
+
+    from casadock import Manoeuvre, presets
+    from casadock.drive import constant_rate_profile
+    from casadock.model import mode_state, retraction_model, retraction_parameters
+    from casadock.simulate import simulate_retraction
+
+    model = retraction_model(10)
+    p = retraction_parameters(model, presets.paper_long())
+    x0 = mode_state(model, p, 10.0, 1.0)
+    err = io.StringIO()
+    with interrupt.handling(), contextlib.redirect_stderr(err):
+        threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGTERM)).start()  # seconds before it is done
+        with pytest.raises(Terminated):
+            simulate_retraction(model, p, x0, constant_rate_profile(Manoeuvre()))
+    assert err.getvalue() == ""

@@ -138,7 +138,10 @@ def find_peaks(model: RetractionModel, p: np.ndarray, starts: np.ndarray, jerk: 
     p = np.asarray(p, float)
 
     def run(F, x, u, width):
-        return np.asarray(F(x0=x, p=np.concatenate([p, u, [width]]))["xf"])
+        with interrupt.deferred():  # a signal is polled after the call (interrupt.check)
+            out = F(x0=x, p=np.concatenate([p, u, [width]]))["xf"]
+        interrupt.check()
+        return np.asarray(out)
 
     S_prev = np.asarray(signals(starts[0], np.array([jerk[0], torque[0]]), p)).ravel()
     best = [(float(S_prev[i]), 0.0) for i in range(3)]

@@ -96,7 +96,8 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
         starts.append(x)
         interrupt.check()
         try:
-            out = step(x0=x, p=p, u=np.array([profile.jerk[k], profile.torque[k]]))
+            with interrupt.deferred():  # a signal is polled after the call (interrupt.check)
+                out = step(x0=x, p=p, u=np.array([profile.jerk[k], profile.torque[k]]))
         except RuntimeError as exc:
             if "TOO_MUCH_WORK" in str(exc):
                 raise RuntimeError(f"the retraction integrator needed more than its {max_steps} steps per output "
@@ -104,6 +105,7 @@ def simulate_retraction(model: RetractionModel, p: np.ndarray, x0: np.ndarray, p
                                    f"{planned:.3g} steps its run was estimated to take") from None
             raise RuntimeError(f"the retraction integrator failed in interval {k} (t = {k * h:g} s): "
                                f"{str(exc).splitlines()[-1]}") from None
+        interrupt.check()
         steps += int(step.stats().get("nsteps", 0))
         xf, qf = np.asarray(out["xf"]), w[:, None] + np.asarray(out["qf"])
         xs.append(xf)
