@@ -12,6 +12,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..model import max_offset  # noqa: E402
+from ..params.uncertainty import QUANTITIES  # noqa: E402
 from ..params.presets import CASES, paper_case, probe_name  # noqa: E402
 from ..studies.design import better  # noqa: E402
 from . import labels  # noqa: E402
@@ -119,14 +120,21 @@ def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (
     one panel per probe: the fraction of the Monte Carlo samples in each cell that docked
     (the other sampled quantities marginalised), with the cell's sample count. Cells without
     samples are hatched grey; the nozzle's exit radius (+-R_e) and the largest offset that
-    starts the tip inside the nozzle are drawn as vertical lines."""
+    starts the tip inside the nozzle are drawn as vertical lines. A spatial batch's offset is the
+    radial one, sqrt(offset^2 + offset_z^2): the one that puts a start inside the nozzle."""
     from matplotlib.patches import Rectangle
 
     names = list(results)
     fig, axes = plt.subplots(1, len(names), figsize=(5.4 * len(names) + 1.4, 5.0), squeeze=False)
     axes = axes[0]
-    rows = {n: np.array([(r.values[0], r.values[5], r.outcome == "docked") for r in results[n].runs], dtype=float)
-            for n in names}
+    spatial = any(r.model == "spatial" for r in results.values())
+    z = len(QUANTITIES)  # a spatial row's offset_z, after the planar quantities
+
+    def offset(values) -> float:
+        return float(np.hypot(values[0], values[z])) if spatial else values[0]
+
+    rows = {n: np.array([(offset(r.values), r.values[5], r.outcome == "docked") for r in results[n].runs],
+                        dtype=float) for n in names}
     allrows = np.concatenate(list(rows.values()))
     x_edges = np.linspace(allrows[:, 0].min(), allrows[:, 0].max() + 1e-12, bins[0] + 1)
     y_edges = np.linspace(allrows[:, 1].min(), allrows[:, 1].max() + 1e-12, bins[1] + 1)
@@ -167,7 +175,8 @@ def success_probability_map(results: dict, path: Path, bins: tuple[int, int] = (
         ax.set_title(f"{_probe_word(sc)}: l = {sc.probe.length:g} m, {labels.bending_stiffness(sc)}\n"
                      f"P(docked) = {s.success_probability:.3f} [{lo:.3f}, {hi:.3f}], n = {s.samples}",
                      fontsize=9)
-        ax.set_xlabel("initial offset of the tip from the nozzle axis [m]")
+        ax.set_xlabel("initial radial offset of the tip from the nozzle axis, $\\sqrt{y^2 + z^2}$ [m]" if spatial
+                      else "initial offset of the tip from the nozzle axis [m]")
         ax.set_ylabel("debris angular velocity [deg/s]")
         ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), framealpha=0.9)
     cbar = fig.colorbar(image, ax=list(axes), label="fraction docked (numbers: samples per cell; hatched: none)")
