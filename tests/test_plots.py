@@ -112,7 +112,7 @@ def test_success_map(tmp_path):
     for case in presets.CASES:
         rows = [SimpleNamespace(values=(rng.normal(0, 0.6), 2, 0, 0, 0, rng.uniform(-20, 20)),
                                 outcome=rng.choice(["docked", "missed"])) for _ in range(60)]
-        results[case] = SimpleNamespace(runs=rows, scenario=presets.case(case),
+        results[case] = SimpleNamespace(runs=rows, scenario=presets.case(case), model="planar",
                                         summary=lambda: SimpleNamespace(ci95=(0.4, 0.6), success_probability=0.5,
                                                                         samples=60))
     w, h = _png(plots.success_probability_map(results, tmp_path / "map.png"))
