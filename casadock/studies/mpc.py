@@ -400,9 +400,10 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: C
     Progress: ``progress(done, plants)`` as plants complete (default: a stage of
     casadock.progress, shown where it is enabled or on a terminal); ``log(message)`` the
     study's stages and a line per plan of every plant (default: casadock.progress.note). With
-    ``workers`` > 1 the plants' lines come from the worker processes (their stderr is this
-    process's): through ``log`` where it pickles (a module-level function), else through
-    casadock.progress.note."""
+    ``workers`` > 1 the plants' lines are logged in the worker processes, through ``log`` where
+    it pickles (a module-level function), else through casadock.progress.note: what writes to
+    a stream reaches this process's (a worker shares its stderr), what keeps lines in memory
+    keeps them in the worker's copy."""
     problem = problem or ControlProblem(torque=True)
     check_uniform(scenario)
     require("plants", plants, "1", 1, 10000, integer=True, cli="--plants")
