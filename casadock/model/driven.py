@@ -80,6 +80,29 @@ class RetractionModel:
         return self.chain.index("length")
 
     @property
+    def rate_index(self) -> int:
+        return self.nq + self.length_index
+
+    @property
+    def acceleration_index(self) -> int:
+        return 2 * self.nq
+
+    @property
+    def links(self) -> int:
+        return self.chain.links
+
+    @property
+    def history_width(self) -> int:
+        """Values a simulated retraction keeps per output point (casadock.simulate.retraction)."""
+        return self.nx + 2 * self.nq + 12
+
+    def top_frequency(self, p: np.ndarray, length: float) -> float:
+        """The frozen chain's top elastic angular frequency [rad/s] at ``length`` [m]."""
+        from .linear import chain_modes  # linear builds on this module
+
+        return float(chain_modes(self, p, length)[0].max())
+
+    @property
     def free(self) -> list[int]:
         """The unconstrained coordinates r: every one but the length (in order)."""
         return free_coordinates(self.chain)

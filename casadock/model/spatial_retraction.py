@@ -167,8 +167,31 @@ class SpatialRetractionModel:
     def n_parameters(self) -> int:
         return self.n_generated + 2 * series_size(self.links)
 
+    @property
+    def length_index(self) -> int:
+        return self.layout.length
+
+    @property
+    def rate_index(self) -> int:
+        return self.layout.rate
+
+    @property
+    def acceleration_index(self) -> int:
+        return self.layout.acceleration
+
+    @property
+    def history_width(self) -> int:
+        """Values a simulated retraction keeps per output point: the state, the 12 signals'
+        columns and the momenta (casadock.simulate.spatial_retraction)."""
+        return self.nx + 18
+
     def parameter(self, p: np.ndarray, name: str) -> float:
         return float(p[self.parameter_names.index(name)])
+
+    def top_frequency(self, p: np.ndarray, length: float) -> float:
+        """The frozen chain's top elastic angular frequency [rad/s] at ``length`` [m], over the
+        three families."""
+        return float(max(np.sqrt(max(eigenproblem(M, K)[0].max(), 0.0)) for M, K in self.family_blocks(p, length).values()))
 
     def straight_state(self, length: float) -> np.ndarray:
         """The tug at the origin, the probe straight along +x at ``length`` [m], at rest."""

@@ -139,7 +139,10 @@ def find_peaks(model: RetractionModel, p: np.ndarray, starts: np.ndarray, contro
     p = np.asarray(p, float)
 
     def run(F, x, u, width):
-        return np.asarray(F(x0=x, p=np.concatenate([p, u, [width]]))["xf"])
+        with interrupt.deferred():  # a signal is polled after the call (interrupt.check)
+            out = F(x0=x, p=np.concatenate([p, u, [width]]))["xf"]
+        interrupt.check()
+        return np.asarray(out)
 
     controls = np.asarray(controls, float)
     S_prev = np.asarray(signals(starts[0], controls[0], p)).ravel()

@@ -13,7 +13,7 @@ from ..params import ParameterError
 from ..records import Record
 from ..drive import Profile
 from .peaks import PEAK_STEP, find_peaks, signal_function
-from .retraction import RetractionSummary, check_grid, integrate
+from .retraction import RetractionSummary, check_grid, check_steps, integrate, shortest_length
 
 
 @dataclass(frozen=True)
@@ -75,10 +75,12 @@ def simulate_spatial_retraction(model: SpatialRetractionModel, p: np.ndarray, x0
                              f"({profile.intervals}, 3), not {torque.shape} (Profile.in_space turns a planar one)")
     N, h = profile.intervals, profile.duration / profile.intervals
     fr = np.asarray(fractions if fractions is not None else np.arange(1, substeps + 1) / substeps, float)
-    check_grid(model.nx + 18, N, len(fr))  # the state, the 12 signals' columns and the momenta
+    check_grid(model, N, len(fr))
+    planned = check_steps(model, p, shortest_length(x0[model.length_index], x0[model.rate_index],
+                                                    x0[model.acceleration_index], profile), profile.duration)
     controls = np.column_stack([profile.jerk, torque])
     fast = compiled_model(model.links)
-    t, X, W, starts = integrate(fast, p, x0, controls, h, fr, reltol, abstol, method)
+    t, X, W, starts, _ = integrate(fast, p, x0, controls, h, fr, reltol, abstol, method, planned)
     U = np.vstack([controls[:1], np.repeat(controls, len(fr), axis=0)])  # held just before each output point
     peaks = find_peaks(fast, p, starts, controls, h, reltol, abstol, method, peak_step)
     K, L = len(t), model.layout
