@@ -21,6 +21,12 @@ PROFILED_CONFIGURATION = "docking_profiled"
 #: The derivation files that determine the profiled docking chain's modules.
 PROFILED_SOURCES = CHAIN_SOURCES + ("profiled.py", "profiled_module.py")
 
+#: The profiled retraction chain's configuration (derivation/profiled_retraction.py).
+PROFILED_RETRACTION_CONFIGURATION = "retraction_profiled"
+
+#: The derivation files that determine the profiled retraction chain's modules.
+PROFILED_RETRACTION_SOURCES = PROFILED_SOURCES + ("profiled_retraction.py", "profiled_retraction_module.py")
+
 #: The derivation files that determine the boundary-problem module's text (chain_module.py
 #: supplies its header and parameter argument).
 BOUNDARY_SOURCES = ("symbols.py", "emit.py", "chain_module.py", "boundary.py", "boundary_module.py")
@@ -56,10 +62,16 @@ def profiled_hash(links: int) -> str:
     return inputs_hash(PROFILED_SOURCES, PROFILED_CONFIGURATION, str(links))
 
 
+def profiled_retraction_hash(links: int) -> str:
+    return inputs_hash(PROFILED_RETRACTION_SOURCES, PROFILED_RETRACTION_CONFIGURATION, str(links))
+
+
 def module_hash(configuration: str, links: int) -> str:
-    """The inputs hash of the chain module of ``configuration`` (chain.py's or the profiled one)."""
+    """The inputs hash of the chain module of ``configuration`` (chain.py's or a profiled one)."""
     if configuration == PROFILED_CONFIGURATION:
         return profiled_hash(links)
+    if configuration == PROFILED_RETRACTION_CONFIGURATION:
+        return profiled_retraction_hash(links)
     return chain_hash(configuration, links)
 
 

@@ -9,7 +9,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
-from . import boundary_module, chain, chain_module, profile_module, profiled, profiled_module, spatial_module, torsion_module
+from . import (boundary_module, chain, chain_module, profile_module, profiled, profiled_module, profiled_retraction,
+               profiled_retraction_module, spatial_module, torsion_module)
 from .fingerprint import HERE
 
 #: generated/ beside derivation/ (repo) or casadock/generated beside casadock/derivation (installed).
@@ -18,10 +19,12 @@ DEFAULT_TARGET = HERE.parent / "generated"
 #: Link counts whose chain modules are committed: the reference n and the small n of the tests.
 COMMITTED_LINKS = (1, 2, 3, 10)
 COMMITTED_CONFIGURATIONS = ("docking", "retraction")
-#: Every configuration a chain module is generated for: derivation/chain.py's and the profiled one.
-CONFIGURATIONS = chain.CONFIGURATIONS + (profiled.CONFIGURATION,)
+#: Every configuration a chain module is generated for: derivation/chain.py's and the profiled ones.
+CONFIGURATIONS = chain.CONFIGURATIONS + (profiled.CONFIGURATION, profiled_retraction.CONFIGURATION)
 #: Link counts whose profiled docking modules are committed: the reference n and the tests' n.
 COMMITTED_PROFILED_LINKS = (3, 10)
+#: ... and of the profiled retraction modules.
+COMMITTED_PROFILED_RETRACTION_LINKS = (2, 3, 10)
 
 
 @dataclass(frozen=True)
@@ -34,9 +37,11 @@ class Target:
 
 def chain_target(configuration: str, links: int) -> Target:
     """The chain module of one configuration (derivation/chain.py's, or the profiled docking
-    chain, derivation/profiled.py) and link count."""
+    or retraction chain, derivation/profiled.py, derivation/profiled_retraction.py) and link count."""
     if configuration == profiled.CONFIGURATION:
         return Target(profiled_module.name(links), lambda: profiled_module.render(links))
+    if configuration == profiled_retraction.CONFIGURATION:
+        return Target(profiled_retraction_module.name(links), lambda: profiled_retraction_module.render(links))
     return Target(chain_module.module_name(configuration, links),
                   lambda: chain_module.render(configuration, links))
 
@@ -61,6 +66,7 @@ def committed() -> list[Target]:
     """Every module that lives in the repository's generated/."""
     chains = [chain_target(c, n) for c in COMMITTED_CONFIGURATIONS for n in COMMITTED_LINKS]
     chains += [chain_target(profiled.CONFIGURATION, n) for n in COMMITTED_PROFILED_LINKS]
+    chains += [chain_target(profiled_retraction.CONFIGURATION, n) for n in COMMITTED_PROFILED_RETRACTION_LINKS]
     return chains + [boundary_target(), spatial_target(), torsion_target(), profile_target()]
 
 

@@ -84,10 +84,11 @@ def register(ap) -> None:
     ap.set_defaults(func=run)
 
 
-def generated_names(args, links: int) -> list[str]:
+def generated_names(args, links: int, profiled: bool = False) -> list[str]:
     """The generated modules a retraction study evaluates: the retraction model, and from the
-    latched start the docking model too."""
-    return [f"retraction_n{links}"] + ([f"docking_n{links}"] if args.start == "latched" else [])
+    latched start the docking model too (the profiled ones for a profiled probe)."""
+    kind = "_profiled" if profiled else ""
+    return [f"retraction{kind}_n{links}"] + ([f"docking{kind}_n{links}"] if args.start == "latched" else [])
 
 
 def study_settings(args):
@@ -114,7 +115,8 @@ def study_settings(args):
                              "and the plants' runs are parallel")
     check_workers(args.workers)
     sc, sources = scenario_and_sources(args, "long", model="planar")
-    check_uniform(sc)  # before any stage line
+    if args.strategy == "mpc":
+        check_uniform(sc)  # before any stage line
     bounds = Bounds(rate=args.max_rate, acceleration=args.max_acceleration, jerk=args.max_jerk,
                     torque=args.torque if args.torque is not None else Bounds.torque, torque_rate=args.torque_rate)
     manoeuvre = Manoeuvre(args.initial, args.final, args.duration, args.intervals, bounds=bounds)
@@ -129,7 +131,7 @@ def study_settings(args):
 def run(args) -> int:
     sc, sources, kwargs = study_settings(args)
     out = output_dir(args.out)
-    prov = provenance("retract", args, sc, sources, generated_names(args, sc.probe.links))
+    prov = provenance("retract", args, sc, sources, generated_names(args, sc.probe.links, sc.probe.profile is not None))
     if args.strategy == "mpc":
         return _mpc(args, sc, kwargs["manoeuvre"], kwargs["problem"], kwargs["solver"], prov)
     try:

@@ -197,7 +197,7 @@ def _settings(args, fixed: list[str]):
     from . import retract
 
     base, sources, kwargs = retract.study_settings(single)
-    return base, sources, RetractPoint(kwargs), None, lambda sc: retract.generated_names(single, sc.probe.links)
+    return base, sources, RetractPoint(kwargs), None, lambda sc: retract.generated_names(single, sc.probe.links, sc.probe.profile is not None)
 
 
 _UNITS = (("_deg_s2", "deg/s^2"), ("_rad_s2", "rad/s^2"), ("_m_s2", "m/s^2"), ("_rad_s", "rad/s"),

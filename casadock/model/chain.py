@@ -18,6 +18,14 @@ from .links import LinkProperties, link_properties
 #: names it too, for the cache): per-link masses, centres and inertias and per-joint springs and
 #: dampers as parameters.
 PROFILED = "docking_profiled"
+#: The profiled retraction chain's configuration (derivation/profiled_retraction.py): per-link
+#: values of the deployed length and their d/dl as parameters, which the runtime model
+#: (:func:`profiled_retraction_chain`) evaluates from the profile at the state's length.
+PROFILED_RETRACTION = "retraction_profiled"
+#: The profiled retraction model's own parameters beside the generated scalars: the joint
+#: dampers' D [N m s] (d_j = D/h, the uniform chain's rule) and a floor D/EJ [s] on them
+#: relative to the springs (d_j >= it k_j: RetractionModel.with_joint_damping).
+PROFILED_DAMPING = ("probe.joint_damping", "model.kelvin_voigt")
 
 
 @dataclass(frozen=True)
@@ -54,6 +62,11 @@ class PlanarModel:
         return len(self.coordinates)
 
     @property
+    def pieces(self) -> int:
+        """The profile table's pieces of the profiled retraction chain (casadock.model.profile_links); 0 otherwise."""
+        return sum(name.endswith(".s0") and name.startswith("profile.piece_") for name in self.parameter_names)
+
+    @property
     def nx(self) -> int:
         return 2 * self.nq
 
@@ -82,6 +95,13 @@ class PlanarModel:
         configuration's per-link and per-joint entries come from ``links`` (default: the
         scenario's probe cut into this model's links, casadock.model.links), its joint dampers
         D/h each, D = ``probe.joint_damping``: the uniform chain's rule (docs/design.md)."""
+        if self.configuration == PROFILED_RETRACTION:
+            from .profile_links import profile_table
+
+            table = profile_table(scenario, self.pieces)
+            named = [0.0 if name == PROFILED_DAMPING[1] else float(scenario.value(name))
+                     for name in self.parameter_names[:len(self.parameter_names) - len(table)]]
+            return np.concatenate([named, table])
         if self.configuration != PROFILED:
             return np.array([float(scenario.value(name)) for name in self.parameter_names])
         links = links or link_properties(scenario, scenario.probe.length, self.links)
@@ -128,12 +148,57 @@ def chain_model(configuration: str, links: int) -> PlanarModel:
     docking simulation compiles the whole functions it evaluates, casadock.simulate.docking)."""
     module = generated_module(configuration, links)
     functions = {name: getattr(module, name)() for name in module.FUNCTIONS}
-    nq = len(module.COORDINATES)
     coordinates = tuple(c for c, _ in module.COORDINATES)
     B = _joint_map(functions["joint_moments"], coordinates, len(module.PARAMETERS))
+    return _assembled(configuration, links, coordinates, tuple(n for n, _ in module.PARAMETERS), functions, B)
+
+
+@memo(16)
+def profiled_retraction_chain(links: int, pieces: int) -> PlanarModel:
+    """The profiled retraction chain (derivation/profiled_retraction.py) with its per-link
+    values evaluated from a profile table of ``pieces`` pieces at the state's deployed length
+    (casadock.model.profile_links.link_property_function): every function takes
+    p = (the generated scalars, :data:`PROFILED_DAMPING`, the table) in place of the generated
+    per-link parameters, so that the models built on a PlanarModel use it as they use the
+    uniform chain."""
+    from .profile_links import PIECE, link_property_function
+
+    module = generated_module(PROFILED_RETRACTION, links)
+    raw = {name: getattr(module, name)() for name in module.FUNCTIONS}
+    coordinates = tuple(c for c, _ in module.COORDINATES)
+    generated = tuple(n for n, _ in module.PARAMETERS)
+    B = _joint_map(raw["joint_moments"], coordinates, len(generated))
+    scalars = tuple(n for n in generated if not n.startswith(("link_", "joint_", "stowed.")))
+    names = scalars + PROFILED_DAMPING + tuple(f"profile.piece_{k}.{c}" for k in range(pieces) for c in PIECE)
+    q, qd = ca.SX.sym("q", len(coordinates)), ca.SX.sym("qd", len(coordinates))
+    p = ca.SX.sym("p", len(names))
+    n_s = len(scalars)
+    D, kelvin_voigt = p[n_s], p[n_s + 1]
+    length = q[coordinates.index("length")]
+    v = link_property_function(links, pieces)(length=length, probe_length=p[scalars.index("probe.length")],
+                                              table=p[n_s + 2:])
+    damper = ca.fmax(D * links / length, kelvin_voigt * v["joint_stiffness"])
+    per = [v["mass"], v["mass_dl"], v["centre"], v["centre_dl"], v["centre_dl2"], v["inertia"], v["inertia_dl"],
+           v["joint_stiffness"], v["joint_stiffness_dl"], damper, v["stowed_mass"], v["stowed_mass_dl"]]
+    p_gen = ca.vertcat(p[:n_s], *per)
+    assert p_gen.numel() == len(generated)
+    args = {"q": q, "qd": qd}
+    functions = {}
+    for name, f in raw.items():
+        ins = [args[a] if a in args else p for a in f.name_in()]
+        outs = f(*[args[a] if a in args else p_gen for a in f.name_in()])
+        outs = outs if isinstance(outs, (list, tuple)) else [outs]
+        functions[name] = ca.Function(name, ins, list(outs), f.name_in(), f.name_out())
+    return _assembled(PROFILED_RETRACTION, links, coordinates, names, functions, B)
+
+
+def _assembled(configuration: str, links: int, coordinates: tuple[str, ...], parameter_names: tuple[str, ...],
+               functions: dict[str, ca.Function], B: np.ndarray) -> PlanarModel:
+    """The PlanarModel of a chain's functions (class docstring: the ODE, the outputs)."""
+    nq = len(coordinates)
     damping = damping_function(B)
     x = ca.SX.sym("x", 2 * nq)
-    p = ca.SX.sym("p", len(module.PARAMETERS))
+    p = ca.SX.sym("p", len(parameter_names))
     c = ca.SX.sym("c", triangle(B.shape[0]))
     q, qd = x[:nq], x[nq:]
     M = functions["mass_matrix"](q, p)
@@ -152,7 +217,7 @@ def chain_model(configuration: str, links: int) -> PlanarModel:
         configuration=configuration,
         links=links,
         coordinates=coordinates,
-        parameter_names=tuple(n for n, _ in module.PARAMETERS),
+        parameter_names=parameter_names,
         functions=functions,
         ode=ode,
         accelerations=acc,

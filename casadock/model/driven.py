@@ -32,12 +32,13 @@ import numpy as np
 
 from ..memo import memo
 from ..params import ParameterError
-from .chain import PlanarModel, chain_model
+from .chain import PROFILED_DAMPING, PROFILED_RETRACTION, PlanarModel, chain_model, profiled_retraction_chain
 from .damping import series_size, series_upper
 
 #: the configurations of the driven model: the tip welded in the throat, or pinned there (the
-#: debris free to turn about it); the derivation derives these and the docking one
-RETRACTION_CONFIGURATIONS = ("retraction", "retraction_pinned")
+#: debris free to turn about it); the derivation derives these and the docking one; and the
+#: welded one of a profiled probe (derivation/profiled_retraction.py)
+RETRACTION_CONFIGURATIONS = ("retraction", "retraction_pinned", PROFILED_RETRACTION)
 
 
 @dataclass(frozen=True)
@@ -92,6 +93,9 @@ class RetractionModel:
         link modes its grid cannot follow (casadock.studies.latched.optimisation_start)."""
         out = np.array(p, float)
         names = self.chain.parameter_names
+        if self.chain.configuration == PROFILED_RETRACTION:  # d_j >= kelvin_voigt k_j at every length
+            out[names.index(PROFILED_DAMPING[1])] = max(p[names.index(PROFILED_DAMPING[1])], kelvin_voigt)
+            return out
         iD = names.index("probe.joint_damping")
         out[iD] = max(p[iD], kelvin_voigt * p[names.index("probe.bending_stiffness")])
         return out
@@ -113,11 +117,27 @@ def free_coordinates(chain: PlanarModel) -> list[int]:
     return [k for k in range(chain.nq) if k != il]
 
 
+def scenario_retraction_model(scenario) -> RetractionModel:
+    """The welded retraction model of the scenario's probe: the uniform chain, or with a
+    ``[probe.profile]`` the profiled one (its table's pieces, casadock.model.profile_links)."""
+    from .profile_links import table_pieces
+
+    profile = scenario.probe.profile
+    if profile is None:
+        return retraction_model(scenario.probe.links)
+    return retraction_model(scenario.probe.links, PROFILED_RETRACTION, table_pieces(profile))
+
+
 @memo(32)
-def retraction_model(links: int, configuration: str = "retraction") -> RetractionModel:
+def retraction_model(links: int, configuration: str = "retraction", pieces: int = 0) -> RetractionModel:
+    """The driven model of ``configuration`` with ``links`` links; the profiled one
+    (:data:`PROFILED_RETRACTION`) for a profile table of ``pieces`` pieces."""
     if configuration not in RETRACTION_CONFIGURATIONS:
         raise ParameterError(f"configuration must be one of {', '.join(RETRACTION_CONFIGURATIONS)}, not {configuration!r}")
-    chain = chain_model(configuration, links)
+    if configuration == PROFILED_RETRACTION:
+        chain = profiled_retraction_chain(links, pieces)
+    else:
+        chain = chain_model(configuration, links)
     nq = chain.nq
     il, ith = chain.index("length"), chain.index("theta_tug")
     r = free_coordinates(chain)

@@ -8,11 +8,12 @@ import casadi as ca
 import numpy as np
 
 from ..params import ParameterError
-from .chain import chain_model
+from .chain import PROFILED_RETRACTION, PlanarModel, chain_model
 from .driven import RetractionModel
 
 
-def latched_state(model: RetractionModel, p: np.ndarray, docking_x: np.ndarray) -> np.ndarray:
+def latched_state(model: RetractionModel, p: np.ndarray, docking_x: np.ndarray,
+                  docking: tuple[PlanarModel, np.ndarray] | None = None) -> np.ndarray:
     """Map a docking-stage state (the tip at the throat) onto the welded retraction model.
 
     Positions: tug and links as they are; the debris placed by the weld (its axis along link n,
@@ -20,11 +21,13 @@ def latched_state(model: RetractionModel, p: np.ndarray, docking_x: np.ndarray) 
     Velocities: a perfectly plastic latch, the generalised momentum projected onto the welded
     motions, qd_r = (J' M_d J)^-1 J' M_d qd_d with J = d q_docking / d q_retraction, which
     conserves linear and angular momentum (rigid motions lie in J's range). The length is held
-    (l' = 0). Retraction ``probe.length`` must equal the docking one (all deployed)."""
-    if model.chain.configuration != "retraction":
+    (l' = 0). Retraction ``probe.length`` must equal the docking one (all deployed).
+    ``docking``: the docking chain and its parameter vector (default: the uniform docking chain,
+    whose parameters are the uniform retraction chain's; the profiled probe's needs its own)."""
+    if model.chain.configuration not in ("retraction", PROFILED_RETRACTION):
         raise ParameterError("the latched start needs the welded configuration 'retraction'")
     links = model.chain.links
-    dock = chain_model("docking", links)
+    dock, p_dock = docking if docking is not None else (chain_model("docking", links), model.generated(p))
     nd, nr = dock.nq, model.nq
     il = model.length_index
     names = model.chain.parameter_names
@@ -47,7 +50,7 @@ def latched_state(model: RetractionModel, p: np.ndarray, docking_x: np.ndarray) 
     q_r[il] = model.parameter(p, "probe.length")
     q_d, J = (np.asarray(v) for v in to_docking(q_r, p))
     J = np.delete(J, il, axis=1)  # the length is held
-    Md = np.asarray(dock["mass_matrix"](q_d.ravel(), p))
+    Md = np.asarray(dock["mass_matrix"](q_d.ravel(), p_dock))
     qd_r = np.linalg.solve(J.T @ Md @ J, J.T @ Md @ docking_x[nd:])
     x = np.zeros(model.nx)
     x[:nr] = q_r

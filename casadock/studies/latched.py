@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model import RetractionModel, latched_state, mode_state, slow_part
+from ..model import RetractionModel, chain_model, latched_state, mode_state, slow_part
+from ..model.chain import PROFILED
 from ..ocp import ControlProblem, Solution, SolverOptions, optimise
 from ..params import ParameterError, Scenario, field_label, require
 from ..drive import Manoeuvre, Profile
@@ -30,19 +31,22 @@ def initial_state(scenario: Scenario, model: RetractionModel, manoeuvre: Manoeuv
     if not docking.docked:
         raise ParameterError(f"the docking simulation of this scenario ended {docking.outcome!r}, not docked: "
                              "there is no latched state to retract from (use start = mode)")
-    return latched_state(model, p, docking.x[-1])
+    dock = None
+    if scenario.probe.profile is not None:  # the profiled docking chain's links (casadock.model.links)
+        chain = chain_model(PROFILED, scenario.probe.links)
+        dock = chain, chain.parameter_vector(scenario)
+    return latched_state(model, p, docking.x[-1], dock)
 
 
-def check_uniform(scenario: Scenario) -> None:
-    """ParameterError for a probe with a profile: the retraction stage's chain is the uniform one."""
+def check_uniform(scenario: Scenario, what: str = "the receding-horizon controller (--strategy mpc)") -> None:
+    """ParameterError for a probe with a profile: ``what`` runs the uniform chain only."""
     if scenario.probe.profile is not None:
-        raise ParameterError("probe.profile: the retraction does not take a probe profile yet (the docking "
-                             "stages do); leave [probe.profile] out of a retraction's scenario")
+        raise ParameterError(f"probe.profile: {what} does not take a probe profile yet (the constant rate and the "
+                             "optimal retraction do); leave [probe.profile] out of its scenario")
 
 
 def check_start(scenario: Scenario, manoeuvre: Manoeuvre, start: str, mode_energy: float = 1.0) -> None:
     """ParameterError unless ``start`` can begin ``manoeuvre`` on the scenario's probe."""
-    check_uniform(scenario)
     require("start", start, choices=STARTS)
     if start == "mode":
         require("mode_energy", mode_energy, "J", 0, low_open=True, cli="--mode-energy")

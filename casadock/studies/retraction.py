@@ -8,7 +8,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from ..analyse import Ensemble, check_ensemble, frequencies_along, nearby_states
-from ..model import retraction_model, retraction_parameters
+from ..model import retraction_model, retraction_parameters, scenario_retraction_model
 from ..ocp import ControlProblem, Solution, SolverOptions, output_fractions
 from ..params import Scenario, require, validate
 from ..parallel import run_tasks
@@ -200,7 +200,7 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     check_manoeuvre(scenario, manoeuvre, allow_extension=problem.extension)
     check_start(scenario, manoeuvre, start, mode_energy)
     say = log or (lambda msg: None)
-    model = retraction_model(scenario.probe.links)
+    model = scenario_retraction_model(scenario)
     p = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
     base = constant_rate_profile(manoeuvre)
     say(f"initial state: {start}")
@@ -228,9 +228,9 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     return RetractionStudy(strategy, start, manoeuvre, baseline, base, solution, optimal, freqs, nearby)
 
 
-def _final_energy_and_peak(links: int, p: np.ndarray, fractions, tolerance: float, task) -> tuple[float, float]:
+def _final_energy_and_peak(key: tuple, p: np.ndarray, fractions, tolerance: float, task) -> tuple[float, float]:
     x, profile = task
-    res = simulate_retraction(retraction_model(links), p, x, profile, fractions=fractions, reltol=tolerance,
+    res = simulate_retraction(retraction_model(*key), p, x, profile, fractions=fractions, reltol=tolerance,
                               abstol=tolerance)
     return res.summary.final_vibration_energy_J, res.summary.peak_mid_acceleration_m_s2
 
@@ -243,13 +243,13 @@ def simulate_ensemble(scenario: Scenario, x0: np.ndarray, profiles: list[Profile
     ``parameters``: the model's parameter vector (default: the scenario's,
     casadock.model.retraction_parameters)."""
     check_ensemble(count, spread, workers)
-    links = scenario.probe.links
-    model = retraction_model(links)
+    model = scenario_retraction_model(scenario)
+    key = (model.chain.links, model.chain.configuration, model.chain.pieces)
     p = retraction_parameters(model, scenario) if parameters is None else parameters
     starts = nearby_states(model, x0, count, spread, seed)
     pairs = [(k, i) for i in range(count) for k in range(len(profiles))]
     out = run_tasks(_final_energy_and_peak, [(starts[i], profiles[k]) for k, i in pairs], workers,
-                    progress=progress, shared=(links, p, fractions, tolerance))
+                    progress=progress, shared=(key, p, fractions, tolerance))
     E = np.zeros((len(profiles), count))
     peak = np.zeros_like(E)
     for (k, i), (e, a) in zip(pairs, out):
