@@ -125,7 +125,7 @@ def test_the_links_enter_where_a_hand_derivation_puts_them():
             links.joint_stiffness[j] * 0.01**2 / 2, rel=1e-12)
 
 
-# ---- every docking stage takes the profile; the retraction refuses it ----------------------
+# ---- every docking stage takes the profile; the receding-horizon retraction refuses it ----------------------
 
 TAPERED_TOML = Path(__file__).resolve().parents[1] / "examples" / "tapered.toml"
 
@@ -151,14 +151,15 @@ def test_dock_reads_the_profile_from_the_scenario_file(model, capsys):
     assert got["peak_tug_angular_acceleration_deg_s2"] == want.peak_tug_angular_acceleration_deg_s2
 
 
-@pytest.mark.parametrize("extra", [[], ["--strategy", "constant"], ["--strategy", "mpc"]])
-def test_retract_refuses_a_profile_in_one_line(extra, capsys):
+def test_retract_mpc_refuses_a_profile_in_one_line(capsys):
+    """The receding-horizon controller runs the uniform chain only (the constant rate and the
+    optimal retraction take the profile: tests/test_profiled_retraction.py)."""
     from casadock.cli import main
 
-    assert main(["retract", "--scenario", str(TAPERED_TOML), *extra]) == 2
+    assert main(["retract", "--scenario", str(TAPERED_TOML), "--strategy", "mpc"]) == 2
     captured = capsys.readouterr()
     lines = captured.err.strip().splitlines()
-    assert len(lines) == 1 and "probe.profile" in lines[0] and "retraction does not take" in lines[0], captured.err
+    assert len(lines) == 1 and "probe.profile" in lines[0] and "does not take" in lines[0], captured.err
     assert captured.out == ""
 
 

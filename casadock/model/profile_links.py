@@ -23,8 +23,12 @@ is continuous, m_i, J_i, k_j and c_i are continuously differentiable in l, and o
 m_i'', which the equations do not use) jumps when an end crosses a station: the equations of
 motion stay continuous except for a jump of the force c_i'' l'^2, which CVODES steps through and
 the collocation's piecewise-smooth constraints carry. At a step of the profile (two stations at
-one distance) m_i' and c_i' jump as an end crosses it: the links' kinetic energy then changes by
-a small amount at the crossing, which the energy balance of docs/retraction.md reports.
+one distance) m_i' and c_i' would jump as an end crosses it, and with c_i' the links' kinetic
+energy and momentum (the equations would need the impulse of a Dirac c_i''). So the table ramps
+each step linearly over :data:`STEP_RAMP` = 1 cm, a hundredth of a link of the 10 m probe at
+n = 10: c_i' is then continuous, the energy balance and the momentum hold through the crossing,
+and as the ramp narrows the motion tends to the step's, whose generalised momenta are continuous
+through the crossing. (casadock.model.links, the docking's links, keeps the step.)
 
 The profile is an input (the table of :func:`profile_table`: its pieces, padded to a multiple of
 :data:`PIECE_BLOCK`), not constants, so that one function (and the C compiled from the models
@@ -58,15 +62,54 @@ OUTPUTS = tuple(name for v in VALUES for name in (v, f"{v}_dl")) + ("centre_dl2"
 
 
 def table_pieces(profile: ProbeProfile | None) -> int:
-    """The table's number of pieces for ``profile`` (None: the uniform probe, one piece)."""
-    count = 1 if profile is None else len(profile.pieces("mass_per_length", 0.0, profile.reach))
+    """The table's number of pieces for ``profile`` (None: the uniform probe, one piece): one per
+    piece of the profile and one per ramped step."""
+    count = 1 if profile is None else len(_stations(profile, "mass_per_length", STEP_RAMP)[0]) - 1
     return PIECE_BLOCK * math.ceil(count / PIECE_BLOCK)
 
 
-def profile_table(scenario: Scenario, pieces: int | None = None) -> np.ndarray:
-    """The table (pieces x :data:`PIECE`, flattened row by row) of the scenario's profile, or of
-    its uniform probe as one piece. The last piece runs on beyond the probe's root (linear), so
-    that a link's root end at l = L is inside it; the padding pieces have no length."""
+#: The width [m] over which the table ramps a step of the profile (module docstring).
+STEP_RAMP = 0.01
+
+
+def _stations(profile: ProbeProfile, name: str, ramp: float) -> tuple[list[float], list[float]]:
+    """The stations and values of property ``name``, each step (two stations at one distance)
+    replaced by a linear ramp between s - w/2 and s + w/2, w = ``ramp`` or less where a neighbouring
+    piece is shorter than w."""
+    s, v = list(profile.distance_from_tip), list(getattr(profile, name))
+    if s[1] == s[0]:  # a step at the tip: the root side's value is the tip's
+        s, v = s[1:], v[1:]
+    out_s, out_v = [s[0]], [v[0]]
+    k = 1
+    while k < len(s):
+        if k + 1 < len(s) and s[k + 1] == s[k]:
+            w = min(ramp, s[k] - s[k - 1], s[k + 2] - s[k + 1])
+            left = v[k - 1] + (v[k] - v[k - 1]) * (1 - w / 2 / (s[k] - s[k - 1]))
+            right = v[k + 1] + (v[k + 2] - v[k + 1]) * (w / 2 / (s[k + 2] - s[k + 1]))
+            out_s += [s[k] - w / 2, s[k] + w / 2]
+            out_v += [left, right]
+            k += 2
+            continue
+        out_s.append(s[k])
+        out_v.append(v[k])
+        k += 1
+    return out_s, out_v
+
+
+def _pieces(profile: ProbeProfile, name: str, ramp: float) -> list[tuple[float, float, float, float]]:
+    """(s0, s1, v0, v1) of each linear piece of property ``name``, the steps ramped over
+    ``ramp`` [m] (none: ramp 0, the profile's own pieces)."""
+    if ramp == 0:
+        return profile.pieces(name, 0.0, profile.reach)
+    s, v = _stations(profile, name, ramp)
+    return [(s[k], s[k + 1], v[k], v[k + 1]) for k in range(len(s) - 1)]
+
+
+def profile_table(scenario: Scenario, pieces: int | None = None, ramp: float = STEP_RAMP) -> np.ndarray:
+    """The table (pieces x :data:`PIECE`, flattened row by row) of the scenario's profile, its
+    steps ramped over ``ramp`` [m] (:data:`STEP_RAMP`), or of its uniform probe as one piece.
+    The last piece runs on beyond the probe's root (linear), so that a link's root end at l = L
+    is inside it; the padding pieces have no length."""
     profile = scenario.probe.profile
     L = scenario.probe.length
     if profile is None:
@@ -75,18 +118,17 @@ def profile_table(scenario: Scenario, pieces: int | None = None) -> np.ndarray:
                  float(spatial_value(scenario, "probe.torsional_stiffness")), 0.0,
                  float(spatial_value(scenario, "probe.polar_inertia_per_length")), 0.0]]
     else:
-        per = [profile.pieces(name, 0.0, profile.reach) for name in PROPERTIES]
+        per = [_pieces(profile, name, ramp) for name in PROPERTIES]
         rows = []
         for k in range(len(per[0])):
-            s0, s1 = per[0][k][:2]
-            row = [s0, s1]
+            row = list(per[0][k][:2])
             for pieces_of in per:
                 a, b, v0, v1 = pieces_of[k]
                 row += [v0, (v1 - v0) / (b - a)]
             rows.append(row)
     end = 2.0 * max(L, rows[-1][1]) + 1.0
     rows[-1][1] = end
-    count = table_pieces(profile) if pieces is None else pieces
+    count = PIECE_BLOCK * math.ceil(len(rows) / PIECE_BLOCK) if pieces is None else pieces
     if count < len(rows):
         raise ValueError(f"the profile has {len(rows)} pieces, more than the table's {count}")
     rows += [[end, end] + [1.0, 0.0] * len(PROPERTIES) for _ in range(count - len(rows))]
@@ -180,11 +222,12 @@ def link_property_function(links: int, pieces: int) -> ca.Function:
                        ["length", "probe_length", "table"], list(OUTPUTS))
 
 
-def link_properties_of_length(scenario: Scenario, links: int) -> ca.Function:
+def link_properties_of_length(scenario: Scenario, links: int, ramp: float = STEP_RAMP) -> ca.Function:
     """The scenario's probe cut into ``links`` links as a function of the deployed length:
-    ``f(length) -> OUTPUTS`` (:data:`OUTPUTS`; its profile, or its uniform probe, as constants)."""
-    pieces = table_pieces(scenario.probe.profile)
-    f = link_property_function(links, pieces)
+    ``f(length) -> OUTPUTS`` (:data:`OUTPUTS`; its profile, or its uniform probe, as constants,
+    its steps ramped over ``ramp`` [m], none at 0)."""
+    table = profile_table(scenario, ramp=ramp)
+    f = link_property_function(links, len(table) // len(PIECE))
     l = ca.SX.sym("length")
-    outs = f(l, scenario.probe.length, profile_table(scenario, pieces))
+    outs = f(l, scenario.probe.length, table)
     return ca.Function("link_properties_of_length", [l], list(outs), ["length"], list(OUTPUTS))
