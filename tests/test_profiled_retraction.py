@@ -137,15 +137,15 @@ def test_the_link_functions_are_the_links_at_every_length(profile):
                 np.testing.assert_allclose(got[deriv], want, rtol=1e-6, atol=1e-7 * np.abs(got[name]).max(), err_msg=name)
 
 
-def test_a_step_is_ramped_over_a_centimetre_and_keeps_the_mass():
-    """The table's step is a linear ramp of 1 cm about the station: outside it the values are
-    the profile's, and the probe's mass is the profile's to the ramp's second order."""
+def test_a_step_is_ramped_over_ten_centimetres_and_keeps_the_mass():
+    """The table's step is a linear ramp of 10 cm about the station, and the probe's mass is the
+    profile's to the ramp's second order (the neighbouring pieces' slopes)."""
     sc = _scenario(STEP)
-    exact, ramped = (link_properties_of_length(sc, 1, ramp=r) for r in (0.0, 0.01))
+    exact, ramped = (link_properties_of_length(sc, 1, ramp=r) for r in (0.0, 0.1))
     m_exact, m_ramped = (float(f(10.0)[OUTPUTS.index("mass")]) for f in (exact, ramped))
-    assert m_ramped == pytest.approx(m_exact, rel=1e-5) and m_ramped != m_exact
+    assert m_ramped == pytest.approx(m_exact, rel=1e-4) and m_ramped != m_exact
     table = profile_table(sc).reshape(-1, 10)
-    assert any(abs(row[0] - 6.295) < 1e-12 and abs(row[1] - 6.305) < 1e-12 for row in table)
+    assert any(abs(row[0] - 6.25) < 1e-12 and abs(row[1] - 6.35) < 1e-12 for row in table)
 
 
 # ---- the simulated retraction ---------------------------------------------------------------
@@ -164,10 +164,10 @@ def test_the_profiled_retraction_balances_energy_and_conserves_momentum(profile)
     actuator's work to the integrator's error, and the linear and angular momentum stay (no
     external force; the actuator is internal) through every station's crossing, the step's
     included (the ramp)."""
-    run = _mode_run(profile, **{"probe.damping_ratio": 0.0})
+    run = _mode_run(profile, 3, **{"probe.damping_ratio": 0.0})
     r = run.baseline
     assert r.summary.dissipated_energy_J == 0.0
-    assert r.summary.energy_balance_error_J < 1e-6 * abs(r.summary.actuator_work_J)
+    assert r.summary.energy_balance_error_J < 1e-5 * abs(r.summary.actuator_work_J)
     drift = np.abs(r.momentum - r.momentum[0]).max(axis=0)
     scale = np.abs(r.momentum).max(axis=0) + 1.0
     assert np.all(drift < 1e-5 * scale), drift

@@ -25,10 +25,12 @@ motion stay continuous except for a jump of the force c_i'' l'^2, which CVODES s
 the collocation's piecewise-smooth constraints carry. At a step of the profile (two stations at
 one distance) m_i' and c_i' would jump as an end crosses it, and with c_i' the links' kinetic
 energy and momentum (the equations would need the impulse of a Dirac c_i''). So the table ramps
-each step linearly over :data:`STEP_RAMP` = 1 cm, a hundredth of a link of the 10 m probe at
-n = 10: c_i' is then continuous, the energy balance and the momentum hold through the crossing,
-and as the ramp narrows the motion tends to the step's, whose generalised momenta are continuous
-through the crossing. (casadock.model.links, the docking's links, keeps the step.)
+each step linearly over :data:`STEP_RAMP` = 10 cm (where the neighbouring pieces are longer),
+the overlap of a telescopic mast's two sections, a tenth of a link of the 10 m probe at n = 10:
+c_i' is then continuous and the energy balance and the momentum hold through the crossing
+(tested). A narrower ramp is as exact but lets the integrator step over its short pulse of
+c_i'' l'^2 (at 1 cm the energy balance closed to 6e-5 of the work at n = 2 and a tolerance of
+1e-10, against 1.3e-6 at 10 cm). casadock.model.links, the docking's links, keeps the step.
 
 The profile is an input (the table of :func:`profile_table`: its pieces, padded to a multiple of
 :data:`PIECE_BLOCK`), not constants, so that one function (and the C compiled from the models
@@ -69,7 +71,7 @@ def table_pieces(profile: ProbeProfile | None) -> int:
 
 
 #: The width [m] over which the table ramps a step of the profile (module docstring).
-STEP_RAMP = 0.01
+STEP_RAMP = 0.1
 
 
 def _stations(profile: ProbeProfile, name: str, ramp: float) -> tuple[list[float], list[float]]:
