@@ -187,8 +187,8 @@ def test_the_printed_answer_names_the_best_the_gain_and_what_is_not_computed(cap
     assert ("best peak tug angular acceleration, filtered, of the first contact phase: taper_r2, 8 deg/s^2 "
             "against the uniform probe's 10: 20.0 % better") in lines
     assert ("best peak root bending moment: taper_r4, 70 N m against the uniform probe's 100: 30.0 % better") in lines
-    assert any(ln.startswith("not computed: constant_rate_final_vibration_energy_J: the retraction does not "
-                             "take a profile yet") for ln in lines)
+    assert any(ln.startswith("not computed: constant_rate_final_vibration_energy_J: not asked for "
+                             "(casadock design --retraction") for ln in lines)
     assert [ln.split()[0] for ln in lines[1:5]] == ["uniform", "taper_r2", "taper_r4", "step_s5m_r4"]
     assert lines[4].split()[1] == "failed"
 
@@ -213,3 +213,19 @@ def test_the_joint_moments_root_is_the_generated_root_moment(damping):
                    np.abs(moments[:, 1]).max() / (EJ[-1] / 1900) ** (2 / 3),
                    np.abs(moments[:, 2]).max() / (EJ[0] / 1900) ** (2 / 3))
     assert stress == pytest.approx(expected, rel=1e-12) and where in (10.0, 10.0 - 10 / 3, 10.0 - 20 / 3)
+
+
+@pytest.mark.slow  # two dockings and two 60 s retractions at n = 3
+def test_the_retraction_option_adds_each_members_constant_rate_retraction(capsys):
+    """``--retraction``: every member's E_vib(T) of the constant-rate retraction from its latched
+    state; the uniform member's is ``casadock retract --strategy constant``'s, and the taper's
+    (the profiled retraction chain) another; the answer ranks it."""
+    one = _json(capsys, ["design", "--links", "3", "--ratios", "1,4", "--steps", "none", "--retraction", "--json"])
+    key = "constant_rate_final_vibration_energy_J"
+    assert key not in one["not_computed"] and key in [o["key"] for o in one["objectives"]]
+    uniform, tapered = (r["results"] for r in one["rows"])
+    retract = _json(capsys, ["retract", "--links", "3", "--strategy", "constant", "--json"])
+    assert uniform[key] == retract[key]
+    assert tapered[key] > 0 and tapered[key] != uniform[key]
+    assert tapered["constant_rate_energy_balance_error_J"] < 1e-3 * tapered[key]
+    assert [b for b in one["best"] if b["objective"] == key][0]["uniform"] == uniform[key]

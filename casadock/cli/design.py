@@ -26,8 +26,8 @@ from .. import progress
 from ..progress import Progress
 from ..report.provenance import provenance, write_metadata
 from ..simulate import INTEGRATORS, SimulationOptions
-from ..studies.design import (FRONT, NOT_COMPUTED, OBJECTIVES, best_per_objective, better, family, pareto_front,
-                              run_design)
+from ..studies.design import (FRONT, RETRACTION_DURATION, best_per_objective, better, family, not_computed,
+                              objectives, pareto_front, run_design)
 from ..studies.sweep import flatten
 from .common import (add_scenario_options, check_workers, emit_json, json_text, naming_flags, output_dir, path_arg,
                      scenario_and_sources)
@@ -59,6 +59,9 @@ def register(ap) -> None:
     ap.add_argument("--backend", default="local", metavar="{" + ",".join(BACKENDS) + "}",
                     help="local: this machine's process pool; dask: dask.distributed [%(default)s]")
     ap.add_argument("--scheduler", metavar="ADDRESS", help="Dask scheduler address; default: a LocalCluster")
+    ap.add_argument("--retraction", action="store_true",
+                    help="also E_vib(T) of each member's constant-rate retraction from its latched state, L to L/2 in "
+                    f"{RETRACTION_DURATION:g} s (about a minute a member at n = 10) [off]")
     ap.add_argument("--json", action="store_true", help="print exactly one JSON object: every member's row and the answer")
     ap.add_argument("--out", type=path_arg, metavar="DIR",
                     help="write design.csv, design.json, design.png and metadata.json here")
@@ -115,7 +118,8 @@ def run(args) -> int:
     out = output_dir(args.out)
     bar = Progress(f"design: {len(members)} profiles, {base.probe.links} links")
     try:
-        results = run_design(members, options, args.workers, args.backend, args.scheduler, progress=bar)
+        results = run_design(members, options, args.workers, args.backend, args.scheduler, progress=bar,
+                             retraction=args.retraction)
     finally:
         bar.close()
     front = pareto_front(results)
@@ -124,13 +128,14 @@ def run(args) -> int:
              "pareto": i in front, "profile": profile_json(m.scenario.probe.profile) if m.scenario.probe.profile else None,
              "results": r} for i, (m, r) in enumerate(zip(members, results))]
     L = base.probe.length
+    retracted = [f"retraction_profiled_n{base.probe.links}", f"retraction_n{base.probe.links}"] if args.retraction else []
     prov = provenance("design", args, base, sources,
-                      sorted(generated_names("planar", [m.scenario for m in members]) + ["profile"]))
+                      sorted(generated_names("planar", [m.scenario for m in members]) + ["profile"] + retracted))
     obj = {"command": "design", "length_m": L, "mass_kg": base.probe.mass_per_length * L,
            "frequency_lengths_m": [L, L / 2], "objectives": [{"key": k, "sense": s, "unit": u, "words": w}
-                                                            for k, s, u, w in OBJECTIVES],
+                                                            for k, s, u, w in objectives(args.retraction)],
            "front_objectives": list(FRONT), "rows": rows, "pareto_front": [members[i].name for i in front],
-           "best": best, "not_computed": NOT_COMPUTED, "provenance": prov}
+           "best": best, "not_computed": not_computed(args.retraction), "provenance": prov}
     text = json_text(obj)  # checked whole before anything is written
     if out:
         from ..report.plots import design_figure  # matplotlib: only for a command that draws
@@ -142,7 +147,7 @@ def run(args) -> int:
     if args.json:
         emit_json(obj)
     else:
-        _print(rows, best, L)
+        _print(rows, best, L, args.retraction)
         if out:
             print(f"wrote {args.out}/")
     failed = [r for r in rows if "failure" in r["results"]]
@@ -173,20 +178,21 @@ def _csv(rows: list[dict]) -> str:
     return buf.getvalue()
 
 
-def _print(rows: list[dict], best: list[dict], length: float) -> None:
+def _print(rows: list[dict], best: list[dict], length: float, retraction: bool) -> None:
     """One line per member, then the best per objective against the uniform probe."""
     head = ["profile", "peak accel [deg/s^2]", "filtered [deg/s^2]", "1st phase [deg/s^2]", "root moment [N m]",
-            "root stress [N m]", "stress [N m]", f"f1 {length:g} m [Hz]", f"f1 {length / 2:g} m [Hz]", "front"]
-    keys = [k for k, *_ in OBJECTIVES]
+            "root stress [N m]", "stress [N m]", f"f1 {length:g} m [Hz]", f"f1 {length / 2:g} m [Hz]"]
+    head += ["E_vib(T) [J]"] * retraction + ["front"]
+    keys = [k for k, *_ in objectives(retraction)]
     widths = [max(13, len(h)) for h in head]
     widths[0] = max(len(r["name"]) for r in rows)
     print("  ".join(f"{h:>{w}}" for h, w in zip(head, widths)))
     for r in rows:
         res = r["results"]
         if "failure" in res:
-            cells = [r["name"], "failed"] + [""] * 8
+            cells = [r["name"], "failed"] + [""] * (len(head) - 2)
         else:
-            cells = [r["name"]] + [f"{res[k]:.4g}" for k in keys] + ["*" if r["pareto"] else
+            cells = [r["name"]] + [f"{res[k]:.4g}" if k in res else "-" for k in keys] + ["*" if r["pareto"] else
                                                                    "" if res["docked"] else "not docked"]
         print("  ".join(f"{c:>{w}}" for c, w in zip(cells, widths)))
     if not best:
@@ -198,5 +204,5 @@ def _print(rows: list[dict], best: list[dict], length: float) -> None:
     print("root stress, stress: the peak bending stress at the root, and at the chain's joints along the probe, "
           "as the moment on the uniform probe's section, M (EJ0/EJ)^(2/3); front: not beaten in both the first "
           "contact phase's filtered acceleration and the stress along the probe")
-    for key, why in NOT_COMPUTED.items():
+    for key, why in not_computed(retraction).items():
         print(f"not computed: {key}: {why}")

@@ -26,6 +26,8 @@ PROFILED_RETRACTION = "retraction_profiled"
 #: dampers' D [N m s] (d_j = D/h, the uniform chain's rule) and a floor D/EJ [s] on them
 #: relative to the springs (d_j >= it k_j: RetractionModel.with_joint_damping).
 PROFILED_DAMPING = ("probe.joint_damping", "model.kelvin_voigt")
+#: The profiled retraction chain's function (q, qd, p) -> (M, F) (:func:`profiled_retraction_chain`).
+DYNAMICS = "mass_matrix_and_forces"
 
 
 @dataclass(frozen=True)
@@ -189,6 +191,9 @@ def profiled_retraction_chain(links: int, pieces: int) -> PlanarModel:
         outs = f(*[args[a] if a in args else p_gen for a in f.name_in()])
         outs = outs if isinstance(outs, (list, tuple)) else [outs]
         functions[name] = ca.Function(name, ins, list(outs), f.name_in(), f.name_out())
+    # M and F together, the links evaluated once for both (they are most of the work)
+    M, F = ca.cse([raw["mass_matrix"](q, p_gen), raw["forces"](q, qd, p_gen)])
+    functions[DYNAMICS] = ca.Function(DYNAMICS, [q, qd, p], [M, F], ["q", "qd", "p"], ["M", "F"])
     return _assembled(PROFILED_RETRACTION, links, coordinates, names, functions, B)
 
 

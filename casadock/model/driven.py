@@ -32,7 +32,7 @@ import numpy as np
 
 from ..memo import memo
 from ..params import ParameterError
-from .chain import PROFILED_DAMPING, PROFILED_RETRACTION, PlanarModel, chain_model, profiled_retraction_chain
+from .chain import DYNAMICS, PROFILED_DAMPING, PROFILED_RETRACTION, PlanarModel, chain_model, profiled_retraction_chain
 from .damping import series_size, series_upper
 
 #: the configurations of the driven model: the tip welded in the throat, or pinned there (the
@@ -144,18 +144,22 @@ def retraction_model(links: int, configuration: str = "retraction", pieces: int 
     n_gen = len(chain.parameter_names)
     n_par = n_gen + series_size(links)
 
-    def forces(q, qd, p):
-        """F + Q_d and the dissipated power, C_j at the deployed length q_length."""
+    def dynamics(q, qd, p):
+        """M, F + Q_d and the dissipated power, C_j at the deployed length q_length (the profiled
+        chain's M and F from one function, which evaluates its links once)."""
         Q_d, P_d = chain.damping(qd, series_upper(p[n_gen:], q[il], links))
-        return chain["forces"](q, qd, p[:n_gen]) + Q_d, P_d
+        if DYNAMICS in chain.functions:
+            M, F = chain[DYNAMICS](q, qd, p[:n_gen])
+        else:
+            M, F = chain["mass_matrix"](q, p[:n_gen]), chain["forces"](q, qd, p[:n_gen])
+        return M, F + Q_d, P_d
 
     # The explicit ODE in MX: q''_r from the r-rows with q''_l = acc, the linear system solved
     # numerically (LDL), never symbolically.
     x, u = ca.MX.sym("x", 2 * nq + 1), ca.MX.sym("u", 2)
     pm = ca.MX.sym("p", n_par)
     qm, qdm, acc_m = x[:nq], x[nq:2 * nq], x[2 * nq]
-    Mm = chain["mass_matrix"](qm, pm[:n_gen])
-    Fm, P_d = forces(qm, qdm, pm)
+    Mm, Fm, P_d = dynamics(qm, qdm, pm)
     Fm[ith] += u[1]
     qdd_r = ca.solve(Mm[r, r], Fm[r] - Mm[r, il] * acc_m, "ldl")
     qdd_m = ca.MX.zeros(nq)
@@ -170,8 +174,7 @@ def retraction_model(links: int, configuration: str = "retraction", pieces: int 
     q, qd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq)
     p = ca.SX.sym("p", n_par)
     tau = ca.SX.sym("tau")
-    M = chain["mass_matrix"](q, p[:n_gen])
-    F, _ = forces(q, qd, p)
+    M, F, _ = dynamics(q, qd, p)
     F_tau = ca.SX.zeros(nq)
     F_tau[ith] = tau
     qdd_s = ca.SX.sym("qdd", nq)
@@ -185,8 +188,7 @@ def retraction_model(links: int, configuration: str = "retraction", pieces: int 
     # point, compiled, where the MX linear solver's generic code would cost 60 us a point.
     xs, us = ca.SX.sym("x", 2 * nq + 1), ca.SX.sym("u", 2)
     qs, qds, acc_s = xs[:nq], xs[nq:2 * nq], xs[2 * nq]
-    Ms = chain["mass_matrix"](qs, p[:n_gen])
-    Fs, _ = forces(qs, qds, p)
+    Ms, Fs, _ = dynamics(qs, qds, p)
     Fs[ith] += us[1]
     D, LT, perm = ca.ldl(Ms[r, r])
     qdd_sig = ca.SX.zeros(nq)

@@ -32,8 +32,11 @@ EJ^(2/3)), and the first elastic frequency of the continuum with its tip bodies
 the tip, half-way through a retraction, the stowed part riding with the tug (the frozen
 retraction problem, casadock.analyse.modes.frozen_scenario), the debris latched with its centre
 ``nozzle.throat_distance`` beyond the tip and the tug's ``tug.probe_offset`` behind the root,
-as in the docking scenario. The retraction itself does not take a profile yet,
-so its vibration energy E_vib(T) is not part of the study (:data:`NOT_COMPUTED`).
+as in the docking scenario. With ``retraction`` (``casadock design --retraction``), also the
+vibration energy E_vib(T) at the end of the constant-rate retraction from the member's latched
+state, L -> L/2 in :data:`RETRACTION_DURATION` (casadock.studies.retract, strategy constant, the
+profiled retraction chain of derivation/profiled_retraction.py): the member's own docking to the
+docking instant, latched, reeled in with the retraction stage's structural damping.
 
 **The answer** (:func:`best_per_objective`, :func:`pareto_front`): the best member of each
 objective (:data:`OBJECTIVES`) and its gain over the uniform member in percent, and the
@@ -77,11 +80,24 @@ OBJECTIVES = (
 #: with the number of links, docs/docking.md), and what sizes the probe's section
 FRONT = ("peak_first_phase_filtered_deg_s2", "peak_stress_as_uniform_moment_N_m")
 
-#: what the study leaves out, and why
-NOT_COMPUTED = {
-    "constant_rate_final_vibration_energy_J": "the retraction does not take a profile yet (casadock retract "
-    "refuses one, exit 2): E_vib(T) of the constant-rate retraction is left out, not estimated",
-}
+#: the retraction's objective (with ``--retraction``): (key, sense, unit, words) as OBJECTIVES'
+RETRACTION_OBJECTIVE = ("constant_rate_final_vibration_energy_J", "min", "J",
+                        "vibration energy at the end of the constant-rate retraction, E_vib(T)")
+#: the retraction's duration [s] (from L to L/2: casadock retract's default manoeuvre for L = 10 m)
+RETRACTION_DURATION = 60.0
+
+
+def objectives(retraction: bool) -> tuple[tuple[str, str, str, str], ...]:
+    """The objectives the study ranks by: :data:`OBJECTIVES`, and E_vib(T) with ``retraction``."""
+    return OBJECTIVES + ((RETRACTION_OBJECTIVE,) if retraction else ())
+
+
+def not_computed(retraction: bool) -> dict[str, str]:
+    """What the study leaves out, and why."""
+    if retraction:
+        return {}
+    return {RETRACTION_OBJECTIVE[0]: "not asked for (casadock design --retraction adds the constant-rate "
+            "retraction of every member, about a minute each at n = 10)"}
 
 
 @dataclass(frozen=True)
@@ -230,6 +246,7 @@ class DesignPoint:
 
     options: object  # casadock.simulate.SimulationOptions
     reference_stiffness: float
+    retraction: bool = False  # also E_vib(T) of the constant-rate retraction (module docstring)
 
     def __call__(self, scenario: Scenario) -> dict:
         from ..analyse.modes import frozen_scenario
@@ -244,7 +261,10 @@ class DesignPoint:
                       for length in (L, L / 2))
         modulus = root_section_modulus_ratio(scenario, self.reference_stiffness)
         moment = summary["peak_root_bending_moment_N_m"]
-        return {"total_mass_kg": total_mass(scenario), "docked": summary["docked"],
+        out = {}
+        if self.retraction and summary["docked"]:
+            out = _retraction(scenario)
+        return out | {"total_mass_kg": total_mass(scenario), "docked": summary["docked"],
                 "peak_tug_angular_acceleration_deg_s2": summary["peak_tug_angular_acceleration_deg_s2"],
                 "peak_tug_angular_acceleration_filtered_deg_s2": summary["peak_tug_angular_acceleration_filtered_deg_s2"],
                 "peak_first_phase_filtered_deg_s2": summary["peak_first_phase_filtered_deg_s2"],
@@ -255,12 +275,25 @@ class DesignPoint:
                 "docking": summary}
 
 
+def _retraction(scenario: Scenario) -> dict:
+    """E_vib(T) [J] of the constant-rate retraction L -> L/2 from the latched state, its energy
+    balance's error [J] and the peak mid-probe acceleration [m/s^2] (module docstring)."""
+    from ..drive import Manoeuvre
+    from .retraction import retract
+
+    L = scenario.probe.length
+    s = retract(scenario, Manoeuvre(L, L / 2, RETRACTION_DURATION), strategy="constant").summary()
+    return {RETRACTION_OBJECTIVE[0]: s.constant_rate_final_vibration_energy_J,
+            "constant_rate_peak_mid_acceleration_m_s2": s.constant_rate_peak_mid_acceleration_m_s2,
+            "constant_rate_energy_balance_error_J": s.constant_rate_energy_balance_error_J}
+
+
 def run_design(members: list[Member], options, workers: int = 1, backend: str = "local",
-               scheduler: str | None = None, progress=None) -> list[dict]:
+               scheduler: str | None = None, progress=None, retraction: bool = False) -> list[dict]:
     """:class:`DesignPoint` of every member on the executor (casadock.parallel.run_points: the
     members' order whatever the workers; a member that fails numerically has ``failure``)."""
     uniform = next(m for m in members if m.kind == "uniform").scenario
-    return run_points(DesignPoint(options, uniform.probe.bending_stiffness), [m.scenario for m in members],
+    return run_points(DesignPoint(options, uniform.probe.bending_stiffness, retraction), [m.scenario for m in members],
                       workers, backend, scheduler, progress)
 
 
@@ -287,7 +320,8 @@ def best_per_objective(members: list[Member], results: list[dict]) -> list[dict]
     ranked = _ranked(results)
     uniform = next(i for i, m in enumerate(members) if m.kind == "uniform")
     out = []
-    for key, sense, unit, words in OBJECTIVES:
+    retraction = any(RETRACTION_OBJECTIVE[0] in results[i] for i in ranked)
+    for key, sense, unit, words in objectives(retraction):
         if not ranked:
             break
         pick = min if sense == "min" else max
