@@ -145,6 +145,15 @@ def test_a_step_is_ramped_over_ten_centimetres_and_keeps_the_mass():
     assert m_ramped == pytest.approx(m_exact, rel=1e-4) and m_ramped != m_exact
     table = profile_table(sc).reshape(-1, 10)
     assert any(abs(row[0] - 6.25) < 1e-12 and abs(row[1] - 6.35) < 1e-12 for row in table)
+    # two steps 5 cm apart: each ramp takes half the piece between them, and they meet
+    close = _scenario({"distance_from_tip": [0.0, 3.0, 3.0, 3.05, 3.05, 10.0], "bending_stiffness": [1e3] * 2 + [2e3] * 2
+                       + [3e3] * 2, "mass_per_length": [0.5, 0.5, 1.0, 1.0, 1.2, 1.2]})
+    table = profile_table(close).reshape(-1, 10)
+    assert np.all(np.isfinite(table))
+    ramps = [row[:2] for row in table if row[1] - row[0] > 1e-9][1:3]
+    np.testing.assert_allclose(ramps, [[2.975, 3.025], [3.025, 3.075]], rtol=1e-14)
+    masses = [float(link_properties_of_length(close, 1, ramp=r)(10.0)[OUTPUTS.index("mass")]) for r in (0.0, 0.1)]
+    assert masses[1] == pytest.approx(masses[0], rel=1e-12)  # no slopes beside the ramps: the mass is kept exactly
 
 
 # ---- the simulated retraction ---------------------------------------------------------------
@@ -221,3 +230,19 @@ def test_retract_runs_a_profile_and_mpc_refuses_it(capsys, tmp_path):
     assert main(["retract", "--scenario", str(toml), "--strategy", "mpc"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "probe.profile" in err[0] and "mpc" in err[0]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("profile", [TAPER, STEP], ids=["taper", "step"])
+def test_the_optimum_of_a_profiled_probe_beats_its_constant_rate_in_simulation(profile):
+    """The OCP on the profiled chain (its residual evaluates the links at each collocation
+    point's length): IPOPT converges, and the optimal profile, simulated with CVODES, leaves less
+    vibration than the constant rate and the energy the collocation predicted (undamped, a first
+    mode at 10 m, n = 3, as tests/test_control.py does for the uniform probe)."""
+    from casadock.studies import retract
+
+    sc = _scenario(profile, 3, **{"probe.damping_ratio": 0.0})
+    s = retract(sc, Manoeuvre(duration=40.0, intervals=100), "optimal", "mode").summary()
+    assert s.status == "Solve_Succeeded"
+    assert s.optimisation.ratio_to_constant_rate < 0.8, s
+    assert abs(s.optimisation.predicted_final_vibration_energy_J / s.final_vibration_energy_J - 1) < 0.02, s

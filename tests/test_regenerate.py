@@ -236,6 +236,29 @@ def test_the_profiled_hash_follows_its_own_sources_and_leaves_the_uniform_ones(t
         (tmp_path / name).write_bytes(original)
 
 
+def test_the_profiled_retraction_hash_follows_its_own_sources_and_leaves_the_others(tmp_path, monkeypatch):
+    """The profiled retraction chain's digest covers the profiled docking chain's sources and its
+    own two; neither the uniform nor the profiled docking chain's digest covers its files. The
+    runtime names its configuration as the derivation does."""
+    from casadock.model.chain import PROFILED, PROFILED_RETRACTION
+
+    assert PROFILED_RETRACTION == fingerprint.PROFILED_RETRACTION_CONFIGURATION
+    assert set(fingerprint.PROFILED_SOURCES) < set(fingerprint.PROFILED_RETRACTION_SOURCES)
+    h = fingerprint.profiled_retraction_hash(3)
+    uniform, docking = fingerprint.chain_hash("retraction", 3), fingerprint.profiled_hash(3)
+    assert h != fingerprint.profiled_retraction_hash(10) and h not in (uniform, docking)
+    assert fingerprint.module_hash(PROFILED_RETRACTION, 3) == h and fingerprint.module_hash(PROFILED, 3) == docking
+    for name in fingerprint.PROFILED_RETRACTION_SOURCES:
+        shutil.copy(fingerprint.HERE / name, tmp_path / name)
+    monkeypatch.setattr(fingerprint, "HERE", tmp_path)
+    for name in ("profiled_retraction.py", "profiled_retraction_module.py"):
+        original = (tmp_path / name).read_bytes()
+        (tmp_path / name).write_bytes(original + b"\n")
+        assert fingerprint.profiled_retraction_hash(3) != h, name
+        assert (fingerprint.chain_hash("retraction", 3), fingerprint.profiled_hash(3)) == (uniform, docking), name
+        (tmp_path / name).write_bytes(original)
+
+
 @pytest.mark.parametrize("name", list(TARGETS))
 def test_generated_module_imports_casadi_alone(name):
     tree = ast.parse(_committed_bytes(name).decode())

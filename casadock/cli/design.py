@@ -9,7 +9,8 @@ half of it run on the executor (``--workers``, ``--backend local|dask``) with pr
 prints one line per member, the best member of each objective and its gain over the uniform
 probe, the Pareto front (the peak bending stress along the probe against the filtered peak
 tug angular acceleration of the first contact phase); ``--out DIR`` writes design.csv, design.json, the figure design.png and
-metadata.json. The retraction does not take a profile yet: E_vib(T) is left out, and said so.
+metadata.json. ``--retraction`` adds each member's constant-rate retraction from its latched state,
+E_vib(T) (left out without it, and said so).
 """
 
 from __future__ import annotations

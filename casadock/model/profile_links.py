@@ -66,7 +66,7 @@ OUTPUTS = tuple(name for v in VALUES for name in (v, f"{v}_dl")) + ("centre_dl2"
 def table_pieces(profile: ProbeProfile | None) -> int:
     """The table's number of pieces for ``profile`` (None: the uniform probe, one piece): one per
     piece of the profile and one per ramped step."""
-    count = 1 if profile is None else len(_stations(profile, "mass_per_length", STEP_RAMP)[0]) - 1
+    count = 1 if profile is None else len(_pieces(profile, "mass_per_length", STEP_RAMP))
     return PIECE_BLOCK * math.ceil(count / PIECE_BLOCK)
 
 
@@ -103,8 +103,8 @@ def _pieces(profile: ProbeProfile, name: str, ramp: float) -> list[tuple[float, 
     ``ramp`` [m] (none: ramp 0, the profile's own pieces)."""
     if ramp == 0:
         return profile.pieces(name, 0.0, profile.reach)
-    s, v = _stations(profile, name, ramp)
-    return [(s[k], s[k + 1], v[k], v[k + 1]) for k in range(len(s) - 1)]
+    s, v = _stations(profile, name, ramp)  # two ramps may meet where a piece is shorter than both
+    return [(s[k], s[k + 1], v[k], v[k + 1]) for k in range(len(s) - 1) if s[k + 1] > s[k]]
 
 
 def profile_table(scenario: Scenario, pieces: int | None = None, ramp: float = STEP_RAMP) -> np.ndarray:
