@@ -34,8 +34,9 @@ retraction problem, casadock.analyse.modes.frozen_scenario), the debris latched 
 ``nozzle.throat_distance`` beyond the tip and the tug's ``tug.probe_offset`` behind the root,
 as in the docking scenario. With ``retraction`` (``casadock design --retraction``), also the
 vibration energy E_vib(T) at the end of the constant-rate retraction from the member's latched
-state, L -> L/2 in :data:`RETRACTION_DURATION` (casadock.studies.retract, strategy constant, the
-profiled retraction chain of derivation/profiled_retraction.py): the member's own docking to the
+state, L -> L/2 in :data:`RETRACTION_DURATION` (casadock.studies.latched.constant_rate_retraction,
+as ``casadock retract --strategy constant``; the profiled retraction chain of
+derivation/profiled_retraction.py): the member's own docking to the
 docking instant, latched, reeled in with the retraction stage's structural damping.
 
 **The answer** (:func:`best_per_objective`, :func:`pareto_front`): the best member of each
@@ -85,6 +86,9 @@ RETRACTION_OBJECTIVE = ("constant_rate_final_vibration_energy_J", "min", "J",
                         "vibration energy at the end of the constant-rate retraction, E_vib(T)")
 #: the retraction's duration [s] (from L to L/2: casadock retract's default manoeuvre for L = 10 m)
 RETRACTION_DURATION = 60.0
+#: its output points per control interval (casadock retract's default --samples: the output grid
+#: steers CVODES' steps, so the same grid gives retract's figures)
+RETRACTION_SAMPLES = 10
 
 
 def objectives(retraction: bool) -> tuple[tuple[str, str, str, str], ...]:
@@ -278,14 +282,20 @@ class DesignPoint:
 def _retraction(scenario: Scenario) -> dict:
     """E_vib(T) [J] of the constant-rate retraction L -> L/2 from the latched state, its energy
     balance's error [J] and the peak mid-probe acceleration [m/s^2] (module docstring)."""
-    from ..drive import Manoeuvre
-    from .retraction import retract
+    from ..drive import Manoeuvre, check_manoeuvre
+    from ..ocp import ControlProblem, output_fractions
+    from .latched import constant_rate_retraction
 
     L = scenario.probe.length
-    s = retract(scenario, Manoeuvre(L, L / 2, RETRACTION_DURATION), strategy="constant").summary()
-    return {RETRACTION_OBJECTIVE[0]: s.constant_rate_final_vibration_energy_J,
-            "constant_rate_peak_mid_acceleration_m_s2": s.constant_rate_peak_mid_acceleration_m_s2,
-            "constant_rate_energy_balance_error_J": s.constant_rate_energy_balance_error_J}
+    manoeuvre = Manoeuvre(L, L / 2, RETRACTION_DURATION)
+    check_manoeuvre(scenario, manoeuvre)
+    problem = ControlProblem()  # casadock retract's output grid: its samples and collocation points
+    *_, run = constant_rate_retraction(scenario, manoeuvre, fractions=output_fractions(
+        problem.degree, problem.scheme, RETRACTION_SAMPLES))
+    s = run.summary
+    return {RETRACTION_OBJECTIVE[0]: s.final_vibration_energy_J,
+            "constant_rate_peak_mid_acceleration_m_s2": s.peak_mid_acceleration_m_s2,
+            "constant_rate_energy_balance_error_J": s.energy_balance_error_J}
 
 
 def run_design(members: list[Member], options, workers: int = 1, backend: str = "local",

@@ -7,14 +7,20 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model import RetractionModel, chain_model, latched_state, mode_state, slow_part
+from ..model import (RetractionModel, chain_model, latched_state, mode_state, retraction_parameters,
+                     scenario_retraction_model, slow_part)
 from ..model.chain import PROFILED
 from ..ocp import ControlProblem, Solution, SolverOptions, optimise
 from ..params import ParameterError, Scenario, field_label, require
-from ..drive import Manoeuvre, Profile
+from ..drive import Manoeuvre, Profile, constant_rate_profile
 from ..simulate import RetractionResult, SimulationOptions, simulate_docking, simulate_retraction
 
 STARTS = ("latched", "mode")
+#: CVODES' tolerance for the study's simulations. With the structure's damping the latched
+#: start is regular (tests/test_damping.py) and its E_vib(T) agrees with 1e-12's to about 1e-6
+#: (docs/retraction.md); the undamped idealisation (probe.damping_ratio = 0) needs 1e-12, where
+#: the top link modes' amplitude at 1e-8 is integration noise.
+TOLERANCE = 1e-8
 
 
 def initial_state(scenario: Scenario, model: RetractionModel, manoeuvre: Manoeuvre, start: str = "latched",
@@ -36,6 +42,23 @@ def initial_state(scenario: Scenario, model: RetractionModel, manoeuvre: Manoeuv
         chain = chain_model(PROFILED, scenario.probe.links)
         dock = chain, chain.parameter_vector(scenario)
     return latched_state(model, p, docking.x[-1], dock)
+
+
+def constant_rate_retraction(scenario: Scenario, manoeuvre: Manoeuvre, start: str = "latched",
+                             mode_energy: float = 1.0, fractions=None, tolerance: float = TOLERANCE, log=None):
+    """The constant-rate retraction of ``manoeuvre`` from the ``start`` state on the scenario's
+    model (the profiled chain for a profiled probe): (model, its parameter vector p, x0, the
+    constant-rate profile, its simulation), output at ``fractions`` of each interval, CVODES at
+    ``tolerance``; ``log(message)`` hears of the stages."""
+    say = log or (lambda msg: None)
+    model = scenario_retraction_model(scenario)
+    p = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
+    base = constant_rate_profile(manoeuvre)
+    say(f"initial state: {start}")
+    x0 = initial_state(scenario, model, manoeuvre, start, mode_energy)
+    say("simulating the constant-rate retraction")
+    baseline = simulate_retraction(model, p, x0, base, fractions=fractions, reltol=tolerance, abstol=tolerance)
+    return model, p, x0, base, baseline
 
 
 def check_uniform(scenario: Scenario, what: str = "the receding-horizon controller (--strategy mpc)") -> None:

@@ -14,17 +14,12 @@ from ..params import Scenario, require, validate
 from ..parallel import run_tasks
 from ..progress import Progress
 from ..records import Record, merged, omitted
-from ..drive import Manoeuvre, Profile, check_manoeuvre, constant_rate_profile
+from ..drive import Manoeuvre, Profile, check_manoeuvre
 from ..simulate import RetractionResult, simulate_retraction
-from .latched import check_start, damped_from, initial_state, optimal_plan
+from .latched import TOLERANCE, check_start, constant_rate_retraction, optimal_plan
 
 
 STRATEGIES = ("constant", "optimal")
-#: CVODES' tolerance for the study's simulations. With the structure's damping the latched
-#: start is regular (tests/test_damping.py) and its E_vib(T) agrees with 1e-12's to about 1e-6
-#: (docs/retraction.md); the undamped idealisation (probe.damping_ratio = 0) needs 1e-12, where
-#: the top link modes' amplitude at 1e-8 is integration noise.
-TOLERANCE = 1e-8
 
 
 @dataclass(frozen=True)
@@ -200,14 +195,9 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     check_manoeuvre(scenario, manoeuvre, allow_extension=problem.extension)
     check_start(scenario, manoeuvre, start, mode_energy)
     say = log or (lambda msg: None)
-    model = scenario_retraction_model(scenario)
-    p = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
-    base = constant_rate_profile(manoeuvre)
-    say(f"initial state: {start}")
-    x0 = initial_state(scenario, model, manoeuvre, start, mode_energy)
-    say("simulating the constant-rate retraction")
     fractions = output_fractions(problem.degree, problem.scheme, samples)
-    baseline = simulate_retraction(model, p, x0, base, fractions=fractions, **tol)
+    model, p, x0, base, baseline = constant_rate_retraction(scenario, manoeuvre, start, mode_energy, fractions,
+                                                            tolerance, say)
     solution = optimal = None
     if strategy == "optimal":
         solution = optimal_plan(model, p, x0, manoeuvre, base, baseline, problem, solver, start, fractions, tolerance,
