@@ -27,10 +27,10 @@ one distance) m_i' and c_i' would jump as an end crosses it, and with c_i' the l
 energy and momentum (the equations would need the impulse of a Dirac c_i''). So the table ramps
 each step linearly over :data:`STEP_RAMP` = 10 cm (where the neighbouring pieces are longer),
 the overlap of a telescopic mast's two sections, a tenth of a link of the 10 m probe at n = 10:
-c_i' is then continuous and the energy balance and the momentum hold through the crossing
-(tested). A narrower ramp is as exact but lets the integrator step over its short pulse of
-c_i'' l'^2 (at 1 cm the energy balance closed to 6e-5 of the work at n = 2 and a tolerance of
-1e-10, against 1.3e-6 at 10 cm). casadock.model.links, the docking's links, keeps the step.
+c_i' is then continuous and the energy balance and the momentum hold through the crossing:
+at 10 cm and at 1 cm to 2e-7-1e-5 of the actuator's work, where without the ramp they miss by
+2-3 % (``python docs/retraction_profiled.py --quick``; the two widths trade places with the
+profile and n, the integrator's error). casadock.model.links, the docking's links, keeps the step.
 
 The profile is an input (the table of :func:`profile_table`: its pieces, padded to a multiple of
 :data:`PIECE_BLOCK`), not constants, so that one function (and the C compiled from the models
