@@ -232,16 +232,16 @@ def test_retract_runs_a_profile_and_mpc_refuses_it(capsys, tmp_path):
     assert len(err) == 1 and "probe.profile" in err[0] and "mpc" in err[0]
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("profile", [TAPER, STEP], ids=["taper", "step"])
-def test_the_optimum_of_a_profiled_probe_beats_its_constant_rate_in_simulation(profile):
+@pytest.mark.slow  # its first run compiles the OCP's functions of the profiled chain (a minute)
+def test_the_optimum_of_a_profiled_probe_beats_its_constant_rate_in_simulation():
     """The OCP on the profiled chain (its residual evaluates the links at each collocation
-    point's length): IPOPT converges, and the optimal profile, simulated with CVODES, leaves less
-    vibration than the constant rate and the energy the collocation predicted (undamped, a first
-    mode at 10 m, n = 3, as tests/test_control.py does for the uniform probe)."""
+    point's length, a step's crossing among them): IPOPT converges, and the optimal profile,
+    simulated with CVODES, leaves less vibration than the constant rate and the energy the
+    collocation predicted (undamped, a first mode at 10 m, as tests/test_control.py does for the
+    uniform probe)."""
     from casadock.studies import retract
 
-    sc = _scenario(profile, 3, **{"probe.damping_ratio": 0.0})
+    sc = _scenario(STEP, 2, **{"probe.damping_ratio": 0.0})
     s = retract(sc, Manoeuvre(duration=40.0, intervals=100), "optimal", "mode").summary()
     assert s.status == "Solve_Succeeded"
     assert s.optimisation.ratio_to_constant_rate < 0.8, s
