@@ -212,7 +212,7 @@ def test_every_declared_flag_is_named_by_its_error(capsys, monkeypatch, flag):
     def computed(*a, **k):
         raise AssertionError("the study ran")
 
-    for study in ("retraction", "mpc"):
+    for study in ("latched", "mpc"):  # the retraction study's start: latched.constant_rate_retraction's
         monkeypatch.setattr(f"casadock.studies.{study}.initial_state", computed)
     declared = _declared_flags()
     if flag in declared:
