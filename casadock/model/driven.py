@@ -32,12 +32,13 @@ import numpy as np
 
 from ..memo import memo
 from ..params import ParameterError
-from .chain import PlanarModel, chain_model
+from .chain import DYNAMICS, PROFILED_DAMPING, PROFILED_RETRACTION, PlanarModel, chain_model, profiled_retraction_chain
 from .damping import series_size, series_upper
 
 #: the configurations of the driven model: the tip welded in the throat, or pinned there (the
-#: debris free to turn about it); the derivation derives these and the docking one
-RETRACTION_CONFIGURATIONS = ("retraction", "retraction_pinned")
+#: debris free to turn about it); the derivation derives these and the docking one; and the
+#: welded one of a profiled probe (derivation/profiled_retraction.py)
+RETRACTION_CONFIGURATIONS = ("retraction", "retraction_pinned", PROFILED_RETRACTION)
 
 
 @dataclass(frozen=True)
@@ -117,6 +118,9 @@ class RetractionModel:
         link modes its grid cannot follow (casadock.studies.latched.optimisation_start)."""
         out = np.array(p, float)
         names = self.chain.parameter_names
+        if self.chain.configuration == PROFILED_RETRACTION:  # d_j >= kelvin_voigt k_j at every length
+            out[names.index(PROFILED_DAMPING[1])] = max(p[names.index(PROFILED_DAMPING[1])], kelvin_voigt)
+            return out
         iD = names.index("probe.joint_damping")
         out[iD] = max(p[iD], kelvin_voigt * p[names.index("probe.bending_stiffness")])
         return out
@@ -138,29 +142,49 @@ def free_coordinates(chain: PlanarModel) -> list[int]:
     return [k for k in range(chain.nq) if k != il]
 
 
+def scenario_retraction_model(scenario) -> RetractionModel:
+    """The welded retraction model of the scenario's probe: the uniform chain, or with a
+    ``[probe.profile]`` the profiled one (its table's pieces, casadock.model.profile_links)."""
+    from .profile_links import table_pieces
+
+    profile = scenario.probe.profile
+    if profile is None:
+        return retraction_model(scenario.probe.links)
+    return retraction_model(scenario.probe.links, PROFILED_RETRACTION, table_pieces(profile))
+
+
 @memo(32)
-def retraction_model(links: int, configuration: str = "retraction") -> RetractionModel:
+def retraction_model(links: int, configuration: str = "retraction", pieces: int = 0) -> RetractionModel:
+    """The driven model of ``configuration`` with ``links`` links; the profiled one
+    (:data:`PROFILED_RETRACTION`) for a profile table of ``pieces`` pieces."""
     if configuration not in RETRACTION_CONFIGURATIONS:
         raise ParameterError(f"configuration must be one of {', '.join(RETRACTION_CONFIGURATIONS)}, not {configuration!r}")
-    chain = chain_model(configuration, links)
+    if configuration == PROFILED_RETRACTION:
+        chain = profiled_retraction_chain(links, pieces)
+    else:
+        chain = chain_model(configuration, links)
     nq = chain.nq
     il, ith = chain.index("length"), chain.index("theta_tug")
     r = free_coordinates(chain)
     n_gen = len(chain.parameter_names)
     n_par = n_gen + series_size(links)
 
-    def forces(q, qd, p):
-        """F + Q_d and the dissipated power, C_j at the deployed length q_length."""
+    def dynamics(q, qd, p):
+        """M, F + Q_d and the dissipated power, C_j at the deployed length q_length (the profiled
+        chain's M and F from one function, which evaluates its links once)."""
         Q_d, P_d = chain.damping(qd, series_upper(p[n_gen:], q[il], links))
-        return chain["forces"](q, qd, p[:n_gen]) + Q_d, P_d
+        if DYNAMICS in chain.functions:
+            M, F = chain[DYNAMICS](q, qd, p[:n_gen])
+        else:
+            M, F = chain["mass_matrix"](q, p[:n_gen]), chain["forces"](q, qd, p[:n_gen])
+        return M, F + Q_d, P_d
 
     # The explicit ODE in MX: q''_r from the r-rows with q''_l = acc, the linear system solved
     # numerically (LDL), never symbolically.
     x, u = ca.MX.sym("x", 2 * nq + 1), ca.MX.sym("u", 2)
     pm = ca.MX.sym("p", n_par)
     qm, qdm, acc_m = x[:nq], x[nq:2 * nq], x[2 * nq]
-    Mm = chain["mass_matrix"](qm, pm[:n_gen])
-    Fm, P_d = forces(qm, qdm, pm)
+    Mm, Fm, P_d = dynamics(qm, qdm, pm)
     Fm[ith] += u[1]
     qdd_r = ca.solve(Mm[r, r], Fm[r] - Mm[r, il] * acc_m, "ldl")
     qdd_m = ca.MX.zeros(nq)
@@ -175,8 +199,7 @@ def retraction_model(links: int, configuration: str = "retraction") -> Retractio
     q, qd = ca.SX.sym("q", nq), ca.SX.sym("qd", nq)
     p = ca.SX.sym("p", n_par)
     tau = ca.SX.sym("tau")
-    M = chain["mass_matrix"](q, p[:n_gen])
-    F, _ = forces(q, qd, p)
+    M, F, _ = dynamics(q, qd, p)
     F_tau = ca.SX.zeros(nq)
     F_tau[ith] = tau
     qdd_s = ca.SX.sym("qdd", nq)
@@ -190,8 +213,7 @@ def retraction_model(links: int, configuration: str = "retraction") -> Retractio
     # point, compiled, where the MX linear solver's generic code would cost 60 us a point.
     xs, us = ca.SX.sym("x", 2 * nq + 1), ca.SX.sym("u", 2)
     qs, qds, acc_s = xs[:nq], xs[nq:2 * nq], xs[2 * nq]
-    Ms = chain["mass_matrix"](qs, p[:n_gen])
-    Fs, _ = forces(qs, qds, p)
+    Ms, Fs, _ = dynamics(qs, qds, p)
     Fs[ith] += us[1]
     D, LT, perm = ca.ldl(Ms[r, r])
     qdd_sig = ca.SX.zeros(nq)

@@ -7,13 +7,21 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..model import RetractionModel, latched_state, mode_state, slow_part
+from ..model import (RetractionModel, chain_model, latched_state, mode_state, retraction_parameters,
+                     scenario_retraction_model, slow_part)
+from ..model.chain import PROFILED
 from ..ocp import ControlProblem, Solution, SolverOptions, optimise
 from ..params import ParameterError, Scenario, field_label, require
-from ..drive import Manoeuvre, Profile
-from ..simulate import RetractionResult, SimulationOptions, simulate_docking, simulate_retraction
+from ..drive import Manoeuvre, Profile, constant_rate_profile
+from ..simulate import (SUBSTEPS, RetractionResult, SimulationOptions, check_retraction, simulate_docking,
+                        simulate_retraction)
 
 STARTS = ("latched", "mode")
+#: CVODES' tolerance for the study's simulations. With the structure's damping the latched
+#: start is regular (tests/test_damping.py) and its E_vib(T) agrees with 1e-12's to about 1e-6
+#: (docs/retraction.md); the undamped idealisation (probe.damping_ratio = 0) needs 1e-12, where
+#: the top link modes' amplitude at 1e-8 is integration noise.
+TOLERANCE = 1e-8
 
 
 def initial_state(scenario: Scenario, model: RetractionModel, manoeuvre: Manoeuvre, start: str = "latched",
@@ -30,19 +38,42 @@ def initial_state(scenario: Scenario, model: RetractionModel, manoeuvre: Manoeuv
     if not docking.docked:
         raise ParameterError(f"the docking simulation of this scenario ended {docking.outcome!r}, not docked: "
                              "there is no latched state to retract from (use start = mode)")
-    return latched_state(model, p, docking.x[-1])
+    dock = None
+    if scenario.probe.profile is not None:  # the profiled docking chain's links (casadock.model.links)
+        chain = chain_model(PROFILED, scenario.probe.links)
+        dock = chain, chain.parameter_vector(scenario)
+    return latched_state(model, p, docking.x[-1], dock)
 
 
-def check_uniform(scenario: Scenario) -> None:
-    """ParameterError for a probe with a profile: the retraction stage's chain is the uniform one."""
+def constant_rate_retraction(scenario: Scenario, manoeuvre: Manoeuvre, start: str = "latched",
+                             mode_energy: float = 1.0, fractions=None, tolerance: float = TOLERANCE, log=None,
+                             runs: int = 1):
+    """The constant-rate retraction of ``manoeuvre`` from the ``start`` state on the scenario's
+    model (the profiled chain for a profiled probe): (model, its parameter vector p, x0, the
+    constant-rate profile, its simulation), output at ``fractions`` of each interval, CVODES at
+    ``tolerance``; ``log(message)`` hears of the stages. Before the start's docking, the run's
+    memory and integrator steps are checked for ``runs`` such runs at once (casadock.simulate.check_retraction)."""
+    say = log or (lambda msg: None)
+    model = scenario_retraction_model(scenario)
+    p = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
+    check_retraction(model, p, manoeuvre, SUBSTEPS if fractions is None else len(fractions), runs)
+    base = constant_rate_profile(manoeuvre)
+    say(f"initial state: {start}")
+    x0 = initial_state(scenario, model, manoeuvre, start, mode_energy)
+    say("simulating the constant-rate retraction")
+    baseline = simulate_retraction(model, p, x0, base, fractions=fractions, reltol=tolerance, abstol=tolerance)
+    return model, p, x0, base, baseline
+
+
+def check_uniform(scenario: Scenario, what: str = "the receding-horizon controller (--strategy mpc)") -> None:
+    """ParameterError for a probe with a profile: ``what`` runs the uniform chain only."""
     if scenario.probe.profile is not None:
-        raise ParameterError("probe.profile: the retraction does not take a probe profile yet (the docking "
-                             "stages do); leave [probe.profile] out of a retraction's scenario")
+        raise ParameterError(f"probe.profile: {what} does not take a probe profile yet (the constant rate and the "
+                             "optimal retraction do); leave [probe.profile] out of its scenario")
 
 
 def check_start(scenario: Scenario, manoeuvre: Manoeuvre, start: str, mode_energy: float = 1.0) -> None:
     """ParameterError unless ``start`` can begin ``manoeuvre`` on the scenario's probe."""
-    check_uniform(scenario)
     require("start", start, choices=STARTS)
     if start == "mode":
         require("mode_energy", mode_energy, "J", 0, low_open=True, cli="--mode-energy")

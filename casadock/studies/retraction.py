@@ -3,110 +3,23 @@ latched or the first-mode start, optionally as an ensemble of nearby starts."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
 from ..analyse import Ensemble, check_ensemble, frequencies_along, nearby_states
-from ..model import retraction_model, retraction_parameters
+from ..model import retraction_model, retraction_parameters, scenario_retraction_model
 from ..ocp import ControlProblem, Solution, SolverOptions, output_fractions
 from ..params import Scenario, require, validate
 from ..parallel import run_tasks
 from ..progress import Progress
-from ..records import Record, merged, omitted
-from ..drive import Manoeuvre, Profile, check_manoeuvre, constant_rate_profile
-from ..simulate import SUBSTEPS, RetractionResult, check_grid, check_retraction, simulate_retraction
-from .latched import check_start, damped_from, initial_state, optimal_plan
+from ..drive import Manoeuvre, Profile, check_manoeuvre
+from ..simulate import SUBSTEPS, RetractionResult, check_grid, simulate_retraction
+from .latched import TOLERANCE, check_start, constant_rate_retraction, optimal_plan
+from .summary import EnsembleSummary, OptimisationSummary, RetractionStudySummary
 
 
 STRATEGIES = ("constant", "optimal")
-#: CVODES' tolerance for the study's simulations. With the structure's damping the latched
-#: start is regular (tests/test_damping.py) and its E_vib(T) agrees with 1e-12's to about 1e-6
-#: (docs/retraction.md); the undamped idealisation (probe.damping_ratio = 0) needs 1e-12, where
-#: the top link modes' amplitude at 1e-8 is integration noise.
-TOLERANCE = 1e-8
-
-
-@dataclass(frozen=True)
-class OptimisationSummary(Record):
-    """The figures only the optimal strategy has; the predictions None when IPOPT failed (an
-    unconverged iterate predicts nothing), the ratio None when there is no profile."""
-
-    ratio_to_constant_rate: float | None
-    predicted_final_vibration_energy_J: float | None
-    predicted_peak_mid_acceleration_m_s2: float | None
-    # the optimisation's own model and start (for the latched start: its first modes, damped),
-    # at constant rate: the reference of the prediction
-    model_constant_rate_final_vibration_energy_J: float
-    ipopt_stages: tuple[tuple[int, str, int], ...]  # (intervals, status, iterations) per solve
-
-
-@dataclass(frozen=True)
-class EnsembleSummary(Record):
-    """E_vib(T) from nearby starts (:class:`casadock.analyse.Ensemble`): per profile its mean,
-    std and standard error of the mean, the peak's mean and std; with the optimal profile, the
-    ratio of its mean to the constant rate's and that ratio's standard error."""
-
-    count: int
-    spread: float
-    seed: int
-    constant_rate_final_vibration_energy_J_mean: float
-    constant_rate_final_vibration_energy_J_std: float
-    constant_rate_final_vibration_energy_J_sem: float
-    constant_rate_peak_mid_acceleration_m_s2_mean: float
-    constant_rate_peak_mid_acceleration_m_s2_std: float
-    optimal_final_vibration_energy_J_mean: float | None = omitted()
-    optimal_final_vibration_energy_J_std: float | None = omitted()
-    optimal_final_vibration_energy_J_sem: float | None = omitted()
-    optimal_peak_mid_acceleration_m_s2_mean: float | None = omitted()
-    optimal_peak_mid_acceleration_m_s2_std: float | None = omitted()
-    ratio_of_means: float | None = omitted()
-    ratio_of_means_se: float | None = omitted()
-
-    @classmethod
-    def of(cls, ensemble: Ensemble) -> EnsembleSummary:
-        """The summary of an ensemble of the constant-rate profile (row 0) and, if simulated,
-        the optimal one (row 1)."""
-        profiles = {name: ensemble.statistics(k) for k, name in
-                    enumerate(("constant_rate", "optimal")[:ensemble.final_vibration_energy.shape[0]])}
-        figures = {f"{name}_{f.name}": getattr(s, f.name) for name, s in profiles.items() for f in fields(s)}
-        if "optimal" in profiles:
-            figures["ratio_of_means"], figures["ratio_of_means_se"] = ensemble.ratio(1, 0)
-        return cls(ensemble.count, ensemble.spread, ensemble.seed, **figures)
-
-
-@dataclass(frozen=True)
-class RetractionStudySummary(Record):
-    """A retraction study's figures: the strategy's retraction (None where it has no profile)
-    beside the constant-rate baseline (SI)."""
-
-    strategy: str
-    start: str
-    status: str  # "simulated" (constant) or IPOPT's return status
-    duration_s: float
-    from_m: float
-    to_m: float
-    initial_vibration_energy_J: float
-    final_vibration_energy_J: float | None
-    peak_mid_acceleration_m_s2: float | None  # the peaks from the dense output (casadock.simulate.peaks)
-    peak_mid_acceleration_time_s: float | None
-    peak_actuator_force_N: float | None
-    peak_torque_N_m: float | None
-    solve_s: float
-    ipopt_iterations: int
-    constant_rate_final_vibration_energy_J: float
-    constant_rate_peak_mid_acceleration_m_s2: float
-    # |T + V - (T + V)(0) - actuator work + dissipated| at the end: the simulation's energy balance
-    energy_balance_error_J: float | None
-    constant_rate_energy_balance_error_J: float
-    # what the structural damping took out of the vibration over the retraction
-    dissipated_energy_J: float | None
-    constant_rate_dissipated_energy_J: float
-    # the histories' points per control interval (retract's samples, with the collocation
-    # points); the peaks are not read on them
-    output_points_per_interval: int
-    optimisation: OptimisationSummary | None = merged()  # the optimal strategy only
-    ensemble: EnsembleSummary | None = omitted()  # E_vib(T) from nearby starts
 
 
 @dataclass(frozen=True)
@@ -200,16 +113,11 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     check_manoeuvre(scenario, manoeuvre, allow_extension=problem.extension)
     check_start(scenario, manoeuvre, start, mode_energy)
     say = log or (lambda msg: None)
-    model = retraction_model(scenario.probe.links)
-    p = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
     fractions = output_fractions(problem.degree, problem.scheme, samples)
-    # before the start's docking: the runs, the ensemble's at once on its workers
-    check_retraction(model, p, manoeuvre, len(fractions), min(workers, 2 * ensemble) if ensemble else 1)
-    base = constant_rate_profile(manoeuvre)
-    say(f"initial state: {start}")
-    x0 = initial_state(scenario, model, manoeuvre, start, mode_energy)
-    say("simulating the constant-rate retraction")
-    baseline = simulate_retraction(model, p, x0, base, fractions=fractions, **tol)
+    # the runs' memory and steps checked before the start's docking, the ensemble's at once on its workers
+    model, p, x0, base, baseline = constant_rate_retraction(scenario, manoeuvre, start, mode_energy, fractions,
+                                                            tolerance, say,
+                                                            runs=min(workers, 2 * ensemble) if ensemble else 1)
     solution = optimal = None
     if strategy == "optimal":
         solution = optimal_plan(model, p, x0, manoeuvre, base, baseline, problem, solver, start, fractions, tolerance,
@@ -230,9 +138,9 @@ def retract(scenario, manoeuvre: Manoeuvre = Manoeuvre(), strategy: str = "optim
     return RetractionStudy(strategy, start, manoeuvre, baseline, base, solution, optimal, freqs, nearby)
 
 
-def _final_energy_and_peak(links: int, p: np.ndarray, fractions, tolerance: float, task) -> tuple[float, float]:
+def _final_energy_and_peak(key: tuple, p: np.ndarray, fractions, tolerance: float, task) -> tuple[float, float]:
     x, profile = task
-    res = simulate_retraction(retraction_model(links), p, x, profile, fractions=fractions, reltol=tolerance,
+    res = simulate_retraction(retraction_model(*key), p, x, profile, fractions=fractions, reltol=tolerance,
                               abstol=tolerance)
     return res.summary.final_vibration_energy_J, res.summary.peak_mid_acceleration_m_s2
 
@@ -245,15 +153,15 @@ def simulate_ensemble(scenario: Scenario, x0: np.ndarray, profiles: list[Profile
     ``parameters``: the model's parameter vector (default: the scenario's,
     casadock.model.retraction_parameters)."""
     check_ensemble(count, spread, workers)
-    links = scenario.probe.links
-    model = retraction_model(links)
+    model = scenario_retraction_model(scenario)
+    key = (model.chain.links, model.chain.configuration, model.chain.pieces)
     p = retraction_parameters(model, scenario) if parameters is None else parameters
     pairs = [(k, i) for i in range(count) for k in range(len(profiles))]
     check_grid(model, profiles[0].intervals, SUBSTEPS if fractions is None else len(fractions),
                min(workers, len(pairs)))  # the runs at once on the workers
     starts = nearby_states(model, x0, count, spread, seed)
     out = run_tasks(_final_energy_and_peak, [(starts[i], profiles[k]) for k, i in pairs], workers,
-                    progress=progress, shared=(links, p, fractions, tolerance))
+                    progress=progress, shared=(key, p, fractions, tolerance))
     E = np.zeros((len(profiles), count))
     peak = np.zeros_like(E)
     for (k, i), (e, a) in zip(pairs, out):

@@ -16,8 +16,8 @@ from ..drive import Manoeuvre, Profile, check_manoeuvre, constant_rate_profile
 from ..simulate import SimulationOptions
 from ..simulate.spatial_docking import SpatialDockingResult, simulate_spatial_docking
 from ..simulate.spatial_retraction import FamilyEnergies, SpatialRetractionResult, simulate_spatial_retraction
-from .latched import check_start, damped_from
-from .retraction import TOLERANCE, RetractionStudySummary
+from .latched import TOLERANCE, check_start, damped_from
+from .summary import RetractionStudySummary
 
 #: The strategies the spatial retraction flies so far.
 SPATIAL_STRATEGIES = ("constant",)
