@@ -1,10 +1,10 @@
-"""The spatial retraction model's own pieces (docs/retraction.md, The spatial retraction), derived
+"""The spatial retraction model's own pieces (docs/spatial_retraction.md), derived
 in SymPy; the joints, attitudes and springs are the spatial docking model's (derivation/spatial.py).
 
 The retraction stage is the docking stage's tree with the tip welded in the throat: the debris
 rides on link n, its centre ``nozzle.throat_distance`` beyond the tip along the link's axis.
 The deployed length l is driven (casadock.drive) and, as in the planar model, every link is
-h = l/n long and the stowed probe mu (L - l) rides at the root. Three things are new against
+h = l/n long and the stowed part of the probe rides at the root. Three things are new against
 the docking stage, one builder each:
 
 * **a sliding joint**: a link's outer joint sits h along its axis, so that joint's origin
@@ -20,10 +20,11 @@ the docking stage, one builder each:
   and reads off its spatial inertia I = d^2T/dv^2 about the frame's origin, its momentum
   h = dT/dv = I v + (0; m c' e_x), and the bias of the Euler-Poincare equation
   f = I a + (v x* h + dh/dt at fixed v), dh/dt from the values' rates (m', c', J', J_p', c'');
-* **the uniform link, the stowed probe and the welded debris as functions of l**: a uniform
-  link of length h (mass mu h at h/2, inertia mu h^3/12, polar inertia iota h, springs EJ/h and
-  GJ/h) with its slopes d/dh and c's curvature; the stowed mass mu (L - l) at the root; the
-  debris at h + d_throat on link n.
+* **the welded debris as a function of l**: its centre at h + d_throat on link n. The links'
+  own values (mass, centre, inertia, polar inertia, springs) and the stowed probe's mass, with
+  their d/dl, are the profile's integrals over each link as CasADi functions of l
+  (casadock.model.profile_links: the uniform probe is a profile of one piece), so that one model
+  serves the uniform probe and a profiled one, whose deployed part is always its tip part.
 
 Why this is Lagrange's equations: T of every body is a function of its spatial velocity v and
 of (l, l') alone, so the Euler-Poincare equations of a body with a time-dependent Lagrangian,
@@ -122,7 +123,7 @@ def growing_body() -> GrowingBody:
 
 
 # ---------------------------------------------------------------------------------------------
-# The bodies as functions of the deployed length
+# The welded debris as a function of the links' length
 # ---------------------------------------------------------------------------------------------
 
 @dataclass(frozen=True)
@@ -136,26 +137,9 @@ class LengthDependent:
     curvature: sp.Expr
 
 
-def _of(length: sp.Symbol, values: list, centre: int | None = 1) -> LengthDependent:
+def _of(length: sp.Symbol, values: list) -> LengthDependent:
     vals = sp.Matrix(values)
-    return LengthDependent(length, vals, vals.diff(length), sp.diff(vals[centre], length, 2) if centre is not None else 0)
-
-
-def uniform_link() -> LengthDependent:
-    """A uniform link of length h: (mass mu h, centre h/2, bending inertia mu h^3/12, polar
-    inertia iota h, bending spring EJ/h, torsion spring GJ/h), the planar chain's link and
-    joint with the spatial model's polar inertia and torsion."""
-    h = sp.Symbol("h", positive=True)
-    mu, iota = PS["probe.mass_per_length"], PS["probe.polar_inertia_per_length"]
-    EJ, GJ = PS["probe.bending_stiffness"], PS["probe.torsional_stiffness"]
-    return _of(h, [mu * h, h / 2, mu * h**3 / 12, iota * h, EJ / h, GJ / h])
-
-
-def stowed_probe() -> LengthDependent:
-    """The stowed probe mu (L - l), a point mass at the root (a, 0, 0) of the tug's frame,
-    as a function of the deployed length l (as the planar model: docs/retraction.md)."""
-    l = sp.Symbol("l", positive=True)
-    return _of(l, [PS["probe.mass_per_length"] * (PS["probe.length"] - l), PS["tug.probe_offset"], 0, 0])
+    return LengthDependent(length, vals, vals.diff(length), sp.diff(vals[1], length, 2))
 
 
 def welded_debris() -> LengthDependent:
@@ -174,14 +158,11 @@ class SpatialRetractionPieces:
 
     sliding: SlidingJoint
     body: GrowingBody
-    link: LengthDependent
-    stowed: LengthDependent
     debris: LengthDependent
 
 
 def spatial_retraction(joint: JointKinematics) -> SpatialRetractionPieces:
     """The retraction configuration in three dimensions: the docking stage's joints (``joint``)
     sliding, every body growing, the debris welded on link n."""
-    return SpatialRetractionPieces(sliding_joint(joint), growing_body(), uniform_link(), stowed_probe(),
-                                   welded_debris())
+    return SpatialRetractionPieces(sliding_joint(joint), growing_body(), welded_debris())
 

@@ -18,13 +18,10 @@ def _column(*exprs) -> sp.Matrix:
     return sp.Matrix([*exprs])
 
 
-def _length_function(name: str, doc: str, piece: sr.LengthDependent, what: str, p: Argument,
-                     curvature: bool) -> FunctionSpec:
+def _length_function(name: str, doc: str, piece: sr.LengthDependent, what: str, p: Argument) -> FunctionSpec:
     length = Argument(piece.length.name, (piece.length,), what)
-    outputs = [Output("values", piece.values, "SI"), Output("slopes", piece.slopes, "SI per m")]
-    if curvature:
-        outputs.append(Output("curvature", _column(piece.curvature), "1/m"))
-    return FunctionSpec(name, doc, (length, p), tuple(outputs))
+    return FunctionSpec(name, doc, (length, p), (Output("values", piece.values, "SI"),
+                                                 Output("slopes", piece.slopes, "SI per m")))
 
 
 def render() -> str:
@@ -54,15 +51,9 @@ def render() -> str:
                                                   Output("momentum", b.momentum, "kg m^2/s; kg m/s"),
                                                   Output("bias", b.bias, "N m; N"),
                                                   Output("kinetic", _column(b.kinetic), "J"))),
-        _length_function("uniform_link", "A uniform link of length h: (mass [kg], centre [m], bending and polar\n"
-                         "inertia [kg m^2], bending and torsion springs [N m/rad]), their slopes d/dh and\n"
-                         f"the centre's curvature d^2c/dh^2.\n\n{order}", m.link, "the link's length [m]", p, True),
-        _length_function("stowed_probe", "The stowed probe on the tug, a point mass at the root: (mass [kg], centre\n"
-                         "[m], 0, 0) and slopes d/dl at the deployed length l.", m.stowed, "the deployed length [m]",
-                         p, False),
         _length_function("welded_debris", "The debris welded on link n: (mass [kg], centre on the link's x [m],\n"
-                         "transverse and axial inertia [kg m^2]) and slopes d/dh at the link's length h.",
-                         m.debris, "the link's length [m]", p, False),
+                         "transverse and axial inertia [kg m^2]) and slopes d/dh at the link's length h.\n\n"
+                         f"{order}", m.debris, "the link's length [m]", p),
     ]
     digest = spatial_retraction_hash()
     doc = ("The spatial retraction model's own pieces (see derivation/spatial_retraction.py), independent of\n"

@@ -2,7 +2,7 @@
 # Derivation: derivation/spatial_retraction.py
 # Regenerate: casadock regenerate
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: ce3f83f93eeb5a41c9104600fa704a5727f5e12a7af126b0c328eefb688540db
+# Derivation inputs sha256: 4e57e32e682650b916f71d4f0e18a47436005a7e705d2b48da48468f52447dd8
 """
 The spatial retraction model's own pieces (see derivation/spatial_retraction.py), independent of
 the number of links: casadock.model.spatial_retraction assembles them, with the spatial
@@ -16,8 +16,8 @@ import casadi as ca
 
 CONFIGURATION = 'spatial_retraction'
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('probe.bending_stiffness', 'N m^2'), ('probe.mass_per_length', 'kg/m'), ('probe.joint_damping', 'N m^2 s'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'), ('tug.axial_inertia', 'kg m^2'), ('probe.torsional_stiffness', 'N m^2'), ('probe.polar_inertia_per_length', 'kg m'), ('debris.axial_inertia', 'kg m^2'))
-INPUTS_SHA256 = 'ce3f83f93eeb5a41c9104600fa704a5727f5e12a7af126b0c328eefb688540db'
-FUNCTIONS = ('sliding_joint', 'growing_body', 'uniform_link', 'stowed_probe', 'welded_debris')
+INPUTS_SHA256 = '4e57e32e682650b916f71d4f0e18a47436005a7e705d2b48da48468f52447dd8'
+FUNCTIONS = ('sliding_joint', 'growing_body', 'welded_debris')
 
 
 def sliding_joint():
@@ -107,63 +107,12 @@ def growing_body():
     return ca.Function("growing_body", [v, values, rates, c_ddot], [out_inertia, out_momentum, out_bias, out_kinetic], ["v", "values", "rates", "c_ddot"], ["inertia", "momentum", "bias", "kinetic"])
 
 
-def uniform_link():
-    """
-    A uniform link of length h: (mass [kg], centre [m], bending and polar
-    inertia [kg m^2], bending and torsion springs [N m/rad]), their slopes d/dh and
-    the centre's curvature d^2c/dh^2.
-
-    p = (tug.mass [kg], tug.inertia [kg m^2], tug.probe_offset [m], probe.length [m], probe.bending_stiffness [N m^2], probe.mass_per_length [kg/m], probe.joint_damping [N m^2 s], debris.mass [kg], debris.inertia [kg m^2], nozzle.exit_radius [m], nozzle.throat_radius [m], nozzle.exit_distance [m], nozzle.throat_distance [m], contact.stiffness [N/m], contact.damping [N s/m], contact.friction [1], contact.friction_velocity [m/s], contact.tip_radius [m], tug.axial_inertia [kg m^2], probe.torsional_stiffness [N m^2], probe.polar_inertia_per_length [kg m], debris.axial_inertia [kg m^2])
-    """
-    h = ca.SX.sym("h", 1)
-    h = h[0]
-    p = ca.SX.sym("p", 22)
-    m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip, J_tug_axial, GJ, iota, J_debris_axial = ca.vertsplit(p)
-    w0 = 1/h
-    w1 = 1/h**2
-    out_values = ca.SX(ca.Sparsity.triplet(6, 1, [0, 1, 2, 3, 4, 5], [0, 0, 0, 0, 0, 0]), ca.vertcat(
-        mu*h,
-        (1/2)*h,
-        (1/12)*mu*(h**3),
-        iota*h,
-        EJ*w0,
-        GJ*w0,
-    ))
-    out_slopes = ca.SX(ca.Sparsity.triplet(6, 1, [0, 1, 2, 3, 4, 5], [0, 0, 0, 0, 0, 0]), ca.vertcat(
-        mu,
-        1/2,
-        (1/4)*mu*(h**2),
-        iota,
-        -EJ*w1,
-        -GJ*w1,
-    ))
-    out_curvature = ca.SX(1, 1)
-    return ca.Function("uniform_link", [h, p], [out_values, out_slopes, out_curvature], ["h", "p"], ["values", "slopes", "curvature"])
-
-
-def stowed_probe():
-    """
-    The stowed probe on the tug, a point mass at the root: (mass [kg], centre
-    [m], 0, 0) and slopes d/dl at the deployed length l.
-    """
-    l = ca.SX.sym("l", 1)
-    l = l[0]
-    p = ca.SX.sym("p", 22)
-    m_tug, J_tug, a_root, l_probe, EJ, mu, D_bend, m_debris, J_debris, R_exit, R_throat, d_exit, d_throat, c_N, k_N, mu_f, v_slip, r_tip, J_tug_axial, GJ, iota, J_debris_axial = ca.vertsplit(p)
-    out_values = ca.SX(ca.Sparsity.triplet(4, 1, [0, 1], [0, 0]), ca.vertcat(
-        mu*(l_probe - l),
-        a_root,
-    ))
-    out_slopes = ca.SX(ca.Sparsity.triplet(4, 1, [0], [0]), ca.vertcat(
-        -mu,
-    ))
-    return ca.Function("stowed_probe", [l, p], [out_values, out_slopes], ["l", "p"], ["values", "slopes"])
-
-
 def welded_debris():
     """
     The debris welded on link n: (mass [kg], centre on the link's x [m],
     transverse and axial inertia [kg m^2]) and slopes d/dh at the link's length h.
+
+    p = (tug.mass [kg], tug.inertia [kg m^2], tug.probe_offset [m], probe.length [m], probe.bending_stiffness [N m^2], probe.mass_per_length [kg/m], probe.joint_damping [N m^2 s], debris.mass [kg], debris.inertia [kg m^2], nozzle.exit_radius [m], nozzle.throat_radius [m], nozzle.exit_distance [m], nozzle.throat_distance [m], contact.stiffness [N/m], contact.damping [N s/m], contact.friction [1], contact.friction_velocity [m/s], contact.tip_radius [m], tug.axial_inertia [kg m^2], probe.torsional_stiffness [N m^2], probe.polar_inertia_per_length [kg m], debris.axial_inertia [kg m^2])
     """
     h = ca.SX.sym("h", 1)
     h = h[0]

@@ -171,3 +171,16 @@ def test_the_runs_at_once_on_the_workers_are_counted(monkeypatch, argv):
     code, out, lines = run([*argv, "--json"])
     assert code == 2 and out == "" and len(lines) == 1, lines
     assert "for each of 4 runs at once" in lines[0] and "fewer --workers" in lines[0], lines[0]
+
+
+def test_a_profiled_probe_too_stiff_to_integrate_names_its_profile():
+    """The step bound of a profiled probe, whose springs come from [probe.profile]: the message
+    scales the profile's stiffness, there being no probe.bending_stiffness in its chain."""
+    from casadock.model import retraction_parameters, scenario_retraction_model
+    from casadock.params import ParameterError, load_scenario
+    from casadock.simulate.retraction import check_steps
+
+    sc = load_scenario(Path(__file__).resolve().parents[1] / "examples" / "stepped.toml").with_values({"probe.links": 2})
+    model = scenario_retraction_model(sc)
+    with pytest.raises(ParameterError, match=r"profile's bending_stiffness must be scaled by <= "):
+        check_steps(model, retraction_parameters(model, sc), 5.0, 1e9)

@@ -336,3 +336,58 @@ def test_the_family_split_is_the_planar_chains_modal_projection():
     model = spatial_retraction_model(links)
     families = family_energies(model, model.parameter_vector(sc), planar_state_in_space(model, planar, xp)[None])[0]
     assert abs(families[1] / expected - 1) < 1e-9 and families[0] == 0 and families[2] == 0
+
+
+def _stepped(links: int):
+    from pathlib import Path
+
+    from casadock.params import load_scenario
+
+    sc = load_scenario(Path(__file__).resolve().parents[1] / "examples" / "stepped.toml")
+    return dataclasses.replace(sc, probe=dataclasses.replace(sc.probe, links=links))
+
+
+def test_a_profiled_probe_keeps_the_identities():
+    """The stepped probe of examples/stepped.toml (its links' values and their d/dl from
+    casadock.model.profile_links): the energy balance and both momenta hold identically at
+    random states whose lengths put the links' ends across its steps."""
+    from casadock.model.spatial_retraction import scenario_model
+
+    sc = _stepped(3)
+    model = scenario_model(sc)
+    p = model.parameter_vector(sc)
+    rates = _rates(model, p)
+    rng = np.random.default_rng(7)
+    for length in (9.2, 6.95, 4.4):
+        x = _random_state(model, rng, length)
+        u = np.r_[0.3, 20 * rng.standard_normal(3)]
+        dE, balance, dp, dH = (np.asarray(v).ravel() for v in rates(x, u))
+        assert abs(dE[0] - balance[0]) < 1e-8 * (abs(dE[0]) + 1e3), (length, dE, balance)
+        assert np.abs(dp).max() < 1e-7
+        np.testing.assert_allclose(dH, _tug_rotation(x[model.layout.q_tug]) @ u[1:], atol=1e-6)
+
+
+@pytest.mark.slow
+def test_planar_restriction_of_a_profiled_probe():
+    """The stepped probe reeled in at the constant rate from the planar profiled model's latched
+    state (n = 3): the spatial model, its links from casadock.model.profile_links, against the
+    planar profiled retraction chain (derivation/profiled_retraction.py), two derivations of the
+    same probe: E_vib(T) and the work to 1e-6."""
+    from casadock.model import scenario_retraction_model
+    from casadock.model.spatial_retraction import scenario_model
+
+    sc = _stepped(3)
+    man = Manoeuvre()
+    planar = scenario_retraction_model(sc)
+    pp = retraction_parameters(planar, sc)
+    xp = initial_state(sc, planar, man, "latched")
+    model = scenario_model(sc)
+    ps = model.parameter_vector(sc)
+    xs = planar_state_in_space(model, planar, xp)
+    profile = constant_rate_profile(man)
+    tol = dict(reltol=1e-10, abstol=1e-10)
+    a = simulate_retraction(planar, pp, xp, profile, **tol)
+    b = simulate_spatial_retraction(model, ps, xs, profile.in_space(), **tol)
+    for name in ("final_vibration_energy_J", "actuator_work_J", "dissipated_energy_J"):
+        x, y = getattr(a.summary, name), getattr(b.summary, name)
+        assert abs(y / x - 1) < 1e-6, (name, x, y)

@@ -142,8 +142,6 @@ def study_settings(args):
     sc, sources = scenario_and_sources(args, "long", model=model)
     if args.strategy == "mpc":  # before any stage line
         check_uniform(sc)
-    if model == "spatial":
-        check_uniform(sc, "the spatial retraction (--model spatial)")
     bounds = Bounds(rate=args.max_rate, acceleration=args.max_acceleration, jerk=args.max_jerk,
                     torque=args.torque if args.torque is not None else Bounds.torque, torque_rate=args.torque_rate)
     manoeuvre = Manoeuvre(args.initial, args.final, args.duration, args.intervals, bounds=bounds)

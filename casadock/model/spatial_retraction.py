@@ -6,8 +6,11 @@ joint, the growing body, and the uniform link, the stowed probe and the welded d
 functions of the deployed length. This module assembles them for n links into the
 articulated-body algorithm (casadock.model.spatial.articulated), O(n) per evaluation:
 
-* the tug (with the stowed probe mu (L - l) at the root) is the floating base; links 1..n are
+* the tug (with the stowed part of the probe at the root) is the floating base; links 1..n are
   h = l/n long, joint 1 at the root (a, 0, 0), joint i + 1 at h along link i (sliding at l'/n);
+  each link's mass, centre, inertia, polar inertia and springs, and the stowed mass, are the
+  probe's profile integrated over it as functions of l (casadock.model.profile_links: the
+  deployed part is the profile's tip part; the uniform probe is a profile of one piece);
 * the debris is welded on link n, its axis along the link and its centre ``nozzle.throat_distance``
   beyond the tip (axisymmetric, so its roll about its axis at the weld does not enter);
 * l, l', l'' are states and the jerk drives l'' (casadock.drive), as in the planar model; the
@@ -16,8 +19,8 @@ articulated-body algorithm (casadock.model.spatial.articulated), O(n) per evalua
 State x = (r_tug [m], q_tug [1], alpha_1 .. alpha_n [rad], l [m], omega_tug [rad/s], v_tug [m/s],
 alpha_dot_1 .. alpha_dot_n [rad/s], l' [m/s], l'' [m/s^2]) (:class:`RetractionLayout`), the
 velocities in the tug's frame; controls u = (jerk [m/s^3], tau_x, tau_y, tau_z [N m], the tug's
-frame); parameters p = (the generated module's, the bending damping series, the torsion
-damping series) (:meth:`SpatialRetractionModel.parameter_vector`).
+frame); parameters p = (the generated module's, the profile's table, the bending damping
+series, the torsion damping series) (:meth:`SpatialRetractionModel.parameter_vector`).
 
 Structural damping, per family, as the planar model's (casadock.model.damping): the chain
 linearised at the straight probe splits into bending about z (the planar model's plane),
@@ -50,6 +53,7 @@ from ..params.tube import spatial_value
 from .cache import spatial_module, spatial_retraction_module
 from .compiled import compile_functions, compiler
 from .damping import damping_ratio, eigenproblem, joint_damping, series, series_size, series_upper, symmetric
+from .profile_links import PIECE, PIECE_BLOCK, link_property_function, profile_table, table_pieces
 from .spatial import _Chain, _cross_motion, _transform, articulated
 
 #: The families of the straight probe's modes, named by the axis their joints turn about
@@ -141,6 +145,7 @@ class SpatialRetractionModel:
     ``p`` is the model's whole vector, its generated part first."""
 
     links: int
+    pieces: int  # the profile table's (casadock.model.profile_links)
     layout: RetractionLayout
     parameter_names: tuple[str, ...]
     ode: ca.Function
@@ -161,7 +166,9 @@ class SpatialRetractionModel:
 
     @property
     def n_generated(self) -> int:
-        return len(self.parameter_names)
+        """Entries of p before the damping series: the generated module's parameters and the
+        profile's table."""
+        return len(self.parameter_names) + self.pieces * len(PIECE)
 
     @property
     def n_parameters(self) -> int:
@@ -208,11 +215,14 @@ class SpatialRetractionModel:
 
     def parameter_vector(self, scenario: Scenario, shortest: float | None = None) -> np.ndarray:
         """``p`` from a scenario (SI; the torsion where unset the thin tube's,
-        casadock.params.tube), with the damping series over deployed lengths [``shortest``,
+        casadock.params.tube), its probe's profile as the table of casadock.model.profile_links
+        (the uniform probe: one piece; ValueError if it has more pieces than this model's
+        table: :func:`scenario_model`), with the damping series over deployed lengths [``shortest``,
         ``probe.length``] (default a quarter of the probe): bending at ``probe.damping_ratio``
         (unset: the retraction stage's 0.01), torsion at ``probe.torsional_damping_ratio``
         (unset: the bending ratio)."""
-        gen = np.array([float(spatial_value(scenario, name)) for name in self.parameter_names])
+        gen = np.r_[[float(spatial_value(scenario, name)) for name in self.parameter_names],
+                    profile_table(scenario, self.pieces)]
         bending = damping_ratio(scenario, "retraction")
         twist = scenario.probe.torsional_damping_ratio
         ratios = {"bending_z": bending, "torsion": bending if twist is None else float(twist)}
@@ -285,14 +295,14 @@ def planar_state_in_space(model: SpatialRetractionModel, planar, xp: np.ndarray)
 
 
 @memo(16)
-def compiled_model(links: int) -> SpatialRetractionModel:
+def compiled_model(links: int, pieces: int = PIECE_BLOCK) -> SpatialRetractionModel:
     """:func:`spatial_retraction_model` with its ODE compiled to C (casadock.model.compiled: once
     per machine, then loaded from the cache), for the integrators: interpreted, each
     right-hand side costs 20-30 times as much (benchmarks/bench_spatial_retraction.py).
     Interpreted, with a warning, where there is no compiler or it fails. CVODES' Adams steps
     need no Jacobian, but the integrator asks that one could exist: finite differences stand
     in (never evaluated)."""
-    model = spatial_retraction_model(links)
+    model = spatial_retraction_model(links, pieces)
     if compiler() is None:
         warnings.warn("no C compiler: the spatial retraction's right-hand side is interpreted (20-30x slower)",
                       RuntimeWarning, stacklevel=2)
@@ -318,40 +328,52 @@ class _Bodies:
     masses: list
 
 
+def scenario_model(scenario: Scenario) -> SpatialRetractionModel:
+    """The spatial retraction model of the scenario's probe: its links, and a profile table as
+    long as its profile needs (the uniform probe's, one piece, in the smallest)."""
+    return spatial_retraction_model(scenario.probe.links, table_pieces(scenario.probe.profile))
+
+
 @memo(16)
-def spatial_retraction_model(links: int) -> SpatialRetractionModel:
-    """The spatial retraction model with ``links`` links (SX functions, interpreted)."""
+def spatial_retraction_model(links: int, pieces: int = PIECE_BLOCK) -> SpatialRetractionModel:
+    """The spatial retraction model with ``links`` links, its probe given as a profile table of
+    ``pieces`` pieces (SX functions, interpreted)."""
     g, r = spatial_module(), spatial_retraction_module()
     fns = {name: getattr(g, name)() for name in g.FUNCTIONS}
     fns.update({name: getattr(r, name)() for name in r.FUNCTIONS})
     n = links
     names = tuple(name for name, _ in g.PARAMETERS)
     layout = RetractionLayout(n)
-    n_gen, n_ser = len(names), series_size(n)
+    n_gen, n_ser = len(names) + pieces * len(PIECE), series_size(n)
     x = ca.SX.sym("x", layout.size)
     u = ca.SX.sym("u", 4)
     p = ca.SX.sym("p", n_gen + 2 * n_ser)
     pg = p[:n_gen]
+    ps = pg[:len(names)]  # the generated module's parameters
     l, ld, ldd = x[layout.length], x[layout.rate], x[layout.acceleration]
     h, hd, hdd = l / n, ld / n, ldd / n
     alpha, alpha_dot = x[layout.alpha], x[layout.alpha_dot]
 
-    # The bodies' values and rates: (values, rates, c'') each.
-    link_values, link_slopes, link_curvature = fns["uniform_link"](h, pg)
-    link = (link_values[:4], link_slopes[:4] * hd, link_curvature * hd**2 + link_slopes[1] * hdd)
-    tug_mass, tug_inertia, _, _ = fns["bodies"](pg)
+    # The bodies' values and rates: (values, rates, c'') each; the links' from the profile.
+    properties = link_property_function(n, pieces)
+    prop = dict(zip(properties.name_out(), properties(l, ps[names.index("probe.length")], pg[len(names):])))
+    links_of = []
+    for i in range(n):
+        values = ca.vertcat(*(prop[k][i] for k in ("mass", "centre", "inertia", "polar_inertia")))
+        slopes = ca.vertcat(*(prop[f"{k}_dl"][i] for k in ("mass", "centre", "inertia", "polar_inertia")))
+        links_of.append((values, slopes * ld, prop["centre_dl2"][i] * ld**2 + prop["centre_dl"][i] * ldd))
+    tug_mass, tug_inertia, _, _ = fns["bodies"](ps)
     tug = (ca.vertcat(tug_mass, 0, tug_inertia[1, 1], tug_inertia[0, 0]), ca.SX.zeros(4), 0)
-    stowed_values, stowed_slopes = fns["stowed_probe"](l, pg)
-    stowed = (stowed_values, stowed_slopes * ld, 0)
-    debris_values, debris_slopes = fns["welded_debris"](h, pg)
+    a_root = ps[names.index("tug.probe_offset")]
+    stowed = (ca.vertcat(prop["stowed_mass"], a_root, 0, 0), ca.vertcat(prop["stowed_mass_dl"] * ld, 0, 0, 0), 0)
+    debris_values, debris_slopes = fns["welded_debris"](h, ps)
     debris = (debris_values, debris_slopes * hd, debris_slopes[1] * hdd)
-    frame_bodies = [[tug, stowed]] + [[link] for _ in range(n)]
+    frame_bodies = [[tug, stowed]] + [[link] for link in links_of]
     frame_bodies[n].append(debris)
 
     # The tree's kinematics: joint i's origin slides along frame i-1's x (link 1's root is fixed).
     R_tug, q_tug_rate = fns["attitude"](x[layout.q_tug], x[layout.omega_tug])
     chain = _Chain([R_tug], [x[layout.r_tug]], [], [], [ca.vertcat(x[layout.omega_tug], x[layout.v_tug])], [], [])
-    a_root = pg[names.index("tug.probe_offset")]
     for i in range(n):
         a_i, ad_i = alpha[3 * i:3 * i + 3], alpha_dot[3 * i:3 * i + 3]
         R_j, S_j, bias_j = fns["joint"](a_i, ad_i)
@@ -385,10 +407,10 @@ def spatial_retraction_model(links: int) -> SpatialRetractionModel:
     kinetic = sum(bodies.kinetic)
 
     # The joints' springs, Kelvin-Voigt dampers and the structural damping per family.
-    D = pg[names.index("probe.joint_damping")]
+    D = ps[names.index("probe.joint_damping")]
     taus, elastic = [], 0
     for i in range(n):
-        joint = ca.vertcat(link_values[4], link_values[5], D / h)
+        joint = ca.vertcat(prop["joint_stiffness"][i], prop["torsional_stiffness"][i], D / h)
         moments, potential = fns["joint_load"](alpha[3 * i:3 * i + 3], alpha_dot[3 * i:3 * i + 3], joint)
         taus.append(moments)
         elastic = elastic + potential
@@ -464,6 +486,7 @@ def spatial_retraction_model(links: int) -> SpatialRetractionModel:
     xup, xp = [x, u, p], [x, p]
     return SpatialRetractionModel(
         links=n,
+        pieces=pieces,
         layout=layout,
         parameter_names=names,
         ode=ca.Function("spatial_retraction_ode", xup, ca.cse([xdot, power, dissipation]), ["x", "u", "p"],

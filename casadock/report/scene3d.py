@@ -116,9 +116,9 @@ def spatial_animation(result, path: Path, frames: int = 120, fps: int = 15, dpi:
 
 def _retraction_geometry(result, scenario) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """:func:`_geometry`'s arrays for a spatial retraction, from its model's geometry function."""
-    from ..model.spatial_retraction import spatial_retraction_model
+    from ..model.spatial_retraction import scenario_model
 
-    model = spatial_retraction_model(scenario.probe.links)
+    model = scenario_model(scenario)
     p = model.parameter_vector(scenario)
     N = len(result.t)
     probe, centre, rotation = model.geometry.map(N)(result.x.T, p)

@@ -204,14 +204,22 @@ def check_steps(model, p: np.ndarray, shortest: float, duration: float) -> float
     grows as sqrt(EJ): every spring of the chain is EJ/h; a shorter duration is offered where
     it is at least a tenth of this one)."""
     steps, omega = planned_steps(model, p, shortest, duration)
-    EJ = model.parameter(p, "probe.bending_stiffness")
     name = field_label(Manoeuvre, "duration")
-    budget.check_steps(
-        steps, f"the retraction's top elastic mode, {omega:.3g} rad/s at {shortest:.3g} m deployed "
-        f"({model.links} links, probe.bending_stiffness = {EJ:g} N m^2), over {duration:g} s",
-        lambda limit: f"probe.bending_stiffness must be <= {budget.below(EJ * (limit / steps) ** 2)} N m^2 here"
-        + (f", or {name} <= {budget.below(duration * limit / steps)} s" if limit / steps >= 0.1 else "")
-        + ", or fewer links")
+    try:
+        EJ = model.parameter(p, "probe.bending_stiffness")
+    except ValueError:  # a profiled chain: its links' springs come from [probe.profile]
+        EJ = None
+    probe = f"probe.bending_stiffness = {EJ:g} N m^2" if EJ is not None else "the [probe.profile]'s stiffness"
+
+    def fits(limit: float) -> str:
+        scale = (limit / steps) ** 2
+        softer = (f"probe.bending_stiffness must be <= {budget.below(EJ * scale)} N m^2 here" if EJ is not None else
+                  f"the profile's bending_stiffness must be scaled by <= {budget.below(scale)} here")
+        return (softer + (f", or {name} <= {budget.below(duration * limit / steps)} s" if limit / steps >= 0.1 else "")
+                + ", or fewer links")
+
+    budget.check_steps(steps, f"the retraction's top elastic mode, {omega:.3g} rad/s at {shortest:.3g} m deployed "
+                       f"({model.links} links, {probe}), over {duration:g} s", fits)
     return steps
 
 

@@ -79,7 +79,7 @@ def simulate_spatial_retraction(model: SpatialRetractionModel, p: np.ndarray, x0
     planned = check_steps(model, p, shortest_length(x0[model.length_index], x0[model.rate_index],
                                                     x0[model.acceleration_index], profile), profile.duration)
     controls = np.column_stack([profile.jerk, torque])
-    fast = compiled_model(model.links)
+    fast = compiled_model(model.links, model.pieces)
     t, X, W, starts, _ = integrate(fast, p, x0, controls, h, fr, reltol, abstol, method, planned)
     U = np.vstack([controls[:1], np.repeat(controls, len(fr), axis=0)])  # held just before each output point
     peaks = find_peaks(fast, p, starts, controls, h, reltol, abstol, method, peak_step)

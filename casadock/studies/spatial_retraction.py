@@ -9,7 +9,7 @@ import numpy as np
 
 from ..model.latch import spatial_latched_state
 from ..model.spatial import spatial_model
-from ..model.spatial_retraction import SpatialRetractionModel, spatial_retraction_model
+from ..model.spatial_retraction import SpatialRetractionModel, scenario_model
 from ..ocp import ControlProblem, output_fractions
 from ..params import ParameterError, Scenario, require, validate
 from ..drive import Manoeuvre, Profile, check_manoeuvre, constant_rate_profile
@@ -97,7 +97,7 @@ def retract_spatial(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), stra
     check_manoeuvre(scenario, manoeuvre)
     check_start(scenario, manoeuvre, "latched")
     say = log or (lambda msg: None)
-    model = spatial_retraction_model(scenario.probe.links)
+    model = scenario_model(scenario)
     p = model.parameter_vector(scenario, damped_from(scenario, manoeuvre))
     say("initial state: latched (the spatial docking)")
     x0 = spatial_latched_start(scenario, model, p, docking)
