@@ -82,9 +82,10 @@ def main() -> None:
     spatial_controls = np.column_stack([profile.jerk, profile.in_space().torque])
     fr = np.arange(1, 11) / 10
     h = manoeuvre.dt
-    t_p, _ = _timed(integrate, planar, pp, xp, controls, h, fr, 1e-8, 1e-8, "cvodes")
-    t_i, _ = _timed(integrate, spatial, ps, xs, spatial_controls, h, fr, 1e-8, 1e-8, "cvodes")
-    t_c, _ = _timed(integrate, compiled_model(n), ps, xs, spatial_controls, h, fr, 1e-8, 1e-8, "cvodes")
+    bound = 1e7  # the integrator's step bound's basis (casadock.simulate.retraction.integrate): not binding here
+    t_p, _ = _timed(integrate, planar, pp, xp, controls, h, fr, 1e-8, 1e-8, "cvodes", bound)
+    t_i, _ = _timed(integrate, spatial, ps, xs, spatial_controls, h, fr, 1e-8, 1e-8, "cvodes", bound)
+    t_c, _ = _timed(integrate, compiled_model(n), ps, xs, spatial_controls, h, fr, 1e-8, 1e-8, "cvodes", bound)
     print(f"the integration alone: planar {t_p:.2f} s, spatial interpreted {t_i:.2f} s ({t_i / t_p:.2f}x), "
           f"spatial compiled {t_c:.2f} s ({t_c / t_p:.2f}x)")
     print(f"load after: {os.getloadavg()[0]:.2f}")
