@@ -1,7 +1,8 @@
 """The package's floors (README, Layout): imports flow one way, cli -> report -> studies ->
 {ocp, simulate, analyse} -> model -> generated, with the drive's vocabulary under ocp and
 simulate, and params and the small helpers at the ground; no floor imports another of its
-level; no study imports a sibling study (studies.latched is the compositions they share); no
+level; no study imports a sibling study (studies.latched is the compositions they share,
+studies.summary the records their summaries are made of); no
 module imports itself back through others; only the model floor reaches generated/ and
 derivation/."""
 
@@ -65,7 +66,7 @@ def test_imports_flow_down_the_floors():
 def test_no_study_imports_a_sibling_study():
     graph = _graph()
     bad = [f"{m} -> {t}" for m, ts in graph.items() if _floor(m) == "studies" for t in ts
-           if _floor(t) == "studies" and t not in ("casadock.studies", "casadock.studies.latched")
+           if _floor(t) == "studies" and t not in ("casadock.studies", "casadock.studies.latched", "casadock.studies.summary")
            and m != "casadock.studies"]
     assert not bad, bad
 

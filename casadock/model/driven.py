@@ -33,7 +33,7 @@ import numpy as np
 from ..memo import memo
 from ..params import ParameterError
 from .chain import DYNAMICS, PROFILED_DAMPING, PROFILED_RETRACTION, PlanarModel, chain_model, profiled_retraction_chain
-from .damping import series_size, series_upper
+from .damping import eigenproblem, series_size, series_upper
 
 #: the configurations of the driven model: the tip welded in the throat, or pinned there (the
 #: debris free to turn about it); the derivation derives these and the docking one; and the
@@ -98,10 +98,12 @@ class RetractionModel:
         return self.nx + 2 * self.nq + 12
 
     def top_frequency(self, p: np.ndarray, length: float) -> float:
-        """The frozen chain's top elastic angular frequency [rad/s] at ``length`` [m]."""
-        from .linear import chain_modes  # linear builds on this module
-
-        return float(chain_modes(self, p, length)[0].max())
+        """The frozen chain's top elastic angular frequency [rad/s] at ``length`` [m], linearised
+        at the straight probe at rest (the top of casadock.model.linear.chain_modes)."""
+        q = np.zeros(self.nq)
+        q[self.length_index] = length
+        M, K = self.chain.linearised(self.generated(p), q, self.free)
+        return float(np.sqrt(max(eigenproblem(M, K)[0].max(), 0.0)))
 
     @property
     def free(self) -> list[int]:
