@@ -87,20 +87,34 @@ def scenario_from(args, case: str | None = None, model: str | None = None, base:
 
 
 def scenario_and_sources(args, case: str | None = None, model: str | None = None,
-                         base: Scenario | None = None) -> tuple[Scenario, dict[str, str]]:
+                         base: Scenario | None = None, own: tuple[str, ...] = ()) -> tuple[Scenario, dict[str, str]]:
     """:func:`scenario_from`'s scenario and where each value that is not the base's came from:
-    {name: "--set", "--links" or the scenario file's path}."""
+    {name: "--set", "--links" or the scenario file's path}. ``own``: sections outside the
+    scenario that the command reads itself (:func:`section_values`), left out here."""
     base = base or presets.case(case or getattr(args, "case", "long"))
     values = set_values(args.set, getattr(args, "links", None))  # conflicts first: they need no file
+    values = {k: v for k, v in values.items() if k.partition(".")[0] not in own}
     given = {name: "--links" if name == "probe.links" and getattr(args, "links", None) is not None else "--set"
              for name in values}
     if args.scenario:
-        from_file = read_scenario_file(args.scenario)
+        from_file = {k: v for k, v in read_scenario_file(args.scenario).items() if k.partition(".")[0] not in own}
         given = {**dict.fromkeys(from_file, str(args.scenario)), **given}
         base = base.with_values(from_file)
     if model == "planar":
         planar_only(given)
     return (base.with_values(values) if values else base), given
+
+
+def section_values(args, section: str) -> dict:
+    """The ``[section]`` table of the --scenario file and the ``--set section.KEY=VALUE``
+    assignments (these over those), as {KEY: value}: a section outside the scenario that a
+    command reads itself."""
+    values = {}
+    if args.scenario:
+        values.update({k.partition(".")[2]: v for k, v in read_scenario_file(args.scenario).items()
+                       if k.partition(".")[0] == section})
+    values.update({k.partition(".")[2]: v for k, v in set_values(args.set).items() if k.partition(".")[0] == section})
+    return values
 
 
 def run_names(scenarios: dict) -> dict:

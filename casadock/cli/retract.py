@@ -14,10 +14,12 @@ from ..drive import Bounds, Manoeuvre
 from ..progress import Progress
 from ..studies import STARTS, STRATEGIES, TOLERANCE, RetractionStudySummary, retract
 from ..studies.latched import check_uniform
-from ..studies.mpc import HORIZON, ITERATIONS, study_mpc
+from ..params.sensors import sensors_from
+from ..studies.mpc import ESTIMATORS, HORIZON, ITERATIONS, Estimation, study_mpc
 from ..report.histories import FORMATS
 from ..report.provenance import provenance, write_metadata
-from .common import add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg, scenario_and_sources
+from .common import (add_scenario_options, check_workers, emit_json, naming_flags, output_dir, path_arg,
+                     scenario_and_sources, section_values)
 
 
 
@@ -71,6 +73,13 @@ def register(ap) -> None:
     ap.add_argument("--replan-iterations", type=int, default=ITERATIONS, metavar="K",
                     help="mpc: IPOPT iterations per re-plan: a fixed budget, so that no host's speed or load "
                     "changes the result [%(default)s]")
+    ap.add_argument("--estimator", default="none", metavar="{none,ekf}",
+                    help="mpc: what the controller knows of the plant's state: its own (none), or an extended "
+                    "Kalman filter's estimate from the star tracker, gyro, reel encoder and root strain gauges "
+                    "([sensors] of --scenario, --set sensors.KEY=VALUE) [%(default)s]")
+    ap.add_argument("--sensor-noise", type=float, default=1.0, metavar="SCALE",
+                    help="mpc --estimator ekf: the sensors' noise and bias times this (0: perfect sensors) "
+                    "[%(default)s]")
     ap.add_argument("--jerk-weight", type=float, default=ControlProblem.jerk_weight, metavar="W",
                     help="weight of the mean squared jerk / J^2 in the objective [%(default)s]")
     ap.add_argument("--hessian", default="exact", metavar="{exact,limited-memory}", help="IPOPT's Hessian [%(default)s]")
@@ -113,7 +122,10 @@ def study_settings(args):
         raise ParameterError(f"--workers {args.workers} needs --ensemble K or --strategy mpc: only the ensemble's "
                              "and the plants' runs are parallel")
     check_workers(args.workers)
-    sc, sources = scenario_and_sources(args, "long", model="planar")
+    if args.strategy != "mpc" and (section_values(args, "sensors") or args.estimator != "none"
+                                   or args.sensor_noise != 1.0):
+        raise ParameterError("--estimator, --sensor-noise and sensors.* need --strategy mpc")
+    sc, sources = scenario_and_sources(args, "long", model="planar", own=("sensors",))
     check_uniform(sc)  # before any stage line
     bounds = Bounds(rate=args.max_rate, acceleration=args.max_acceleration, jerk=args.max_jerk,
                     torque=args.torque if args.torque is not None else Bounds.torque, torque_rate=args.torque_rate)
@@ -165,10 +177,25 @@ def run(args) -> int:
     return 0
 
 
+def estimation_settings(args) -> Estimation:
+    """--estimator, --sensor-noise and the sensors' [sensors] values, checked."""
+    if args.estimator not in ESTIMATORS:
+        raise ParameterError(f"--estimator must be one of {', '.join(ESTIMATORS)}, not {args.estimator!r}")
+    if not (math.isfinite(args.sensor_noise) and 0 <= args.sensor_noise <= 1000):
+        raise ParameterError(f"--sensor-noise = {args.sensor_noise:g} is out of range: must be >= 0 and <= 1000")
+    values = section_values(args, "sensors")
+    if args.estimator == "none" and (values or args.sensor_noise != 1.0):
+        raise ParameterError("--sensor-noise and sensors.* need --estimator ekf: without an estimator the "
+                             "controller reads the plant's state")
+    return Estimation(args.estimator, sensors_from(values), args.sensor_noise)
+
+
 def _mpc(args, sc, manoeuvre, problem, solver, prov) -> int:
+    estimation = estimation_settings(args)
     bar = Progress("retract: plants")
     study = study_mpc(sc, manoeuvre, problem, solver, args.replan_every, args.plants, args.seed, workers=args.workers,
                       horizon=args.horizon or None, delay=args.delay, iterations=args.replan_iterations,
+                      estimation=estimation,
                       tolerance=args.tolerance, log=lambda msg: progress.say(f"casadock retract: {msg}"), progress=bar)
     bar.close()
     summary = study.summary()
@@ -183,6 +210,11 @@ def _mpc(args, sc, manoeuvre, problem, solver, prov) -> int:
           f"{summary.blind_ratio_std:.3f}; closed loop {summary.mpc_ratio_mean:.3f} +- {summary.mpc_ratio_std:.3f}")
     print(f"  re-plans: {summary.replans} of at most {summary.replan_iterations} IPOPT iterations "
           f"({summary.replan_ipopt_iterations} in all); previous plan kept {summary.kept_plans} times")
+    e = summary.estimation_error
+    if e is not None:
+        print(f"  estimated state (EKF, sensor noise x {summary.sensor_noise:g}): E_vib's RMS error "
+              f"{e.rms_J_mean:.3g} J on average ({e.relative_rms_mean:.1%} of its RMS), worst plant "
+              f"{e.rms_J_max:.3g} J ({e.relative_rms_max:.1%}); at the end {e.final_J_mean:.3g} J")
     print(f"  wall time per re-plan (this host): median {summary.solve_s_median:.3f} s, max "
           f"{summary.solve_s_max:.3f} s against the {summary.delay_s:g} s delay; real-time factor "
           f"{summary.real_time_factor:.2f}")

@@ -43,11 +43,14 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..model import retraction_model, retraction_parameters
-from ..ocp import WARM_START, ControlProblem, Solution, SolverOptions, output_fractions, predict, replan
+from ..model import retraction_model, retraction_parameters, slow_part
+from ..ocp import OBJECTIVE, WARM_START, ControlProblem, Solution, SolverOptions, output_fractions, predict, replan
+from ..ocp import ekf
+from ..ocp.transcription import interval_constants
 from ..parallel import run_tasks
-from ..records import Record
+from ..records import Record, omitted
 from ..params import ParameterError, Scenario, check, field_label, label, param, require
+from ..params.sensors import Sensors
 from ..drive import Manoeuvre, Profile, constant_rate_profile
 from ..simulate import simulate_retraction
 from .latched import check_uniform, damped_from, initial_state, optimal_plan, optimisation_start
@@ -60,6 +63,55 @@ SHORTEST_REPLAN = 10
 HORIZON = 15.0
 #: IPOPT iterations per re-plan: the controller's work is bounded by a count, not a clock
 ITERATIONS = 50
+#: what the controller knows of the plant's state: the plant's own (full-state feedback), or
+#: an extended Kalman filter's estimate from the sensors (casadock.ocp.ekf)
+ESTIMATORS = ("none", "ekf")
+
+
+@dataclass(frozen=True)
+class Estimation:
+    """How the controller knows the state: ``estimator`` (:data:`ESTIMATORS`), the ``sensors``
+    and the scale of their noise and bias (0: perfect sensors)."""
+
+    estimator: str = param("none", choices=ESTIMATORS, cli="--estimator")
+    sensors: Sensors = Sensors()
+    noise_scale: float = param(1.0, "1", 0, 1000, cli="--sensor-noise")
+
+    def __post_init__(self):
+        check(self)
+
+
+@dataclass(frozen=True)
+class Track:
+    """The estimator's record at every sample (every control interval): the time [s], the
+    plant's E_vib [J] (its whole state, on its own parameters), that of the state's first
+    resolved modes (casadock.model.slow_part, what the controller plans from) and the
+    estimate's (its slow part, on the controller's model)."""
+
+    t: tuple[float, ...]
+    true_J: tuple[float, ...]
+    true_slow_J: tuple[float, ...]
+    estimated_J: tuple[float, ...]
+
+    def error(self) -> "EstimationError":
+        """The estimate's E_vib error against the plant's slow part: its RMS, largest and final."""
+        e = np.asarray(self.estimated_J) - np.asarray(self.true_slow_J)
+        rms_true = float(np.sqrt(np.mean(np.square(self.true_slow_J))))
+        return EstimationError(float(np.sqrt(np.mean(e**2))), float(np.abs(e).max()), float(e[-1]),
+                               float(np.sqrt(np.mean(e**2))) / rms_true if rms_true else 0.0,
+                               float(np.sqrt(np.mean(np.square(np.asarray(self.estimated_J)
+                                                                - np.asarray(self.true_J))))))
+
+
+@dataclass(frozen=True)
+class EstimationError(Record):
+    """One plant's E_vib estimation error over the manoeuvre (:meth:`Track.error`)."""
+
+    rms_J: float  # against the plant's resolved modes
+    max_J: float
+    final_J: float  # at the end, estimated - true
+    relative_rms: float  # rms_J over the RMS of the true E_vib (resolved modes)
+    rms_against_whole_state_J: float  # against the plant's whole E_vib, its link modes too
 
 
 @dataclass(frozen=True)
@@ -85,6 +137,7 @@ class Flight:
     solve_s: tuple[float, ...]  # each re-plan's wall time, from the measurement to the plan
     iterations: tuple[int, ...]  # each re-plan's IPOPT iterations
     kept_plans: int  # re-plans that failed or stopped infeasible: the previous plan was kept
+    track: Track | None = None  # the estimator's, if any
 
 
 @dataclass(frozen=True)
@@ -104,6 +157,7 @@ class Plant:
     solve_s: tuple[float, ...]  # each re-plan's wall time, from the measurement to the plan
     iterations: tuple[int, ...]  # each re-plan's IPOPT iterations
     kept_plans: int  # re-plans that failed or stopped infeasible: the previous plan was kept
+    track: Track | None = None  # the estimator's, if any
 
     @property
     def replans(self) -> int:
@@ -141,6 +195,19 @@ class PlantSummary(Record):
     solve_s_max: float
     ipopt_iterations: int  # over its re-plans
     kept_plans: int
+    estimation_error: EstimationError | None = omitted()
+
+
+@dataclass(frozen=True)
+class EstimationSummary(Record):
+    """The plants' E_vib estimation errors (:class:`EstimationError`): means and the worst."""
+
+    rms_J_mean: float
+    rms_J_max: float
+    relative_rms_mean: float
+    relative_rms_max: float
+    final_J_mean: float  # of |estimated - true| at the end
+    rms_against_whole_state_J_mean: float
 
 
 @dataclass(frozen=True)
@@ -158,6 +225,8 @@ class MPCSummary(Record):
     horizon_s: float  # the re-plans' window (the manoeuvre's duration: to its end)
     delay_s: float  # from a measurement to the moment its plan takes over
     replan_iterations: int  # IPOPT's iteration budget per re-plan
+    estimator: str  # what the controller knows of the state: none (the plant's own) or ekf
+    sensor_noise: float  # the scale of the sensors' noise and bias (0: perfect sensors)
     plants: int
     seed: int
     uncertainty: UncertaintySummary
@@ -178,6 +247,7 @@ class MPCSummary(Record):
     kept_plans: int
     nominal_solve_s: float
     nominal_ipopt_iterations: int
+    estimation_error: EstimationSummary | None  # the estimator's (None without one)
     wall_s: float
     per_plant: tuple[PlantSummary, ...]
 
@@ -191,6 +261,7 @@ class MPCStudy:
     horizon: float | None  # s, the re-plans' window (None: to the manoeuvre's end)
     delay: float  # s
     iterations: int  # IPOPT's budget per re-plan
+    estimation: Estimation
     uncertainty: PlantUncertainty
     seed: int
     nominal: Solution
@@ -207,6 +278,7 @@ class MPCStudy:
         solves = [s for p in self.plants for s in p.solve_s]
         covered = sum(p.replans for p in self.plants) * self.replan_every
         sd = (lambda v: statistics.stdev(v) if len(v) > 1 else 0.0)  # noqa: E731
+        errors = [p.track.error() for p in self.plants if p.track is not None]
         return MPCSummary(
             strategy="mpc",
             start="latched",
@@ -218,6 +290,8 @@ class MPCStudy:
             horizon_s=self.manoeuvre.duration if self.horizon is None else self.horizon,
             delay_s=self.delay,
             replan_iterations=self.iterations,
+            estimator=self.estimation.estimator,
+            sensor_noise=self.estimation.noise_scale,
             plants=len(self.plants),
             seed=self.seed,
             uncertainty=UncertaintySummary(self.uncertainty.bending_stiffness, self.uncertainty.debris_inertia,
@@ -241,12 +315,22 @@ class MPCStudy:
             kept_plans=sum(p.kept_plans for p in self.plants),
             nominal_solve_s=self.nominal.solve_s,
             nominal_ipopt_iterations=self.nominal.iterations,
+            estimation_error=estimation_summary(errors) if errors else None,
             wall_s=self.wall_s,
             per_plant=tuple(PlantSummary(p.index, p.bending_stiffness, p.debris_inertia, p.offset,
                                          p.constant_rate_final_vibration_energy_J, p.blind_ratio, p.mpc_ratio,
-                                         max(p.solve_s) if p.solve_s else 0.0, sum(p.iterations), p.kept_plans)
-                                for p in self.plants),
+                                         max(p.solve_s) if p.solve_s else 0.0, sum(p.iterations), p.kept_plans,
+                                         e)
+                                for p, e in zip(self.plants, errors or [None] * len(self.plants))),
         )
+
+
+def estimation_summary(errors: list[EstimationError]) -> EstimationSummary:
+    """The plants' estimation errors' means and largest."""
+    return EstimationSummary(statistics.fmean(e.rms_J for e in errors), max(e.rms_J for e in errors),
+                             statistics.fmean(e.relative_rms for e in errors), max(e.relative_rms for e in errors),
+                             statistics.fmean(abs(e.final_J) for e in errors),
+                             statistics.fmean(e.rms_against_whole_state_J for e in errors))
 
 
 def draw_plants(scenario: Scenario, uncertainty: PlantUncertainty, count: int, seed: int) -> list[tuple]:
@@ -273,11 +357,15 @@ def _flown(plan: Solution, used: int, nominal: Solution, done: int, count: int, 
 
 def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: Manoeuvre, problem: ControlProblem,
         solver: SolverOptions, nominal: Solution, replan_every: float, tolerance: float = 1e-8,
-        horizon: float | None = None, delay: float = 0.0, iterations: int = ITERATIONS) -> Flight:
+        horizon: float | None = None, delay: float = 0.0, iterations: int = ITERATIONS,
+        estimation: Estimation = Estimation(), known: np.ndarray | None = None, seed: tuple = (0,)) -> Flight:
     """The controller on one plant (module docstring) from its state ``x``: E_vib(T), the peak
     mid-probe acceleration, the dissipated energy, and each re-plan's solve time.
     ``horizon`` [s]: the re-plans' window (None: to the manoeuvre's end); ``delay`` [s]: from
-    a measurement to the moment its plan takes over; ``iterations``: IPOPT's budget per re-plan."""
+    a measurement to the moment its plan takes over; ``iterations``: IPOPT's budget per re-plan.
+    ``estimation``: what the controller knows of the state (:class:`Estimation`); with the
+    ``ekf`` it starts from the state ``known`` (the nominal latched state), and the sensors'
+    biases and noise are drawn from ``seed``."""
     links = scenario.probe.links
     model = retraction_model(links)
     h, N = manoeuvre.dt, manoeuvre.intervals
@@ -286,8 +374,11 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
     tol = {"reltol": tolerance, "abstol": tolerance}
     p_model = retraction_parameters(model, scenario, damped_from(scenario, manoeuvre))
     p_plant = retraction_parameters(model, plant_scenario, damped_from(plant_scenario, manoeuvre))
+    sensing = None if estimation.estimator == "none" else _Sensing(model, problem, p_model, known, h, estimation,
+                                                                    seed, x, p_plant)
+    seen = (lambda: x) if sensing is None else (lambda: sensing.estimate.x)  # the state the controller knows
     # the first plan, from the plant's own latched state, before the retraction starts
-    x_ocp, p_ocp = optimisation_start(model, p_model, x, problem, "latched")
+    x_ocp, p_ocp = optimisation_start(model, p_model, seen(), problem, "latched")
     plan = replan(model, p_ocp, x_ocp, replace(manoeuvre, duration=H * h, intervals=H), nominal, 0, problem, solver,
                   reference=nominal)
     if plan.profile is None:
@@ -297,11 +388,16 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
     solves, spent, kept, peak, dissipated = [], [], 0, 0.0, 0.0
 
     def advance(count: int) -> None:
-        """The plant flies the plan in force for ``count`` intervals."""
+        """The plant flies the plan in force for ``count`` intervals (the estimator samples it
+        at every interval's end)."""
         nonlocal x, used, done, peak, dissipated
         if count:
-            seg = simulate_retraction(model, p_plant, x, _flown(plan, used, nominal, done, count, h), substeps=4,
-                                      **tol)
+            flown = _flown(plan, used, nominal, done, count, h)
+            seg = simulate_retraction(model, p_plant, x, flown, substeps=SUBSTEPS, **tol)
+            if sensing is not None:
+                for k in range(count):
+                    sensing.sample(np.array([flown.jerk[k], flown.torque[k]]), seg.x[(k + 1) * SUBSTEPS],
+                                   (done + k + 1) * h, p_plant)
             x = seg.x[-1]
             peak = max(peak, seg.summary.peak_mid_acceleration_m_s2)
             dissipated += seg.summary.dissipated_energy_J
@@ -313,7 +409,7 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
         start = done + lag  # where the plan made from this measurement takes over
         if N - start >= SHORTEST_REPLAN:
             t0 = time.perf_counter()
-            x_ocp, p_ocp = optimisation_start(model, p_model, x, problem, "latched")
+            x_ocp, p_ocp = optimisation_start(model, p_model, seen(), problem, "latched")
             if lag:
                 # the state at `start` as the controller's own model (the OCP's) predicts it under
                 # the plan in force, which the plant keeps flying while the controller computes
@@ -333,12 +429,73 @@ def fly(scenario: Scenario, plant_scenario: Scenario, x: np.ndarray, manoeuvre: 
                 kept += 1
         measured += m
     final = float(model.vibration_energy(x[:model.nq], x[model.nq:2 * model.nq], p_plant))
-    return Flight(final, peak, dissipated, tuple(solves), tuple(spent), kept)
+    return Flight(final, peak, dissipated, tuple(solves), tuple(spent), kept,
+                  None if sensing is None else sensing.track())
+
+
+#: the plant's output points per control interval in the closed loop (the estimator samples
+#: the last)
+SUBSTEPS = 4
+
+
+class _Sensing:
+    """The sensors on the plant and the EKF on the controller's model (casadock.ocp.ekf): one
+    sample per control interval, its noise and the sensors' biases drawn from ``seed``."""
+
+    def __init__(self, model, problem: ControlProblem, p_model: np.ndarray, known: np.ndarray, h: float,
+                 estimation: Estimation, seed: tuple, x_plant: np.ndarray, p_plant: np.ndarray):
+        self.model, self.h, self.p_model = model, h, p_model
+        self.start, self.p = optimisation_start(model, p_model, known, problem, "latched")
+        self.keep = problem.resolved_modes
+        self.fns = ekf.filter_functions(model, problem)
+        self.c = interval_constants(self.p, h, np.zeros(len(OBJECTIVE)), np.ones(len(model.free)))
+        sensors, scale = estimation.sensors, estimation.noise_scale
+        self.noise = scale * np.array(sensors.noise())
+        # the filter's R: the sensors' noise (a perfect sensor's floor, ekf.PERFECT), and the
+        # link modes' part of the readings, which decays at their damping (ekf.UNRESOLVED)
+        self.assumed = np.maximum(self.noise, ekf.PERFECT * np.array(sensors.noise()))
+        bias_sd = scale * np.array(sensors.bias())
+        self.rng = np.random.default_rng([*seed, 1])
+        self.bias = bias_sd * self.rng.standard_normal(len(bias_sd))
+        G, spec = ekf.directions(model, self.p, self.start, self.keep)
+        self.estimate = ekf.initial_estimate(self.fns, self.start, np.zeros(2 if problem.torque else 1), self.c,
+                                             G @ np.diag(spec[:, 0] ** 2) @ G.T, bias_sd)
+        self.count = 0
+        self.t, self.true, self.true_slow, self.estimated = [], [], [], []
+        self.update(x_plant, 0.0, p_plant)
+
+    def update(self, x_plant: np.ndarray, t: float, p_plant: np.ndarray) -> None:
+        """The sample of the plant's state ``x_plant`` at ``t`` [s] corrects the estimate; the
+        track records both energies."""
+        y = (np.asarray(self.fns.measure(x_plant, self.p_model)[0]).ravel() + self.bias
+             + self.noise * self.rng.standard_normal(len(self.noise)))
+        R = np.diag(self.assumed**2 + (ekf.unresolved() * np.exp(-t / ekf.UNRESOLVED_DECAY)) ** 2)
+        self.estimate = ekf.update_step(self.fns, self.estimate, y, self.p, R)
+        E, nq = self.model.vibration_energy, self.model.nq
+        slow = slow_part(self.model, p_plant, x_plant, self.keep)
+        mine = slow_part(self.model, self.p, self.estimate.x, self.keep)
+        self.t.append(t)
+        self.true.append(float(E(x_plant[:nq], x_plant[nq:2 * nq], p_plant)))
+        self.true_slow.append(float(E(slow[:nq], slow[nq:2 * nq], p_plant)))
+        self.estimated.append(float(E(mine[:nq], mine[nq:2 * nq], self.p)))
+
+    def sample(self, u: np.ndarray, x_plant: np.ndarray, t: float, p_plant: np.ndarray) -> None:
+        """One interval under the controls ``u`` flown, then the sample of the plant's state
+        ``x_plant`` at its end, time ``t`` [s]."""
+        if self.count % 10 == 0:  # the modes' directions follow the length every 10 intervals
+            G, spec = ekf.directions(self.model, self.p, self.estimate.x, self.keep)
+            self.Q = ekf.process_noise(G, spec, self.h)
+        self.count += 1
+        self.estimate = ekf.predict_step(self.fns, self.estimate, u, self.c, self.Q)
+        self.update(x_plant, t, p_plant)
+
+    def track(self) -> Track:
+        return Track(tuple(self.t), tuple(self.true), tuple(self.true_slow), tuple(self.estimated))
 
 
 def _plant(scenario: Scenario, manoeuvre: Manoeuvre, problem: ControlProblem, solver: SolverOptions, nominal: Solution,
            replan_every: float, tolerance: float, horizon: float | None, delay: float, iterations: int,
-           task: tuple) -> Plant:
+           estimation: Estimation, known: np.ndarray, seed: int, task: tuple) -> Plant:
     index, EJ, J2, offset = task
     plant = scenario.with_values({"probe.bending_stiffness": EJ, "debris.inertia": J2, "initial.offset": offset})
     model = retraction_model(scenario.probe.links)
@@ -348,11 +505,11 @@ def _plant(scenario: Scenario, manoeuvre: Manoeuvre, problem: ControlProblem, so
     constant = simulate_retraction(model, p, x0, constant_rate_profile(manoeuvre), **tol)
     blind = simulate_retraction(model, p, x0, nominal.profile, **tol)
     run = fly(scenario, plant, x0, manoeuvre, problem, solver, nominal, replan_every, tolerance, horizon, delay,
-              iterations)
+              iterations, estimation, known, (seed, index))
     return Plant(index, EJ, J2, offset, constant.summary.final_vibration_energy_J,
                  blind.summary.final_vibration_energy_J, run.final_vibration_energy_J, run.peak_mid_acceleration_m_s2,
                  constant.summary.peak_mid_acceleration_m_s2, run.dissipated_energy_J, run.solve_s, run.iterations,
-                 run.kept_plans)
+                 run.kept_plans, run.track)
 
 
 def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: ControlProblem | None = None,
@@ -361,13 +518,14 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: C
               uncertainty: PlantUncertainty = PlantUncertainty(), workers: int = 1, tolerance: float = 1e-8,
               log=None, progress=None, nominal: Solution | None = None,
               horizon: float | None = HORIZON, delay: float | None = None,
-              iterations: int = ITERATIONS) -> MPCStudy:
+              iterations: int = ITERATIONS, estimation: Estimation = Estimation()) -> MPCStudy:
     """The nominal open-loop optimum (rate and torque, from the nominal latched start), then
     ``plants`` drawn plants each flown blind and by the controller (module docstring), in
     ``workers`` processes. ``replan_every``, ``horizon`` (None: to the manoeuvre's end) and
     ``delay`` [s] must be whole numbers of the manoeuvre's intervals, the horizon at least
     ``replan_every`` and :data:`SHORTEST_REPLAN` intervals, the delay at most ``replan_every``
-    (None: one control interval, module docstring); ``iterations``: IPOPT's budget per re-plan. ``nominal``: that open-loop optimum if already
+    (None: one control interval, module docstring); ``iterations``: IPOPT's budget per re-plan;
+    ``estimation``: what the controller knows of the state (:class:`Estimation`). ``nominal``: that open-loop optimum if already
     solved (a successful casadock.retract's ``solution`` for the same scenario, manoeuvre,
     problem and solver options). ``problem`` defaults to rate and torque."""
     problem = problem or ControlProblem(torque=True)
@@ -413,6 +571,6 @@ def study_mpc(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), problem: C
     say(f"flying {plants} plant(s), re-planning every {replan_every:g} s ({workers} worker(s))")
     runs = run_tasks(_plant, draw_plants(scenario, uncertainty, plants, seed), workers, progress=progress,
                      shared=(scenario, manoeuvre, problem, solver, nominal, replan_every, tolerance, horizon, delay,
-                             iterations))
-    return MPCStudy(manoeuvre, replan_every, horizon, delay, iterations, uncertainty, seed, nominal,
+                             iterations, estimation, x0, seed))
+    return MPCStudy(manoeuvre, replan_every, horizon, delay, iterations, estimation, uncertainty, seed, nominal,
                     baseline.summary.final_vibration_energy_J, tuple(runs), time.perf_counter() - t0)

@@ -1,0 +1,232 @@
+"""An extended Kalman filter on the OCP's own discretised model: what the closed loop's
+controller knows of the probe's state from its sensors (casadock.params.sensors).
+
+The filter's state is z = (x, b): the retraction state x (casadock.model.driven) and the
+sensors' constant biases b. Between two samples (one control interval h) x moves by the
+transcription's collocation step under the controls flown (casadock.ocp.transcription: the
+interval's equations of motion solved by Newton, the same discrete model the controller plans
+and predicts with), x_(k+1) = f(x_k, u_k), and b stays:
+
+    z^- = (f(x, u), b),          P^- = F P F' + Q,       F = d(f, b)/d(x, b)
+
+(F from the implicit function theorem on the Newton step: CasADi's rootfinder sensitivities).
+Q is white acceleration noise on the unconstrained coordinates, sigma_a^2 (h^4/4, h^3/2; h^3/2,
+h^2) per coordinate in (q, q'): the plant is not the model (its EJ, its debris inertia, the
+link modes the model damps and the grid aliases). Each sample y = h(x) + b + v, v ~ N(0, R),
+updates it (Joseph form, which keeps P symmetric and positive):
+
+    K = P H' (H P H' + R)^-1,    z = z^- + K (y - h(x^-) - b^-),
+    P = (I - K H) P^- (I - K H)' + K R K'.
+
+h(x) (:func:`measurement_function`): the tug's attitude and rate, the deployed length and its
+rate, and the root joint's elastic moment, the joint's spring moment at rest of its rate
+(the generated ``joint_moments`` at q' = 0), with the nominal parameters.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import casadi as ca
+import numpy as np
+
+from ..memo import Memo
+from ..model import RetractionModel
+from ..model.linear import chain_modes
+from ..params.sensors import CHANNELS
+from .settings import ControlProblem
+from .transcription import interval_functions
+
+#: The filter's uncertainty lives where the grid resolves the motion (module docstring): its
+#: directions are the rigid translation and rotation, the first ``resolved_modes`` elastic
+#: modes of the frozen chain at the current length (positions and rates), and the drive's
+#: length, rate and acceleration. Their initial standard deviations:
+#: m, m/s: the tug's translation and its rate (unobservable from the sensors, harmless: the
+#: motion is invariant under them)
+TRANSLATION_SD = (0.1, 0.05)
+#: rad, rad/s: the rigid rotation, the spread of the latched attitude over the plants
+ROTATION_SD = (0.03, 0.05)
+#: J: each resolved mode's initial energy spread (its amplitude sqrt(2 E) / omega, its rate
+#: sqrt(2 E)): the plants' latched first two modes hold 40-50 J, the spread a quarter of that
+#: (docs/retraction.md "State estimation")
+MODE_ENERGY_SD = 10.0
+#: m, m/s, m/s^2: the drive's start (the encoder's, the reel at rest)
+DRIVE_SD = (1e-3, 1e-4, 1e-4)
+#: the process noise, white accelerations in the same directions: m/s^2 on the translation,
+#: rad/s^2 on the rotation, and on each mode a tenth of its acceleration at MODE_ENERGY_SD,
+#: omega sqrt(2 E) / 10 (the plants' EJ +-10 % moves the modes' frequencies by +-5 %)
+TRANSLATION_NOISE, ROTATION_NOISE, MODE_NOISE = 1e-3, 1e-3, 0.1
+#: the part of the readings the filter's directions leave out, 1 sigma at the latched start,
+#: added to the sensors' noise in R: the link modes above the resolved ones (10-1100 rad/s,
+#: aliased at the samples), with the rigid spin that restores their momentum. Measured on a
+#: plant as the RMS of h(x) - h(slow part of x) over the first 6 s (rad, rad/s, m, m/s, N m:
+#: 8e-3, 0.05, 0, 0, 96; docs/retraction.md "State estimation")
+UNRESOLVED = {"star_tracker": 8e-3, "gyro": 0.05, "strain_gauge": 100.0}
+#: s: that part's decay time, the link modes' damping (measured alike: 96, 43, 29, 18, 12 N m
+#: over successive 6 s)
+UNRESOLVED_DECAY = 12.0
+#: the measurement noise the filter assumes of a sensor with no noise, relative to its
+#: default's: a Kalman gain needs H P H' + R > 0 once P has converged
+PERFECT = 1e-3
+
+
+@dataclass(frozen=True)
+class FilterFunctions:
+    """The filter's CasADi functions (:func:`filter_functions`)."""
+
+    propagate: ca.Function  # (Z guess, x, u, c) -> (x_next, F = dx_next/dx, Z)
+    guess: ca.Function  # (x, u, c) -> Z: every point's accelerations those of the start (the ODE's)
+    measure: ca.Function  # (x, p) -> (y, H = dy/dx)
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """The filter's state: the estimate of x and of the biases b, their covariance P (x's
+    rows first), and the Newton step's last accelerations (the next step's guess)."""
+
+    x: np.ndarray
+    b: np.ndarray
+    P: np.ndarray
+    Z: np.ndarray
+
+
+_FUNCTIONS: Memo[FilterFunctions] = Memo(8)
+
+
+def measurement_function(model: RetractionModel) -> ca.Function:
+    """(x, p) -> y = (theta_tug [rad], theta_tug' [rad/s], l [m], l' [m/s], the root joint's
+    elastic moment [N m]): what the sensors read of the state x, free of their errors."""
+    x = ca.SX.sym("x", model.nx)
+    p = ca.SX.sym("p", model.n_parameters)
+    nq, ith, il = model.nq, model.chain.index("theta_tug"), model.length_index
+    q = x[:nq]
+    root = model.chain["joint_moments"](q, ca.SX.zeros(nq), p[:len(model.chain.parameter_names)])[0]
+    y = ca.vertcat(q[ith], x[nq + ith], q[il], x[nq + il], root)
+    return ca.Function("measurement", [x, p], [y], ["x", "p"], ["y"])
+
+
+def filter_functions(model: RetractionModel, problem: ControlProblem, compiled: bool = True) -> FilterFunctions:
+    """The propagation on the transcription's interval (its Newton step and end state, with the
+    Jacobian in the start state) and the measurement with its Jacobian, built once per model."""
+    key = (model.chain.configuration, model.chain.links, problem.degree, problem.scheme, problem.torque, compiled)
+
+    def build() -> FilterFunctions:
+        fn = interval_functions(model, problem.degree, problem.scheme, problem.torque, compiled)
+        nr = len(model.free) * problem.degree
+        Zg, x = ca.MX.sym("Z", nr), ca.MX.sym("x", model.nx)
+        u, c = ca.MX.sym("u", fn.nu), ca.MX.sym("c", fn.hess.size1_in(4))
+        Z = fn.step(Zg, ca.vertcat(x, u, c))
+        xn = fn.end_of(x, Z, u, c)
+        propagate = ca.Function("ekf_propagate", [Zg, x, u, c], [xn, ca.jacobian(xn, x), Z])
+        qdd = model.accelerations(x, ca.vertcat(u, ca.MX.zeros(2 - fn.nu)), c[:model.n_parameters])[0]
+        guess = ca.Function("ekf_guess", [x, u, c], [ca.repmat(qdd[model.free], problem.degree, 1)])
+        h = measurement_function(model)
+        xs, ps = ca.SX.sym("x", model.nx), ca.SX.sym("p", model.n_parameters)
+        measure = ca.Function("ekf_measure", [xs, ps], [h(xs, ps), ca.jacobian(h(xs, ps), xs)])
+        return FilterFunctions(propagate, guess, measure)
+
+    return _FUNCTIONS.get(key, build)
+
+
+def unresolved() -> np.ndarray:
+    """:data:`UNRESOLVED` in the order of the channels (casadock.params.sensors.CHANNELS)."""
+    return np.array([UNRESOLVED.get(c, 0.0) for c in CHANNELS])
+
+
+def directions(model: RetractionModel, p: np.ndarray, x: np.ndarray, keep: int) -> tuple[np.ndarray, np.ndarray]:
+    """The filter's directions at the state ``x`` (the constants above): columns of x's space,
+    unit positions and unit rates of the rigid translation (x, y), the rigid rotation and the
+    first ``keep`` mass-normalised elastic modes (their translation turned into the inertial
+    frame by the tug's attitude), then the drive's l, l', l''; and each column's initial
+    standard deviation and white-acceleration intensity (0 for the drive's)."""
+    nq, nx, free, il = model.nq, model.nx, model.free, model.length_index
+    omega, S = chain_modes(model, p, float(x[il]))
+    th = float(x[model.chain.index("theta_tug")])
+    c, s = np.cos(th), np.sin(th)
+    angles = [k for k in range(nq) if model.chain.coordinates[k].startswith(("theta", "phi"))]
+    shapes, sd, noise = [], [], []
+    for k, (s0, v0) in zip((0, 1), [TRANSLATION_SD] * 2):
+        e = np.zeros(nq)
+        e[k] = 1.0
+        shapes.append(e)
+        sd.append((s0, v0))
+        noise.append(TRANSLATION_NOISE)
+    e = np.zeros(nq)
+    e[angles] = 1.0
+    shapes.append(e)
+    sd.append(ROTATION_SD)
+    noise.append(ROTATION_NOISE)
+    for j in range(keep):
+        e = np.zeros(nq)
+        e[free] = S[:, j]
+        e[0:2] = np.array([[c, -s], [s, c]]) @ e[0:2]
+        a = np.sqrt(2 * MODE_ENERGY_SD)
+        shapes.append(e)
+        sd.append((a / omega[j], a))
+        noise.append(MODE_NOISE * omega[j] * a)
+    G = np.zeros((nx, 2 * len(shapes) + 3))
+    for j, e in enumerate(shapes):
+        G[:nq, 2 * j] = e
+        G[nq:2 * nq, 2 * j + 1] = e
+    for j, k in enumerate((il, nq + il, 2 * nq)):
+        G[k, 2 * len(shapes) + j] = 1.0
+    sds = np.r_[[v for pair in sd for v in pair], DRIVE_SD]
+    intensity = np.r_[[v for v in noise for _ in range(2)], np.zeros(3)]
+    return G, np.c_[sds, intensity]
+
+
+def process_noise(G: np.ndarray, spec: np.ndarray, h: float) -> np.ndarray:
+    """Q (nx, nx) of one interval h [s]: white acceleration of intensity sigma_a in each of the
+    directions ``G`` (:func:`directions`), sigma_a^2 (h^4/4, h^3/2; h^3/2, h^2) on its
+    (position, rate) pair."""
+    Q = np.zeros((G.shape[0],) * 2)
+    for j in range(0, G.shape[1] - 3, 2):
+        s2 = spec[j, 1] ** 2
+        pos, rate = G[:, j], G[:, j + 1]
+        Q += s2 * (h**4 / 4 * np.outer(pos, pos) + h**3 / 2 * (np.outer(pos, rate) + np.outer(rate, pos))
+                   + h**2 * np.outer(rate, rate))
+    return Q
+
+
+def initial_estimate(fns: FilterFunctions, x: np.ndarray, u: np.ndarray, c: np.ndarray, P_x: np.ndarray,
+                     bias_sd: np.ndarray) -> Estimate:
+    """The filter's start: the state ``x`` with covariance ``P_x``, the biases zero with
+    standard deviations ``bias_sd``; ``u`` and ``c`` the first interval's controls and
+    constants (its Newton guess)."""
+    P = np.zeros((len(x) + len(bias_sd),) * 2)
+    nx = len(x)
+    P[:nx, :nx] = P_x
+    P[nx:, nx:] = np.diag(np.square(bias_sd))
+    return Estimate(np.array(x, float), np.zeros(len(bias_sd)), P, np.asarray(fns.guess(x, u, c)).ravel())
+
+
+def predict_step(fns: FilterFunctions, est: Estimate, u: np.ndarray, c: np.ndarray, Q: np.ndarray) -> Estimate:
+    """The estimate one interval on under the controls ``u`` (the interval constants ``c``:
+    casadock.ocp.transcription.interval_constants). Newton starts from the previous step's
+    accelerations, and if it fails there from the start's; RuntimeError if it fails again."""
+    try:
+        xn, F, Z = fns.propagate(est.Z, est.x, u, c)
+    except RuntimeError:
+        xn, F, Z = fns.propagate(fns.guess(est.x, u, c), est.x, u, c)
+    xn, F = np.asarray(xn).ravel(), np.asarray(F)
+    if not np.all(np.isfinite(xn)):
+        raise RuntimeError("the estimator's prediction diverged")
+    nx = len(xn)
+    P = est.P.copy()
+    P[:nx, :nx] = F @ P[:nx, :nx] @ F.T + Q
+    P[:nx, nx:] = F @ P[:nx, nx:]
+    P[nx:, :nx] = P[:nx, nx:].T
+    return replace(est, x=xn, P=P, Z=np.asarray(Z).ravel())
+
+
+def update_step(fns: FilterFunctions, est: Estimate, y: np.ndarray, p: np.ndarray, R: np.ndarray) -> Estimate:
+    """The estimate corrected by the sample ``y`` of noise covariance ``R`` (module docstring)."""
+    y_x, H_x = fns.measure(est.x, p)
+    nx, nb = len(est.x), len(est.b)
+    H = np.hstack([np.asarray(H_x), np.eye(nb)])
+    S = H @ est.P @ H.T + R
+    K = np.linalg.solve(S, H @ est.P).T
+    z = np.r_[est.x, est.b] + K @ (np.asarray(y, float) - np.asarray(y_x).ravel() - est.b)
+    A = np.eye(nx + nb) - K @ H
+    P = A @ est.P @ A.T + K @ R @ K.T
+    return replace(est, x=z[:nx], b=z[nx:], P=(P + P.T) / 2)
