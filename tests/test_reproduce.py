@@ -29,7 +29,7 @@ def test_modes_section_reproduces_table_2_as_printed(tmp_path):
 @pytest.mark.slow
 def test_retraction_section_writes_its_table_and_figures(tmp_path):
     text = reproduce.retraction_section(tmp_path, links=2, plants=1, intervals=60)
-    for name in ("retraction_latched.png", "retraction_mpc.png", "retraction_constant.csv",
+    for name in ("retraction_latched.png", "retraction_mpc.png", "retraction_estimation.png", "retraction_constant.csv",
                  "retraction_optimal.csv", "retraction_summary.json"):
         assert (tmp_path / name).stat().st_size > 0
         if name.endswith(".png"):

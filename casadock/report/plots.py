@@ -356,6 +356,23 @@ def mpc_figure(study, path: Path) -> Path:
     return _save(fig, path)
 
 
+def estimation_figure(track, path: Path, plant: int = 0) -> Path:
+    """One plant's E_vib against time: the plant's whole state, its resolved modes (what the
+    controller plans from) and the EKF's estimate of them (casadock.studies.mpc.Track)."""
+    fig, ax = plt.subplots(figsize=(8, 4.2))
+    ax.plot(track.t, track.true_J, color="tab:gray", lw=0.8, label="true, whole state (link modes too)")
+    ax.plot(track.t, track.true_slow_J, color="k", lw=1.4, label="true, resolved modes")
+    ax.plot(track.t, track.estimated_J, color="tab:orange", lw=1.2, ls="--", label="estimated (EKF)")
+    ax.set_yscale("log")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("E_vib [J]")
+    ax.set_title(f"Plant {plant} under the receding-horizon controller: E_vib estimated from the sensors",
+                 fontsize=10)
+    ax.legend(loc="upper right", fontsize=8)
+    ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
 def sweep_figure(axes, rows: list[dict], result: str, unit: str, path: Path) -> Path:
     """A trade study's figure: ``result`` [unit] against the first swept input, one line per
     combination of the others (``axes``: casadock.studies.sweep.Axis; ``rows``: the points'

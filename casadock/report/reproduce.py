@@ -26,7 +26,7 @@ from ..simulate import SimulationOptions, simulate_docking
 from ..model.damping import RETRACTION_DAMPING_RATIO
 from ..ocp import ControlProblem
 from ..studies import TOLERANCE, retract
-from ..studies.mpc import study_mpc
+from ..studies.mpc import Estimation, study_mpc
 from . import plots, sketch
 from .histories import write_docking_history, write_retraction_history
 
@@ -304,12 +304,16 @@ def retraction_section(out: Path, full: bool = False, log=None, links: int | Non
     bar = Progress(f"reproduce: retraction, receding-horizon control on {plants} plants")
     try:
         # the controller starts from the open-loop optimum of rate and torque just solved
+        # the controller sees the sensors' readings only, through the EKF
         mpc = study_mpc(sc, man, torque, replan_every=10 * man.dt, plants=plants, workers=min(2, plants), log=log, progress=bar,
-                        nominal=study.solution if study.optimal is not None else None)
+                        nominal=study.solution if study.optimal is not None else None,
+                        estimation=Estimation("ekf"))
     finally:
         bar.close()
     plots.mpc_figure(mpc, out / "retraction_mpc.png")
+    plots.estimation_figure(mpc.plants[0].track, out / "retraction_estimation.png")
     m = mpc.summary()
+    e = m.estimation_error
     write_text(out / "retraction_summary.json", json.dumps({"open_loop": {label: r.to_json() for label, r in rows}, "mpc": m.to_json()},
                                                             indent=2))
     base = rows[-1][1]
@@ -353,6 +357,12 @@ the host; a re-plan that fails, or stops infeasible, keeps the previous plan: {m
 {m.replans}. Wall time on this host: median {m.solve_s_median:.2f} s, longest {m.solve_s_max:.2f} s
 (real-time factor {m.real_time_factor:.2f}).
 
+The controller does not read the plant's state: an extended Kalman filter on its own model
+estimates it from the tug's star tracker and gyro, the reel's encoder and the strain gauges at
+the probe's root, every {man.dt:g} s, each with its noise and bias ([sensors], docs/retraction.md
+"State estimation"). Its estimate of the resolved modes' E_vib is off by {e.rms_J_mean:.3g} J RMS
+over the manoeuvre ({e.relative_rms_mean:.1%} of that energy's RMS; worst plant {e.rms_J_max:.3g} J).
+
 Each run's peak mid-probe acceleration is the first instant after its latch: the docking
 impact leaves the probe's link modes (10²–10³ rad/s) ringing, and no slow profile reaches
 them; the structure's damping removes them within seconds (docs/retraction.md). The plants
@@ -360,6 +370,7 @@ dock differently, so their peaks are their own.
 
 Latched start, constant rate and the open-loop optimum: ![retraction, latched](retraction_latched.png)
 Closed loop against the blind open-loop optimum, per plant: ![receding horizon](retraction_mpc.png)
+Plant 0's E_vib, true and estimated: ![estimation](retraction_estimation.png)
 """
 
 
