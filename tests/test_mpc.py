@@ -24,7 +24,7 @@ from casadock.params import ParameterError
 from casadock.drive import constant_rate_profile
 from casadock.simulate import simulate_retraction
 from casadock.studies.latched import optimal_plan
-from casadock.studies.mpc import PlantUncertainty, draw_plants, study_mpc
+from casadock.studies.mpc import Estimation, PlantUncertainty, draw_plants, study_mpc
 
 
 def test_a_replan_from_the_planned_state_returns_the_plans_tail():
@@ -238,3 +238,17 @@ def test_the_prediction_over_the_delay_is_the_transcriptions_motion():
     np.testing.assert_allclose(predict(m, p, node(k), two, problem, solver), node(k + 2), atol=1e-8)
     cvodes = simulate_retraction(m, p, node(k), two).x[-1]
     assert np.max(np.abs(predict(m, p, node(k), two, problem, solver) - cvodes)) < 1e-2 * np.max(np.abs(cvodes))
+
+
+@pytest.mark.slow
+def test_the_estimated_closed_loop_is_the_same_for_one_and_two_workers():
+    """With the EKF on noisy sensors, every plant's noise and biases are drawn from (seed,
+    plant): the plants' results do not depend on the processes that fly them."""
+    sc = presets.paper_long().with_values({"probe.links": 2})
+    runs = [study_mpc(sc, Manoeuvre(duration=30.0, intervals=60), replan_every=2.0, plants=2, seed=5, workers=w,
+                      estimation=Estimation("ekf")).summary() for w in (1, 2)]
+    one, two = (_results(s) for s in runs)
+    assert one["estimator"] == "ekf" and one["estimation_error"]["rms_J_mean"] > 0
+    assert json.dumps(one, sort_keys=True) == json.dumps(two, sort_keys=True)
+    # the estimate is of the plant: its E_vib error is a fraction of the E_vib it estimates
+    assert one["estimation_error"]["relative_rms_max"] < 0.5

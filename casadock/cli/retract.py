@@ -14,6 +14,7 @@ from ..drive import Bounds, Manoeuvre
 from ..progress import Progress
 from ..studies import STARTS, STRATEGIES, TOLERANCE, RetractionStudySummary, retract
 from ..studies.latched import check_uniform
+from ..ocp.ekf import UNRESOLVED_DECAY
 from ..params.sensors import sensors_from
 from ..studies.mpc import ESTIMATORS, HORIZON, ITERATIONS, Estimation, study_mpc
 from ..report.histories import FORMATS
@@ -214,7 +215,8 @@ def _mpc(args, sc, manoeuvre, problem, solver, prov) -> int:
     if e is not None:
         print(f"  estimated state (EKF, sensor noise x {summary.sensor_noise:g}): E_vib's RMS error "
               f"{e.rms_J_mean:.3g} J on average ({e.relative_rms_mean:.1%} of its RMS), worst plant "
-              f"{e.rms_J_max:.3g} J ({e.relative_rms_max:.1%}); at the end {e.final_J_mean:.3g} J")
+              f"{e.rms_J_max:.3g} J ({e.relative_rms_max:.1%}); from t = {UNRESOLVED_DECAY:g} s on "
+              f"{e.settled_rms_J_mean:.3g} J ({e.settled_relative_rms_mean:.1%}); at the end {e.final_J_mean:.3g} J")
     print(f"  wall time per re-plan (this host): median {summary.solve_s_median:.3f} s, max "
           f"{summary.solve_s_max:.3f} s against the {summary.delay_s:g} s delay; real-time factor "
           f"{summary.real_time_factor:.2f}")

@@ -94,13 +94,16 @@ class Track:
     estimated_J: tuple[float, ...]
 
     def error(self) -> "EstimationError":
-        """The estimate's E_vib error against the plant's slow part: its RMS, largest and final."""
-        e = np.asarray(self.estimated_J) - np.asarray(self.true_slow_J)
-        rms_true = float(np.sqrt(np.mean(np.square(self.true_slow_J))))
-        return EstimationError(float(np.sqrt(np.mean(e**2))), float(np.abs(e).max()), float(e[-1]),
-                               float(np.sqrt(np.mean(e**2))) / rms_true if rms_true else 0.0,
-                               float(np.sqrt(np.mean(np.square(np.asarray(self.estimated_J)
-                                                                - np.asarray(self.true_J))))))
+        """The estimate's E_vib error against the plant's resolved modes: its RMS (over the
+        manoeuvre, and from ``ekf.UNRESOLVED_DECAY`` on, once the link modes that the latch
+        leaves ringing have decayed), largest and final; and its RMS against the whole state."""
+        t, true = np.asarray(self.t), np.asarray(self.true_slow_J)
+        e = np.asarray(self.estimated_J) - true
+        rms = lambda v: float(np.sqrt(np.mean(np.square(v))))  # noqa: E731
+        settled = t >= ekf.UNRESOLVED_DECAY
+        return EstimationError(rms(e), float(np.abs(e).max()), float(e[-1]), rms(e) / rms(true),
+                               rms(e[settled]), rms(e[settled]) / rms(true[settled]),
+                               rms(np.asarray(self.estimated_J) - np.asarray(self.true_J)))
 
 
 @dataclass(frozen=True)
@@ -111,6 +114,8 @@ class EstimationError(Record):
     max_J: float
     final_J: float  # at the end, estimated - true
     relative_rms: float  # rms_J over the RMS of the true E_vib (resolved modes)
+    settled_rms_J: float  # the same from t = ekf.UNRESOLVED_DECAY on
+    settled_relative_rms: float
     rms_against_whole_state_J: float  # against the plant's whole E_vib, its link modes too
 
 
@@ -206,6 +211,9 @@ class EstimationSummary(Record):
     rms_J_max: float
     relative_rms_mean: float
     relative_rms_max: float
+    settled_rms_J_mean: float  # from t = ekf.UNRESOLVED_DECAY on
+    settled_relative_rms_mean: float
+    settled_relative_rms_max: float
     final_J_mean: float  # of |estimated - true| at the end
     rms_against_whole_state_J_mean: float
 
@@ -329,6 +337,9 @@ def estimation_summary(errors: list[EstimationError]) -> EstimationSummary:
     """The plants' estimation errors' means and largest."""
     return EstimationSummary(statistics.fmean(e.rms_J for e in errors), max(e.rms_J for e in errors),
                              statistics.fmean(e.relative_rms for e in errors), max(e.relative_rms for e in errors),
+                             statistics.fmean(e.settled_rms_J for e in errors),
+                             statistics.fmean(e.settled_relative_rms for e in errors),
+                             max(e.settled_relative_rms for e in errors),
                              statistics.fmean(abs(e.final_J) for e in errors),
                              statistics.fmean(e.rms_against_whole_state_J for e in errors))
 
