@@ -77,6 +77,7 @@ class FilterFunctions:
     propagate: ca.Function  # (Z guess, x, u, c) -> (x_next, F = dx_next/dx, Z)
     guess: ca.Function  # (x, u, c) -> Z: every point's accelerations those of the start (the ODE's)
     measure: ca.Function  # (x, p) -> (y, H = dy/dx)
+    h_index: int  # where the interval h [s] sits in c
 
 
 @dataclass(frozen=True)
@@ -123,7 +124,7 @@ def filter_functions(model: RetractionModel, problem: ControlProblem, compiled: 
         h = measurement_function(model)
         xs, ps = ca.SX.sym("x", model.nx), ca.SX.sym("p", model.n_parameters)
         measure = ca.Function("ekf_measure", [xs, ps], [h(xs, ps), ca.jacobian(h(xs, ps), xs)])
-        return FilterFunctions(propagate, guess, measure)
+        return FilterFunctions(propagate, guess, measure, model.n_parameters)
 
     return _FUNCTIONS.get(key, build)
 
@@ -203,20 +204,39 @@ def initial_estimate(fns: FilterFunctions, x: np.ndarray, u: np.ndarray, c: np.n
 def predict_step(fns: FilterFunctions, est: Estimate, u: np.ndarray, c: np.ndarray, Q: np.ndarray) -> Estimate:
     """The estimate one interval on under the controls ``u`` (the interval constants ``c``:
     casadock.ocp.transcription.interval_constants). Newton starts from the previous step's
-    accelerations, and if it fails there from the start's; RuntimeError if it fails again."""
-    try:
-        xn, F, Z = fns.propagate(est.Z, est.x, u, c)
-    except RuntimeError:
-        xn, F, Z = fns.propagate(fns.guess(est.x, u, c), est.x, u, c)
-    xn, F = np.asarray(xn).ravel(), np.asarray(F)
-    if not np.all(np.isfinite(xn)):
-        raise RuntimeError("the estimator's prediction diverged")
+    accelerations, and if it fails there from the start's; if it fails again the interval is
+    cut into 2, 4, ... 16 steps of the same scheme (F their product); RuntimeError beyond."""
+    xn, F, Z = _propagate(fns, est.Z, est.x, u, c, 1)
     nx = len(xn)
     P = est.P.copy()
     P[:nx, :nx] = F @ P[:nx, :nx] @ F.T + Q
     P[:nx, nx:] = F @ P[:nx, nx:]
     P[nx:, :nx] = P[:nx, nx:].T
     return replace(est, x=xn, P=P, Z=np.asarray(Z).ravel())
+
+
+def _propagate(fns: FilterFunctions, Z: np.ndarray, x: np.ndarray, u: np.ndarray, c: np.ndarray, pieces: int):
+    """x after one interval cut into ``pieces`` equal steps, F (the steps' product) and the last
+    step's accelerations; on a failed Newton step, again from x with twice the pieces."""
+    cs = np.array(c, float)
+    cs[fns.h_index] = c[fns.h_index] / pieces
+    xk, F, Zk = np.asarray(x, float), np.eye(len(x)), Z
+    try:
+        for _ in range(pieces):
+            try:
+                out = fns.propagate(Zk, xk, u, cs)
+            except RuntimeError:
+                out = fns.propagate(fns.guess(xk, u, cs), xk, u, cs)
+            xk, Zk = np.asarray(out[0]).ravel(), np.asarray(out[2]).ravel()
+            F = np.asarray(out[1]) @ F
+    except RuntimeError:
+        if pieces >= 16:
+            raise RuntimeError("the estimator's prediction failed: Newton found no step of the discretised "
+                               "motion from the estimate") from None
+        return _propagate(fns, Z, x, u, c, 2 * pieces)
+    if not np.all(np.isfinite(xk)):
+        raise RuntimeError("the estimator's prediction diverged")
+    return xk, F, Zk
 
 
 def update_step(fns: FilterFunctions, est: Estimate, y: np.ndarray, p: np.ndarray, R: np.ndarray) -> Estimate:
