@@ -201,6 +201,7 @@ ARGUMENTS = {"--samples": ["0"], "--tolerance": ["1"], "--ensemble": ["1"], "--s
              "--mode-energy": ["0", "--start", "mode"], "--plants": ["0", "--strategy", "mpc"],
              "--replan-every": ["0.1", "--strategy", "mpc"], "--horizon": ["1", "--strategy", "mpc"],
              "--delay": ["0.1", "--strategy", "mpc"], "--replan-iterations": ["0", "--strategy", "mpc"],
+             "--estimator": ["kf", "--strategy", "mpc"], "--sensor-noise": ["-1", "--strategy", "mpc", "--estimator", "ekf"],
              "--workers": ["300", "--ensemble", "2"]}
 
 

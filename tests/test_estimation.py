@@ -114,4 +114,22 @@ def test_with_noise_the_filters_errors_are_consistent_with_its_covariance():
     mean = nees.mean(axis=0)
     low, high = chi2.ppf(0.005, runs * n) / runs, chi2.ppf(0.995, runs * n) / runs
     inside = np.mean((mean >= low) & (mean <= high))
+    # docs/retraction.md "State estimation" quotes this line (pytest -s)
+    print(f"NEES mean {nees.mean():.1f} (n = {n}); {inside:.0%} of the samples within {low:.1f}-{high:.1f}")
     assert inside >= 0.9, (mean, low, high)
+
+
+def test_the_sensors_come_from_the_scenario_files_table_and_set(tmp_path, capsys):
+    from casadock.cli import main
+
+    path = tmp_path / "s.toml"
+    path.write_text("[probe]\nlinks = 2\n\n[sensors]\ngyro_noise = -1\n")
+    base = ["retract", "--strategy", "mpc", "--scenario", str(path)]
+    assert main([*base, "--estimator", "ekf"]) == 2
+    assert "sensors.gyro_noise = -1" in capsys.readouterr().err
+    assert main([*base, "--estimator", "ekf", "--set", "sensors.strain_gauge_bias=x"]) == 2
+    assert "sensors.strain_gauge_bias must be a number" in capsys.readouterr().err
+    assert main(base) == 2  # sensors without an estimator
+    assert "need --estimator ekf" in capsys.readouterr().err
+    assert main(["retract", "--set", "sensors.gyro_noise=1e-5"]) == 2  # nor without the controller
+    assert "need --strategy mpc" in capsys.readouterr().err

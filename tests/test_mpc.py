@@ -149,9 +149,11 @@ def test_cli_mpc_json(capsys):
     assert main(argv) == 0
     obj = json.loads(capsys.readouterr().out)
     for key in ("solve_s_median", "solve_s_max", "delay_s", "replan_iterations", "real_time_factor", "plants", "blind_ratio_mean", "blind_ratio_std",
-                "mpc_ratio_mean", "mpc_ratio_std", "dissipated_energy_J", "final_vibration_energy_J"):
+                "mpc_ratio_mean", "mpc_ratio_std", "dissipated_energy_J", "final_vibration_energy_J", "estimator",
+                "estimation_error"):
         assert key in obj, key
     assert obj["plants"] == 2 and obj["delay_s"] == 0.5  # one interval of 30 s / 60
+    assert obj["estimator"] == "none" and obj["estimation_error"] is None  # the plant's own state
 
 
 def test_replan_period_and_horizon_must_be_whole_intervals():
