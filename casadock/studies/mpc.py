@@ -92,7 +92,6 @@ class Track:
     true_J: tuple[float, ...]
     true_slow_J: tuple[float, ...]
     estimated_J: tuple[float, ...]
-    resets: int = 0  # predictions that failed from the estimate and were made from its slow part
 
     def error(self) -> "EstimationError":
         """The estimate's E_vib error against the plant's resolved modes: its RMS (over the
@@ -104,7 +103,7 @@ class Track:
         settled = t >= ekf.UNRESOLVED_DECAY
         return EstimationError(rms(e), float(np.abs(e).max()), float(e[-1]), rms(e) / rms(true),
                                rms(e[settled]), rms(e[settled]) / rms(true[settled]),
-                               rms(np.asarray(self.estimated_J) - np.asarray(self.true_J)), self.resets)
+                               rms(np.asarray(self.estimated_J) - np.asarray(self.true_J)))
 
 
 @dataclass(frozen=True)
@@ -118,7 +117,6 @@ class EstimationError(Record):
     settled_rms_J: float  # the same from t = ekf.UNRESOLVED_DECAY on
     settled_relative_rms: float
     rms_against_whole_state_J: float  # against the plant's whole E_vib, its link modes too
-    resets: int  # the filter's predictions made from its estimate's slow part (Track.resets)
 
 
 @dataclass(frozen=True)
@@ -218,7 +216,6 @@ class EstimationSummary(Record):
     settled_relative_rms_max: float
     final_J_mean: float  # of |estimated - true| at the end
     rms_against_whole_state_J_mean: float
-    resets: int  # over the plants (Track.resets)
 
 
 @dataclass(frozen=True)
@@ -344,8 +341,7 @@ def estimation_summary(errors: list[EstimationError]) -> EstimationSummary:
                              statistics.fmean(e.settled_relative_rms for e in errors),
                              max(e.settled_relative_rms for e in errors),
                              statistics.fmean(abs(e.final_J) for e in errors),
-                             statistics.fmean(e.rms_against_whole_state_J for e in errors),
-                             sum(e.resets for e in errors))
+                             statistics.fmean(e.rms_against_whole_state_J for e in errors))
 
 
 def draw_plants(scenario: Scenario, uncertainty: PlantUncertainty, count: int, seed: int) -> list[tuple]:
@@ -475,7 +471,7 @@ class _Sensing:
         G, spec = ekf.directions(model, self.p, self.start, self.keep)
         self.estimate = ekf.initial_estimate(self.fns, self.start, np.zeros(2 if problem.torque else 1), self.c,
                                              G @ np.diag(spec[:, 0] ** 2) @ G.T, bias_sd)
-        self.count, self.resets = 0, 0
+        self.count = 0
         self.t, self.true, self.true_slow, self.estimated = [], [], [], []
         self.update(x_plant, 0.0, p_plant)
 
@@ -501,19 +497,11 @@ class _Sensing:
             G, spec = ekf.directions(self.model, self.p, self.estimate.x, self.keep)
             self.Q = ekf.process_noise(G, spec, self.h)
         self.count += 1
-        try:
-            self.estimate = ekf.predict_step(self.fns, self.estimate, u, self.c, self.Q)
-        except RuntimeError:
-            # an estimate whose link modes make the step too stiff for Newton (the first
-            # seconds' innovations can put them there): the filter keeps its slow part, which
-            # is what the controller plans from, and its covariance
-            self.resets += 1
-            slow = slow_part(self.model, self.p, self.estimate.x, self.keep)
-            self.estimate = ekf.predict_step(self.fns, replace(self.estimate, x=slow), u, self.c, self.Q)
+        self.estimate = ekf.predict_step(self.fns, self.estimate, u, self.c, self.Q)
         self.update(x_plant, t, p_plant)
 
     def track(self) -> Track:
-        return Track(tuple(self.t), tuple(self.true), tuple(self.true_slow), tuple(self.estimated), self.resets)
+        return Track(tuple(self.t), tuple(self.true), tuple(self.true_slow), tuple(self.estimated))
 
 
 def _plant(scenario: Scenario, manoeuvre: Manoeuvre, problem: ControlProblem, solver: SolverOptions, nominal: Solution,
