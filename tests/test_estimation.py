@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scipy.stats import chi2
+from statistics import NormalDist
 
 from casadock import ControlProblem, Manoeuvre, presets
 from casadock.drive import constant_rate_profile
@@ -112,7 +112,7 @@ def test_with_noise_the_filters_errors_are_consistent_with_its_covariance():
             nees[r, k] = e @ np.linalg.solve(est.P[:model.nx, :model.nx], e)
     n = model.nx  # 13: with two links every direction of the state is one of the filter's
     mean = nees.mean(axis=0)
-    low, high = chi2.ppf(0.005, runs * n) / runs, chi2.ppf(0.995, runs * n) / runs
+    low, high = _chi2_quantile(0.005, runs * n) / runs, _chi2_quantile(0.995, runs * n) / runs
     inside = np.mean((mean >= low) & (mean <= high))
     # docs/retraction.md "State estimation" quotes this line (pytest -s)
     print(f"NEES mean {nees.mean():.1f} (n = {n}); {inside:.0%} of the samples within {low:.1f}-{high:.1f}")
@@ -133,3 +133,12 @@ def test_the_sensors_come_from_the_scenario_files_table_and_set(tmp_path, capsys
     assert "need --estimator ekf" in capsys.readouterr().err
     assert main(["retract", "--set", "sensors.gyro_noise=1e-5"]) == 2  # nor without the controller
     assert "need --strategy mpc" in capsys.readouterr().err
+
+
+def _chi2_quantile(q: float, k: int) -> float:
+    """The q-quantile of the chi-square distribution with k degrees of freedom by the
+    Wilson-Hilferty cube-root approximation, k (1 - 2/(9k) + z sqrt(2/(9k)))^3 with z the normal
+    q-quantile: at q = 0.005 and 0.995, within 1.6 % of scipy.stats.chi2's for k = 13 and 0.4 %
+    for k >= 26 (SciPy is a benchmark dependency only)."""
+    z = NormalDist().inv_cdf(q)
+    return k * (1 - 2 / (9 * k) + z * (2 / (9 * k)) ** 0.5) ** 3

@@ -42,7 +42,7 @@ def test_retraction_section_writes_its_table_and_figures(tmp_path):
 def test_spatial_section_writes_its_table_scene_and_summaries(tmp_path):
     import json
 
-    text = reproduce.spatial_section(tmp_path)
+    text = reproduce.spatial_section(tmp_path, links=2)
     assert (tmp_path / "scene_3d.png").stat().st_size > 0 and "scene_3d.png" in text
     summaries = json.loads((tmp_path / "spatial_docking_summary.json").read_text())
     assert len(summaries) == 1 + len(reproduce.SPATIAL_STARTS)

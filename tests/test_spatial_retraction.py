@@ -369,15 +369,15 @@ def test_a_profiled_probe_keeps_the_identities():
 
 @pytest.mark.slow
 def test_planar_restriction_of_a_profiled_probe():
-    """The stepped probe reeled in at the constant rate from the planar profiled model's latched
-    state (n = 3): the spatial model, its links from casadock.model.profile_links, against the
+    """The stepped probe reeled in at the constant rate, 10 -> 7 m in 30 s, from the planar profiled
+    model's latched state (n = 3): the spatial model, its links from casadock.model.profile_links, against the
     planar profiled retraction chain (derivation/profiled_retraction.py), two derivations of the
     same probe: E_vib(T) and the work to 1e-6."""
     from casadock.model import scenario_retraction_model
     from casadock.model.spatial_retraction import scenario_model
 
     sc = _stepped(3)
-    man = Manoeuvre()
+    man = Manoeuvre(10.0, 7.0, 30.0, 100)  # link 3's root end crosses the step at 3 m, the root the one at 7 m
     planar = scenario_retraction_model(sc)
     pp = retraction_parameters(planar, sc)
     xp = initial_state(sc, planar, man, "latched")

@@ -385,14 +385,14 @@ SPATIAL_STARTS = {"out of the plane (initial.offset_z = 0.5 m)": {"initial.offse
                                                                               "debris.spin_deg_s": 20.0}}
 
 
-def spatial_section(out: Path, full: bool = False) -> str:
-    """The long probe's docking in the spatial model (n = 5, or 10 with ``full``): from the
-    paper's start against the planar model, and from two starts out of the plane, with the 3-D
-    scene of the first of them."""
+def spatial_section(out: Path, full: bool = False, links: int | None = None) -> str:
+    """The long probe's docking in the spatial model (n = 5, or 10 with ``full``, or ``links``):
+    from the paper's start against the planar model, and from two starts out of the plane, with
+    the 3-D scene of the first of them; then the retraction from each."""
     from ..simulate.spatial_docking import simulate_spatial_docking
     from . import scene3d
 
-    links = 10 if full else 5
+    links = links or (10 if full else 5)
     base = presets.paper_long().with_values({"probe.links": links})
     runs = {}
     for name, values in {"the paper's (planar)": {}, **SPATIAL_STARTS}.items():
