@@ -297,14 +297,15 @@ def planar_state_in_space(model: SpatialRetractionModel, planar, xp: np.ndarray)
 @memo(16)
 def compiled_model(links: int, pieces: int = PIECE_BLOCK) -> SpatialRetractionModel:
     """:func:`spatial_retraction_model` with its ODE compiled to C (casadock.model.compiled: once
-    per machine, then loaded from the cache), for the integrators: interpreted, each
-    right-hand side costs 20-30 times as much (benchmarks/bench_spatial_retraction.py).
+    per machine, then loaded from the cache), for the integrators: interpreted, the integration
+    takes about ten times as long (51 s against 4.8 s at n = 10:
+    benchmarks/bench_spatial_retraction.py).
     Interpreted, with a warning, where there is no compiler or it fails. CVODES' Adams steps
     need no Jacobian, but the integrator asks that one could exist: finite differences stand
     in (never evaluated)."""
     model = spatial_retraction_model(links, pieces)
     if compiler() is None:
-        warnings.warn("no C compiler: the spatial retraction's right-hand side is interpreted (20-30x slower)",
+        warnings.warn("no C compiler: the spatial retraction's right-hand side is interpreted (about 10x slower)",
                       RuntimeWarning, stacklevel=2)
         return model
     try:
