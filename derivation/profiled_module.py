@@ -12,22 +12,13 @@ from .emit import Argument, FunctionSpec, Output, render_module
 from .fingerprint import profiled_hash
 
 
-def render(links: int) -> str:
-    """Source text of the generated module for ``links`` links."""
-    m = profiled.derive(links)
-    pars = profiled.parameters(links)
-    q = Argument("q", tuple(m.q), "generalised coordinates, see COORDINATES")
-    qd = Argument("qd", tuple(m.qd), "generalised speeds, d(q)/dt")
-    p = Argument("p", tuple(profiled.parameter_vector(links)), "parameters, see PARAMETERS")
-    order = (
-        "q = (" + ", ".join(f"{s.name} [{u}]" for s, u in zip(m.q, m.coordinate_units)) + ")\n"
-        "p = (" + ", ".join(f"{par.name} [{par.unit}]" for par in pars) + ")"
-    )
-    fns = [
+def chain_functions(m, q: Argument, qd: Argument, p: Argument, order: str, forces_doc: str) -> list[FunctionSpec]:
+    """The functions every profiled chain module emits (the docking's and the retraction's), from
+    the derived chain ``m``; ``forces_doc`` says what its generalised forces hold."""
+    return [
         FunctionSpec("mass_matrix", f"Mass matrix M(q, p) of M q'' = F [kg, kg m, kg m^2].\n\n{order}",
                      (q, p), (Output("M", m.mass_matrix, "mass matrix"),)),
-        FunctionSpec("forces", "Generalised forces F(q, qd, p) of M q'' = F: joint springs and\n"
-                     "dampers, nozzle contact, minus the velocity-product inertia terms [N, N m].",
+        FunctionSpec("forces", forces_doc,
                      (q, qd, p), (Output("F", m.forces, "generalised forces"),)),
         FunctionSpec("energy", "Kinetic, elastic (joint springs) and contact penalty energy [J].",
                      (q, qd, p), (Output("kinetic", sp.Matrix([m.kinetic_energy]), "J"),
@@ -52,6 +43,22 @@ def render(links: int) -> str:
         FunctionSpec("mid_point", "Position [m] and velocity [m/s] of the probe's middle.",
                      (q, qd, p), (Output("position", m.mid_point[0:2, 0], "m"),
                                   Output("velocity", m.mid_point[2:4, 0], "m/s"))),
+    ]
+
+
+def render(links: int) -> str:
+    """Source text of the generated module for ``links`` links."""
+    m = profiled.derive(links)
+    pars = profiled.parameters(links)
+    q = Argument("q", tuple(m.q), "generalised coordinates, see COORDINATES")
+    qd = Argument("qd", tuple(m.qd), "generalised speeds, d(q)/dt")
+    p = Argument("p", tuple(profiled.parameter_vector(links)), "parameters, see PARAMETERS")
+    order = (
+        "q = (" + ", ".join(f"{s.name} [{u}]" for s, u in zip(m.q, m.coordinate_units)) + ")\n"
+        "p = (" + ", ".join(f"{par.name} [{par.unit}]" for par in pars) + ")"
+    )
+    fns = chain_functions(m, q, qd, p, order, "Generalised forces F(q, qd, p) of M q'' = F: joint springs and\n"
+                          "dampers, nozzle contact, minus the velocity-product inertia terms [N, N m].") + [
         FunctionSpec("contact", "Nozzle contact, upper and lower wall: gap along the wall normal [m]\n"
                      "(negative when penetrating), its rate [m/s], normal force on the tip [N].",
                      (q, qd, p), (Output("gap", m.gap, "m"), Output("gap_rate", m.gap_rate, "m/s"),

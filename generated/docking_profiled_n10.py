@@ -2,7 +2,7 @@
 # Derivation: derivation/profiled.py
 # Regenerate: casadock regenerate --links 10 --configuration docking_profiled
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 78e6ccbf0fe1030b276675a310ac1e7270b0a8a033498d334f6c744be152cd57
+# Derivation inputs sha256: 53f8017bc654b4caf57cd6fe6fc2f4ca9b2b5e338bd7d6316b7f99842020dba8
 """
 Tug + 10-link profiled probe + debris, docking configuration (see derivation/profiled.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'docking_profiled'
 LINKS = 10
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('phi_3', 'rad'), ('phi_4', 'rad'), ('phi_5', 'rad'), ('phi_6', 'rad'), ('phi_7', 'rad'), ('phi_8', 'rad'), ('phi_9', 'rad'), ('phi_10', 'rad'), ('x_debris', 'm'), ('y_debris', 'm'), ('theta_debris', 'rad'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'), ('link_1.mass', 'kg'), ('link_2.mass', 'kg'), ('link_3.mass', 'kg'), ('link_4.mass', 'kg'), ('link_5.mass', 'kg'), ('link_6.mass', 'kg'), ('link_7.mass', 'kg'), ('link_8.mass', 'kg'), ('link_9.mass', 'kg'), ('link_10.mass', 'kg'), ('link_1.centre', 'm'), ('link_2.centre', 'm'), ('link_3.centre', 'm'), ('link_4.centre', 'm'), ('link_5.centre', 'm'), ('link_6.centre', 'm'), ('link_7.centre', 'm'), ('link_8.centre', 'm'), ('link_9.centre', 'm'), ('link_10.centre', 'm'), ('link_1.inertia', 'kg m^2'), ('link_2.inertia', 'kg m^2'), ('link_3.inertia', 'kg m^2'), ('link_4.inertia', 'kg m^2'), ('link_5.inertia', 'kg m^2'), ('link_6.inertia', 'kg m^2'), ('link_7.inertia', 'kg m^2'), ('link_8.inertia', 'kg m^2'), ('link_9.inertia', 'kg m^2'), ('link_10.inertia', 'kg m^2'), ('joint_1.stiffness', 'N m/rad'), ('joint_2.stiffness', 'N m/rad'), ('joint_3.stiffness', 'N m/rad'), ('joint_4.stiffness', 'N m/rad'), ('joint_5.stiffness', 'N m/rad'), ('joint_6.stiffness', 'N m/rad'), ('joint_7.stiffness', 'N m/rad'), ('joint_8.stiffness', 'N m/rad'), ('joint_9.stiffness', 'N m/rad'), ('joint_10.stiffness', 'N m/rad'), ('joint_1.damping', 'N m s/rad'), ('joint_2.damping', 'N m s/rad'), ('joint_3.damping', 'N m s/rad'), ('joint_4.damping', 'N m s/rad'), ('joint_5.damping', 'N m s/rad'), ('joint_6.damping', 'N m s/rad'), ('joint_7.damping', 'N m s/rad'), ('joint_8.damping', 'N m s/rad'), ('joint_9.damping', 'N m s/rad'), ('joint_10.damping', 'N m s/rad'))
-INPUTS_SHA256 = '78e6ccbf0fe1030b276675a310ac1e7270b0a8a033498d334f6c744be152cd57'
+INPUTS_SHA256 = '53f8017bc654b4caf57cd6fe6fc2f4ca9b2b5e338bd7d6316b7f99842020dba8'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point', 'contact', 'nozzle_wall')
 
 

@@ -2,7 +2,7 @@
 # Derivation: derivation/profiled.py
 # Regenerate: casadock regenerate --links 3 --configuration docking_profiled
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 0669b3204e73ae09aa81e38628ae2a75db59f152eafbd7d114943f7139ef0362
+# Derivation inputs sha256: cf6591b4f317d7e79ffeca681b7883d2e50526caba3e8f88a8cd973b01441c8a
 """
 Tug + 3-link profiled probe + debris, docking configuration (see derivation/profiled.py).
 
@@ -17,7 +17,7 @@ CONFIGURATION = 'docking_profiled'
 LINKS = 3
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('phi_3', 'rad'), ('x_debris', 'm'), ('y_debris', 'm'), ('theta_debris', 'rad'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'), ('link_1.mass', 'kg'), ('link_2.mass', 'kg'), ('link_3.mass', 'kg'), ('link_1.centre', 'm'), ('link_2.centre', 'm'), ('link_3.centre', 'm'), ('link_1.inertia', 'kg m^2'), ('link_2.inertia', 'kg m^2'), ('link_3.inertia', 'kg m^2'), ('joint_1.stiffness', 'N m/rad'), ('joint_2.stiffness', 'N m/rad'), ('joint_3.stiffness', 'N m/rad'), ('joint_1.damping', 'N m s/rad'), ('joint_2.damping', 'N m s/rad'), ('joint_3.damping', 'N m s/rad'))
-INPUTS_SHA256 = '0669b3204e73ae09aa81e38628ae2a75db59f152eafbd7d114943f7139ef0362'
+INPUTS_SHA256 = 'cf6591b4f317d7e79ffeca681b7883d2e50526caba3e8f88a8cd973b01441c8a'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point', 'contact', 'nozzle_wall')
 
 

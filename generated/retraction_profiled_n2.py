@@ -2,7 +2,7 @@
 # Derivation: derivation/profiled_retraction.py
 # Regenerate: casadock regenerate --links 2 --configuration retraction_profiled
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 617e983779d1445039b70f72d695a0b9ae68d79878b6526b81491d164043277e
+# Derivation inputs sha256: b1ce1e8afebf35ef02cf90be74c19b37c017e6cca53905dba8f63bf529bfb11e
 """
 Tug + 2-link profiled probe + debris, welded retraction configuration (see
 derivation/profiled_retraction.py).
@@ -18,7 +18,7 @@ CONFIGURATION = 'retraction_profiled'
 LINKS = 2
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('length', 'm'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'), ('link_1.mass', 'kg'), ('link_2.mass', 'kg'), ('link_1.mass_dl', 'kg/m'), ('link_2.mass_dl', 'kg/m'), ('link_1.centre', 'm'), ('link_2.centre', 'm'), ('link_1.centre_dl', '1'), ('link_2.centre_dl', '1'), ('link_1.centre_dl2', '1/m'), ('link_2.centre_dl2', '1/m'), ('link_1.inertia', 'kg m^2'), ('link_2.inertia', 'kg m^2'), ('link_1.inertia_dl', 'kg m'), ('link_2.inertia_dl', 'kg m'), ('joint_1.stiffness', 'N m/rad'), ('joint_2.stiffness', 'N m/rad'), ('joint_1.stiffness_dl', 'N/rad'), ('joint_2.stiffness_dl', 'N/rad'), ('joint_1.damping', 'N m s/rad'), ('joint_2.damping', 'N m s/rad'), ('stowed.mass', 'kg'), ('stowed.mass_dl', 'kg/m'))
-INPUTS_SHA256 = '617e983779d1445039b70f72d695a0b9ae68d79878b6526b81491d164043277e'
+INPUTS_SHA256 = 'b1ce1e8afebf35ef02cf90be74c19b37c017e6cca53905dba8f63bf529bfb11e'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point')
 
 

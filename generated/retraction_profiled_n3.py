@@ -2,7 +2,7 @@
 # Derivation: derivation/profiled_retraction.py
 # Regenerate: casadock regenerate --links 3 --configuration retraction_profiled
 # SymPy 1.14.0; for CasADi 3.8
-# Derivation inputs sha256: 7e1c01f35b19b265802187eb6804e367fd174b21e1c7be4611bf446a7aa5c542
+# Derivation inputs sha256: fde50a425f69aa69089598dd814f6c286622aa7e5b3acb5d689c4e4c29bd8c1c
 """
 Tug + 3-link profiled probe + debris, welded retraction configuration (see
 derivation/profiled_retraction.py).
@@ -18,7 +18,7 @@ CONFIGURATION = 'retraction_profiled'
 LINKS = 3
 COORDINATES = (('x_tug', 'm'), ('y_tug', 'm'), ('theta_tug', 'rad'), ('phi_1', 'rad'), ('phi_2', 'rad'), ('phi_3', 'rad'), ('length', 'm'))
 PARAMETERS = (('tug.mass', 'kg'), ('tug.inertia', 'kg m^2'), ('tug.probe_offset', 'm'), ('probe.length', 'm'), ('debris.mass', 'kg'), ('debris.inertia', 'kg m^2'), ('nozzle.exit_radius', 'm'), ('nozzle.throat_radius', 'm'), ('nozzle.exit_distance', 'm'), ('nozzle.throat_distance', 'm'), ('contact.stiffness', 'N/m'), ('contact.damping', 'N s/m'), ('contact.friction', '1'), ('contact.friction_velocity', 'm/s'), ('contact.tip_radius', 'm'), ('link_1.mass', 'kg'), ('link_2.mass', 'kg'), ('link_3.mass', 'kg'), ('link_1.mass_dl', 'kg/m'), ('link_2.mass_dl', 'kg/m'), ('link_3.mass_dl', 'kg/m'), ('link_1.centre', 'm'), ('link_2.centre', 'm'), ('link_3.centre', 'm'), ('link_1.centre_dl', '1'), ('link_2.centre_dl', '1'), ('link_3.centre_dl', '1'), ('link_1.centre_dl2', '1/m'), ('link_2.centre_dl2', '1/m'), ('link_3.centre_dl2', '1/m'), ('link_1.inertia', 'kg m^2'), ('link_2.inertia', 'kg m^2'), ('link_3.inertia', 'kg m^2'), ('link_1.inertia_dl', 'kg m'), ('link_2.inertia_dl', 'kg m'), ('link_3.inertia_dl', 'kg m'), ('joint_1.stiffness', 'N m/rad'), ('joint_2.stiffness', 'N m/rad'), ('joint_3.stiffness', 'N m/rad'), ('joint_1.stiffness_dl', 'N/rad'), ('joint_2.stiffness_dl', 'N/rad'), ('joint_3.stiffness_dl', 'N/rad'), ('joint_1.damping', 'N m s/rad'), ('joint_2.damping', 'N m s/rad'), ('joint_3.damping', 'N m s/rad'), ('stowed.mass', 'kg'), ('stowed.mass_dl', 'kg/m'))
-INPUTS_SHA256 = '7e1c01f35b19b265802187eb6804e367fd174b21e1c7be4611bf446a7aa5c542'
+INPUTS_SHA256 = 'fde50a425f69aa69089598dd814f6c286622aa7e5b3acb5d689c4e4c29bd8c1c'
 FUNCTIONS = ('mass_matrix', 'forces', 'energy', 'momentum', 'mass_properties', 'tip', 'joint_moments', 'mid_point')
 
 
