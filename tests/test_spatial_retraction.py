@@ -195,7 +195,7 @@ def test_the_torque_must_be_about_three_axes():
 
 
 @pytest.mark.parametrize("flags, message", [
-    (["--strategy", "optimal"], "--strategy optimal with --model spatial"),
+    (["--strategy", "mpc"], "--strategy mpc with --model spatial"),
     (["--strategy", "constant", "--start", "mode"], "--start mode with --model spatial"),
     (["--strategy", "constant", "--ensemble", "4"], "--ensemble with --model spatial"),
 ])

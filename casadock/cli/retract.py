@@ -111,14 +111,15 @@ def generated_names(args, links: int, profiled: bool = False) -> list[str]:
 
 def _check_spatial(args) -> None:
     """ParameterError for what the spatial retraction does not fly yet."""
-    if args.strategy != "constant":
-        raise ParameterError(f"--strategy {args.strategy} with --model spatial: the spatial retraction flies the "
-                             "constant rate so far (its optimal control is not built yet); use --strategy constant")
-    given = [flag for flag, on in (("--start mode", args.start != "latched"), ("--torque", args.torque is not None),
-                                   ("--ensemble", bool(args.ensemble)), ("--extension", args.extension)) if on]
+    if args.strategy == "mpc":
+        raise ParameterError("--strategy mpc with --model spatial: the spatial retraction flies the constant rate "
+                             "and the open-loop optimum so far (its closed loop is not built yet); use --strategy "
+                             "constant or optimal")
+    given = [flag for flag, on in (("--start mode", args.start != "latched"), ("--ensemble", bool(args.ensemble)),
+                                   ("--extension", args.extension)) if on]
     if given:
         raise ParameterError(f"{given[0]} with --model spatial: the spatial retraction starts from the latched "
-                             "state at a constant rate; drop it")
+                             "state and reels in only; drop it")
 
 
 def study_settings(args):
@@ -208,32 +209,44 @@ def run(args) -> int:
 
 
 def _spatial(args, sc, kwargs, prov, out) -> int:
-    study = retract_spatial(sc, kwargs["manoeuvre"], args.strategy, samples=args.samples, tolerance=args.tolerance,
-                            log=_say)
+    study = retract_spatial(sc, kwargs["manoeuvre"], args.strategy, problem=kwargs["problem"],
+                            solver=kwargs["solver"], samples=args.samples, tolerance=args.tolerance, log=_say)
     summary = study.summary()
+    shown = study.result if study.result is not None else study.baseline
     if out:
         from ..report.plots import spatial_retraction_figure
 
         files = [f"retraction_spatial_constant.{args.format}", f"retraction_spatial_families.{args.format}",
                  "retraction_spatial.png"]
         write_spatial_retraction_history(study.baseline, out / files[0], fmt=args.format)
-        write_family_history(study.baseline, out / files[1], fmt=args.format)
-        spatial_retraction_figure(study.baseline, out / files[2])
+        write_family_history(shown, out / files[1], fmt=args.format)
+        if study.optimal is not None:
+            files.append(f"retraction_spatial_optimal.{args.format}")
+            write_spatial_retraction_history(study.optimal, out / files[-1], fmt=args.format)
+        spatial_retraction_figure(study, out / files[2])
         if args.animate:
             from ..report.scene3d import retraction_animation
 
             with progress.stage("retract: animation"):
                 files.append("retraction_3d.gif")
-                retraction_animation(study.baseline, sc, out / files[-1])
+                retraction_animation(shown, sc, out / files[-1])
         write_metadata(out, {**prov, "summary": summary.to_json()}, files)
     if args.json:
         emit_json({**summary.to_json(), "provenance": prov})
-        return 0
-    _print_single(summary)
-    for label, e in (("start", summary.initial_vibration_energy_by_family_J),
-                     ("end", summary.final_vibration_energy_by_family_J)):
-        print(f"  by family at the {label}: bending about y {e.bending_y:.4g} J, about z {e.bending_z:.4g} J, "
-              f"torsion {e.torsion:.4g} J")
+    else:
+        _print_single(summary)
+        rows = [("start", summary.initial_vibration_energy_by_family_J)]
+        if study.strategy == "optimal":
+            rows.append(("end at the constant rate", summary.constant_rate_final_vibration_energy_by_family_J))
+        rows.append(("end", summary.final_vibration_energy_by_family_J))
+        for label, e in rows:
+            if e is not None:
+                print(f"  by family at the {label}: bending about y {e.bending_y:.4g} J, about z {e.bending_z:.4g} J, "
+                      f"torsion {e.torsion:.4g} J")
+    if study.result is None:
+        progress.say(f"casadock retract: numerical failure: IPOPT did not solve the spatial retraction's optimal "
+                     f"control problem ({summary.status}); try more --intervals, a longer --duration or looser bounds")
+        return 3
     return 0
 
 

@@ -67,6 +67,18 @@ class RetractionModel:
     signals: ca.Function
 
     nu = 2  # jerk, tau
+    torque_axes = 1  # the attitude torque's: about z
+
+    @property
+    def identity(self) -> tuple:
+        """What the OCP's functions are built once for (casadock.ocp.transcription)."""
+        return (self.chain.configuration, self.chain.links, self.chain.pieces)
+
+    def row_scale(self, x: np.ndarray, p: np.ndarray) -> np.ndarray:
+        """1 / |M_rr| at x: the OCP's rows of the equations of motion in units of the mass
+        matrix's diagonal (O(1) accelerations)."""
+        M = np.asarray(self.chain["mass_matrix"](np.asarray(x)[:self.nq], self.generated(p)))
+        return 1.0 / np.abs(np.diag(M))[self.free]
 
     @property
     def nq(self) -> int:

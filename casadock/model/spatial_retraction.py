@@ -213,6 +213,17 @@ class SpatialRetractionModel:
         return {name: (M[np.ix_(idx, idx)], K[np.ix_(idx, idx)])
                 for name in FAMILIES for idx in [self.layout.family(name)]}
 
+    def with_joint_damping(self, p: np.ndarray, kelvin_voigt: float) -> np.ndarray:
+        """``p`` with the Kelvin-Voigt damping ``probe.joint_damping`` raised to at least
+        D = ``kelvin_voigt`` EJ [N m^2 s] (the stiffest piece's EJ), on both bends of every joint:
+        the OCP's model of a start whose link modes its grid cannot follow, as the planar
+        model's (casadock.model.RetractionModel.with_joint_damping)."""
+        out = np.array(p, float)
+        table = out[len(self.parameter_names):self.n_generated].reshape(self.pieces, len(PIECE))
+        iD = self.parameter_names.index("probe.joint_damping")
+        out[iD] = max(out[iD], kelvin_voigt * float(table[:, PIECE.index("EJ")].max()))
+        return out
+
     def parameter_vector(self, scenario: Scenario, shortest: float | None = None) -> np.ndarray:
         """``p`` from a scenario (SI; the torsion where unset the thin tube's,
         casadock.params.tube), its probe's profile as the table of casadock.model.profile_links
@@ -266,6 +277,52 @@ def family_energies(model: SpatialRetractionModel, p: np.ndarray, X: np.ndarray)
             S = np.linalg.solve(Lc.T, V)[:, rigid:]
             eta, eta_dot = S.T @ M @ q[idx], S.T @ M @ qd[idx]
             out[k, f] = 0.5 * float(eta_dot @ eta_dot + np.maximum(w2[rigid:], 0) @ eta**2)
+    return out
+
+
+def spatial_slow_part(model: SpatialRetractionModel, p: np.ndarray, x: np.ndarray, keep: int = 2) -> np.ndarray:
+    """``x`` without its elastic modes above the first ``keep`` of each bending family and the
+    torsion modes above the highest kept bending frequency (one at the defaults: the torsion of
+    the debris against the tug at 1.6 rad/s; the next is the links' own at ~1000 rad/s), as the
+    planar model's slow part (casadock.model.slow_part): the joints' angles and the velocities
+    (omega_tug, v_tug, alpha') expanded in each family's frozen-length modes (mass-orthonormal,
+    eta = S' M delta) and the higher modes' part removed; then the linear and angular momentum
+    restored exactly by a rigid twist of the whole (momentum is linear in the velocities). What
+    the spatial OCP starts from: the latched state carries link modes its grid cannot resolve."""
+    L = model.layout
+    x = np.array(x, float)
+    velocities = L.velocities
+    q = np.zeros(len(velocities))
+    q[6:] = x[L.alpha]
+    qd = x[velocities].copy()
+    blocks = model.family_blocks(p, float(x[L.length]))
+    band = 0.0
+    for name in ("bending_y", "bending_z", "torsion"):
+        M, K = blocks[name]
+        w2, V, Lc = eigenproblem(M, K)
+        rigid = M.shape[0] - model.links
+        omega = np.sqrt(np.maximum(w2[rigid:], 0))
+        kept = keep if name != "torsion" else int(np.sum(omega <= band * (1 + 1e-9)))
+        if name != "torsion":
+            band = max(band, float(omega[keep - 1])) if keep else band
+        S = np.linalg.solve(Lc.T, V)[:, rigid + kept:]
+        idx = L.family(name)
+        q[idx] -= S @ (S.T @ M @ q[idx])
+        qd[idx] -= S @ (S.T @ M @ qd[idx])
+    out = x.copy()
+    out[L.alpha] = q[6:]
+    out[velocities] = qd
+    target = np.concatenate([np.asarray(v).ravel() for v in model.momentum(x, p)])
+
+    def momentum(y):
+        return np.concatenate([np.asarray(v).ravel() for v in model.momentum(y, p)])
+    base = momentum(out)
+    A = np.zeros((6, 6))
+    for k in range(6):
+        y = out.copy()
+        y[L.positions + k] += 1.0
+        A[:, k] = momentum(y) - base
+    out[L.positions:L.positions + 6] += np.linalg.solve(A, target - base)
     return out
 
 
@@ -335,25 +392,28 @@ def scenario_model(scenario: Scenario) -> SpatialRetractionModel:
     return spatial_retraction_model(scenario.probe.links, table_pieces(scenario.probe.profile))
 
 
-@memo(16)
-def spatial_retraction_model(links: int, pieces: int = PIECE_BLOCK) -> SpatialRetractionModel:
-    """The spatial retraction model with ``links`` links, its probe given as a profile table of
-    ``pieces`` pieces (SX functions, interpreted)."""
-    g, r = spatial_module(), spatial_retraction_module()
-    fns = {name: getattr(g, name)() for name in g.FUNCTIONS}
-    fns.update({name: getattr(r, name)() for name in r.FUNCTIONS})
-    n = links
-    names = tuple(name for name, _ in g.PARAMETERS)
-    layout = RetractionLayout(n)
+@dataclass(frozen=True)
+class ProbeTree:
+    """The probe's tree at a state (:func:`probe_tree`): its kinematics and bodies, the joints'
+    loads (springs, dampers, structural damping) and the kinetic and elastic energy."""
+
+    chain: _Chain
+    bodies: _Bodies
+    debris: tuple  # the welded debris' (values, rates, c'')
+    taus: list  # each joint's moments: springs, Kelvin-Voigt dampers, structural damping
+    kinetic: ca.SX
+    elastic: ca.SX
+    dissipation: ca.SX  # the structural damping's power [W]
+
+
+def probe_tree(fns: dict, names: tuple, n: int, pieces: int, p, R_tug, r_tug, twist, alpha, alpha_dot, l, ld, ldd) -> ProbeTree:
+    """The tree with the tug's attitude ``R_tug`` (body -> inertial), its centre at ``r_tug``
+    and its ``twist`` (omega; v) in its frame, the joints at ``alpha``, ``alpha_dot``, the
+    deployed length ``l`` and its rates; ``p`` the model's whole parameter vector."""
     n_gen, n_ser = len(names) + pieces * len(PIECE), series_size(n)
-    x = ca.SX.sym("x", layout.size)
-    u = ca.SX.sym("u", 4)
-    p = ca.SX.sym("p", n_gen + 2 * n_ser)
     pg = p[:n_gen]
     ps = pg[:len(names)]  # the generated module's parameters
-    l, ld, ldd = x[layout.length], x[layout.rate], x[layout.acceleration]
     h, hd, hdd = l / n, ld / n, ldd / n
-    alpha, alpha_dot = x[layout.alpha], x[layout.alpha_dot]
 
     # The bodies' values and rates: (values, rates, c'') each; the links' from the profile.
     properties = link_property_function(n, pieces)
@@ -373,8 +433,7 @@ def spatial_retraction_model(links: int, pieces: int = PIECE_BLOCK) -> SpatialRe
     frame_bodies[n].append(debris)
 
     # The tree's kinematics: joint i's origin slides along frame i-1's x (link 1's root is fixed).
-    R_tug, q_tug_rate = fns["attitude"](x[layout.q_tug], x[layout.omega_tug])
-    chain = _Chain([R_tug], [x[layout.r_tug]], [], [], [ca.vertcat(x[layout.omega_tug], x[layout.v_tug])], [], [])
+    chain = _Chain([R_tug], [r_tug], [], [], [twist], [], [])
     for i in range(n):
         a_i, ad_i = alpha[3 * i:3 * i + 3], alpha_dot[3 * i:3 * i + 3]
         R_j, S_j, bias_j = fns["joint"](a_i, ad_i)
@@ -405,7 +464,6 @@ def spatial_retraction_model(links: int, pieces: int = PIECE_BLOCK) -> SpatialRe
         bodies.biases.append(b_f)
         bodies.kinetic.append(T_f)
     chain.inertias.extend(bodies.inertias)
-    kinetic = sum(bodies.kinetic)
 
     # The joints' springs, Kelvin-Voigt dampers and the structural damping per family.
     D = ps[names.index("probe.joint_damping")]
@@ -425,23 +483,14 @@ def spatial_retraction_model(links: int, pieces: int = PIECE_BLOCK) -> SpatialRe
         structural.append(-moment)
         dissipation = dissipation + ca.dot(rates, moment)
     taus = [taus[i] + ca.vertcat(structural[0][i], structural[1][i], structural[2][i]) for i in range(n)]
+    return ProbeTree(chain, bodies, debris, taus, sum(bodies.kinetic), elastic, dissipation)
 
-    forces = list(bodies.biases)
-    torque = u[1:4]
-    forces[0] = forces[0] - ca.vertcat(torque, 0, 0, 0)
-    a_tug, alpha_ddot = articulated(chain, forces, taus)
-    xdot = ca.vertcat(ca.mtimes(R_tug, x[layout.v_tug]), q_tug_rate, alpha_dot, ld, a_tug, alpha_ddot, ldd, u[0])
 
-    # The actuator: the l-row of Lagrange's equations from the same T.
-    force = ca.jtimes(ca.jacobian(kinetic, ld), x, xdot) - ca.jacobian(kinetic, l) + ca.jacobian(elastic, l)
-    power = force * ld + ca.dot(torque, x[layout.omega_tug])
-
-    # Momenta and the rigid motion's share.
-    linear, angular = ca.SX.zeros(3), ca.SX.zeros(3)
-    for R, o, h_f in zip(chain.rotations, chain.origins, bodies.momenta):
-        l_world = ca.mtimes(R, h_f[3:])
-        linear = linear + l_world
-        angular = angular + ca.mtimes(R, h_f[:3]) + ca.cross(o, l_world)
+def tree_vibration_energy(tree: ProbeTree) -> ca.SX:
+    """E_vib = V + T - |p|^2/(2M) - 1/2 H_c^T I_c^-1 H_c [J] (module docstring), with the
+    momenta and the rigid motion's share."""
+    chain, bodies = tree.chain, tree.bodies
+    linear, angular = _momenta(tree)
     mass, moment = 0, ca.SX.zeros(3)
     centres = []
     for f, m_b, c_b, J_b in bodies.masses:
@@ -454,14 +503,74 @@ def spatial_retraction_model(links: int, pieces: int = PIECE_BLOCK) -> SpatialRe
         d = centre - G
         I_c = I_c + J_world + m_b * (ca.dot(d, d) * ca.SX.eye(3) - ca.mtimes(d, d.T))
     H_c = angular - ca.cross(G, linear)
-    vibration = elastic + kinetic - ca.dot(linear, linear) / (2 * mass) - ca.dot(H_c, ca.solve(I_c, H_c)) / 2
+    return tree.elastic + tree.kinetic - ca.dot(linear, linear) / (2 * mass) - ca.dot(H_c, ca.solve(I_c, H_c)) / 2
 
-    # The probe's middle (arc length l/2) and its acceleration across the probe's mean direction.
+
+def _momenta(tree: ProbeTree) -> tuple:
+    """Linear [kg m/s] and angular momentum about the origin [kg m^2/s], inertial."""
+    linear, angular = ca.SX.zeros(3), ca.SX.zeros(3)
+    for R, o, h_f in zip(tree.chain.rotations, tree.chain.origins, tree.bodies.momenta):
+        l_world = ca.mtimes(R, h_f[3:])
+        linear = linear + l_world
+        angular = angular + ca.mtimes(R, h_f[:3]) + ca.cross(o, l_world)
+    return linear, angular
+
+
+def mid_point(tree: ProbeTree, n: int, l) -> tuple:
+    """The probe's middle (arc length l/2) [m] and the probe's mean direction (unit)."""
+    chain = tree.chain
     j = (n + 1) // 2
+    h = l / n
     mid = chain.origins[j] + ca.mtimes(chain.rotations[j], ca.vertcat(l / 2 - (j - 1) * h, 0, 0))
-    a_mid = ca.jtimes(ca.jtimes(mid, x, xdot), x, xdot)
     mean = sum(ca.mtimes(R, ca.DM([1, 0, 0])) for R in chain.rotations[1:])
-    e = mean / ca.norm_2(mean)
+    return mid, mean / ca.norm_2(mean)
+
+
+def generated_functions() -> tuple[dict, tuple]:
+    g, r = spatial_module(), spatial_retraction_module()
+    fns = {name: getattr(g, name)() for name in g.FUNCTIONS}
+    fns.update({name: getattr(r, name)() for name in r.FUNCTIONS})
+    return fns, tuple(name for name, _ in g.PARAMETERS)
+
+
+@memo(16)
+def spatial_retraction_model(links: int, pieces: int = PIECE_BLOCK) -> SpatialRetractionModel:
+    """The spatial retraction model with ``links`` links, its probe given as a profile table of
+    ``pieces`` pieces (SX functions, interpreted)."""
+    fns, names = generated_functions()
+    n = links
+    layout = RetractionLayout(n)
+    n_gen, n_ser = len(names) + pieces * len(PIECE), series_size(n)
+    x = ca.SX.sym("x", layout.size)
+    u = ca.SX.sym("u", 4)
+    p = ca.SX.sym("p", n_gen + 2 * n_ser)
+    pg = p[:n_gen]
+    l, ld, ldd = x[layout.length], x[layout.rate], x[layout.acceleration]
+    h = l / n
+    R_tug, q_tug_rate = fns["attitude"](x[layout.q_tug], x[layout.omega_tug])
+    tree = probe_tree(fns, names, n, pieces, p, R_tug, x[layout.r_tug], ca.vertcat(x[layout.omega_tug], x[layout.v_tug]),
+                 x[layout.alpha], x[layout.alpha_dot], l, ld, ldd)
+    chain, bodies, debris = tree.chain, tree.bodies, tree.debris
+    kinetic, elastic, dissipation, taus = tree.kinetic, tree.elastic, tree.dissipation, tree.taus
+    alpha = x[layout.alpha]
+
+    forces = list(bodies.biases)
+    torque = u[1:4]
+    forces[0] = forces[0] - ca.vertcat(torque, 0, 0, 0)
+    a_tug, alpha_ddot = articulated(chain, forces, taus)
+    xdot = ca.vertcat(ca.mtimes(R_tug, x[layout.v_tug]), q_tug_rate, x[layout.alpha_dot], ld, a_tug, alpha_ddot, ldd,
+                      u[0])
+
+    # The actuator: the l-row of Lagrange's equations from the same T.
+    force = ca.jtimes(ca.jacobian(kinetic, ld), x, xdot) - ca.jacobian(kinetic, l) + ca.jacobian(elastic, l)
+    power = force * ld + ca.dot(torque, x[layout.omega_tug])
+
+    linear, angular = _momenta(tree)
+    vibration = tree_vibration_energy(tree)
+
+    # The probe's middle and its acceleration across the probe's mean direction.
+    mid, e = mid_point(tree, n, l)
+    a_mid = ca.jtimes(ca.jtimes(mid, x, xdot), x, xdot)
     transverse = ca.norm_2(a_mid - ca.dot(a_mid, e) * e)
 
     # The frozen chain's matrices over the velocities (omega_tug, v_tug, alpha_dot).
@@ -482,7 +591,7 @@ def spatial_retraction_model(links: int, pieces: int = PIECE_BLOCK) -> SpatialRe
     g_latch = g_latch + ca.mtimes([J_frames[n].T, I_debris, twist])
 
     tip = chain.origins[n] + ca.mtimes(chain.rotations[n], ca.vertcat(h, 0, 0))
-    debris_centre = chain.origins[n] + ca.mtimes(chain.rotations[n], ca.vertcat(debris_values[1], 0, 0))
+    debris_centre = chain.origins[n] + ca.mtimes(chain.rotations[n], ca.vertcat(debris[0][1], 0, 0))
     rows = ca.vertcat(ca.fabs(transverse), ca.fabs(force), vibration)
     xup, xp = [x, u, p], [x, p]
     return SpatialRetractionModel(

@@ -97,7 +97,7 @@ class SimulatedStart:
 
     Z: np.ndarray
     jerk: np.ndarray  # (N,) m/s^3
-    torque: np.ndarray  # (N,) N m
+    torque: np.ndarray  # (N,) or (N, 3) N m
     x_end: np.ndarray
     limits: Limits
 
@@ -193,7 +193,7 @@ def optimise(model: RetractionModel, p: np.ndarray, x0: np.ndarray, manoeuvre: M
         coarse = replace(manoeuvre, intervals=manoeuvre.intervals // 4)
         c = stage(coarse, started(_coarsen(baseline, 4)), "continuation: ", first=True)
         if c.success:
-            fine = Profile(manoeuvre.duration, np.repeat(c.profile.jerk, 4), np.repeat(c.profile.torque, 4))
+            fine = Profile(manoeuvre.duration, np.repeat(c.profile.jerk, 4), np.repeat(c.profile.torque, 4, axis=0))
             attempt = stage(manoeuvre, started(fine), "from the coarse solution: ")
     evaluation = {}
     for a in attempts:
@@ -310,8 +310,8 @@ def predict(model: RetractionModel, p: np.ndarray, x0: np.ndarray, profile: Prof
     if row_scale is None:
         row_scale = np.ones(len(r))
     c = interval_constants(p, profile.duration / n, np.zeros(len(OBJECTIVE)), row_scale)
-    U = np.vstack([profile.jerk, profile.torque])[:fn.nu]
-    qdd = np.asarray(model.accelerations(x0, np.r_[profile.jerk[0], profile.torque[0]], p)[0]).ravel()
+    U = _controls(profile)[:fn.nu]
+    qdd = np.asarray(model.accelerations(x0, _controls(profile)[:, 0], p)[0]).ravel()
     guess = np.tile(np.tile(qdd[r], d)[:, None], (1, n))  # every point's, the start's
     X, _ = _discretised(fn, guess, U, np.asarray(x0, float), c)
     if not np.all(np.isfinite(X[:, -1])):
@@ -332,7 +332,7 @@ def _within_steps(U: np.ndarray, before: np.ndarray, steps: np.ndarray, bounds: 
     for k in range(N):
         reach = bounds.copy()
         if torque:
-            reach[1] = min(reach[1], (N - k) * steps[1])
+            reach[1:] = np.minimum(reach[1:], (N - k) * steps[1:])
         lo, hi = np.maximum(prev - steps, -reach), np.minimum(prev + steps, reach)
         U[:, k] = prev = np.clip(U[:, k], lo, np.maximum(lo, hi))
     return U
@@ -343,24 +343,44 @@ def _discretised(fn: IntervalFunctions, Z: np.ndarray, U: np.ndarray, x0: np.nda
     each interval's equations of motion from the simulated accelerations Z (nr d, N). IPOPT
     then starts feasible but for the end conditions, instead of at the simulation's distance
     from the discrete equations (large for the high link modes the grid cannot resolve).
-    Intervals whose Newton fails keep the simulated values. Returns the states at the N + 1
+    Intervals whose Newton fails from every guess keep the simulated values. Returns the states at the N + 1
     nodes and the accelerations."""
     N = Z.shape[1]
     X, Z = np.zeros((len(x0), N + 1)), np.array(Z, float)
     X[:, 0] = x0
     for k in range(N):
-        try:
-            w = np.asarray(fn.step(Z[:, k], np.r_[X[:, k], U[:, k], c])).ravel()
-        except RuntimeError:
-            w = None
-        if w is not None and np.all(np.isfinite(w)):
-            Z[:, k] = w
+        # from the simulated accelerations; where Newton fails from them, from the next
+        # interval's and from rest (the spatial latched start's first interval: its stiff
+        # torsion under the spinning debris' gyroscopic load stalls Newton's line search)
+        for guess in (Z[:, k], Z[:, min(k + 1, N - 1)], np.zeros(len(Z))):
+            try:
+                w = np.asarray(fn.step(guess, np.r_[X[:, k], U[:, k], c])).ravel()
+            except RuntimeError:
+                continue
+            if np.all(np.isfinite(w)):
+                Z[:, k] = w
+                break
         X[:, k + 1] = np.asarray(fn.end_of(X[:, k], Z[:, k], U[:, k], c)).ravel()
     return X, Z
 
 
 def _coarsen(profile: Profile, k: int) -> Profile:
-    return Profile(profile.duration, profile.jerk.reshape(-1, k).mean(axis=1), profile.torque.reshape(-1, k).mean(axis=1))
+    torque = np.asarray(profile.torque, float)
+    return Profile(profile.duration, profile.jerk.reshape(-1, k).mean(axis=1),
+                   torque.reshape(-1, k, *torque.shape[1:]).mean(axis=1))
+
+
+def _controls(profile: Profile) -> np.ndarray:
+    """The profile's controls as rows (1 + torque axes, N): the jerk, then the torque's axes."""
+    return np.vstack([profile.jerk, np.asarray(profile.torque, float).reshape(profile.intervals, -1).T])
+
+
+def _profile(duration: float, U: np.ndarray, axes: int) -> Profile:
+    """The profile of the controls U (nu, N), its torque zero where U has none: (N,) about the
+    planar model's axis (``axes`` 1) or (N, axes)."""
+    N = U.shape[1]
+    torque = U[1:].T if len(U) > 1 else np.zeros((N, axes))
+    return Profile(duration, U[0].copy(), torque[:, 0].copy() if axes == 1 else torque.copy())
 
 
 def _warm_start(model: RetractionModel, p, profile: Profile, problem: ControlProblem, run: Run) -> SimulatedStart:
@@ -376,7 +396,7 @@ def _warm_start(model: RetractionModel, p, profile: Profile, problem: ControlPro
     rows = 1 + (np.arange(profile.intervals)[:, None] * per + at[None, :]).ravel()
     X = run.x[rows].T  # (nx, N d)
     r = model.free
-    U = np.vstack([np.repeat(profile.jerk, len(tau)), np.repeat(profile.torque, len(tau))])
+    U = np.repeat(_controls(profile), len(tau), axis=1)
     qdd, _ = model.accelerations.map(X.shape[1])(X, U, p)
     Z = np.asarray(qdd)[r]
     limits = Limits(peak_mid=float(np.abs(run.mid_acceleration).max()),
@@ -426,7 +446,7 @@ def _transcription(model: RetractionModel, N: int, problem: ControlProblem, solv
     Hessian P' diag(H_k) P: the N blocks of one small SX function, mapped, rather than
     CasADi's AD of the whole problem, which is orders of magnitude slower per Hessian
     (docs/performance.md, "Figures moved from comments"; python benchmarks/bench_control.py)."""
-    key = (model.chain.configuration, model.chain.links, N, problem.degree, problem.scheme, problem.torque,
+    key = (model.identity, N, problem.degree, problem.scheme, problem.torque,
            compiled_code.compiler() if solver.compiled else None, solver.hessian, solver.print_level, solver.max_iter, solver.tol,
            tuple(sorted((k, repr(v)) for k, v in solver.ipopt.items())))
     return _TRANSCRIPTIONS.get(key, lambda: _transcribe(model, N, problem, solver, log))
@@ -484,7 +504,7 @@ def _transcribe(model: RetractionModel, N: int, problem: ControlProblem, solver:
 
 
 def _layout(model: RetractionModel, problem: ControlProblem) -> Layout:
-    nu = 2 if problem.torque else 1
+    nu = 1 + model.torque_axes if problem.torque else 1
     return Layout(nu, (model.nq - 1) * (problem.degree - 1), model.nx)
 
 
@@ -511,7 +531,7 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, problem: Control
     b = manoeuvre.bounds
     # rows of M q'' = F in units of the diagonal of M at the start: O(1) accelerations
     if row_scale is None:
-        row_scale = 1.0 / np.abs(np.diag(np.asarray(model.chain["mass_matrix"](x0[:nq], model.generated(p)))))[r]
+        row_scale = model.row_scale(x0, p)
     duration, E_scale = scale or (manoeuvre.duration, E_ref)
     weights = objective_weights(OBJECTIVE, problem, duration, E_scale, b)
     tr = _transcription(model, N, problem, solver, log)
@@ -532,10 +552,10 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, problem: Control
     end = ix[N] + np.array([il, nq + il, 2 * nq])
     lbw[end] = ubw[end] = end_drive if end_drive is not None else (manoeuvre.final_length, 0.0, 0.0)
     lbw[iu], ubw[iu] = -b.jerk, b.jerk
-    if problem.torque:
-        lbw[iu + 1], ubw[iu + 1] = -b.torque, b.torque
+    for axis in range(1, nu):  # the torque's
+        lbw[iu + axis], ubw[iu + axis] = -b.torque, b.torque
         # and ends within one step of switching off
-        lbw[iu[-1] + 1], ubw[iu[-1] + 1] = -b.torque_rate * h, b.torque_rate * h
+        lbw[iu[-1] + axis], ubw[iu[-1] + axis] = -b.torque_rate * h, b.torque_rate * h
     if isinstance(start, ShiftedStart):
         # the shifted plan's controls, their discretised motion from x0 (the accelerations'
         # first guess from the plan's velocity steps): the start satisfies the motion's
@@ -544,10 +564,9 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, problem: Control
         w0 = np.array(start.w, float)
         steps = [start.limits.jerk_step if problem.limit_jerk_steps else np.inf] + [b.torque_rate * h] * (nu - 1)
         U = _within_steps(np.stack([w0[iu + i] for i in range(nu)]), w0[:nu], np.array(steps),
-                          np.array([b.jerk, b.torque][:nu]), problem.torque)
-        w0[iu] = U[0]
-        if problem.torque:
-            w0[iu + 1] = U[1]
+                          np.array([b.jerk] + [b.torque] * (nu - 1)), problem.torque)
+        for i in range(nu):
+            w0[iu + i] = U[i]
         qd = np.stack([w0[ix[k] + nq:ix[k] + 2 * nq][r] for k in range(N + 1)], axis=1)
         X, Z = _discretised(fn, np.tile(np.diff(qd, axis=1) / h, (d, 1)), U, x0, cv)
         for k in range(N):
@@ -557,7 +576,7 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, problem: Control
     else:
         # the start: the discretised motion under the simulated baseline's controls, from its
         # accelerations at the collocation points
-        U = np.vstack([start.jerk, start.torque])[:nu]
+        U = np.vstack([start.jerk, np.asarray(start.torque, float).reshape(N, -1).T])[:nu]
         Z0 = np.stack([start.Z[:, k * d:(k + 1) * d].ravel(order="F") for k in range(N)], axis=1)
         X, Z = _discretised(fn, Z0, U, x0, cv)
         w0 = np.zeros(n_w)
@@ -578,8 +597,8 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, problem: Control
     lbg[at.rate], ubg[at.rate] = rate_bounds
     step = start.limits.jerk_step if problem.limit_jerk_steps else np.inf
     lbg[steps], ubg[steps] = -step, step
-    if problem.torque:
-        lbg[steps + 1], ubg[steps + 1] = -b.torque_rate * h, b.torque_rate * h
+    for axis in range(1, nu):
+        lbg[steps + axis], ubg[steps + axis] = -b.torque_rate * h, b.torque_rate * h
     duals = {}
     if isinstance(start, ShiftedStart) and start.multipliers is not None:
         duals = {"lam_x0": start.multipliers[0], "lam_g0": start.multipliers[1]}
@@ -588,7 +607,7 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, problem: Control
     stats = solver.stats()
     w = np.asarray(sol["x"]).ravel()
     G = np.asarray(fn.fg.map(N)(np.asarray(ca.mtimes(tr.P, w)).reshape(nv, N, order="F"), tr.last, cv)[1])
-    profile = Profile(manoeuvre.duration, w[iu].copy(), w[iu + 1].copy() if problem.torque else np.zeros(N))
+    profile = _profile(manoeuvre.duration, np.stack([w[iu + i] for i in range(nu)]), model.torque_axes)
     xe = w[ix[N]:]
     # the last iterate's primal infeasibility (IPOPT's inf_pr): how far from feasible a solve
     # stopped by its time limit is

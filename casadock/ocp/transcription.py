@@ -43,7 +43,7 @@ class IntervalFunctions:
     degree: int
 
 
-#: the interval functions by (configuration, links, degree, scheme, torque, objective terms,
+#: the interval functions by (the model's identity, degree, scheme, torque, objective terms,
 #: the compiler used or None): a compiled set stands only while the compiler it came from does
 _FUNCTIONS: Memo[IntervalFunctions] = Memo(32)
 
@@ -66,7 +66,7 @@ def interval_functions(model: RetractionModel, degree: int, scheme: str, with_to
     with ``compiled``, compiled to C: casadock.model.compiled) once per model and kind."""
     terms = tuple(terms)
     check_terms(terms)
-    key = (model.chain.configuration, model.chain.links, degree, scheme, with_torque, terms,
+    key = (model.identity, degree, scheme, with_torque, terms,
            compiled_code.compiler() if compiled else None)
     return _FUNCTIONS.get(key, lambda: _build_interval_functions(model, degree, scheme, with_torque, compiled, log,
                                                                  terms))
@@ -76,7 +76,7 @@ def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, 
                               log, terms: tuple) -> IntervalFunctions:
     nx, nq, il, r = model.nx, model.nq, model.length_index, model.free
     nr, d = len(r), degree
-    nu = 2 if with_torque else 1
+    nu = 1 + model.torque_axes if with_torque else 1
     tau, A, B = collocation(degree, scheme)
     n_p, n_t = model.n_parameters, len(terms)
     c = ca.SX.sym("c", n_p + 1 + n_t + nr)
@@ -89,7 +89,7 @@ def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, 
     last = ca.SX.sym("last")
     v = ca.vertcat(u_before, xs, ca.vec(Zf), u, xe)
     jerk = u[0]
-    torque = u[1] if with_torque else 0
+    torque = u[1:] if with_torque else 0
     q_s, qd_s, acc_s = xs[:nq], xs[nq:2 * nq], xs[2 * nq]
 
     def points(Z):

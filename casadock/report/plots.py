@@ -338,14 +338,21 @@ def retraction_figure(study, path: Path) -> Path:
     return _save(fig, path)
 
 
-def spatial_retraction_figure(result, path: Path) -> Path:
-    """A spatial retraction (casadock.simulate.spatial_retraction): the deployed length, the
-    vibration energy with its split by family (log scale: torsion and the bend out of the
-    plane can be orders below the planar bend), and the mid-probe transverse acceleration."""
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7.5), sharex=True)
+def spatial_retraction_figure(study, path: Path) -> Path:
+    """A spatial retraction study (casadock.studies.spatial_retraction): the deployed length,
+    the vibration energy with its split by family (log scale: torsion and the bend out of the
+    plane can be orders below the planar bend), the mid-probe transverse acceleration, and for
+    the optimal strategy the constant rate's E_vib beside it and the tug's torque per axis."""
+    result = study.result if study.result is not None else study.baseline
+    optimal = study.optimal is not None
+    fig, axes = plt.subplots(4 if optimal else 3, 1, figsize=(8, 10 if optimal else 7.5), sharex=True)
     axes[0].plot(result.t, result.length, color="tab:gray")
     axes[0].set_ylabel("deployed length [m]")
     axes[1].plot(result.t, result.vibration_energy, color="k", label=f"E_vib: {result.vibration_energy[-1]:.3g} J at the end")
+    if optimal:
+        base = study.baseline
+        axes[1].plot(base.t, base.vibration_energy, color="k", ls="--", lw=0.8,
+                     label=f"E_vib at the constant rate: {base.vibration_energy[-1]:.3g} J at the end")
     for k, (name, color) in enumerate((("bending about y", "tab:orange"), ("bending about z", "tab:blue"),
                                        ("torsion", "tab:green"))):
         e = result.family_energy[:, k]
@@ -357,11 +364,17 @@ def spatial_retraction_figure(result, path: Path) -> Path:
     axes[2].plot(result.t, result.mid_acceleration, lw=0.7, color="tab:blue")
     axes[2].set_yscale("symlog", linthresh=1.0)
     axes[2].set_ylabel("mid-probe transverse\nacceleration [m/s$^2$]")
+    if optimal:
+        for k, (axis, color) in enumerate((("x (roll)", "tab:green"), ("y", "tab:orange"), ("z", "tab:blue"))):
+            axes[3].step(result.t, result.torque[:, k], where="pre", color=color, label=f"about {axis}")
+        axes[3].set_ylabel("tug torque [N m]")
+        axes[3].legend(fontsize=8)
     for ax in axes:
         ax.grid(alpha=0.3)
     axes[-1].set_xlabel("time [s]")
+    what = "constant rate" if not optimal else "optimal" + (" rate and torque" if np.any(result.torque) else " rate")
     _title(axes[0], f"Spatial retraction {result.length[0]:g} -> {result.length[-1]:.3g} m in {result.t[-1]:g} s, "
-           "constant rate, latched start")
+           f"{what}, latched start")
     return _save(fig, path)
 
 

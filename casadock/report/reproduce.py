@@ -454,7 +454,7 @@ def _spatial_retraction(out: Path, base, runs: dict) -> str:
         with progress.stage(f"reproduce: spatial retraction, {name.split(' (')[0]}"):
             studies[name] = retract_spatial(base.with_values(values) if values else base, docking=docking)
     last = list(studies)[-1]
-    spatial_retraction_figure(studies[last].baseline, out / "retraction_spatial.png")
+    spatial_retraction_figure(studies[last], out / "retraction_spatial.png")
     summaries = {n: s.summary() for n, s in studies.items()}
     write_text(out / "spatial_retraction_summary.json",
                json.dumps({n: s.to_json() for n, s in summaries.items()}, indent=2))
