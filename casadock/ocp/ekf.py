@@ -21,11 +21,38 @@ updates it (Joseph form, which keeps P symmetric and positive):
 h(x) (:func:`measurement_function`): the tug's attitude and rate, the deployed length and its
 rate, and the root joint's elastic moment, the joint's spring moment at rest of its rate
 (the generated ``joint_moments`` at q' = 0), with the nominal parameters.
+
+The divergence guard (docs/retraction.md "State estimation"), three layers, each counted in
+the :class:`Estimate` (and so in the closed loop's JSON), none silent:
+
+1. **The Newton step's branch.** The interval's equations of motion are implicit in the
+   points' accelerations and have more than one root. Newton starts from the previous
+   interval's accelerations; where that fails it restarts from the start's (the ODE's), and
+   from a state carrying energy in modes the grid does not resolve (omega h > 1) that start
+   can land on another root: on plant 3 of seed 4 at t = 11.7 s, E_vib 38 J became 9.2e5 J
+   in one interval, where the interval cut in 2, 4, 8, 16 steps gives 39, 37, 36, 36 J. A
+   root from that restart is kept only if the interval cut in twice as many steps agrees
+   with it: their E_vib within :data:`BRANCH_TOLERANCE` of the larger of the start's and the
+   finer one's (the implicit midpoint rule keeps a linear chain's energy whatever the step:
+   the two differ by the work's discretisation, not by orders of magnitude); else the finer
+   one is taken (``newton_roots_rejected``).
+2. **An innovation gate.** A sample whose normalised innovation squared
+   r' S^-1 r exceeds :data:`GATE` is taken with its innovation covariance scaled up to bring
+   it to the gate, S -> (NIS / GATE) S (R -> alpha R + (alpha - 1) H P H'): the correction of
+   an outlier is bounded by that of an innovation at the gate, and the filter never stops
+   listening (a rejected sample, repeated, would leave it open loop). ``gated_samples``.
+3. **A reset.** Where the prediction fails still (every cut of the interval), the estimate
+   is replaced by its slow part (its modes above the resolved ones removed: what the
+   controller plans from, casadock.model.slow_part), propagated, and its covariance
+   re-inflated by the filter's initial one in the current directions (:func:`directions`):
+   it trusts the reset estimate no more than its start (``estimator_resets``). A failure
+   from the slow part too stops the run (RuntimeError).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
+from typing import Callable
 
 import casadi as ca
 import numpy as np
@@ -65,6 +92,18 @@ UNRESOLVED = {"star_tracker": 8e-3, "gyro": 0.05, "strain_gauge": 100.0}
 #: s: that part's decay time, the link modes' damping (measured alike: 96, 43, 29, 18, 12 N m
 #: over successive 6 s)
 UNRESOLVED_DECAY = 12.0
+#: the innovation gate (module docstring): 25 times the chi-square 99.9 % quantile for the five
+#: channels (20.5). On the plants the filter's innovations run at about 6 times their S
+#: (the normalised innovation squared, whose mean is 5 for a consistent filter, averages 31
+#: on plant 2 of seed 4 and peaks at 261: the plant's EJ and J2 are not the model's, and the
+#: link modes alias into the samples), so a gate on S itself would turn most samples down;
+#: this one passes innovations up to 5 of its standard deviations at that level
+GATE = 25 * 20.5
+#: the Newton branch check's tolerance on E_vib (module docstring), relative to the larger of
+#: the start's and the finer step's, with a floor of BRANCH_FLOOR [J]
+BRANCH_TOLERANCE, BRANCH_FLOOR = 0.5, 1e-3
+#: the interval's most pieces (its cut into 2, 4, ... steps where Newton fails)
+MOST_PIECES = 16
 #: the measurement noise the filter assumes of a sensor with no noise, relative to its
 #: default's: a Kalman gain needs H P H' + R > 0 once P has converged
 PERFECT = 1e-3
@@ -77,18 +116,33 @@ class FilterFunctions:
     propagate: ca.Function  # (Z guess, x, u, c) -> (x_next, F = dx_next/dx, Z)
     guess: ca.Function  # (x, u, c) -> Z: every point's accelerations those of the start (the ODE's)
     measure: ca.Function  # (x, p) -> (y, H = dy/dx)
+    energy: ca.Function  # (x, p) -> E_vib [J]
     h_index: int  # where the interval h [s] sits in c
 
 
 @dataclass(frozen=True)
 class Estimate:
     """The filter's state: the estimate of x and of the biases b, their covariance P (x's
-    rows first), and the Newton step's last accelerations (the next step's guess)."""
+    rows first), the Newton step's last accelerations (the next step's guess), and the
+    divergence guard's counts so far (module docstring)."""
 
     x: np.ndarray
     b: np.ndarray
     P: np.ndarray
     Z: np.ndarray
+    newton_roots_rejected: int = 0
+    gated_samples: int = 0
+    estimator_resets: int = 0
+
+
+@dataclass(frozen=True)
+class Reset:
+    """The guard's last layer (module docstring): ``slow(x)``, the state without its modes
+    above the resolved ones, and ``P0`` (nx, nx), the filter's initial covariance in the
+    current directions."""
+
+    slow: Callable[[np.ndarray], np.ndarray]
+    P0: np.ndarray
 
 
 _FUNCTIONS: Memo[FilterFunctions] = Memo(8)
@@ -124,7 +178,9 @@ def filter_functions(model: RetractionModel, problem: ControlProblem, compiled: 
         h = measurement_function(model)
         xs, ps = ca.SX.sym("x", model.nx), ca.SX.sym("p", model.n_parameters)
         measure = ca.Function("ekf_measure", [xs, ps], [h(xs, ps), ca.jacobian(h(xs, ps), xs)])
-        return FilterFunctions(propagate, guess, measure, model.n_parameters)
+        nq = model.nq
+        energy = ca.Function("ekf_energy", [xs, ps], [model.vibration_energy(xs[:nq], xs[nq:2 * nq], ps)])
+        return FilterFunctions(propagate, guess, measure, energy, model.n_parameters)
 
     return _FUNCTIONS.get(key, build)
 
@@ -201,52 +257,89 @@ def initial_estimate(fns: FilterFunctions, x: np.ndarray, u: np.ndarray, c: np.n
     return Estimate(np.array(x, float), np.zeros(len(bias_sd)), P, np.asarray(fns.guess(x, u, c)).ravel())
 
 
-def predict_step(fns: FilterFunctions, est: Estimate, u: np.ndarray, c: np.ndarray, Q: np.ndarray) -> Estimate:
+def predict_step(fns: FilterFunctions, est: Estimate, u: np.ndarray, c: np.ndarray, Q: np.ndarray,
+                 reset: Reset | None = None) -> Estimate:
     """The estimate one interval on under the controls ``u`` (the interval constants ``c``:
     casadock.ocp.transcription.interval_constants). Newton starts from the previous step's
-    accelerations, and if it fails there from the start's; if it fails again the interval is
-    cut into 2, 4, ... 16 steps of the same scheme (F their product); RuntimeError beyond."""
-    xn, F, Z = _propagate(fns, est.Z, est.x, u, c, 1)
+    accelerations, and if it fails there from the start's (a root kept only on the motion's
+    branch: module docstring); if it fails again the interval is cut into 2, 4, ...
+    :data:`MOST_PIECES` steps of the same scheme (F their product). Beyond, with ``reset``,
+    the estimate's slow part is propagated and P re-inflated (module docstring); without,
+    or if that fails too, RuntimeError."""
+    resets = 0
+    try:
+        xn, F, Z, rejected = _propagate(fns, est.Z, est.x, u, c, 1)
+    except RuntimeError:
+        if reset is None:
+            raise
+        x = np.asarray(reset.slow(est.x), float)
+        xn, F, Z, rejected = _propagate(fns, np.asarray(fns.guess(x, u, c)).ravel(), x, u, c, 1)
+        resets = 1
     nx = len(xn)
     P = est.P.copy()
-    P[:nx, :nx] = F @ P[:nx, :nx] @ F.T + Q
+    P[:nx, :nx] = F @ P[:nx, :nx] @ F.T + Q + (reset.P0 if resets else 0.0)
     P[:nx, nx:] = F @ P[:nx, nx:]
     P[nx:, :nx] = P[:nx, nx:].T
-    return replace(est, x=xn, P=P, Z=np.asarray(Z).ravel())
+    return replace(est, x=xn, P=P, Z=np.asarray(Z).ravel(), newton_roots_rejected=est.newton_roots_rejected + rejected,
+                   estimator_resets=est.estimator_resets + resets)
 
 
 def _propagate(fns: FilterFunctions, Z: np.ndarray, x: np.ndarray, u: np.ndarray, c: np.ndarray, pieces: int):
-    """x after one interval cut into ``pieces`` equal steps, F (the steps' product) and the last
-    step's accelerations; on a failed Newton step, again from x with twice the pieces."""
+    """x after one interval cut into ``pieces`` equal steps, F (the steps' product), the last
+    step's accelerations and the count of roots rejected as off the motion's branch; on a
+    failed Newton step, again from x with twice the pieces. A root found from the start's
+    accelerations (not the previous step's) is checked against the interval cut in twice the
+    pieces (module docstring, 1)."""
     cs = np.array(c, float)
     cs[fns.h_index] = c[fns.h_index] / pieces
-    xk, F, Zk = np.asarray(x, float), np.eye(len(x)), Z
+    xk, F, Zk, restarted = np.asarray(x, float), np.eye(len(x)), Z, False
     try:
         for _ in range(pieces):
             try:
                 out = fns.propagate(Zk, xk, u, cs)
             except RuntimeError:
                 out = fns.propagate(fns.guess(xk, u, cs), xk, u, cs)
+                restarted = True
             xk, Zk = np.asarray(out[0]).ravel(), np.asarray(out[2]).ravel()
             F = np.asarray(out[1]) @ F
     except RuntimeError:
-        if pieces >= 16:
+        if pieces >= MOST_PIECES:
             raise RuntimeError("the estimator's prediction failed: Newton found no step of the discretised "
                                "motion from the estimate") from None
         return _propagate(fns, Z, x, u, c, 2 * pieces)
     if not np.all(np.isfinite(xk)):
         raise RuntimeError("the estimator's prediction diverged")
-    return xk, F, Zk
+    if restarted and pieces < MOST_PIECES:
+        try:
+            finer = _propagate(fns, Z, x, u, c, 2 * pieces)
+        except RuntimeError:  # nothing to check the root against: it stands
+            return xk, F, Zk, 0
+        p = c[:fns.h_index]  # the model parameters lead the constants
+        e, e_fine, e_start = (float(fns.energy(v, p)) for v in (xk, finer[0], x))
+        if abs(e - e_fine) > BRANCH_TOLERANCE * max(e_fine, e_start) + BRANCH_FLOOR:
+            return (*finer[:3], finer[3] + 1)
+        return xk, F, Zk, finer[3]
+    return xk, F, Zk, 0
 
 
-def update_step(fns: FilterFunctions, est: Estimate, y: np.ndarray, p: np.ndarray, R: np.ndarray) -> Estimate:
-    """The estimate corrected by the sample ``y`` of noise covariance ``R`` (module docstring)."""
+def update_step(fns: FilterFunctions, est: Estimate, y: np.ndarray, p: np.ndarray, R: np.ndarray,
+                gate: float | None = GATE) -> Estimate:
+    """The estimate corrected by the sample ``y`` of noise covariance ``R`` (module docstring);
+    an innovation whose normalised square exceeds ``gate`` (None: no gate) is taken with its
+    covariance scaled up to bring it there (module docstring, 2)."""
     y_x, H_x = fns.measure(est.x, p)
     nx, nb = len(est.x), len(est.b)
     H = np.hstack([np.asarray(H_x), np.eye(nb)])
     S = H @ est.P @ H.T + R
+    r = np.asarray(y, float) - np.asarray(y_x).ravel() - est.b
+    nis = float(r @ np.linalg.solve(S, r))
+    gated = gate is not None and nis > gate
+    if gated:
+        alpha = nis / gate
+        R = alpha * R + (alpha - 1) * (H @ est.P @ H.T)
+        S = alpha * S
     K = np.linalg.solve(S, H @ est.P).T
-    z = np.r_[est.x, est.b] + K @ (np.asarray(y, float) - np.asarray(y_x).ravel() - est.b)
+    z = np.r_[est.x, est.b] + K @ r
     A = np.eye(nx + nb) - K @ H
     P = A @ est.P @ A.T + K @ R @ K.T
-    return replace(est, x=z[:nx], b=z[nx:], P=(P + P.T) / 2)
+    return replace(est, x=z[:nx], b=z[nx:], P=(P + P.T) / 2, gated_samples=est.gated_samples + gated)

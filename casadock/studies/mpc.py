@@ -85,16 +85,29 @@ class Estimation:
 
 
 @dataclass(frozen=True)
+class EstimatorGuard(Record):
+    """What the estimator's divergence guard did (casadock.ocp.ekf, module docstring): Newton
+    roots found off the motion's branch and replaced by the finer step's, samples whose
+    innovation was scaled down to the gate, and predictions that failed and reset the
+    estimate to its slow part."""
+
+    newton_roots_rejected: int
+    gated_samples: int
+    estimator_resets: int
+
+
+@dataclass(frozen=True)
 class Track:
     """The estimator's record at every sample (every control interval): the time [s], the
     plant's E_vib [J] (its whole state, on its own parameters), that of the state's first
     resolved modes (casadock.model.slow_part, what the controller plans from) and the
-    estimate's (its slow part, on the controller's model)."""
+    estimate's (its slow part, on the controller's model); and its guard's counts."""
 
     t: tuple[float, ...]
     true_J: tuple[float, ...]
     true_slow_J: tuple[float, ...]
     estimated_J: tuple[float, ...]
+    guard: EstimatorGuard = EstimatorGuard(0, 0, 0)
 
     def error(self) -> "EstimationError":
         """The estimate's E_vib error against the plant's resolved modes: its RMS (over the
@@ -204,6 +217,7 @@ class PlantSummary(Record):
     ipopt_iterations: int  # over its re-plans
     kept_plans: int
     estimation_error: EstimationError | None = omitted()
+    estimator_guard: EstimatorGuard | None = omitted()
 
 
 @dataclass(frozen=True)
@@ -259,6 +273,7 @@ class MPCSummary(Record):
     nominal_solve_s: float
     nominal_ipopt_iterations: int
     estimation_error: EstimationSummary | None  # the estimator's (None without one)
+    estimator_guard: EstimatorGuard | None  # its guard's counts over the plants (None without one)
     wall_s: float
     per_plant: tuple[PlantSummary, ...]
 
@@ -327,11 +342,13 @@ class MPCStudy:
             nominal_solve_s=self.nominal.solve_s,
             nominal_ipopt_iterations=self.nominal.iterations,
             estimation_error=estimation_summary(errors) if errors else None,
+            estimator_guard=EstimatorGuard(*(sum(getattr(p.track.guard, f) for p in self.plants)
+                                             for f in EstimatorGuard.__dataclass_fields__)) if errors else None,
             wall_s=self.wall_s,
             per_plant=tuple(PlantSummary(p.index, p.bending_stiffness, p.debris_inertia, p.offset,
                                          p.constant_rate_final_vibration_energy_J, p.blind_ratio, p.mpc_ratio,
                                          max(p.solve_s) if p.solve_s else 0.0, sum(p.iterations), p.kept_plans,
-                                         e)
+                                         e, None if p.track is None else p.track.guard)
                                 for p, e in zip(self.plants, errors or [None] * len(self.plants))),
         )
 
@@ -494,7 +511,7 @@ class _Sensing:
         y = (np.asarray(self.fns.measure(x_plant, self.p_model)[0]).ravel() + self.bias
              + self.noise * self.rng.standard_normal(len(self.noise)))
         R = np.diag(self.assumed**2 + (ekf.unresolved() * np.exp(-t / ekf.UNRESOLVED_DECAY)) ** 2)
-        self.estimate = ekf.update_step(self.fns, self.estimate, y, self.p, R)
+        self.estimate = ekf.update_step(self.fns, self.estimate, y, self.p, R, ekf.GATE)
         E, nq = self.model.vibration_energy, self.model.nq
         slow = slow_part(self.model, p_plant, x_plant, self.keep)
         mine = slow_part(self.model, self.p, self.estimate.x, self.keep)
@@ -509,12 +526,17 @@ class _Sensing:
         if self.count % 10 == 0:  # the modes' directions follow the length every 10 intervals
             G, spec = ekf.directions(self.model, self.p, self.estimate.x, self.keep)
             self.Q = ekf.process_noise(G, spec, self.h)
+            # the guard's reset (casadock.ocp.ekf): the slow part, P re-inflated by the start's spread
+            self.reset = ekf.Reset(lambda x: slow_part(self.model, self.p, x, self.keep),
+                                   G @ np.diag(spec[:, 0] ** 2) @ G.T)
         self.count += 1
-        self.estimate = ekf.predict_step(self.fns, self.estimate, u, self.c, self.Q)
+        self.estimate = ekf.predict_step(self.fns, self.estimate, u, self.c, self.Q, self.reset)
         self.update(x_plant, t, p_plant)
 
     def track(self) -> Track:
-        return Track(tuple(self.t), tuple(self.true), tuple(self.true_slow), tuple(self.estimated))
+        e = self.estimate
+        return Track(tuple(self.t), tuple(self.true), tuple(self.true_slow), tuple(self.estimated),
+                     EstimatorGuard(e.newton_roots_rejected, e.gated_samples, e.estimator_resets))
 
 
 def _plant(scenario: Scenario, manoeuvre: Manoeuvre, problem: ControlProblem, solver: SolverOptions, nominal: Solution,
