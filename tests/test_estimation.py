@@ -51,10 +51,12 @@ def _setup(links: int = 2):
     return model, problem, p, man, c, x0, U
 
 
-def _run(model, problem, p, man, c, x0, U, steps, seed, noise, bias_sd, truth_noise: bool, prior: float = 1.0):
+def _run(model, problem, p, man, c, x0, U, steps, seed, noise, bias_sd, truth_noise: bool, prior: float = 1.0,
+         outliers: dict | None = None, gate: float | None = ekf.GATE):
     """The truth (the filter's own model, with process noise drawn from Q if ``truth_noise``)
-    from x0 + a draw of P0 (its standard deviations times ``prior``), and the filter from x0;
-    per step the truth and the estimate."""
+    from x0 + a draw of P0 (its standard deviations times ``prior``), and the filter from x0
+    (its innovation gate ``gate``); per step the truth and the estimate. ``outliers``: {step:
+    an error added to that step's readings}."""
     fns = ekf.filter_functions(model, problem)
     rng = np.random.default_rng(seed)
     G, spec = ekf.directions(model, p, x0, problem.resolved_modes)
@@ -75,7 +77,7 @@ def _run(model, problem, p, man, c, x0, U, steps, seed, noise, bias_sd, truth_no
             truth = truth + V @ (np.sqrt(np.maximum(w, 0)) * rng.standard_normal(len(w)))
         est = ekf.predict_step(fns, est, U[k], c, Q)
         y = np.asarray(fns.measure(truth, p)[0]).ravel() + bias + noise * rng.standard_normal(len(noise))
-        est = ekf.update_step(fns, est, y, p, R)
+        est = ekf.update_step(fns, est, y + (outliers or {}).get(k, 0.0), p, R, gate)
         out.append((truth, est))
     return out
 
@@ -117,6 +119,95 @@ def test_with_noise_the_filters_errors_are_consistent_with_its_covariance():
     # docs/retraction.md "State estimation" quotes this line (pytest -s)
     print(f"NEES mean {nees.mean():.1f} (n = {n}); {inside:.0%} of the samples within {low:.1f}-{high:.1f}")
     assert inside >= 0.9, (mean, low, high)
+
+
+def test_an_outlier_sample_is_gated_and_the_filter_recovers():
+    """A strain-gauge reading 1000 times its noise off at one sample (a glitch) is scaled down
+    to the innovation gate: that sample alone is counted, the estimate's jump is a small part
+    of what the ungated filter takes (which never recovers from it), and 20 samples on it is
+    back with the clean run's."""
+    model, problem, p, man, c, x0, U = _setup()
+    s = Sensors()
+    args = (model, problem, p, man, c, x0, U, 30, 7, np.array(s.noise()), np.array(s.bias()))
+    glitch = {9: np.array([0, 0, 0, 0, 1000 * s.strain_gauge_noise])}
+    clean, gated, ungated = (_run(*args, truth_noise=False, outliers=o, gate=g)
+                             for o, g in ((None, ekf.GATE), (glitch, ekf.GATE), (glitch, None)))
+    nq = model.nq
+    seen = [k for k in range(model.nx) if k not in (0, 1, nq, nq + 1)]  # not the unobservable translation
+    err = lambda run, k: np.linalg.norm((run[k][1].x - run[k][0])[seen])  # noqa: E731
+    assert clean[-1][1].gated_samples == 0
+    assert gated[8][1].gated_samples == 0 and gated[9][1].gated_samples == gated[-1][1].gated_samples == 1
+    jump, blind = err(gated, 9) - err(clean, 9), err(ungated, 9) - err(clean, 9)
+    assert blind > 0 and jump < 0.2 * blind, (jump, blind)
+    assert err(gated, 29) < 2 * err(clean, 29) + 1e-6, (err(gated, 29), err(clean, 29))
+    assert err(ungated, 29) > 100 * err(clean, 29)
+
+
+#: the estimate of plant 3 of seed 4 (`casadock retract --strategy mpc --torque 50 --plants 4
+#: --seed 4 --estimator ekf`, 10 links) at t = 11.7 s, where the step without the guard
+#: stopped the run: the state, the previous interval's accelerations, the controls (jerk,
+#: torque); it carries 9 J in modes 3-5 (11-61 rad/s), beyond the 0.3 s grid
+SPURIOUS_X = [-15.712509180640135, 1.8929251647700933, -0.15390180777229637, -0.1075597784166247, -0.06990960947214864,
+              -0.04247825204556776, -0.019142086385732855, -0.004852163700091634, 0.0015611326760237116,
+              0.010276857184992142, 0.00931482890639148, -0.02992541480423961, -0.10383532364516465,
+              9.479215609997876, -0.9058972522384848, 0.33792128754604794, -0.1356054184487991, 0.14249790797279302,
+              0.2556383720602049, 0.07201198427071939, -0.9982817228819496, -1.6395495104255904,
+              -1.2334536798025018, 0.5215894896972207, 1.4138603613542755, 1.081094879554271, 0.09350732755270304,
+              -5.676075521108154e-05, 0.009613668015109978]
+SPURIOUS_Z = [-0.6147534288191188, 0.10674284919762439, 1.0206227440235163, 2.4367794500203703, 3.1823088108138466,
+              2.258745463218192, -4.599952510226561, -9.03964587177857, -7.479436532631451, 2.062338784985069,
+              6.423721286257983, 4.611256395313344, 0.015533747705483388]
+SPURIOUS_U = [-0.06661549213393304, 16.500000107591394]
+
+
+@pytest.mark.slow
+def test_a_newton_root_off_the_motions_branch_is_replaced_by_the_finer_steps():
+    """From that estimate Newton fails from the previous accelerations, and from the start's
+    it finds a root with E_vib 9e5 J; the guard takes the interval cut in two instead, whose
+    E_vib is within 20 % of CVODES's on the same model over the same interval (an independent
+    reference), and counts it."""
+    from casadock.drive import Profile
+    from casadock.simulate import simulate_retraction
+    from casadock.studies.latched import damped_from
+
+    sc, man, problem = presets.paper_long(), Manoeuvre(), ControlProblem(torque=True)
+    model = retraction_model(10)
+    p = model.with_joint_damping(retraction_parameters(model, sc, damped_from(sc, man)), problem.model_damping)
+    c = np.asarray(interval_constants(p, man.dt, np.zeros(len(OBJECTIVE)), np.ones(len(model.free)))).ravel()
+    x, Z, u = np.array(SPURIOUS_X), np.array(SPURIOUS_Z), np.array(SPURIOUS_U)
+    fns = ekf.filter_functions(model, problem, compiled=False)
+    E = lambda v: float(fns.energy(v, p))  # noqa: E731
+    with pytest.raises(RuntimeError):
+        fns.propagate(Z, x, u, c)
+    spurious = np.asarray(fns.propagate(fns.guess(x, u, c), x, u, c)[0]).ravel()
+    exact = simulate_retraction(model, p, x, Profile(man.dt, u[:1], u[1:])).summary.final_vibration_energy_J
+    assert E(spurious) > 1e3 * exact
+    est = ekf.Estimate(x, np.zeros(5), np.eye(model.nx + 5) * 1e-6, Z)
+    out = ekf.predict_step(fns, est, u, c, np.zeros((model.nx, model.nx)))
+    assert out.newton_roots_rejected == 1 and out.estimator_resets == 0
+    assert abs(E(out.x) - exact) < 0.2 * exact, (E(out.x), exact)
+
+
+def test_a_prediction_that_fails_resets_to_the_slow_part_with_the_start_spread():
+    """From a state no Newton step leaves (joint rates of 1e4 rad/s), the prediction without a
+    reset stops (RuntimeError); with one it propagates the reset's state, adds its P0 and
+    counts the reset."""
+    model, problem, p, man, c, x0, U = _setup()
+    fns = ekf.filter_functions(model, problem)
+    G, spec = ekf.directions(model, p, x0, problem.resolved_modes)
+    P0 = G @ np.diag(spec[:, 0] ** 2) @ G.T
+    Q = ekf.process_noise(G, spec, man.dt)
+    wild = x0.copy()
+    wild[model.nq + 3:model.nq + 5] = 1e4
+    est = ekf.initial_estimate(fns, wild, U[0], c, P0, np.array(Sensors().bias()))
+    with pytest.raises(RuntimeError, match="the estimator's prediction failed"):
+        ekf.predict_step(fns, est, U[0], c, Q)
+    out = ekf.predict_step(fns, est, U[0], c, Q, ekf.Reset(lambda x: x0, P0))
+    xn, F, _ = fns.propagate(fns.guess(x0, U[0], c), x0, U[0], c)
+    np.testing.assert_allclose(out.x, np.asarray(xn).ravel(), rtol=1e-9, atol=1e-12)
+    F, nx = np.asarray(F), model.nx
+    np.testing.assert_allclose(out.P[:nx, :nx], F @ est.P[:nx, :nx] @ F.T + Q + P0, rtol=1e-9, atol=1e-15)
+    assert out.estimator_resets == 1
 
 
 def test_the_sensors_come_from_the_scenario_files_table_and_set(tmp_path, capsys):

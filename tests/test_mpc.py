@@ -188,6 +188,7 @@ def test_cli_mpc_json(capsys):
         assert key in obj, key
     assert obj["plants"] == 2 and obj["delay_s"] == 0.5  # one interval of 30 s / 60
     assert obj["estimator"] == "none" and obj["estimation_error"] is None  # the plant's own state
+    assert obj["estimator_guard"] is None and "estimator_guard" not in obj["per_plant"][0]
 
 
 def test_replan_period_and_horizon_must_be_whole_intervals():
@@ -285,6 +286,10 @@ def test_the_estimated_closed_loop_is_the_same_for_one_and_two_workers():
                       estimation=Estimation("ekf")).summary() for w in (1, 2)]
     one, two = (_results(s) for s in runs)
     assert one["estimator"] == "ekf" and one["estimation_error"]["rms_J_mean"] > 0
+    # the divergence guard's counts are reported, per plant and summed
+    guard = one["estimator_guard"]
+    assert set(guard) == {"newton_roots_rejected", "gated_samples", "estimator_resets"}
+    assert all(sum(p["estimator_guard"][k] for p in one["per_plant"]) == v for k, v in guard.items())
     assert json.dumps(one, sort_keys=True) == json.dumps(two, sort_keys=True)
     # the estimate is of the plant: its E_vib error is a fraction of the E_vib it estimates
     assert one["estimation_error"]["relative_rms_max"] < 0.5

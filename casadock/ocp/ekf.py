@@ -123,13 +123,16 @@ class FilterFunctions:
 @dataclass(frozen=True)
 class Estimate:
     """The filter's state: the estimate of x and of the biases b, their covariance P (x's
-    rows first), the Newton step's last accelerations (the next step's guess), and the
-    divergence guard's counts so far (module docstring)."""
+    rows first), the Newton step's last accelerations (the next step's guess), the last
+    sample's normalised innovation squared r' S^-1 r (before the gate: its mean is the number
+    of channels for a consistent filter), and the divergence guard's counts so far (module
+    docstring)."""
 
     x: np.ndarray
     b: np.ndarray
     P: np.ndarray
     Z: np.ndarray
+    nis: float = 0.0
     newton_roots_rejected: int = 0
     gated_samples: int = 0
     estimator_resets: int = 0
@@ -342,4 +345,4 @@ def update_step(fns: FilterFunctions, est: Estimate, y: np.ndarray, p: np.ndarra
     z = np.r_[est.x, est.b] + K @ r
     A = np.eye(nx + nb) - K @ H
     P = A @ est.P @ A.T + K @ R @ K.T
-    return replace(est, x=z[:nx], b=z[nx:], P=(P + P.T) / 2, gated_samples=est.gated_samples + gated)
+    return replace(est, x=z[:nx], b=z[nx:], P=(P + P.T) / 2, nis=nis, gated_samples=est.gated_samples + gated)

@@ -41,7 +41,7 @@ import pickle
 import statistics
 import time
 from contextlib import nullcontext
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -101,25 +101,29 @@ class Track:
     """The estimator's record at every sample (every control interval): the time [s], the
     plant's E_vib [J] (its whole state, on its own parameters), that of the state's first
     resolved modes (casadock.model.slow_part, what the controller plans from) and the
-    estimate's (its slow part, on the controller's model); and its guard's counts."""
+    estimate's (its slow part, on the controller's model), the sample's normalised innovation
+    squared (casadock.ocp.ekf.Estimate.nis); and the guard's counts."""
 
     t: tuple[float, ...]
     true_J: tuple[float, ...]
     true_slow_J: tuple[float, ...]
     estimated_J: tuple[float, ...]
-    guard: EstimatorGuard = EstimatorGuard(0, 0, 0)
+    nis: tuple[float, ...]
+    guard: EstimatorGuard
 
     def error(self) -> "EstimationError":
         """The estimate's E_vib error against the plant's resolved modes: its RMS (over the
         manoeuvre, and from ``ekf.UNRESOLVED_DECAY`` on, once the link modes that the latch
-        leaves ringing have decayed), largest and final; and its RMS against the whole state."""
+        leaves ringing have decayed), largest and final; its RMS against the whole state; and
+        the normalised innovation squared's mean and largest over the samples."""
         t, true = np.asarray(self.t), np.asarray(self.true_slow_J)
         e = np.asarray(self.estimated_J) - true
         rms = lambda v: float(np.sqrt(np.mean(np.square(v))))  # noqa: E731
         settled = t >= ekf.UNRESOLVED_DECAY
         return EstimationError(rms(e), float(np.abs(e).max()), float(e[-1]), rms(e) / rms(true),
                                rms(e[settled]), rms(e[settled]) / rms(true[settled]),
-                               rms(np.asarray(self.estimated_J) - np.asarray(self.true_J)))
+                               rms(np.asarray(self.estimated_J) - np.asarray(self.true_J)),
+                               float(np.mean(self.nis)), float(np.max(self.nis)))
 
 
 @dataclass(frozen=True)
@@ -133,6 +137,8 @@ class EstimationError(Record):
     settled_rms_J: float  # the same from t = ekf.UNRESOLVED_DECAY on
     settled_relative_rms: float
     rms_against_whole_state_J: float  # against the plant's whole E_vib, its link modes too
+    nis_mean: float  # the innovations' r' S^-1 r over the samples: 5 (the channels) if the filter is consistent
+    nis_max: float
 
 
 @dataclass(frozen=True)
@@ -233,6 +239,8 @@ class EstimationSummary(Record):
     settled_relative_rms_max: float
     final_J_mean: float  # of |estimated - true| at the end
     rms_against_whole_state_J_mean: float
+    nis_mean: float  # of the plants' means
+    nis_max: float
 
 
 @dataclass(frozen=True)
@@ -342,8 +350,8 @@ class MPCStudy:
             nominal_solve_s=self.nominal.solve_s,
             nominal_ipopt_iterations=self.nominal.iterations,
             estimation_error=estimation_summary(errors) if errors else None,
-            estimator_guard=EstimatorGuard(*(sum(getattr(p.track.guard, f) for p in self.plants)
-                                             for f in EstimatorGuard.__dataclass_fields__)) if errors else None,
+            estimator_guard=EstimatorGuard(*(sum(getattr(p.track.guard, f.name) for p in self.plants)
+                                             for f in fields(EstimatorGuard))) if errors else None,
             wall_s=self.wall_s,
             per_plant=tuple(PlantSummary(p.index, p.bending_stiffness, p.debris_inertia, p.offset,
                                          p.constant_rate_final_vibration_energy_J, p.blind_ratio, p.mpc_ratio,
@@ -361,7 +369,8 @@ def estimation_summary(errors: list[EstimationError]) -> EstimationSummary:
                              statistics.fmean(e.settled_relative_rms for e in errors),
                              max(e.settled_relative_rms for e in errors),
                              statistics.fmean(abs(e.final_J) for e in errors),
-                             statistics.fmean(e.rms_against_whole_state_J for e in errors))
+                             statistics.fmean(e.rms_against_whole_state_J for e in errors),
+                             statistics.fmean(e.nis_mean for e in errors), max(e.nis_max for e in errors))
 
 
 def draw_plants(scenario: Scenario, uncertainty: PlantUncertainty, count: int, seed: int) -> list[tuple]:
@@ -502,7 +511,7 @@ class _Sensing:
         self.estimate = ekf.initial_estimate(self.fns, self.start, np.zeros(2 if problem.torque else 1), self.c,
                                              G @ np.diag(spec[:, 0] ** 2) @ G.T, bias_sd)
         self.count = 0
-        self.t, self.true, self.true_slow, self.estimated = [], [], [], []
+        self.t, self.true, self.true_slow, self.estimated, self.nis = [], [], [], [], []
         self.update(x_plant, 0.0, p_plant)
 
     def update(self, x_plant: np.ndarray, t: float, p_plant: np.ndarray) -> None:
@@ -519,6 +528,7 @@ class _Sensing:
         self.true.append(float(E(x_plant[:nq], x_plant[nq:2 * nq], p_plant)))
         self.true_slow.append(float(E(slow[:nq], slow[nq:2 * nq], p_plant)))
         self.estimated.append(float(E(mine[:nq], mine[nq:2 * nq], self.p)))
+        self.nis.append(self.estimate.nis)
 
     def sample(self, u: np.ndarray, x_plant: np.ndarray, t: float, p_plant: np.ndarray) -> None:
         """One interval under the controls ``u`` flown, then the sample of the plant's state
@@ -536,7 +546,7 @@ class _Sensing:
     def track(self) -> Track:
         e = self.estimate
         return Track(tuple(self.t), tuple(self.true), tuple(self.true_slow), tuple(self.estimated),
-                     EstimatorGuard(e.newton_roots_rejected, e.gated_samples, e.estimator_resets))
+                     tuple(self.nis), EstimatorGuard(e.newton_roots_rejected, e.gated_samples, e.estimator_resets))
 
 
 def _plant(scenario: Scenario, manoeuvre: Manoeuvre, problem: ControlProblem, solver: SolverOptions, nominal: Solution,
