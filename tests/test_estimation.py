@@ -16,7 +16,7 @@ from statistics import NormalDist
 
 from casadock import ControlProblem, Manoeuvre, presets
 from casadock.drive import constant_rate_profile
-from casadock.model import mode_state, retraction_model, retraction_parameters
+from casadock.model import mode_state, retraction_model, retraction_parameters, slow_part
 from casadock.ocp import OBJECTIVE, ekf
 from casadock.ocp.transcription import interval_constants
 from casadock.params import ParameterError
@@ -186,6 +186,10 @@ def test_a_newton_root_off_the_motions_branch_is_replaced_by_the_finer_steps():
     out = ekf.predict_step(fns, est, u, c, np.zeros((model.nx, model.nx)))
     assert out.newton_roots_rejected == 1 and out.estimator_resets == 0
     assert abs(E(out.x) - exact) < 0.2 * exact, (E(out.x), exact)
+    # docs/retraction.md "State estimation" quotes this line (pytest -s)
+    above = E(x) - E(slow_part(model, p, x, problem.resolved_modes))
+    print(f"E_vib {E(x):.1f} J ({above:.1f} J above the resolved modes); after one interval: the restarted "
+          f"root {E(spurious):.3g} J, the guard's {E(out.x):.1f} J, CVODES {exact:.1f} J")
 
 
 def test_a_prediction_that_fails_resets_to_the_slow_part_with_the_start_spread():

@@ -92,13 +92,15 @@ UNRESOLVED = {"star_tracker": 8e-3, "gyro": 0.05, "strain_gauge": 100.0}
 #: s: that part's decay time, the link modes' damping (measured alike: 96, 43, 29, 18, 12 N m
 #: over successive 6 s)
 UNRESOLVED_DECAY = 12.0
-#: the innovation gate (module docstring): 25 times the chi-square 99.9 % quantile for the five
-#: channels (20.5). On the plants the filter's innovations run at about 6 times their S
-#: (the normalised innovation squared, whose mean is 5 for a consistent filter, averages 31
-#: on plant 2 of seed 4 and peaks at 261: the plant's EJ and J2 are not the model's, and the
-#: link modes alias into the samples), so a gate on S itself would turn most samples down;
-#: this one passes innovations up to 5 of its standard deviations at that level
-GATE = 25 * 20.5
+#: the innovation gate (module docstring): 100 times the chi-square 99.9 % quantile for the five
+#: channels (20.5), an innovation of 10 of the filter's standard deviations at that level. On
+#: the plants the filter's innovations run well above their S: the normalised innovation
+#: squared, whose mean is 5 for a consistent filter, averages 31-42 over the four plants of
+#: seed 4 and peaks at 422 (its per-plant nis_mean, nis_max in the closed loop's JSON:
+#: docs/retraction.md "State estimation"; the plant's EJ and J2 are not the model's, and the
+#: link modes alias into the samples). A gate on S itself would turn most samples down; this
+#: one lets the filter's usual innovations through and takes a glitch at the gate's weight
+GATE = 100 * 20.5
 #: the Newton branch check's tolerance on E_vib (module docstring), relative to the larger of
 #: the start's and the finer step's, with a floor of BRANCH_FLOOR [J]
 BRANCH_TOLERANCE, BRANCH_FLOOR = 0.5, 1e-3
