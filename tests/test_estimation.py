@@ -141,6 +141,10 @@ def test_an_outlier_sample_is_gated_and_the_filter_recovers():
     assert blind > 0 and jump < 0.2 * blind, (jump, blind)
     assert err(gated, 29) < 2 * err(clean, 29) + 1e-6, (err(gated, 29), err(clean, 29))
     assert err(ungated, 29) > 100 * err(clean, 29)
+    # docs/retraction.md "State estimation" quotes this line (pytest -s)
+    print(f"the glitch moves the gated estimate by {jump / blind:.1%} of the ungated filter's move; 20 samples on, "
+          f"the ungated one is {err(ungated, 29) / err(clean, 29):.0f} times the clean run's error, the gated one "
+          f"{err(gated, 29) / err(clean, 29):.3f} times")
 
 
 #: the estimate of plant 3 of seed 4 (`casadock retract --strategy mpc --torque 50 --plants 4

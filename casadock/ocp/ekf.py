@@ -95,8 +95,8 @@ UNRESOLVED_DECAY = 12.0
 #: the innovation gate (module docstring): 100 times the chi-square 99.9 % quantile for the five
 #: channels (20.5), an innovation of 10 of the filter's standard deviations at that level. On
 #: the plants the filter's innovations run well above their S: the normalised innovation
-#: squared, whose mean is 5 for a consistent filter, averages 31-42 over the four plants of
-#: seed 4 and peaks at 422 (its per-plant nis_mean, nis_max in the closed loop's JSON:
+#: squared, whose mean is 5 for a consistent filter, averages 26-42 over plants 0-3 of seeds
+#: 3 and 4 and peaks at 422 (its per-plant nis_mean, nis_max in the closed loop's JSON:
 #: docs/retraction.md "State estimation"; the plant's EJ and J2 are not the model's, and the
 #: link modes alias into the samples). A gate on S itself would turn most samples down; this
 #: one lets the filter's usual innovations through and takes a glitch at the gate's weight
