@@ -520,7 +520,7 @@ class _Sensing:
         y = (np.asarray(self.fns.measure(x_plant, self.p_model)[0]).ravel() + self.bias
              + self.noise * self.rng.standard_normal(len(self.noise)))
         R = np.diag(self.assumed**2 + (ekf.unresolved() * np.exp(-t / ekf.UNRESOLVED_DECAY)) ** 2)
-        self.estimate = ekf.update_step(self.fns, self.estimate, y, self.p, R, ekf.GATE)
+        self.estimate = ekf.update_step(self.fns, self.estimate, y, self.p, R)  # gated at ekf.GATE
         E, nq = self.model.vibration_energy, self.model.nq
         slow = slow_part(self.model, p_plant, x_plant, self.keep)
         mine = slow_part(self.model, self.p, self.estimate.x, self.keep)
