@@ -41,7 +41,7 @@ import pickle
 import statistics
 import time
 from contextlib import nullcontext
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -85,28 +85,45 @@ class Estimation:
 
 
 @dataclass(frozen=True)
+class EstimatorGuard(Record):
+    """What the estimator's divergence guard did (casadock.ocp.ekf, module docstring): Newton
+    roots found off the motion's branch and replaced by the finer step's, samples whose
+    innovation was scaled down to the gate, and predictions that failed and reset the
+    estimate to its slow part."""
+
+    newton_roots_rejected: int
+    gated_samples: int
+    estimator_resets: int
+
+
+@dataclass(frozen=True)
 class Track:
     """The estimator's record at every sample (every control interval): the time [s], the
     plant's E_vib [J] (its whole state, on its own parameters), that of the state's first
     resolved modes (casadock.model.slow_part, what the controller plans from) and the
-    estimate's (its slow part, on the controller's model)."""
+    estimate's (its slow part, on the controller's model), the sample's normalised innovation
+    squared (casadock.ocp.ekf.Estimate.nis); and the guard's counts."""
 
     t: tuple[float, ...]
     true_J: tuple[float, ...]
     true_slow_J: tuple[float, ...]
     estimated_J: tuple[float, ...]
+    nis: tuple[float, ...]
+    guard: EstimatorGuard
 
     def error(self) -> "EstimationError":
         """The estimate's E_vib error against the plant's resolved modes: its RMS (over the
         manoeuvre, and from ``ekf.UNRESOLVED_DECAY`` on, once the link modes that the latch
-        leaves ringing have decayed), largest and final; and its RMS against the whole state."""
+        leaves ringing have decayed), largest and final; its RMS against the whole state; and
+        the normalised innovation squared's mean and largest over the samples."""
         t, true = np.asarray(self.t), np.asarray(self.true_slow_J)
         e = np.asarray(self.estimated_J) - true
         rms = lambda v: float(np.sqrt(np.mean(np.square(v))))  # noqa: E731
         settled = t >= ekf.UNRESOLVED_DECAY
         return EstimationError(rms(e), float(np.abs(e).max()), float(e[-1]), rms(e) / rms(true),
                                rms(e[settled]), rms(e[settled]) / rms(true[settled]),
-                               rms(np.asarray(self.estimated_J) - np.asarray(self.true_J)))
+                               rms(np.asarray(self.estimated_J) - np.asarray(self.true_J)),
+                               float(np.mean(self.nis)), float(np.max(self.nis)))
 
 
 @dataclass(frozen=True)
@@ -120,6 +137,8 @@ class EstimationError(Record):
     settled_rms_J: float  # the same from t = ekf.UNRESOLVED_DECAY on
     settled_relative_rms: float
     rms_against_whole_state_J: float  # against the plant's whole E_vib, its link modes too
+    nis_mean: float  # the innovations' r' S^-1 r over the samples: 5 (the channels) if the filter is consistent
+    nis_max: float
 
 
 @dataclass(frozen=True)
@@ -204,6 +223,7 @@ class PlantSummary(Record):
     ipopt_iterations: int  # over its re-plans
     kept_plans: int
     estimation_error: EstimationError | None = omitted()
+    estimator_guard: EstimatorGuard | None = omitted()
 
 
 @dataclass(frozen=True)
@@ -219,6 +239,8 @@ class EstimationSummary(Record):
     settled_relative_rms_max: float
     final_J_mean: float  # of |estimated - true| at the end
     rms_against_whole_state_J_mean: float
+    nis_mean: float  # of the plants' means
+    nis_max: float
 
 
 @dataclass(frozen=True)
@@ -259,6 +281,7 @@ class MPCSummary(Record):
     nominal_solve_s: float
     nominal_ipopt_iterations: int
     estimation_error: EstimationSummary | None  # the estimator's (None without one)
+    estimator_guard: EstimatorGuard | None  # its guard's counts over the plants (None without one)
     wall_s: float
     per_plant: tuple[PlantSummary, ...]
 
@@ -327,11 +350,13 @@ class MPCStudy:
             nominal_solve_s=self.nominal.solve_s,
             nominal_ipopt_iterations=self.nominal.iterations,
             estimation_error=estimation_summary(errors) if errors else None,
+            estimator_guard=EstimatorGuard(*(sum(getattr(p.track.guard, f.name) for p in self.plants)
+                                             for f in fields(EstimatorGuard))) if errors else None,
             wall_s=self.wall_s,
             per_plant=tuple(PlantSummary(p.index, p.bending_stiffness, p.debris_inertia, p.offset,
                                          p.constant_rate_final_vibration_energy_J, p.blind_ratio, p.mpc_ratio,
                                          max(p.solve_s) if p.solve_s else 0.0, sum(p.iterations), p.kept_plans,
-                                         e)
+                                         e, None if p.track is None else p.track.guard)
                                 for p, e in zip(self.plants, errors or [None] * len(self.plants))),
         )
 
@@ -344,7 +369,8 @@ def estimation_summary(errors: list[EstimationError]) -> EstimationSummary:
                              statistics.fmean(e.settled_relative_rms for e in errors),
                              max(e.settled_relative_rms for e in errors),
                              statistics.fmean(abs(e.final_J) for e in errors),
-                             statistics.fmean(e.rms_against_whole_state_J for e in errors))
+                             statistics.fmean(e.rms_against_whole_state_J for e in errors),
+                             statistics.fmean(e.nis_mean for e in errors), max(e.nis_max for e in errors))
 
 
 def draw_plants(scenario: Scenario, uncertainty: PlantUncertainty, count: int, seed: int) -> list[tuple]:
@@ -485,7 +511,7 @@ class _Sensing:
         self.estimate = ekf.initial_estimate(self.fns, self.start, np.zeros(2 if problem.torque else 1), self.c,
                                              G @ np.diag(spec[:, 0] ** 2) @ G.T, bias_sd)
         self.count = 0
-        self.t, self.true, self.true_slow, self.estimated = [], [], [], []
+        self.t, self.true, self.true_slow, self.estimated, self.nis = [], [], [], [], []
         self.update(x_plant, 0.0, p_plant)
 
     def update(self, x_plant: np.ndarray, t: float, p_plant: np.ndarray) -> None:
@@ -494,7 +520,7 @@ class _Sensing:
         y = (np.asarray(self.fns.measure(x_plant, self.p_model)[0]).ravel() + self.bias
              + self.noise * self.rng.standard_normal(len(self.noise)))
         R = np.diag(self.assumed**2 + (ekf.unresolved() * np.exp(-t / ekf.UNRESOLVED_DECAY)) ** 2)
-        self.estimate = ekf.update_step(self.fns, self.estimate, y, self.p, R)
+        self.estimate = ekf.update_step(self.fns, self.estimate, y, self.p, R)  # gated at ekf.GATE
         E, nq = self.model.vibration_energy, self.model.nq
         slow = slow_part(self.model, p_plant, x_plant, self.keep)
         mine = slow_part(self.model, self.p, self.estimate.x, self.keep)
@@ -502,6 +528,7 @@ class _Sensing:
         self.true.append(float(E(x_plant[:nq], x_plant[nq:2 * nq], p_plant)))
         self.true_slow.append(float(E(slow[:nq], slow[nq:2 * nq], p_plant)))
         self.estimated.append(float(E(mine[:nq], mine[nq:2 * nq], self.p)))
+        self.nis.append(self.estimate.nis)
 
     def sample(self, u: np.ndarray, x_plant: np.ndarray, t: float, p_plant: np.ndarray) -> None:
         """One interval under the controls ``u`` flown, then the sample of the plant's state
@@ -509,12 +536,17 @@ class _Sensing:
         if self.count % 10 == 0:  # the modes' directions follow the length every 10 intervals
             G, spec = ekf.directions(self.model, self.p, self.estimate.x, self.keep)
             self.Q = ekf.process_noise(G, spec, self.h)
+            # the guard's reset (casadock.ocp.ekf): the slow part, P re-inflated by the start's spread
+            self.reset = ekf.Reset(lambda x: slow_part(self.model, self.p, x, self.keep),
+                                   G @ np.diag(spec[:, 0] ** 2) @ G.T)
         self.count += 1
-        self.estimate = ekf.predict_step(self.fns, self.estimate, u, self.c, self.Q)
+        self.estimate = ekf.predict_step(self.fns, self.estimate, u, self.c, self.Q, self.reset)
         self.update(x_plant, t, p_plant)
 
     def track(self) -> Track:
-        return Track(tuple(self.t), tuple(self.true), tuple(self.true_slow), tuple(self.estimated))
+        e = self.estimate
+        return Track(tuple(self.t), tuple(self.true), tuple(self.true_slow), tuple(self.estimated),
+                     tuple(self.nis), EstimatorGuard(e.newton_roots_rejected, e.gated_samples, e.estimator_resets))
 
 
 def _plant(scenario: Scenario, manoeuvre: Manoeuvre, problem: ControlProblem, solver: SolverOptions, nominal: Solution,
