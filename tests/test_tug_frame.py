@@ -12,23 +12,12 @@ import pytest
 from casadock.model.spatial_retraction import family_energies, spatial_slow_part
 from casadock.model.tug_frame import EPS, tug_frame_model
 from casadock.params import presets
+from test_spatial_retraction import _random_state as _state  # noqa: E402  (tests/ is on sys.path)
 
 
 def _scenario(links: int):
     sc = presets.paper_long()
     return dataclasses.replace(sc, probe=dataclasses.replace(sc.probe, links=links))
-
-
-def _state(model, rng, length=8.0):
-    """A random state of the spatial model: a bent, moving probe, the tug anywhere."""
-    L = model.layout
-    x = model.straight_state(length)
-    x[L.alpha] = 0.1 * rng.standard_normal(3 * model.links)
-    q = rng.standard_normal(4)
-    x[L.q_tug] = q / np.linalg.norm(q)
-    x[L.r_tug] = rng.standard_normal(3)
-    x[L.positions:] = 0.3 * rng.standard_normal(model.nx - L.positions)
-    return x
 
 
 @pytest.mark.parametrize("links", [2, 4])

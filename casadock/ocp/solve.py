@@ -10,7 +10,8 @@ allowed), |l''| <= a, |j| <= J, |tau| <= tau_max, l(T) = l_final, l'(T) = l''(T)
 the given initial state (l' = l'' = 0), and two bounds that keep the optimum no harsher than
 the constant-rate profile: the mid-probe transverse acceleration at the collocation points
 within that profile's peak, and every jump of the jerk between intervals within its largest.
-The torque starts from zero and slews: |tau_k - tau_(k-1)| <= tau_rate h, and |tau_N| too.
+The torque starts from zero and slews: |tau_k - tau_(k-1)| <= tau_rate h, and |tau_N| too;
+for a model with three torque axes (casadock.model.tug_frame) each axis alike.
 E_ref is the constant-rate profile's E_vib(T): the objective's first term is the ratio asked for.
 The objective is the list of terms casadock.ocp.objective.OBJECTIVE, from which the
 transcription builds both the interval's share of f and its Hessian block.
@@ -343,8 +344,8 @@ def _discretised(fn: IntervalFunctions, Z: np.ndarray, U: np.ndarray, x0: np.nda
     each interval's equations of motion from the simulated accelerations Z (nr d, N). IPOPT
     then starts feasible but for the end conditions, instead of at the simulation's distance
     from the discrete equations (large for the high link modes the grid cannot resolve).
-    Intervals whose Newton fails from every guess keep the simulated values. Returns the states at the N + 1
-    nodes and the accelerations."""
+    Intervals whose Newton fails from every guess keep the simulated values. Returns the states
+    at the N + 1 nodes and the accelerations."""
     N = Z.shape[1]
     X, Z = np.zeros((len(x0), N + 1)), np.array(Z, float)
     X[:, 0] = x0

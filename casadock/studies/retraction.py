@@ -50,13 +50,8 @@ class RetractionStudy:
         s = res.summary if res else None
         optimisation = None
         if self.strategy == "optimal":
-            sol = self.solution
-            ok = sol.success
-            optimisation = OptimisationSummary(
-                s.final_vibration_energy_J / base.final_vibration_energy_J if s else None,
-                sol.predicted_final_vibration_energy_J if ok else None,
-                sol.predicted_peak_mid_acceleration_m_s2 if ok else None,
-                sol.reference_final_vibration_energy_J, tuple(tuple(stage) for stage in sol.stages))
+            optimisation = OptimisationSummary.of(self.solution, s.final_vibration_energy_J if s else None,
+                                                  base.final_vibration_energy_J)
         ensemble = EnsembleSummary.of(self.ensemble) if self.ensemble is not None else None
         return RetractionStudySummary(
             strategy=self.strategy,

@@ -59,12 +59,8 @@ class SpatialRetractionStudy:
         sol = self.solution
         optimisation = None
         if sol is not None:
-            ok = sol.success
-            optimisation = OptimisationSummary(
-                s.final_vibration_energy_J / base.final_vibration_energy_J if s else None,
-                sol.predicted_final_vibration_energy_J if ok else None,
-                sol.predicted_peak_mid_acceleration_m_s2 if ok else None,
-                sol.reference_final_vibration_energy_J, tuple(tuple(stage) for stage in sol.stages))
+            optimisation = OptimisationSummary.of(sol, s.final_vibration_energy_J if s else None,
+                                                  base.final_vibration_energy_J)
         get = lambda name: getattr(s, name) if s else None  # noqa: E731
         return SpatialRetractionStudySummary(
             strategy=self.strategy, start="latched", status=sol.status if sol else "simulated",

@@ -22,6 +22,16 @@ class OptimisationSummary(Record):
     model_constant_rate_final_vibration_energy_J: float
     ipopt_stages: tuple[tuple[int, str, int], ...]  # (intervals, status, iterations) per solve
 
+    @classmethod
+    def of(cls, solution, final: float | None, constant_rate: float) -> OptimisationSummary:
+        """From IPOPT's ``solution`` (casadock.ocp.Solution), the optimum's simulated E_vib(T)
+        ``final`` [J] (None without a profile) and the constant rate's [J]."""
+        ok = solution.success
+        return cls(final / constant_rate if final is not None else None,
+                   solution.predicted_final_vibration_energy_J if ok else None,
+                   solution.predicted_peak_mid_acceleration_m_s2 if ok else None,
+                   solution.reference_final_vibration_energy_J, tuple(tuple(stage) for stage in solution.stages))
+
 
 @dataclass(frozen=True)
 class EnsembleSummary(Record):
