@@ -196,6 +196,7 @@ def test_the_torque_must_be_about_three_axes():
 
 @pytest.mark.parametrize("flags, message", [
     (["--strategy", "mpc"], "--strategy mpc with --model spatial"),
+    (["--strategy", "optimal", "--links", "10"], "probe.links (--links) = 10 with the spatial optimal strategy"),
     (["--strategy", "constant", "--start", "mode"], "--start mode with --model spatial"),
     (["--strategy", "constant", "--ensemble", "4"], "--ensemble with --model spatial"),
 ])

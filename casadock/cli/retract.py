@@ -28,7 +28,8 @@ from .common import (add_scenario_options, check_workers, emit_json, naming_flag
 def register(ap) -> None:
     ap.add_argument("--model", choices=("planar", "spatial"), default="planar",
                     help="planar (the paper's), or spatial: the latched start of the spatial docking, a probe "
-                    "that bends in two planes and twists, E_vib by family (--strategy constant so far) [%(default)s]")
+                    "that bends in two planes and twists, E_vib by family (--strategy constant, or optimal with up "
+                    "to 5 links) [%(default)s]")
     ap.add_argument("--strategy", default="optimal", metavar="{constant,optimal,mpc}",
                     help="constant rate with smooth ramps, the IPOPT-optimal profile, or a receding-horizon "
                     "controller (rate and torque) flown on --plants perturbed plants [%(default)s]")

@@ -22,6 +22,9 @@ from .summary import OptimisationSummary, RetractionStudySummary
 
 #: The strategies the spatial retraction flies so far.
 SPATIAL_STRATEGIES = ("constant", "optimal")
+#: The most links the spatial OCP takes so far: its interval functions compile in 2-2.5 min at
+#: n = 3, while at n = 10 gcc had not finished after 27 min at 14.6 GB (docs/spatial_retraction.md)
+OCP_LINKS = 5
 
 
 @dataclass(frozen=True)
@@ -114,6 +117,10 @@ def retract_spatial(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), stra
     validate(scenario)
     check_manoeuvre(scenario, manoeuvre)
     check_start(scenario, manoeuvre, "latched")
+    if strategy == "optimal" and scenario.probe.links > OCP_LINKS:
+        raise ParameterError(f"probe.links (--links) = {scenario.probe.links} with the spatial optimal strategy: the "
+                             f"spatial OCP takes 1 to {OCP_LINKS} links so far (at 10 its functions take over 25 min "
+                             "and 15 GB to compile: docs/spatial_retraction.md)")
     say = log or (lambda msg: None)
     model = scenario_model(scenario)
     p = model.parameter_vector(scenario, damped_from(scenario, manoeuvre))
