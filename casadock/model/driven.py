@@ -68,6 +68,7 @@ class RetractionModel:
 
     nu = 2  # jerk, tau
     torque_axes = 1  # the attitude torque's: about z
+    quasi_coordinates = ()  # coordinates no equation reads (casadock.model.tug_frame): none
 
     @property
     def identity(self) -> tuple:

@@ -10,7 +10,9 @@ the tug's frame its coordinates are
 the twist (omega; v) the tug's in its own frame, as in the spatial model's state
 (casadock.model.spatial_retraction), and its rate the tug's spatial acceleration in that frame.
 theta stands for the tug's pose: a quasi-coordinate whose rate is the twist, which enters no
-equation (the collocation integrates it, and nothing reads it). So the planar OCP's
+equation (:attr:`TugFrameModel.quasi_coordinates`: the OCP holds it at its start and gives it no
+continuity rows; with them, its six columns per node without curvature made IPOPT's linear
+solves several times slower). So the planar OCP's
 transcription (casadock.ocp.transcription: x = (q, q', l''), the r-rows of the implicit
 equations of motion at the collocation points) takes this model as it takes the planar one.
 
@@ -63,6 +65,7 @@ class TugFrameModel:
     mass_diagonal: ca.Function
 
     torque_axes = 3
+    quasi_coordinates = tuple(range(6))  # theta: no equation reads it (module docstring)
     configuration = "spatial_retraction"
 
     @property

@@ -548,6 +548,8 @@ def _solve(model: RetractionModel, p, x0, manoeuvre: Manoeuvre, problem: Control
     lbw[ix + il] = 1e-3
     ubw[ix + il] = model.parameter(p, "probe.length") if problem.extension \
         else max(manoeuvre.initial_length, manoeuvre.final_length, float(x0[il]))
+    for k in model.quasi_coordinates:  # read by nothing, so held at the start's value
+        lbw[ix + k] = ubw[ix + k] = x0[k]
     before = np.zeros(nu) if u_before is None else np.asarray(u_before, float)[:nu]
     lbw[:nx + nu] = ubw[:nx + nu] = np.r_[before, x0]
     end = ix[N] + np.array([il, nq + il, 2 * nq])

@@ -120,7 +120,8 @@ def _build_interval_functions(model: RetractionModel, degree: int, scheme: str, 
     # continuity hold by construction; those of q, l' and l'' remain as rows
     Zd = ((xe[nq:2 * nq][r] - qd_s[r]) / h - ca.mtimes(Zf, ca.DM(B[:d - 1]))) / B[d - 1]
     Q, QD, QDD, end, motion = points(ca.horzcat(Zf, Zd))
-    continuity = [k for k in range(nx) if not (nq <= k < 2 * nq and k - nq != il)]
+    # (a model's quasi-coordinates, which no equation reads, have no rows: the solve fixes them)
+    continuity = [k for k in range(nx) if not (nq <= k < 2 * nq and k - nq != il) and k not in model.quasi_coordinates]
     a_mid = [model.mid_acceleration(Q[:, j], QD[:, j], QDD[:, j], p) for j in range(d)]
     f = share(terms, model, p, weights, h, B, [(Q[:, j], QD[:, j], QDD[:, j]) for j in range(d)], u,
               (xe[:nq], xe[nq:2 * nq]), last)
