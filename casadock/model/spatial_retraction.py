@@ -516,6 +516,12 @@ def _momenta(tree: ProbeTree) -> tuple:
     return linear, angular
 
 
+def actuator_force(tree: ProbeTree, x, xdot, l, ld) -> ca.SX:
+    """The actuator's force [N], the l-row of Lagrange's equations from the tree's T and V,
+    F = d/dt(dT/dl') - dT/dl + dV/dl, along xdot (the state's rate, x holding l and l')."""
+    return ca.jtimes(ca.jacobian(tree.kinetic, ld), x, xdot) - ca.jacobian(tree.kinetic, l) + ca.jacobian(tree.elastic, l)
+
+
 def mid_point(tree: ProbeTree, n: int, l) -> tuple:
     """The probe's middle (arc length l/2) [m] and the probe's mean direction (unit)."""
     chain = tree.chain
@@ -561,8 +567,7 @@ def spatial_retraction_model(links: int, pieces: int = PIECE_BLOCK) -> SpatialRe
     xdot = ca.vertcat(ca.mtimes(R_tug, x[layout.v_tug]), q_tug_rate, x[layout.alpha_dot], ld, a_tug, alpha_ddot, ldd,
                       u[0])
 
-    # The actuator: the l-row of Lagrange's equations from the same T.
-    force = ca.jtimes(ca.jacobian(kinetic, ld), x, xdot) - ca.jacobian(kinetic, l) + ca.jacobian(elastic, l)
+    force = actuator_force(tree, x, xdot, l, ld)
     power = force * ld + ca.dot(torque, x[layout.omega_tug])
 
     linear, angular = _momenta(tree)

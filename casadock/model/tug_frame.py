@@ -41,7 +41,7 @@ from ..memo import memo
 from .damping import series_size
 from .profile_links import PIECE, PIECE_BLOCK
 from .spatial import articulated
-from .spatial_retraction import (SpatialRetractionModel, generated_functions, mid_point, probe_tree,
+from .spatial_retraction import (SpatialRetractionModel, actuator_force, generated_functions, mid_point, probe_tree,
                                  spatial_retraction_model, tree_vibration_energy)
 
 #: m/s^2: the smoothing of |a_mid| (module docstring), a thousandth of the retraction's peaks
@@ -169,15 +169,12 @@ def tug_frame_model(links: int, pieces: int = PIECE_BLOCK) -> TugFrameModel:
     # the articulated-body algorithm on the same tree, for the warm start's accelerations
     x, u = ca.SX.sym("x", 2 * nq + 1), ca.SX.sym("u", 4)
     tree_x = probe_tree(fns, names, n, pieces, p, ca.SX.eye(3), ca.SX.zeros(3), x[nq:nq + 6], x[6:6 + 3 * n],
-                   x[nq + 6:nq + 6 + 3 * n], x[nq - 1], x[2 * nq - 1], x[2 * nq])
+                        x[nq + 6:nq + 6 + 3 * n], x[nq - 1], x[2 * nq - 1], x[2 * nq])
     biases = list(tree_x.bodies.biases)
     biases[0] = biases[0] - ca.vertcat(u[1:4], 0, 0, 0)
     a0, add = articulated(tree_x.chain, biases, tree_x.taus)
     qdd_x = ca.vertcat(a0, add, x[2 * nq])
-    l_x, ld_x = x[nq - 1], x[2 * nq - 1]
-    xdot = ca.vertcat(x[nq:2 * nq], qdd_x, u[0])
-    force = (ca.jtimes(ca.jacobian(tree_x.kinetic, ld_x), x, xdot) - ca.jacobian(tree_x.kinetic, l_x)
-             + ca.jacobian(tree_x.elastic, l_x))
+    force = actuator_force(tree_x, x, ca.vertcat(x[nq:2 * nq], qdd_x, u[0]), x[nq - 1], x[2 * nq - 1])
     velocities = x[nq:2 * nq - 1]
     diagonal = ca.diag(ca.hessian(tree_x.kinetic, velocities)[0])
 
