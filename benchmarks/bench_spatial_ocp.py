@@ -1,7 +1,8 @@
 """Benchmark: the spatial retraction OCP against the planar one in the same process.
 
-    python benchmarks/bench_spatial_ocp.py                     # n = 3, N = 200, rate + torque
-    python benchmarks/bench_spatial_ocp.py --links 10 --rate-only
+    python benchmarks/bench_spatial_ocp.py                     # n = 3, N = 200, the rate only
+    python benchmarks/bench_spatial_ocp.py --torque            # rate + torque (from this start it
+                                                               # damps the mode to ~1e-12 J)
 
 Both OCPs (casadock.ocp: the same transcription, one on the planar model, one on the tug-frame
 model of casadock.model.tug_frame) start from the planar first-mode state (1 J) at 10 m and
@@ -37,7 +38,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--links", type=int, default=3)
     ap.add_argument("--intervals", type=int, default=200)
-    ap.add_argument("--rate-only", action="store_true")
+    ap.add_argument("--torque", action="store_true")
     ap.add_argument("--hessian", default="exact", choices=("exact", "limited-memory"))
     args = ap.parse_args()
     n = args.links
@@ -45,7 +46,7 @@ def main() -> None:
     sc = presets.paper_long()
     sc = dataclasses.replace(sc, probe=dataclasses.replace(sc.probe, links=n))
     man = Manoeuvre(intervals=args.intervals)
-    problem, solver = ControlProblem(torque=not args.rate_only), SolverOptions(hessian=args.hessian)
+    problem, solver = ControlProblem(torque=args.torque), SolverOptions(hessian=args.hessian)
     planar = retraction_model(n)
     pp = retraction_parameters(planar, sc)
     xp = initial_state(sc, planar, man, "mode", 1.0)
