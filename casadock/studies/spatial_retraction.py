@@ -120,7 +120,7 @@ def retract_spatial(scenario: Scenario, manoeuvre: Manoeuvre = Manoeuvre(), stra
     if strategy == "optimal" and scenario.probe.links > OCP_LINKS:
         raise ParameterError(f"probe.links (--links) = {scenario.probe.links} with the spatial optimal strategy: the "
                              f"spatial OCP takes 1 to {OCP_LINKS} links so far (at 10 its functions take over 25 min "
-                             "and 15 GB to compile: docs/spatial_retraction.md)")
+                             "and about 15 GB to compile: docs/spatial_retraction.md)")
     say = log or (lambda msg: None)
     model = scenario_model(scenario)
     p = model.parameter_vector(scenario, damped_from(scenario, manoeuvre))
