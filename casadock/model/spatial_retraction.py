@@ -297,7 +297,7 @@ def spatial_slow_part(model: SpatialRetractionModel, p: np.ndarray, x: np.ndarra
     qd = x[velocities].copy()
     blocks = model.family_blocks(p, float(x[L.length]))
     band = 0.0
-    for name in ("bending_y", "bending_z", "torsion"):
+    for name in FAMILIES:  # torsion last: its band is the kept bending modes'
         M, K = blocks[name]
         w2, V, Lc = eigenproblem(M, K)
         rigid = M.shape[0] - model.links
@@ -312,11 +312,10 @@ def spatial_slow_part(model: SpatialRetractionModel, p: np.ndarray, x: np.ndarra
     out = x.copy()
     out[L.alpha] = q[6:]
     out[velocities] = qd
-    target = np.concatenate([np.asarray(v).ravel() for v in model.momentum(x, p)])
 
     def momentum(y):
         return np.concatenate([np.asarray(v).ravel() for v in model.momentum(y, p)])
-    base = momentum(out)
+    target, base = momentum(x), momentum(out)
     A = np.zeros((6, 6))
     for k in range(6):
         y = out.copy()
@@ -555,7 +554,7 @@ def spatial_retraction_model(links: int, pieces: int = PIECE_BLOCK) -> SpatialRe
     h = l / n
     R_tug, q_tug_rate = fns["attitude"](x[layout.q_tug], x[layout.omega_tug])
     tree = probe_tree(fns, names, n, pieces, p, R_tug, x[layout.r_tug], ca.vertcat(x[layout.omega_tug], x[layout.v_tug]),
-                 x[layout.alpha], x[layout.alpha_dot], l, ld, ldd)
+                      x[layout.alpha], x[layout.alpha_dot], l, ld, ldd)
     chain, bodies, debris = tree.chain, tree.bodies, tree.debris
     kinetic, elastic, dissipation, taus = tree.kinetic, tree.elastic, tree.dissipation, tree.taus
     alpha = x[layout.alpha]
